@@ -174,13 +174,13 @@ void ParseChannel(const YamlNode& n, Scenario* s) {
     if (static_cast<int>(delays.size()) != ng) {
       n.Fail("delays_s", "expected one delay per SG (" + std::to_string(ng) + ")");
     }
-    s->channel.loss_probability = loss;
-    s->channel.seed = static_cast<std::uint64_t>(seed);
+    std::vector<LinkSpec> links;
     for (const YamlNode& d : delays) {
       const double h = d.Number();
       if (!(h >= 0.0 && h <= 10.0)) d.Fail("expected a delay in [0, 10] s");
-      s->channel.delay_steps.push_back(static_cast<int>(std::lround(h / s->step_s)));
+      links.push_back({h, h, loss});
     }
+    s->channel = SampleChannel(links, s->step_s, static_cast<std::uint64_t>(seed));
   }
   s->has_channel = true;
 }

@@ -1,11 +1,13 @@
-#include "core/seeding.hpp"
 #include "core/wams_channel.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <stdexcept>
+#include <string>
 
 #include "core/machine_model.hpp"
+#include "core/seeding.hpp"
 
 namespace wadc {
 
@@ -13,59 +15,109 @@ int ChannelModel::max_delay_steps() const {
   return delay_steps.empty() ? 0 : *std::max_element(delay_steps.begin(), delay_steps.end());
 }
 
-ChannelModel SampleChannel(int num_generators, double max_delay_s, double step_s,
-                           double loss_probability, std::uint64_t seed) {
+ChannelModel SampleChannel(const std::vector<LinkSpec>& links, double step_s, std::uint64_t seed) {
   ChannelModel m;
-  m.loss_probability = loss_probability;
   m.seed = seed;
   std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> uniform(0.0, max_delay_s);
-  for (int i = 0; i < num_generators; ++i) {
+  for (const LinkSpec& link : links) {
+    std::uniform_real_distribution<double> uniform(link.min_delay_s, link.max_delay_s);
     m.delay_steps.push_back(static_cast<int>(std::lround(uniform(rng) / step_s)));
+    m.loss_probability.push_back(link.loss_probability);
   }
   return m;
 }
 
+ChannelModel SampleChannel(int num_generators, double max_delay_s, double step_s,
+                           double loss_probability, std::uint64_t seed) {
+  return SampleChannel(std::vector<LinkSpec>(num_generators, {0.0, max_delay_s, loss_probability}),
+                       step_s, seed);
+}
 
 bool PacketLost(const ChannelModel& channel, int node, int generator, long t) {
-  if (channel.loss_probability <= 0.0) return false;
+  const double p = channel.loss_probability[generator];
+  if (p <= 0.0) return false;
   std::uint64_t h = SplitMix64(channel.seed);
   h = SplitMix64(h ^ static_cast<std::uint64_t>(node));
   h = SplitMix64(h ^ static_cast<std::uint64_t>(generator));
   h = SplitMix64(h ^ static_cast<std::uint64_t>(t));
   const double u = static_cast<double>(h >> 11) * 0x1.0p-53;  // uniform in [0, 1)
-  return u < channel.loss_probability;
+  return u < p;
 }
 
-WamsChannel::WamsChannel(std::vector<ControlNode> nodes, ChannelModel model, int num_generators)
-    : nodes_(std::move(nodes)), model_(std::move(model)), num_generators_(num_generators) {
-  const int n = kWadcStatesPerGenerator * num_generators;
-  history_.assign(model_.max_delay_steps() + 1, Eigen::VectorXd::Zero(n));
-  received_.assign(nodes_.size(), Eigen::VectorXd::Zero(n));
+NodeChannel::NodeChannel(ControlNode node, int node_index, const ChannelModel& model,
+                         int num_generators)
+    : node_(std::move(node)),
+      node_index_(node_index),
+      model_(model),
+      depth_(model.max_delay_steps() + 1),
+      ring_(Eigen::MatrixXd::Zero(kWadcStatesPerGenerator * num_generators, depth_)),
+      ring_step_(static_cast<std::size_t>(num_generators) * depth_, -1),
+      held_(Eigen::VectorXd::Zero(kWadcStatesPerGenerator * num_generators)) {
+  if (static_cast<int>(model.delay_steps.size()) != num_generators ||
+      static_cast<int>(model.loss_probability.size()) != num_generators) {
+    throw std::invalid_argument("NodeChannel: the channel model has " +
+                                std::to_string(model.delay_steps.size()) + " links for " +
+                                std::to_string(num_generators) + " SGs");
+  }
+}
+
+int NodeChannel::DelaySteps(int generator) const {
+  return generator == node_.generator ? 0 : model_.delay_steps[generator];
+}
+
+void NodeChannel::Receive(int generator, long sent, const Eigen::Ref<const Eigen::VectorXd>& state) {
+  long& slot_step = ring_step_[static_cast<std::size_t>(generator) * depth_ + sent % depth_];
+  if (sent < slot_step) return;  // a late duplicate of a sample already replaced
+  slot_step = sent;
+  ring_.block(kWadcStatesPerGenerator * generator, sent % depth_, kWadcStatesPerGenerator, 1) = state;
+}
+
+bool NodeChannel::HasArrived(int generator, long t) const {
+  const long sent = SentFor(generator, t);
+  return sent < 0 ||
+         ring_step_[static_cast<std::size_t>(generator) * depth_ + sent % depth_] == sent;
+}
+
+void NodeChannel::Advance(long t) {
+  constexpr int s = kWadcStatesPerGenerator;
+  const int num_generators = static_cast<int>(model_.delay_steps.size());
+  for (int i = 0; i < num_generators; ++i) {
+    const long sent = SentFor(i, t);
+    if (sent < 0) continue;  // nothing has arrived yet: still the operating point
+    if (!HasArrived(i, t)) {
+      throw std::logic_error("NodeChannel " + node_.id + ": the sample of SG " +
+                             std::to_string(i) + " sent at step " + std::to_string(sent) +
+                             " is needed at step " + std::to_string(t) + " but has not arrived");
+    }
+    if (i != node_.generator && PacketLost(model_, node_index_, i, sent)) continue;  // hold
+    held_.segment<s>(s * i) = ring_.block<s, 1>(s * i, sent % depth_);
+  }
+}
+
+double ControlInput(const Eigen::Ref<const Eigen::RowVectorXd>& gain_row, const NodeChannel& channel) {
+  return -gain_row.dot(channel.held());
+}
+
+WamsChannel::WamsChannel(const std::vector<ControlNode>& nodes, ChannelModel model,
+                         int num_generators)
+    : model_(std::move(model)), num_generators_(num_generators) {
+  for (std::size_t l = 0; l < nodes.size(); ++l) {
+    nodes_.emplace_back(nodes[l], static_cast<int>(l), model_, num_generators);
+  }
 }
 
 void WamsChannel::Publish(const Eigen::VectorXd& x) {
   ++t_;
-  const long depth = static_cast<long>(history_.size());
-  history_[t_ % depth] = x;
   constexpr int s = kWadcStatesPerGenerator;
-  for (std::size_t l = 0; l < nodes_.size(); ++l) {
-    for (int i = 0; i < num_generators_; ++i) {
-      if (i == nodes_[l].generator) {  // the node's own SG: local, no delay, no loss
-        received_[l].segment<s>(s * i) = x.segment<s>(s * i);
-        continue;
-      }
-      const long sent = t_ - model_.delay_steps[i];
-      if (sent < 0) continue;  // nothing has arrived yet: still the operating point
-      if (PacketLost(model_, static_cast<int>(l), i, sent)) continue;  // hold the last one
-      received_[l].segment<s>(s * i) = history_[sent % depth].segment<s>(s * i);
-    }
+  for (NodeChannel& node : nodes_) {
+    for (int i = 0; i < num_generators_; ++i) node.Receive(i, t_, x.segment<s>(s * i));
+    node.Advance(t_);
   }
 }
 
 Eigen::VectorXd StructuredControl(const Eigen::MatrixXd& k, const WamsChannel& channel) {
   Eigen::VectorXd u(k.rows());
-  for (int l = 0; l < k.rows(); ++l) u(l) = -k.row(l).dot(channel.Received(l));
+  for (int l = 0; l < k.rows(); ++l) u(l) = ControlInput(k.row(l), channel.node(l));
   return u;
 }
 

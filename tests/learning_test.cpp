@@ -43,6 +43,7 @@ TEST(WamsChannel, DelaysRemoteStatesAndKeepsTheOwnOneLocal) {
   const Case c = LoadCase(test::Wscc9());
   ChannelModel m;
   m.delay_steps = {3, 0, 5};
+  m.loss_probability = {0, 0, 0};
   WamsChannel channel(ControlNodes(c, true), m, 3);
   std::vector<Eigen::VectorXd> sent;
   for (int t = 0; t < 12; ++t) {
@@ -61,7 +62,7 @@ TEST(WamsChannel, DelaysRemoteStatesAndKeepsTheOwnOneLocal) {
 TEST(WamsChannel, LossesAreBernoulliWithHoldLast) {
   ChannelModel m;
   m.delay_steps = {0, 0};
-  m.loss_probability = 0.2;
+  m.loss_probability = {0.2, 0.2};
   m.seed = 7;
   int lost = 0;
   const int n = 200000;
