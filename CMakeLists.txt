@@ -15,11 +15,22 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(spdlog REQUIRED)
+find_package(fastrtps 2.9 REQUIRED)
+find_package(fastcdr REQUIRED)
+
+# Every program in one folder, so `wadc launch` finds the processes beside itself.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 enable_testing()
 
 add_subdirectory(core)
+add_subdirectory(idl)
+add_subdirectory(comm)
 add_subdirectory(cli)
+add_subdirectory(grid_sim)
+add_subdirectory(area_agent)
+add_subdirectory(vsc_agent)
+add_subdirectory(pmu_publisher)
 add_subdirectory(trainer)
 add_subdirectory(tests)
 add_subdirectory(bench)

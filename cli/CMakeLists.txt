@@ -1,13 +1,17 @@
-# The user's entry point `wadc <command>`; the commands also serve the process mains.
+# What every process main shares: the process options and the error-to-exit-code mapping.
+add_library(wadc_process STATIC process_options.cpp run_app.cpp)
+target_include_directories(wadc_process PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(wadc_process PUBLIC wadc_comm CLI11::CLI11 spdlog::spdlog)
+
+# The user's entry point `wadc <command>`; the commands also serve the trainer.
 add_library(wadc_commands STATIC
   grid_commands.cpp
-  run_app.cpp
   simulate_command.cpp
   train_commands.cpp
 )
 target_include_directories(wadc_commands PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(wadc_commands PUBLIC wadc_core CLI11::CLI11 nlohmann_json::nlohmann_json
-  spdlog::spdlog)
+target_link_libraries(wadc_commands PUBLIC wadc_process wadc_core CLI11::CLI11
+  nlohmann_json::nlohmann_json spdlog::spdlog)
 target_compile_definitions(wadc_commands PRIVATE WADC_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
 
 add_executable(wadc main.cpp)

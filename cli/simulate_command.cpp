@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
+#include "comm/wams_profiles.hpp"
 #include "core/error.hpp"
 #include "core/simulation.hpp"
 
@@ -34,7 +35,7 @@ void PlotFrequencies(const std::string& csv, const std::string& png, const std::
 
 void RunSimulate(const std::string& scenario_path, const std::string& out_dir, bool plot) {
   const auto t0 = std::chrono::steady_clock::now();
-  const Scenario s = LoadScenario(scenario_path);
+  const Scenario s = comm::LoadRunScenario(scenario_path);
   std::filesystem::create_directories(out_dir);
   spdlog::info("simulating {} ({} s, {} plant) ...", scenario_path, s.horizon_s,
                s.model == ModelOrder::kSixth ? "6th-order" : "4th-order");

@@ -155,7 +155,14 @@ void AddDisturbance(const Scenario& s, const YamlNode& n, std::mt19937_64& rng,
 
 // channel: {max_delay_s: 0.1, loss: 0.05, seed: 3} draws h_i ~ U[0, max] per SG, or
 // {delays_s: [...one per SG...], loss: ...} gives them.
+// {qos: FILE} names the links' Fast DDS profiles instead.
 void ParseChannel(const YamlNode& n, Scenario* s) {
+  s->has_channel = true;
+  if (n.Has("qos")) {
+    n.ExpectOnly({"qos"});
+    s->channel_qos_file = PathBeside(s->file, n.String("qos"));
+    return;
+  }
   n.ExpectOnly({"max_delay_s", "delays_s", "loss", "seed"});
   const int ng = static_cast<int>(s->grid.generators.size());
   const double loss = n.NonNegativeNumber("loss", 0.0);
@@ -182,7 +189,41 @@ void ParseChannel(const YamlNode& n, Scenario* s) {
     }
     s->channel = SampleChannel(links, s->step_s, static_cast<std::uint64_t>(seed));
   }
-  s->has_channel = true;
+}
+
+// launch: {mode, fail_safe, command_deadline_s, startup_timeout_s, domain, profiles,
+//          processes: {area_agents, vsc_agents}}
+void ParseLaunch(const YamlNode& n, Scenario* s) {
+  LaunchOptions& o = s->launch;
+  n.ExpectOnly({"mode", "fail_safe", "command_deadline_s", "startup_timeout_s", "domain",
+                "profiles", "processes"});
+  const std::string mode = n.String("mode", "lockstep");
+  if (mode != "lockstep" && mode != "realtime") n.Fail("mode", "expected lockstep or realtime");
+  o.mode = mode == "lockstep" ? LaunchOptions::TimeMode::kLockstep
+                              : LaunchOptions::TimeMode::kRealtime;
+  const std::string fail_safe = n.String("fail_safe", "hold_last");
+  if (fail_safe != "hold_last" && fail_safe != "zero") {
+    n.Fail("fail_safe", "expected hold_last or zero");
+  }
+  o.fail_safe = fail_safe == "zero" ? LaunchOptions::FailSafe::kZero
+                                    : LaunchOptions::FailSafe::kHoldLast;
+  if (n.Has("command_deadline_s")) o.command_deadline_s = n.PositiveNumber("command_deadline_s");
+  if (n.Has("startup_timeout_s")) o.startup_timeout_s = n.PositiveNumber("startup_timeout_s");
+  o.domain_id = n.Integer("domain", 0);
+  if (o.domain_id < 0 || o.domain_id > 232) n.Fail("domain", "expected a DDS domain id in [0, 232]");
+  if (n.Has("profiles")) o.profiles_file = PathBeside(s->file, n.String("profiles"));
+  if (n.Has("processes")) {
+    const YamlNode p = n["processes"];
+    p.ExpectOnly({"area_agents", "vsc_agents"});
+    const auto expect = [&p](const char* key, int needed, const char* what) {
+      if (p.Has(key) && p.Integer(key) != needed) {
+        p.Fail(key, "expected " + std::to_string(needed) + " (one per " + what +
+                        " of the case), got " + std::to_string(p.Integer(key)));
+      }
+    };
+    expect("area_agents", o.area_agents, "area");
+    expect("vsc_agents", o.vsc_agents, "VSC");
+  }
 }
 
 }  // namespace
@@ -190,7 +231,7 @@ void ParseChannel(const YamlNode& n, Scenario* s) {
 Scenario LoadScenario(const std::string& path) {
   const YamlNode root = YamlNode::LoadFile(path);
   root.ExpectOnly({"case", "plant", "horizon_s", "step_s", "seed", "gain", "channel",
-                   "operating_point", "disturbances"});
+                   "operating_point", "disturbances", "launch"});
   Scenario s;
   s.file = path;
   s.case_file = PathBeside(path, root.String("case"));
@@ -257,6 +298,9 @@ Scenario LoadScenario(const std::string& path) {
     s.gain = Eigen::MatrixXd::Zero(0, kWadcStatesPerGenerator * ng);
   }
   if (root.Has("channel")) ParseChannel(root["channel"], &s);
+  s.launch.area_agents = static_cast<int>(s.grid.areas.size());
+  s.launch.vsc_agents = static_cast<int>(s.grid.vscs.size());
+  if (root.Has("launch")) ParseLaunch(root["launch"], &s);
   s.power_flow = SolvePowerFlow(s.grid);
   std::mt19937_64 rng(s.seed);
   if (root.Has("disturbances")) {

@@ -17,6 +17,20 @@
 
 namespace wadc {
 
+// How `wadc launch` runs the scenario as DDS processes (DESIGN.md, "Two time modes").
+struct LaunchOptions {
+  enum class TimeMode { kLockstep, kRealtime };
+  enum class FailSafe { kHoldLast, kZero };  // a control input whose command did not come
+  TimeMode mode = TimeMode::kLockstep;
+  FailSafe fail_safe = FailSafe::kHoldLast;
+  double command_deadline_s = 1.0;  // wall clock, lockstep: how long grid_sim waits a step
+  double startup_timeout_s = 30.0;  // wall clock: every process matched and ready
+  int domain_id = 0;
+  std::string profiles_file;        // the base QoS profiles (participant, topics)
+  int area_agents = 0;              // what the case needs: one per area ...
+  int vsc_agents = 0;               // ... and one per VSC
+};
+
 struct Scenario {
   std::string file;
   std::string case_file;
@@ -31,6 +45,10 @@ struct Scenario {
   // III, V-D). Absent: every node sees every state at once.
   bool has_channel = false;
   ChannelModel channel;
+  // channel: {qos: FILE}: the links are a Fast DDS profile file, read by comm/ (core has no
+  // DDS); until then `channel` is empty and Simulate refuses to run.
+  std::string channel_qos_file;
+  LaunchOptions launch;
   std::vector<double> vsc_power_percent;    // operating-point change of each VSC's p0
   Case grid;                                // the case with the operating point applied
   PowerFlowResult power_flow;

@@ -10,46 +10,59 @@
 
 namespace wadc {
 
+Eigen::MatrixXd FullGain(const Scenario& s) {
+  const int ng = static_cast<int>(s.grid.generators.size());
+  const int nv = static_cast<int>(s.grid.vscs.size());
+  Eigen::MatrixXd k = Eigen::MatrixXd::Zero(ng + nv, kWadcStatesPerGenerator * ng);
+  k.topRows(s.gain.rows()) = s.gain;
+  return k;
+}
+
+PlantOptions PlantOptionsOf(const Scenario& s) {
+  PlantOptions options;
+  options.step_s = s.step_s;
+  return options;
+}
+
+int NumSteps(const Scenario& s) { return static_cast<int>(std::lround(s.horizon_s / s.step_s)); }
+
+bool AdvancePlant(NonlinearPlant& plant, const Eigen::VectorXd& u, Trajectory* traj) {
+  try {
+    plant.Step(u);
+  } catch (const SynchronismLost& e) {  // the step happened: keep it, then stop
+    traj->inputs.push_back(u);
+    traj->steps.push_back(plant.outputs());
+    traj->failure = e.what();
+    return false;
+  } catch (const SolverError& e) {
+    traj->failure = e.what();
+    return false;
+  }
+  traj->inputs.push_back(u);
+  traj->steps.push_back(plant.outputs());
+  return true;
+}
+
 Trajectory Simulate(const Scenario& s) {
   Trajectory traj;
   traj.model = MakeMachineModel(s.grid, s.power_flow, s.model, s.exciters);
   const int ng = traj.model->num_generators();
-  const int nv = static_cast<int>(s.grid.vscs.size());
-  Eigen::MatrixXd k = Eigen::MatrixXd::Zero(ng + nv, kWadcStatesPerGenerator * ng);
-  k.topRows(s.gain.rows()) = s.gain;
-  PlantOptions options;
-  options.step_s = s.step_s;
-  NonlinearPlant plant(s.grid, s.power_flow, traj.model, s.disturbances, options);
-  const int steps = static_cast<int>(std::lround(s.horizon_s / s.step_s));
+  const Eigen::MatrixXd k = FullGain(s);
+  NonlinearPlant plant(s.grid, s.power_flow, traj.model, s.disturbances, PlantOptionsOf(s));
+  const int steps = NumSteps(s);
   traj.steps.reserve(steps + 1);
   traj.steps.push_back(plant.outputs());
-  // Through the WAMS channel (the same control law as the linear rollouts) when the
-  // scenario has one, else every node sees every state at once.
-  std::unique_ptr<WamsChannel> channel;
-  if (s.has_channel) {
-    channel = std::make_unique<WamsChannel>(ControlNodes(s.grid, true), s.channel, ng);
+  // Through the WAMS channel (the same control law as the linear rollouts and the DDS
+  // actuators): the scenario's, or an ideal one.
+  if (s.has_channel && s.channel.delay_steps.empty()) {
+    throw InputError(s.file + ": channel.qos: the link profiles of " + s.channel_qos_file +
+                     " were not read (load the scenario with comm::LoadRunScenario)");
   }
+  WamsChannel channel(ControlNodes(s.grid, true), s.has_channel ? s.channel : IdealChannel(ng),
+                      ng);
   for (int t = 0; t < steps; ++t) {
-    Eigen::VectorXd u;
-    if (channel) {
-      channel->Publish(plant.outputs().wadc_state);
-      u = StructuredControl(k, *channel);
-    } else {
-      u = -k * plant.outputs().wadc_state;
-    }
-    try {
-      plant.Step(u);
-    } catch (const SynchronismLost& e) {  // the step happened: keep it, then stop
-      traj.inputs.push_back(u);
-      traj.steps.push_back(plant.outputs());
-      traj.failure = e.what();
-      break;
-    } catch (const SolverError& e) {
-      traj.failure = e.what();
-      break;
-    }
-    traj.inputs.push_back(u);
-    traj.steps.push_back(plant.outputs());
+    channel.Publish(plant.outputs().wadc_state);
+    if (!AdvancePlant(plant, StructuredControl(k, channel), &traj)) break;
   }
   return traj;
 }

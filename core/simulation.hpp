@@ -18,6 +18,15 @@ struct Trajectory {
   std::string failure;                  // empty when the run reached the horizon
 };
 
+// K with a row per control input (SGs, then VSCs): the scenario's gain, zero rows added.
+Eigen::MatrixXd FullGain(const Scenario& s);
+PlantOptions PlantOptionsOf(const Scenario& s);
+int NumSteps(const Scenario& s);
+
+// Steps the plant with u held over the step and appends the step to `traj`; false when the
+// run must stop (`failure` says why; a step that lost synchronism is kept, it shows it).
+bool AdvancePlant(NonlinearPlant& plant, const Eigen::VectorXd& u, Trajectory* traj);
+
 // Runs the scenario; an integrator failure ends the run early with `failure` set, keeping
 // the steps computed so far.
 Trajectory Simulate(const Scenario& s);

@@ -33,6 +33,13 @@ ChannelModel SampleChannel(int num_generators, double max_delay_s, double step_s
                        step_s, seed);
 }
 
+ChannelModel IdealChannel(int num_generators) {
+  ChannelModel m;
+  m.delay_steps.assign(num_generators, 0);
+  m.loss_probability.assign(num_generators, 0.0);
+  return m;
+}
+
 bool PacketLost(const ChannelModel& channel, int node, int generator, long t) {
   const double p = channel.loss_probability[generator];
   if (p <= 0.0) return false;
@@ -52,7 +59,9 @@ NodeChannel::NodeChannel(ControlNode node, int node_index, const ChannelModel& m
       depth_(model.max_delay_steps() + 1),
       ring_(Eigen::MatrixXd::Zero(kWadcStatesPerGenerator * num_generators, depth_)),
       ring_step_(static_cast<std::size_t>(num_generators) * depth_, -1),
-      held_(Eigen::VectorXd::Zero(kWadcStatesPerGenerator * num_generators)) {
+      held_(Eigen::VectorXd::Zero(kWadcStatesPerGenerator * num_generators)),
+      held_step_(num_generators, -1),
+      lost_(num_generators, 0) {
   if (static_cast<int>(model.delay_steps.size()) != num_generators ||
       static_cast<int>(model.loss_probability.size()) != num_generators) {
     throw std::invalid_argument("NodeChannel: the channel model has " +
@@ -74,7 +83,7 @@ void NodeChannel::Receive(int generator, long sent, const Eigen::Ref<const Eigen
 
 bool NodeChannel::HasArrived(int generator, long t) const {
   const long sent = SentFor(generator, t);
-  return sent < 0 ||
+  return sent < start_step_ ||
          ring_step_[static_cast<std::size_t>(generator) * depth_ + sent % depth_] == sent;
 }
 
@@ -83,14 +92,16 @@ void NodeChannel::Advance(long t) {
   const int num_generators = static_cast<int>(model_.delay_steps.size());
   for (int i = 0; i < num_generators; ++i) {
     const long sent = SentFor(i, t);
-    if (sent < 0) continue;  // nothing has arrived yet: still the operating point
-    if (!HasArrived(i, t)) {
-      throw std::logic_error("NodeChannel " + node_.id + ": the sample of SG " +
-                             std::to_string(i) + " sent at step " + std::to_string(sent) +
-                             " is needed at step " + std::to_string(t) + " but has not arrived");
+    if (sent < start_step_) continue;  // nothing has arrived yet: still the operating point
+    if (!HasArrived(i, t)) continue;  // not (yet) here: hold, as for a lost one
+    if (i != node_.generator && PacketLost(model_, node_index_, i, sent)) {
+      ++lost_[i];
+      continue;  // hold the last one
     }
-    if (i != node_.generator && PacketLost(model_, node_index_, i, sent)) continue;  // hold
-    held_.segment<s>(s * i) = ring_.block<s, 1>(s * i, sent % depth_);
+    const auto sample = ring_.block<s, 1>(s * i, sent % depth_);
+    if (!sample.allFinite()) continue;
+    held_.segment<s>(s * i) = sample;
+    held_step_[i] = sent;
   }
 }
 

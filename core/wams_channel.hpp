@@ -37,6 +37,9 @@ ChannelModel SampleChannel(const std::vector<LinkSpec>& links, double step_s, st
 ChannelModel SampleChannel(int num_generators, double max_delay_s, double step_s,
                            double loss_probability, std::uint64_t seed);
 
+// No delay, no loss on any link.
+ChannelModel IdealChannel(int num_generators);
+
 // Whether the packet of SG `generator` sent at step `t` is lost on its way to control node
 // `node`: a pure function of (seed, node, generator, t), so that any process can reproduce
 // the draws of any link without sharing a random-number stream.
@@ -53,8 +56,17 @@ class NodeChannel {
   void Receive(int generator, long sent, const Eigen::Ref<const Eigen::VectorXd>& state);
   // Whether everything step t needs from SG `generator` has arrived.
   bool HasArrived(int generator, long t) const;
-  // Moves to step t; throws std::logic_error when a needed sample has not arrived.
+  // Moves to step t. A sample that has not arrived by then, or has a non-finite state (a
+  // PMU's invalid data), is dropped like a lost one: the node holds the last. Lockstep
+  // callers first wait, with HasArrived, for the links their gain row uses.
   void Advance(long t);
+  // A node that joins a running system at step t0: samples sent before t0 never come, and
+  // the node holds the operating point for those links until newer ones arrive.
+  void StartAt(long t0) { start_step_ = t0; }
+  // The step of the state held for SG i, -1 before any arrived.
+  long HeldStep(int generator) const { return held_step_[generator]; }
+  // Packets of SG i lost on their way here so far.
+  long LostPackets(int generator) const { return lost_[generator]; }
   // The delay of SG i's states at this node, in steps (0 for its own SG).
   int DelaySteps(int generator) const;
 
@@ -71,6 +83,9 @@ class NodeChannel {
   Eigen::MatrixXd ring_;         // 4 per SG x depth
   std::vector<long> ring_step_;  // the step of each slot, -1 when empty
   Eigen::VectorXd held_;
+  std::vector<long> held_step_;
+  std::vector<long> lost_;
+  long start_step_ = 0;
 };
 
 // The control law of node l: u_l = -K_l x~(l), K_l its row of the gain.

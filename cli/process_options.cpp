@@ -1,0 +1,26 @@
+#include "cli/process_options.hpp"
+
+#include <filesystem>
+
+#include "comm/wams_profiles.hpp"
+
+namespace wadc::cli {
+
+void AddProcessOptions(CLI::App& app, ProcessOptions* options) {
+  app.add_option("scenario", options->scenario, "scenario YAML (docs/scenario-format.md)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  app.add_option("--run-dir", options->run_dir, "folder for this process's results and logs")
+      ->capture_default_str();
+  app.add_option("--domain", options->domain, "DDS domain id (default: the scenario's launch.domain)")
+      ->check(CLI::Range(0, 232));
+}
+
+Scenario LoadProcessScenario(const ProcessOptions& options) {
+  Scenario s = comm::LoadRunScenario(options.scenario);
+  if (options.domain >= 0) s.launch.domain_id = options.domain;
+  std::filesystem::create_directories(options.run_dir);
+  return s;
+}
+
+}  // namespace wadc::cli

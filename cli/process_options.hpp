@@ -1,0 +1,23 @@
+// The one way every wadc-dds process starts: `<process> SCENARIO [--run-dir DIR] [--domain N]`
+// plus its own selector (--area, --vsc, --generator). `wadc launch` starts them this way too.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <string>
+
+#include "core/scenario.hpp"
+
+namespace wadc::cli {
+
+struct ProcessOptions {
+  std::string scenario;
+  std::string run_dir = ".";
+  int domain = -1;  // -1: the scenario's launch.domain
+};
+
+void AddProcessOptions(CLI::App& app, ProcessOptions* options);
+
+// The scenario with its link profiles read, the domain override applied, the run folder made.
+Scenario LoadProcessScenario(const ProcessOptions& options);
+
+}  // namespace wadc::cli

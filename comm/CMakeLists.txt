@@ -1,0 +1,11 @@
+# The DDS glue: participants from XML profiles, typed endpoints, the WAMS link profiles, the
+# agents' node. The only library that includes Fast DDS (with idl/).
+add_library(wadc_comm STATIC
+  agent_node.cpp
+  dds_node.cpp
+  wams_profiles.cpp
+)
+target_include_directories(wadc_comm PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(wadc_comm PUBLIC wadc_core wadc_idl fastrtps fastcdr
+  nlohmann_json::nlohmann_json spdlog::spdlog)
+target_compile_definitions(wadc_comm PRIVATE WADC_QOS_DIR="${PROJECT_SOURCE_DIR}/scenarios/qos")

@@ -1,0 +1,407 @@
+#include "comm/agent_node.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "comm/dds_node.hpp"
+#include "comm/wams_profiles.hpp"
+#include "core/error.hpp"
+#include "core/machine_model.hpp"
+#include "core/structured_gain.hpp"
+#include "core/wams_channel.hpp"
+#include "idl/wadcPubSubTypes.h"
+
+namespace wadc::comm {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using MeasurementReader = Reader<msg::PlantMeasurement, msg::PlantMeasurementPubSubType>;
+using PmuWriter = Writer<msg::PmuSample, msg::PmuSamplePubSubType>;
+using PmuReader = Reader<msg::PmuSample, msg::PmuSamplePubSubType>;
+using CommandWriter = Writer<msg::ActuatorCommand, msg::ActuatorCommandPubSubType>;
+using PolicyReader = Reader<msg::Policy, msg::PolicyPubSubType>;
+using ClockReader = Reader<msg::SimClock, msg::SimClockPubSubType>;
+using StatusWriter = Writer<msg::AgentStatus, msg::AgentStatusPubSubType>;
+constexpr int kStates = kWadcStatesPerGenerator;
+
+// The PMUs of some SGs: each samples its SG's states from the plant's measurement and sends
+// them over its own WAMS link (its own writer, with its link's profile).
+class PmuPublishers {
+ public:
+  PmuPublishers(DdsNode& dds, const Scenario& s, const std::vector<int>& generators) : s_(s) {
+    const WamsProfiles profiles = ReadWamsProfiles(LinkProfileFile(s), s.grid);
+    for (int g : generators) {
+      generators_.push_back(g);
+      writers_.push_back(std::make_unique<PmuWriter>(dds, topic::kPmu, profiles.profile_names[g]));
+    }
+  }
+
+  void Publish(const msg::PlantMeasurement& m) {
+    for (std::size_t k = 0; k < generators_.size(); ++k) {
+      const int g = generators_[k];
+      msg::PmuSample sample;
+      sample.generator(static_cast<int16_t>(g));
+      sample.area(static_cast<int16_t>(s_.grid.AreaOfGenerator(g)));
+      sample.step(m.step());
+      sample.source_time_s(m.time_s());
+      bool valid = true;
+      for (int q = 0; q < kStates; ++q) {
+        sample.state()[q] = m.wadc_state()[kStates * g + q];
+        valid = valid && std::isfinite(sample.state()[q]);
+      }
+      sample.bus_frequency_hz(m.bus_frequency_hz()[g]);
+      sample.quality(valid ? msg::kSampleValid : msg::kSampleInvalid);
+      writers_[k]->Write(sample);
+    }
+  }
+
+  // Every actuator process has matched every PMU link.
+  bool Matched(int readers) const {
+    return std::all_of(writers_.begin(), writers_.end(),
+                       [readers](const auto& w) { return w->matched() >= readers; });
+  }
+
+ private:
+  const Scenario& s_;
+  std::vector<int> generators_;
+  std::vector<std::unique_ptr<PmuWriter>> writers_;
+};
+
+// What one link did at one actuator, for the run's summary.
+struct LinkRecord {
+  long used = 0;          // steps the actuator used this link's state
+  double age_sum_s = 0.0;
+  double age_max_s = 0.0;
+};
+
+// One control node: its WAMS receiver (core's NodeChannel), its row of K, its next step.
+class Actuator {
+ public:
+  Actuator(ControlNode node, int index, const ChannelModel& model, int num_generators)
+      : index_(index), channel_(std::move(node), index, model, num_generators),
+        links_(num_generators) {}
+
+  void Receive(const msg::PmuSample& p) {
+    Eigen::Vector4d x;
+    for (int q = 0; q < kStates; ++q) x(q) = p.state()[q];
+    if (p.quality() != msg::kSampleValid) x.setConstant(std::nan(""));  // dropped at Advance
+    channel_.Receive(p.generator(), static_cast<long>(p.step()), x);
+  }
+
+  void SetPolicy(const msg::Policy& p) {
+    const auto& row = p.gain_row();
+    if (static_cast<int>(row.size()) != channel_.held().size()) {
+      throw InputError("policy for " + channel_.node().id + ": " + std::to_string(row.size()) +
+                       " gains, expected " + std::to_string(channel_.held().size()));
+    }
+    gain_row_ = Eigen::Map<const Eigen::RowVectorXd>(row.data(), static_cast<int>(row.size()));
+    if (!gain_row_.allFinite()) {
+      throw InputError("policy for " + channel_.node().id + ": a gain is not finite");
+    }
+    version_ = p.version();
+    used_.clear();  // the links this row needs
+    for (int i = 0; i < static_cast<int>(links_.size()); ++i) {
+      if (!gain_row_.segment<kStates>(kStates * i).isZero(0.0)) used_.push_back(i);
+    }
+  }
+
+  bool has_policy() const { return version_ > 0; }
+  unsigned version() const { return version_; }
+  int index() const { return index_; }
+
+  // Joining a run already at step t0 (a restarted agent).
+  void StartAt(long t0) {
+    next_step_ = t0;
+    channel_.StartAt(t0);
+  }
+
+  // Commands every step up to `clock_step` whose samples have all arrived.
+  void CommandUpTo(long clock_step, double step_s, CommandWriter& writer) {
+    while (next_step_ <= clock_step && Complete(next_step_)) {
+      channel_.Advance(next_step_);
+      msg::ActuatorCommand c;
+      c.node(static_cast<int16_t>(index_));
+      c.step(next_step_);
+      c.value(ControlInput(gain_row_, channel_));
+      c.oldest_sample_age_s(Record(next_step_, step_s));
+      writer.Write(c);
+      ++next_step_;
+    }
+  }
+
+  // What keeps the next step's command back, for the log; empty when nothing does.
+  std::string Blocker(long clock_step) const {
+    if (next_step_ > clock_step) return "";
+    for (int i : used_) {
+      if (!channel_.HasArrived(i, next_step_)) {
+        return channel_.node().id + " step " + std::to_string(next_step_) + " waits for SG " +
+               std::to_string(i) + "'s sample of step " +
+               std::to_string(next_step_ - channel_.DelaySteps(i));
+      }
+    }
+    return "";
+  }
+
+  nlohmann::json Report(const Case& c, double step_s) const {
+    nlohmann::json links = nlohmann::json::array();
+    for (int i : used_) {
+      const LinkRecord& r = links_[i];
+      links.push_back({{"generator", c.generators[i].id},
+                       {"delay_s", channel_.DelaySteps(i) * step_s},
+                       {"packets_lost", channel_.LostPackets(i)},
+                       {"steps_used", r.used},
+                       {"mean_age_s", r.used > 0 ? r.age_sum_s / r.used : 0.0},
+                       {"max_age_s", r.age_max_s}});
+    }
+    return {{"node", channel_.node().id}, {"policy_version", version_},
+            {"steps_commanded", next_step_}, {"links", links}};
+  }
+
+ private:
+  bool Complete(long t) const {
+    return std::all_of(used_.begin(), used_.end(),
+                       [&](int i) { return channel_.HasArrived(i, t); });
+  }
+
+  // The age of each used link's state at step t; returns the oldest.
+  double Record(long t, double step_s) {
+    double oldest = 0.0;
+    for (int i : used_) {
+      LinkRecord& r = links_[i];
+      const long held = channel_.HeldStep(i);
+      const double age = held < 0 ? static_cast<double>(t + 1) * step_s : (t - held) * step_s;
+      ++r.used;
+      r.age_sum_s += age;
+      r.age_max_s = std::max(r.age_max_s, age);
+      oldest = std::max(oldest, age);
+    }
+    return oldest;
+  }
+
+  int index_;
+  NodeChannel channel_;
+  Eigen::RowVectorXd gain_row_;
+  unsigned version_ = 0;
+  std::vector<int> used_;
+  std::vector<LinkRecord> links_;
+  long next_step_ = 0;
+};
+
+
+// The agent's loop: PMUs forward measurements, actuators command each step the clock has
+// opened once their samples are complete; the status topic tells grid_sim when it is ready.
+class AgentNode {
+ public:
+  AgentNode(const Scenario& s, const AgentSpec& spec)
+      : s_(s),
+        spec_(spec),
+        dds_(spec.name, s.launch.domain_id, RunProfileFiles(s)),
+        clock_(dds_, topic::kClock, topic::kClock),
+        policy_(dds_, topic::kPolicy, topic::kPolicy),
+        status_(dds_, topic::kStatus, topic::kStatus) {
+    waiter_.Attach(clock_);
+    waiter_.Attach(policy_);
+    if (!spec.pmu_generators.empty()) {
+      measurement_ = std::make_unique<MeasurementReader>(dds_, topic::kMeasurement, topic::kMeasurement);
+      pmus_ = std::make_unique<PmuPublishers>(dds_, s, spec.pmu_generators);
+      waiter_.Attach(*measurement_);
+    }
+    if (!spec.control_nodes.empty()) {
+      pmu_ = std::make_unique<PmuReader>(dds_, topic::kPmu, kWamsProfile);
+      command_ = std::make_unique<CommandWriter>(dds_, topic::kCommand, topic::kCommand);
+      waiter_.Attach(*pmu_);
+      const std::vector<ControlNode> nodes = ControlNodes(s.grid, true);
+      const int ng = static_cast<int>(s.grid.generators.size());
+      for (int l : spec.control_nodes) actuators_.emplace_back(nodes[l], l, s.channel, ng);
+    }
+  }
+
+  void Run(const std::string& run_dir) {
+    const double silence_s = std::max(10.0, 10.0 * s_.launch.command_deadline_s);
+    auto last_heard = Clock::now();
+    const auto started = Clock::now();
+    while (!finished_) {
+      const bool woke = waiter_.Wait(std::chrono::milliseconds(200));
+      if (woke) last_heard = Clock::now();
+      Serve();
+      const double quiet_s = std::chrono::duration<double>(Clock::now() - last_heard).count();
+      const double waited_s = std::chrono::duration<double>(Clock::now() - started).count();
+      if (!announced_ && waited_s > next_report_s_) {
+        next_report_s_ += 5.0;
+        spdlog::info("{}: waiting to be ready: {}", spec_.name, Readiness());
+      }
+      if (!running_ && waited_s > s_.launch.startup_timeout_s) {
+        Fail("grid_sim did not start the run within startup_timeout_s = " +
+             std::to_string(s_.launch.startup_timeout_s) + " s");
+      }
+      if (running_ && !woke) {
+        for (const Actuator& a : actuators_) {
+          const std::string b = a.Blocker(clock_step_);
+          if (!b.empty()) spdlog::warn("{}: {}", spec_.name, b);
+        }
+      }
+      if (running_ && quiet_s > silence_s) {
+        Fail("nothing heard from grid_sim for " + std::to_string(silence_s) + " s");
+      }
+    }
+    WriteReport(run_dir);
+    Announce(msg::kAgentDone, reason_);
+  }
+
+ private:
+  void Serve() {
+    for (const msg::SimClock& c : clock_.Take()) OnClock(c);
+    for (const msg::Policy& p : policy_.Take()) {
+      for (Actuator& a : actuators_) {
+        if (a.index() == p.node()) a.SetPolicy(p);
+      }
+    }
+    if (measurement_) {
+      for (const msg::PlantMeasurement& m : measurement_->Take()) pmus_->Publish(m);
+    }
+    if (pmu_) {
+      for (const msg::PmuSample& p : pmu_->Take()) {
+        for (Actuator& a : actuators_) a.Receive(p);
+      }
+    }
+    if (!announced_ && Ready()) {
+      Announce(msg::kAgentReady, "");
+      announced_ = true;
+    }
+    if (announced_ && running_) {
+      for (Actuator& a : actuators_) a.CommandUpTo(clock_step_, s_.step_s, *command_);
+    }
+  }
+
+  void OnClock(const msg::SimClock& c) {
+    if (c.phase() == msg::kRunRunning) {
+      if (!running_ && c.step() > 0) {  // joining late (restarted): from the current step on
+        for (Actuator& a : actuators_) a.StartAt(c.step());
+        spdlog::warn("{}: joined the run at step {}", spec_.name, c.step());
+      }
+      running_ = true;
+      clock_step_ = std::max<long>(clock_step_, c.step());
+    } else if (c.phase() == msg::kRunFinished || c.phase() == msg::kRunAborted) {
+      finished_ = true;
+      reason_ = c.reason();
+    }
+  }
+
+  // Policy rows for every actuator, and every endpoint grid_sim's step needs is matched.
+  bool Ready() const {
+    const int actuator_processes = s_.launch.area_agents + s_.launch.vsc_agents;
+    const bool policies = std::all_of(actuators_.begin(), actuators_.end(),
+                                      [](const Actuator& a) { return a.has_policy(); });
+    const bool pmus = !pmus_ || (measurement_->matched() >= 1 && pmus_->Matched(actuator_processes));
+    // Both sides of every WAMS link: a writer that knows this reader before the reader knows
+    // it sends samples the reader drops until discovery completes (seconds, not steps).
+    const int pmu_links = static_cast<int>(s_.grid.generators.size());
+    const bool links = !pmu_ || pmu_->matched() >= pmu_links;
+    const bool commands = !command_ || command_->matched() >= 1;
+    return policies && pmus && links && commands;
+  }
+
+  // What Ready() waits for, for the log.
+  std::string Readiness() const {
+    int policies = 0;
+    for (const Actuator& a : actuators_) policies += a.has_policy();
+    std::string out = "policies " + std::to_string(policies) + "/" + std::to_string(actuators_.size());
+    if (pmus_) out += ", measurement readers matched " + std::to_string(measurement_->matched());
+    if (pmu_) out += ", PMU links matched " + std::to_string(pmu_->matched());
+    if (command_) out += ", command writer matched " + std::to_string(command_->matched());
+    return out;
+  }
+
+  void Announce(msg::AgentState state, const std::string& message) {
+    msg::AgentStatus st;
+    st.agent(spec_.name);
+    st.state(state);
+    st.policy_version(actuators_.empty() ? 0u : actuators_.front().version());
+    st.message(message);
+    status_.Write(st);
+  }
+
+  [[noreturn]] void Fail(const std::string& message) {
+    Announce(msg::kAgentFailed, message);
+    throw SolverError(spec_.name + ": " + message);
+  }
+
+  void WriteReport(const std::string& run_dir) const {
+    nlohmann::json actuators = nlohmann::json::array();
+    for (const Actuator& a : actuators_) actuators.push_back(a.Report(s_.grid, s_.step_s));
+    nlohmann::json pmus = nlohmann::json::array();
+    for (int g : spec_.pmu_generators) pmus.push_back(s_.grid.generators[g].id);
+    const nlohmann::json report = {{"agent", spec_.name}, {"run_end", reason_},
+                                   {"pmus", pmus}, {"actuators", actuators}};
+    std::ofstream(run_dir + "/" + spec_.name + ".json") << report.dump(2) << "\n";
+  }
+
+  const Scenario& s_;
+  AgentSpec spec_;
+  DdsNode dds_;
+  ClockReader clock_;
+  PolicyReader policy_;
+  StatusWriter status_;
+  std::unique_ptr<MeasurementReader> measurement_;
+  std::unique_ptr<PmuPublishers> pmus_;
+  std::unique_ptr<PmuReader> pmu_;
+  std::unique_ptr<CommandWriter> command_;
+  std::vector<Actuator> actuators_;
+  DataWaiter waiter_;
+  bool announced_ = false;
+  double next_report_s_ = 5.0;
+  bool running_ = false;
+  bool finished_ = false;
+  long clock_step_ = -1;
+  std::string reason_;
+};
+
+}  // namespace
+
+AgentSpec AreaAgentSpec(const Scenario& s, int area_id) {
+  const auto area = std::find_if(s.grid.areas.begin(), s.grid.areas.end(),
+                                 [area_id](const Area& a) { return a.id == area_id; });
+  if (area == s.grid.areas.end()) {
+    std::string ids;
+    for (const Area& a : s.grid.areas) ids += (ids.empty() ? "" : ", ") + std::to_string(a.id);
+    throw InputError(s.case_file + ": no area " + std::to_string(area_id) + " (areas: " + ids + ")");
+  }
+  AgentSpec spec{"area-" + std::to_string(area_id), {}, {}};
+  for (int g = 0; g < static_cast<int>(s.grid.generators.size()); ++g) {
+    if (s.grid.AreaOfGenerator(g) != area_id) continue;
+    spec.pmu_generators.push_back(g);
+    spec.control_nodes.push_back(g);  // the SG's exciter: node g in u's order
+  }
+  return spec;
+}
+
+AgentSpec VscAgentSpec(const Scenario& s, const std::string& vsc_id) {
+  const int v = s.grid.VscIndex(vsc_id);
+  if (v < 0) throw InputError(s.case_file + ": no VSC '" + vsc_id + "'");
+  return {"vsc-" + vsc_id, {}, {static_cast<int>(s.grid.generators.size()) + v}};
+}
+
+AgentSpec PmuPublisherSpec(const Scenario& s, const std::string& generator_id) {
+  const int g = s.grid.GeneratorIndex(generator_id);
+  if (g < 0) throw InputError(s.case_file + ": no generator '" + generator_id + "'");
+  return {"pmu-" + generator_id, {g}, {}};
+}
+
+std::vector<AgentSpec> AllAgents(const Scenario& s) {
+  std::vector<AgentSpec> all;
+  for (const Area& a : s.grid.areas) all.push_back(AreaAgentSpec(s, a.id));
+  for (const Vsc& v : s.grid.vscs) all.push_back(VscAgentSpec(s, v.id));
+  return all;
+}
+
+void RunAgent(const Scenario& s, const AgentSpec& spec, const std::string& run_dir) {
+  AgentNode node(s, spec);
+  node.Run(run_dir);
+}
+
+}  // namespace wadc::comm

@@ -1,0 +1,101 @@
+#include "comm/dds_node.hpp"
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+
+#include <mutex>
+#include <set>
+#include <stdexcept>
+
+#include "core/error.hpp"
+
+namespace wadc::comm {
+
+namespace dds = eprosima::fastdds::dds;
+
+void LoadProfiles(const std::string& xml_file) {
+  static std::mutex mutex;
+  static std::set<std::string> loaded;
+  const std::lock_guard<std::mutex> lock(mutex);
+  if (loaded.count(xml_file) != 0) return;
+  if (dds::DomainParticipantFactory::get_instance()->load_XML_profiles_file(xml_file) !=
+      ReturnCode_t::RETCODE_OK) {
+    throw InputError(xml_file + ": Fast DDS could not load these XML profiles (its message "
+                                "above says where)");
+  }
+  loaded.insert(xml_file);
+}
+
+DdsNode::DdsNode(const std::string& name, int domain_id,
+                 const std::vector<std::string>& profile_files)
+    : name_(name) {
+  for (const std::string& f : profile_files) LoadProfiles(f);
+  auto* factory = dds::DomainParticipantFactory::get_instance();
+  dds::DomainParticipantQos qos;
+  if (factory->get_participant_qos_from_profile("wadc/participant", qos) !=
+      ReturnCode_t::RETCODE_OK) {
+    throw InputError("no participant profile 'wadc/participant' loaded (scenarios/qos/wadc.xml)");
+  }
+  qos.name(name);
+  participant_ = factory->create_participant(domain_id, qos);
+  if (participant_ == nullptr) throw std::runtime_error(name + ": could not create the participant");
+  publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
+  subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
+  if (publisher_ == nullptr || subscriber_ == nullptr) {
+    throw std::runtime_error(name + ": could not create the publisher and subscriber");
+  }
+}
+
+DdsNode::~DdsNode() {
+  if (participant_ == nullptr) return;
+  participant_->delete_contained_entities();
+  dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+dds::Topic* DdsNode::FindOrCreateTopic(const std::string& name, dds::TypeSupport type) {
+  const auto found = topics_.find(name);
+  if (found != topics_.end()) return found->second;
+  if (participant_->find_type(type.get_type_name()).empty()) type.register_type(participant_);
+  dds::Topic* t = participant_->create_topic(name, type.get_type_name(), dds::TOPIC_QOS_DEFAULT);
+  if (t == nullptr) throw std::runtime_error(name_ + ": could not create topic " + name);
+  topics_.emplace(name, t);
+  return t;
+}
+
+dds::DataWriter* DdsNode::CreateWriter(dds::Topic* topic, const std::string& profile) {
+  dds::DataWriter* w = publisher_->create_datawriter_with_profile(topic, profile);
+  if (w == nullptr) {
+    throw std::runtime_error(name_ + ": no writer for " + topic->get_name() + " with profile '" +
+                             profile + "' (is it in the loaded XML profiles?)");
+  }
+  return w;
+}
+
+dds::DataReader* DdsNode::CreateReader(dds::Topic* topic, const std::string& profile) {
+  dds::DataReader* r = subscriber_->create_datareader_with_profile(topic, profile);
+  if (r == nullptr) {
+    throw std::runtime_error(name_ + ": no reader for " + topic->get_name() + " with profile '" +
+                             profile + "' (is it in the loaded XML profiles?)");
+  }
+  return r;
+}
+
+void DataWaiter::Attach(dds::DataReader* reader) {
+  dds::StatusCondition& condition = reader->get_statuscondition();
+  condition.set_enabled_statuses(dds::StatusMask::data_available());
+  wait_set_.attach_condition(condition);
+}
+
+bool DataWaiter::Wait(std::chrono::microseconds timeout) {
+  dds::ConditionSeq active;
+  const auto us = timeout.count();
+  const eprosima::fastrtps::Duration_t duration(static_cast<int32_t>(us / 1000000),
+                                                static_cast<uint32_t>((us % 1000000) * 1000));
+  return wait_set_.wait(active, duration) == ReturnCode_t::RETCODE_OK;
+}
+
+void ThrowWriteFailed(const std::string& topic) {
+  throw std::runtime_error("writing to " + topic + " failed");
+}
+
+}  // namespace wadc::comm

@@ -1,0 +1,148 @@
+// One process's DDS participant and its typed endpoints. Everything about Fast DDS that the
+// processes need goes through here: QoS comes from XML profiles by name (the topic's name
+// for the project's topics, "wams/pmu[/<id>]" for the WAMS links), never from code.
+// Included only by comm/ sources and process nodes: it pulls in Fast DDS headers.
+#pragma once
+
+#include <fastdds/dds/core/condition/WaitSet.hpp>
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include <chrono>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace wadc::comm {
+
+// The topics of DESIGN.md; their QoS profiles carry the same names in scenarios/qos/wadc.xml.
+namespace topic {
+inline constexpr const char* kMeasurement = "wadc/plant/measurement";
+inline constexpr const char* kPmu = "wadc/wams/pmu";
+inline constexpr const char* kCommand = "wadc/control/command";
+inline constexpr const char* kPolicy = "wadc/control/policy";
+inline constexpr const char* kClock = "wadc/sim/clock";
+inline constexpr const char* kStatus = "wadc/sim/status";
+}  // namespace topic
+
+// Loads a Fast DDS XML profile file into this process (once per file). Throws InputError
+// naming the file when Fast DDS cannot parse it.
+void LoadProfiles(const std::string& xml_file);
+
+// The participant of one process, from the participant profile "wadc/participant"
+// (loopback and shared memory), with one publisher and one subscriber; `profile_files` are
+// loaded first.
+class DdsNode {
+ public:
+  DdsNode(const std::string& name, int domain_id, const std::vector<std::string>& profile_files);
+  ~DdsNode();
+  DdsNode(const DdsNode&) = delete;
+  DdsNode& operator=(const DdsNode&) = delete;
+
+  // The topic `name` of type T (its PubSubType registered on first use).
+  template <class PubSubType>
+  eprosima::fastdds::dds::Topic* TopicOf(const std::string& name);
+  // Endpoints with the QoS of the named profile; throws std::runtime_error naming both.
+  eprosima::fastdds::dds::DataWriter* CreateWriter(eprosima::fastdds::dds::Topic* topic,
+                                                   const std::string& profile);
+  eprosima::fastdds::dds::DataReader* CreateReader(eprosima::fastdds::dds::Topic* topic,
+                                                   const std::string& profile);
+  const std::string& name() const { return name_; }
+
+ private:
+  eprosima::fastdds::dds::Topic* FindOrCreateTopic(const std::string& name,
+                                                   eprosima::fastdds::dds::TypeSupport type);
+
+  std::string name_;
+  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
+};
+
+template <class PubSubType>
+eprosima::fastdds::dds::Topic* DdsNode::TopicOf(const std::string& name) {
+  return FindOrCreateTopic(name, eprosima::fastdds::dds::TypeSupport(new PubSubType()));
+}
+
+// A typed DataWriter.
+template <class Message, class PubSubType>
+class Writer {
+ public:
+  Writer(DdsNode& node, const std::string& topic, const std::string& profile)
+      : writer_(node.CreateWriter(node.TopicOf<PubSubType>(topic), profile)) {}
+  void Write(Message& m);
+  int matched() const;
+
+ private:
+  eprosima::fastdds::dds::DataWriter* writer_;
+};
+
+// A typed DataReader; Take() returns every valid sample that arrived since the last call.
+template <class Message, class PubSubType>
+class Reader {
+ public:
+  Reader(DdsNode& node, const std::string& topic, const std::string& profile)
+      : reader_(node.CreateReader(node.TopicOf<PubSubType>(topic), profile)) {}
+  std::vector<Message> Take();
+  int matched() const;
+  eprosima::fastdds::dds::DataReader* get() const { return reader_; }
+
+ private:
+  eprosima::fastdds::dds::DataReader* reader_;
+};
+
+// Blocks until one of the attached readers has data (or the timeout passes): one thread
+// serves all of a process's readers, no listener threads.
+class DataWaiter {
+ public:
+  template <class M, class P>
+  void Attach(const Reader<M, P>& reader) { Attach(reader.get()); }
+  // False on timeout.
+  bool Wait(std::chrono::microseconds timeout);
+
+ private:
+  void Attach(eprosima::fastdds::dds::DataReader* reader);
+  eprosima::fastdds::dds::WaitSet wait_set_;
+};
+
+void ThrowWriteFailed(const std::string& topic);
+
+template <class Message, class PubSubType>
+void Writer<Message, PubSubType>::Write(Message& m) {
+  if (!writer_->write(&m)) ThrowWriteFailed(writer_->get_topic()->get_name());
+}
+
+template <class Message, class PubSubType>
+int Writer<Message, PubSubType>::matched() const {
+  eprosima::fastdds::dds::PublicationMatchedStatus status;
+  writer_->get_publication_matched_status(status);
+  return status.current_count;
+}
+
+template <class Message, class PubSubType>
+std::vector<Message> Reader<Message, PubSubType>::Take() {
+  std::vector<Message> out;
+  Message m;
+  eprosima::fastdds::dds::SampleInfo info;
+  while (reader_->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
+    if (info.valid_data) out.push_back(m);
+  }
+  return out;
+}
+
+template <class Message, class PubSubType>
+int Reader<Message, PubSubType>::matched() const {
+  eprosima::fastdds::dds::SubscriptionMatchedStatus status;
+  reader_->get_subscription_matched_status(status);
+  return status.current_count;
+}
+
+}  // namespace wadc::comm

@@ -1,0 +1,261 @@
+#include "grid_sim/grid_server.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <chrono>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "comm/agent_node.hpp"
+#include "comm/dds_node.hpp"
+#include "comm/wams_profiles.hpp"
+#include "core/error.hpp"
+#include "core/simulation.hpp"
+#include "idl/wadcPubSubTypes.h"
+
+namespace wadc::grid_sim {
+namespace {
+
+using comm::Reader;
+using comm::Writer;
+namespace topic = comm::topic;
+using WallClock = std::chrono::steady_clock;
+
+double SecondsSince(WallClock::time_point t0) {
+  return std::chrono::duration<double>(WallClock::now() - t0).count();
+}
+
+// A step's command that did not come in time: the fail-safe input was applied instead.
+struct DeadlineMiss {
+  long step;
+  int node;
+};
+
+class GridServer {
+ public:
+  GridServer(const Scenario& s, std::string run_dir)
+      : s_(s),
+        run_dir_(std::move(run_dir)),
+        k_(FullGain(s)),
+        num_nodes_(static_cast<int>(k_.rows())),
+        dds_("grid_sim", s.launch.domain_id, comm::RunProfileFiles(s)),
+        measurement_(dds_, topic::kMeasurement, topic::kMeasurement),
+        clock_(dds_, topic::kClock, topic::kClock),
+        policy_(dds_, topic::kPolicy, topic::kPolicy),
+        command_(dds_, topic::kCommand, topic::kCommand),
+        status_(dds_, topic::kStatus, topic::kStatus),
+        pending_(num_nodes_),
+        present_(num_nodes_, true),
+        u_(Eigen::VectorXd::Zero(num_nodes_)) {
+    waiter_.Attach(command_);
+    waiter_.Attach(status_);
+    for (const comm::AgentSpec& a : comm::AllAgents(s)) expected_agents_.insert(a.name);
+  }
+
+  void Run() {
+    Announce(msg::kRunStarting, -1, "");
+    PublishPolicy();
+    WaitUntilReady();
+    traj_.model = MakeMachineModel(s_.grid, s_.power_flow, s_.model, s_.exciters);
+    NonlinearPlant plant(s_.grid, s_.power_flow, traj_.model, s_.disturbances, PlantOptionsOf(s_));
+    traj_.steps.push_back(plant.outputs());
+    const int steps = NumSteps(s_);
+    const auto started = WallClock::now();
+    for (long t = 0; t < steps; ++t) {
+      Announce(msg::kRunRunning, t, "");
+      PublishMeasurement(t, plant.outputs());
+      CollectCommands(t);
+      if (!AdvancePlant(plant, u_, &traj_)) break;
+      if ((t + 1) % 100 == 0 || t + 1 == steps) Progress(t + 1, steps);
+    }
+    wall_s_ = SecondsSince(started);
+    Announce(msg::kRunFinished, static_cast<long>(traj_.inputs.size()),
+             traj_.failure.empty() ? "horizon reached" : traj_.failure);
+    WriteResults();
+    WaitForAgentsDone();
+  }
+
+ private:
+  void Announce(msg::RunPhase phase, long step, const std::string& reason) {
+    msg::SimClock c;
+    c.phase(phase);
+    c.step(step);
+    c.time_s(static_cast<double>(step) * s_.step_s);
+    c.reason(reason);
+    clock_.Write(c);
+  }
+
+  void PublishPolicy() {
+    for (int l = 0; l < num_nodes_; ++l) {
+      msg::Policy p;
+      p.node(static_cast<int16_t>(l));
+      p.version(1);
+      const Eigen::RowVectorXd row = k_.row(l);  // K is column-major: copy the row out
+      p.gain_row(std::vector<double>(row.data(), row.data() + row.size()));
+      policy_.Write(p);
+    }
+  }
+
+  void PublishMeasurement(long t, const PlantOutputs& o) {
+    msg::PlantMeasurement m;
+    m.step(t);
+    m.time_s(o.time_s);
+    m.wadc_state(std::vector<double>(o.wadc_state.data(), o.wadc_state.data() + o.wadc_state.size()));
+    m.bus_frequency_hz(std::vector<double>(o.bus_frequency_hz.data(),
+                                           o.bus_frequency_hz.data() + o.bus_frequency_hz.size()));
+    measurement_.Write(m);
+  }
+
+  // Every agent said ready and every endpoint of a step is matched, or a clear error.
+  void WaitUntilReady() {
+    const auto started = WallClock::now();
+    std::set<std::string> ready;
+    while (true) {
+      for (const msg::AgentStatus& st : status_.Take()) {
+        if (st.state() == msg::kAgentReady) ready.insert(st.agent());
+        if (st.state() == msg::kAgentFailed) Abort(st.agent() + " failed: " + st.message());
+      }
+      const bool agents = std::includes(ready.begin(), ready.end(), expected_agents_.begin(),
+                                        expected_agents_.end());
+      if (agents && measurement_.matched() >= s_.launch.area_agents &&
+          command_.matched() >= s_.launch.area_agents + s_.launch.vsc_agents) {
+        spdlog::info("grid_sim: {} agents ready after {:.2f} s", ready.size(), SecondsSince(started));
+        return;
+      }
+      if (SecondsSince(started) > s_.launch.startup_timeout_s) {
+        std::string missing;
+        for (const std::string& a : expected_agents_) {
+          if (ready.count(a) == 0) missing += (missing.empty() ? "" : ", ") + a;
+        }
+        Abort("agents not ready within startup_timeout_s = " +
+              std::to_string(s_.launch.startup_timeout_s) + " s: " +
+              (missing.empty() ? "endpoints not matched" : missing));
+      }
+      waiter_.Wait(std::chrono::milliseconds(100));
+    }
+  }
+
+  // u for step t: every present node's command, waiting up to the deadline; a node whose
+  // command did not come gets the fail-safe and is not waited for again until it sends.
+  void CollectCommands(long t) {
+    const auto started = WallClock::now();
+    while (true) {
+      Drain(t);
+      bool complete = true;
+      for (int l = 0; l < num_nodes_; ++l) complete = complete && (!present_[l] || pending_[l].count(t));
+      if (complete) break;
+      const double left_s = s_.launch.command_deadline_s - SecondsSince(started);
+      if (left_s <= 0.0) break;
+      waiter_.Wait(std::chrono::microseconds(static_cast<long>(left_s * 1e6) + 1));
+    }
+    for (int l = 0; l < num_nodes_; ++l) {
+      const auto found = pending_[l].find(t);
+      if (found != pending_[l].end()) {
+        u_(l) = found->second;
+        pending_[l].erase(pending_[l].begin(), std::next(found));
+        continue;
+      }
+      if (s_.launch.fail_safe == LaunchOptions::FailSafe::kZero) u_(l) = 0.0;
+      misses_.push_back({t, l});
+      if (present_[l]) {
+        spdlog::warn("grid_sim: no command of {} for step {} within {} s: {}; not waiting for it "
+                     "until it sends again", node_id(l), t, s_.launch.command_deadline_s,
+                     s_.launch.fail_safe == LaunchOptions::FailSafe::kZero ? "zero input" : "holding the last");
+        present_[l] = false;
+      }
+    }
+  }
+
+  void Drain(long t) {
+    for (const msg::ActuatorCommand& c : command_.Take()) {
+      const int l = c.node();
+      if (l < 0 || l >= num_nodes_ || c.step() < t) continue;  // late: that step is past
+      if (!std::isfinite(c.value())) {
+        spdlog::error("grid_sim: command of {} for step {} is not finite: dropped", node_id(l), c.step());
+        continue;
+      }
+      pending_[l][static_cast<long>(c.step())] = c.value();
+      if (!present_[l]) {
+        spdlog::info("grid_sim: {} is back (command for step {})", node_id(l), c.step());
+        present_[l] = true;
+      }
+    }
+    for (const msg::AgentStatus& st : status_.Take()) {
+      if (st.state() == msg::kAgentFailed) spdlog::error("grid_sim: {} failed: {}", st.agent(), st.message());
+    }
+  }
+
+  void WaitForAgentsDone() {
+    const auto started = WallClock::now();
+    std::set<std::string> done;
+    while (SecondsSince(started) < 5.0 && done.size() < expected_agents_.size()) {
+      for (const msg::AgentStatus& st : status_.Take()) {
+        if (st.state() != msg::kAgentReady) done.insert(st.agent());
+      }
+      waiter_.Wait(std::chrono::milliseconds(50));
+    }
+  }
+
+  [[noreturn]] void Abort(const std::string& reason) {
+    Announce(msg::kRunAborted, -1, reason);
+    throw SolverError("grid_sim: " + reason);
+  }
+
+  void Progress(long done, long total) const {
+    std::ofstream(run_dir_ + "/progress") << done << " " << total << "\n";
+    spdlog::info("grid_sim: step {}/{}", done, total);
+  }
+
+  void WriteResults() const {
+    WriteTrajectoryCsv(run_dir_ + "/trajectory.csv", s_, traj_);
+    nlohmann::json misses = nlohmann::json::array();
+    for (const DeadlineMiss& m : misses_) misses.push_back({{"step", m.step}, {"node", node_id(m.node)}});
+    const long steps = static_cast<long>(traj_.inputs.size());
+    const nlohmann::json report = {
+        {"scenario", s_.file},
+        {"mode", s_.launch.mode == LaunchOptions::TimeMode::kLockstep ? "lockstep" : "realtime"},
+        {"steps", steps},
+        {"failure", traj_.failure},
+        {"wall_s", wall_s_},
+        {"wall_per_step_ms", steps > 0 ? 1e3 * wall_s_ / steps : 0.0},
+        {"fail_safe", s_.launch.fail_safe == LaunchOptions::FailSafe::kZero ? "zero" : "hold_last"},
+        {"deadline_misses", misses}};
+    std::ofstream(run_dir_ + "/grid_sim.json") << report.dump(2) << "\n";
+  }
+
+  std::string node_id(int l) const {
+    const int ng = static_cast<int>(s_.grid.generators.size());
+    return l < ng ? s_.grid.generators[l].id + ".dV" : s_.grid.vscs[l - ng].id + ".dP";
+  }
+
+  const Scenario& s_;
+  std::string run_dir_;
+  Eigen::MatrixXd k_;
+  int num_nodes_;
+  comm::DdsNode dds_;
+  Writer<msg::PlantMeasurement, msg::PlantMeasurementPubSubType> measurement_;
+  Writer<msg::SimClock, msg::SimClockPubSubType> clock_;
+  Writer<msg::Policy, msg::PolicyPubSubType> policy_;
+  Reader<msg::ActuatorCommand, msg::ActuatorCommandPubSubType> command_;
+  Reader<msg::AgentStatus, msg::AgentStatusPubSubType> status_;
+  comm::DataWaiter waiter_;
+  std::set<std::string> expected_agents_;
+  std::vector<std::map<long, double>> pending_;  // commands by step, per node
+  std::vector<bool> present_;
+  Eigen::VectorXd u_;
+  Trajectory traj_;
+  std::vector<DeadlineMiss> misses_;
+  double wall_s_ = 0.0;
+};
+
+}  // namespace
+
+void ServeRun(const Scenario& s, const std::string& run_dir) {
+  GridServer server(s, run_dir);
+  server.Run();
+}
+
+}  // namespace wadc::grid_sim
