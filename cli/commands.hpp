@@ -8,6 +8,11 @@ namespace wadc::cli {
 // Parses and runs; maps errors to exit codes (2 input, 3 numerical, 4 other).
 int RunApp(CLI::App& app, int argc, char** argv);
 
+// A command that already reported its outcome and ends with this exit code.
+struct ExitWith {
+  int code;
+};
+
 void AddPowerFlowCommand(CLI::App& app);
 void AddLinearizeCommand(CLI::App& app);
 void AddModesCommand(CLI::App& app);
@@ -17,5 +22,6 @@ void AddTrainCommand(CLI::App& app);
 // The training options and action on `cmd` (a subcommand of wadc, or the trainer itself).
 void ConfigureTrain(CLI::App* cmd);
 void AddEvaluateCommand(CLI::App& app);
+void AddLaunchCommand(CLI::App& app);
 
 }  // namespace wadc::cli

@@ -11,5 +11,6 @@ int main(int argc, char** argv) {
   wadc::cli::AddSimulateCommand(app);
   wadc::cli::AddTrainCommand(app);
   wadc::cli::AddEvaluateCommand(app);
+  wadc::cli::AddLaunchCommand(app);
   return wadc::cli::RunApp(app, argc, argv);
 }

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "comm/stop_signal.hpp"
 #include "comm/wams_profiles.hpp"
 
 namespace wadc::cli {
@@ -20,6 +21,7 @@ Scenario LoadProcessScenario(const ProcessOptions& options) {
   Scenario s = comm::LoadRunScenario(options.scenario);
   if (options.domain >= 0) s.launch.domain_id = options.domain;
   std::filesystem::create_directories(options.run_dir);
+  comm::InstallStopHandlers();
   return s;
 }
 

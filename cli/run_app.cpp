@@ -10,6 +10,8 @@ int RunApp(CLI::App& app, int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
+  } catch (const ExitWith& e) {
+    return e.code;
   } catch (const InputError& e) {
     spdlog::error("{}", e.what());
     return 2;

@@ -9,29 +9,14 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
+#include "cli/plots.hpp"
+#include "cli/run_report.hpp"
 #include "comm/wams_profiles.hpp"
 #include "core/error.hpp"
 #include "core/simulation.hpp"
 
 namespace wadc::cli {
 namespace {
-
-std::string Quoted(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
-// frequency.png beside the CSV, by tools/plot_frequencies.py (Debian's python3-matplotlib).
-void PlotFrequencies(const std::string& csv, const std::string& png, const std::string& title) {
-  const std::string command = "/usr/bin/python3 " + Quoted(std::string(WADC_TOOLS_DIR) +
-                                                           "/plot_frequencies.py") +
-                              " " + Quoted(csv) + " " + Quoted(png) + " --title " +
-                              Quoted(title);
-  if (std::system(command.c_str()) != 0) {
-    spdlog::warn("no plot: '{}' failed (is python3-matplotlib installed?)", command);
-  }
-}
 
 void RunSimulate(const std::string& scenario_path, const std::string& out_dir, bool plot) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -56,6 +41,7 @@ void RunSimulate(const std::string& scenario_path, const std::string& out_dir, b
                             {"completed", traj.failure.empty()},
                             {"failure", traj.failure},
                             {"wall_time_s", wall},
+                            {"measures", MetricsJson(Measure(traj, s.grid.frequency_hz))},
                             {"trajectory", "trajectory.csv"}};
   std::ofstream(std::filesystem::path(out_dir) / "summary.json") << summary.dump(2) << '\n';
   if (plot) {

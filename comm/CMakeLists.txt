@@ -3,6 +3,7 @@
 add_library(wadc_comm STATIC
   agent_node.cpp
   dds_node.cpp
+  stop_signal.cpp
   wams_profiles.cpp
 )
 target_include_directories(wadc_comm PUBLIC ${PROJECT_SOURCE_DIR})

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "comm/dds_node.hpp"
+#include "comm/stop_signal.hpp"
 #include "comm/wams_profiles.hpp"
 #include "core/error.hpp"
 #include "core/machine_model.hpp"
@@ -245,6 +246,10 @@ class AgentNode {
           if (!b.empty()) spdlog::warn("{}: {}", spec_.name, b);
         }
       }
+      if (StopRequested()) {
+        reason_ = "stopped by a signal";
+        break;
+      }
       if (running_ && quiet_s > silence_s) {
         Fail("nothing heard from grid_sim for " + std::to_string(silence_s) + " s");
       }
@@ -371,7 +376,8 @@ AgentSpec AreaAgentSpec(const Scenario& s, int area_id) {
     for (const Area& a : s.grid.areas) ids += (ids.empty() ? "" : ", ") + std::to_string(a.id);
     throw InputError(s.case_file + ": no area " + std::to_string(area_id) + " (areas: " + ids + ")");
   }
-  AgentSpec spec{"area-" + std::to_string(area_id), {}, {}};
+  AgentSpec spec{"area-" + std::to_string(area_id), {}, {},
+                 {"area_agent", "--area", std::to_string(area_id)}};
   for (int g = 0; g < static_cast<int>(s.grid.generators.size()); ++g) {
     if (s.grid.AreaOfGenerator(g) != area_id) continue;
     spec.pmu_generators.push_back(g);
@@ -383,13 +389,14 @@ AgentSpec AreaAgentSpec(const Scenario& s, int area_id) {
 AgentSpec VscAgentSpec(const Scenario& s, const std::string& vsc_id) {
   const int v = s.grid.VscIndex(vsc_id);
   if (v < 0) throw InputError(s.case_file + ": no VSC '" + vsc_id + "'");
-  return {"vsc-" + vsc_id, {}, {static_cast<int>(s.grid.generators.size()) + v}};
+  return {"vsc-" + vsc_id, {}, {static_cast<int>(s.grid.generators.size()) + v},
+          {"vsc_agent", "--vsc", vsc_id}};
 }
 
 AgentSpec PmuPublisherSpec(const Scenario& s, const std::string& generator_id) {
   const int g = s.grid.GeneratorIndex(generator_id);
   if (g < 0) throw InputError(s.case_file + ": no generator '" + generator_id + "'");
-  return {"pmu-" + generator_id, {g}, {}};
+  return {"pmu-" + generator_id, {g}, {}, {"pmu_publisher", "--generator", generator_id}};
 }
 
 std::vector<AgentSpec> AllAgents(const Scenario& s) {

@@ -1,5 +1,6 @@
 #include "core/simulation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 
@@ -65,6 +66,23 @@ Trajectory Simulate(const Scenario& s) {
     if (!AdvancePlant(plant, StructuredControl(k, channel), &traj)) break;
   }
   return traj;
+}
+
+TrajectoryMetrics Measure(const Trajectory& traj, double nominal_hz) {
+  TrajectoryMetrics m;
+  const std::size_t steps = traj.inputs.size();
+  if (steps == 0) return m;
+  for (std::size_t t = 0; t < steps; ++t) {
+    m.state_cost += traj.steps[t].wadc_state.squaredNorm();
+    m.input_cost += traj.inputs[t].squaredNorm();
+    const Eigen::ArrayXd df = traj.steps[t].bus_frequency_hz.array() - nominal_hz;
+    m.msfd_hz2 += df.square().mean();
+    m.max_frequency_deviation_hz = std::max(m.max_frequency_deviation_hz, df.abs().maxCoeff());
+  }
+  m.state_cost /= static_cast<double>(steps);
+  m.input_cost /= static_cast<double>(steps);
+  m.msfd_hz2 /= static_cast<double>(steps);
+  return m;
 }
 
 void WriteTrajectoryCsv(const std::string& path, const Scenario& s, const Trajectory& traj) {

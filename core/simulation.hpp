@@ -31,6 +31,16 @@ bool AdvancePlant(NonlinearPlant& plant, const Eigen::VectorXd& u, Trajectory* t
 // the steps computed so far.
 Trajectory Simulate(const Scenario& s);
 
+// What a run did, in the paper's measures, Q = R = I on the paper's states and inputs.
+struct TrajectoryMetrics {
+  double state_cost = 0.0;   // 1/T sum_t x_t' x_t over the steps run
+  double input_cost = 0.0;   // 1/T sum_t u_t' u_t
+  double msfd_hz2 = 0.0;     // mean square frequency deviation of the generator buses
+  double max_frequency_deviation_hz = 0.0;
+  double r0() const { return state_cost + input_cost; }
+};
+TrajectoryMetrics Measure(const Trajectory& traj, double nominal_hz);
+
 // CSV with a header: time, every model state, the paper's states, generator-bus
 // frequencies, terminal voltages, VSC P and Q.
 void WriteTrajectoryCsv(const std::string& path, const Scenario& s, const Trajectory& traj);

@@ -9,8 +9,10 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "cli/run_report.hpp"
 #include "comm/agent_node.hpp"
 #include "comm/dds_node.hpp"
+#include "comm/stop_signal.hpp"
 #include "comm/wams_profiles.hpp"
 #include "core/error.hpp"
 #include "core/simulation.hpp"
@@ -65,6 +67,10 @@ class GridServer {
     const int steps = NumSteps(s_);
     const auto started = WallClock::now();
     for (long t = 0; t < steps; ++t) {
+      if (comm::StopRequested()) {
+        traj_.failure = "stopped by a signal at step " + std::to_string(t);
+        break;
+      }
       Announce(msg::kRunRunning, t, "");
       PublishMeasurement(t, plant.outputs());
       CollectCommands(t);
@@ -76,6 +82,9 @@ class GridServer {
              traj_.failure.empty() ? "horizon reached" : traj_.failure);
     WriteResults();
     WaitForAgentsDone();
+    if (!traj_.failure.empty()) {
+      throw SolverError("grid_sim: " + traj_.failure + " (results so far in " + run_dir_ + ")");
+    }
   }
 
  private:
@@ -134,6 +143,7 @@ class GridServer {
               std::to_string(s_.launch.startup_timeout_s) + " s: " +
               (missing.empty() ? "endpoints not matched" : missing));
       }
+      if (comm::StopRequested()) Abort("stopped by a signal before the run started");
       waiter_.Wait(std::chrono::milliseconds(100));
     }
   }
@@ -222,6 +232,7 @@ class GridServer {
         {"wall_s", wall_s_},
         {"wall_per_step_ms", steps > 0 ? 1e3 * wall_s_ / steps : 0.0},
         {"fail_safe", s_.launch.fail_safe == LaunchOptions::FailSafe::kZero ? "zero" : "hold_last"},
+        {"measures", cli::MetricsJson(Measure(traj_, s_.grid.frequency_hz))},
         {"deadline_misses", misses}};
     std::ofstream(run_dir_ + "/grid_sim.json") << report.dump(2) << "\n";
   }

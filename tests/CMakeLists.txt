@@ -26,3 +26,26 @@ add_test(NAME cli.bad_scenario_names_file_and_field
   COMMAND wadc simulate ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_scenario.yaml --out bad_run)
 set_tests_properties(cli.bad_scenario_names_file_and_field PROPERTIES
   PASS_REGULAR_EXPRESSION "bad_scenario.yaml: disturbances\\[0\\]\\.generator: unknown generator 'G17'")
+
+# The distributed runtime: 9 DDS processes in lockstep equal the in-process simulator, leave
+# nothing behind; bad launch input is rejected before any process starts. DDS tests take
+# the "dds" lock: each owns its domain, but they share the machine's 2 cores.
+add_test(NAME launch.equivalence
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/launch_checks.py $<TARGET_FILE:wadc>
+          ${PROJECT_SOURCE_DIR}/scenarios/launch/equivalence.yaml
+          ${CMAKE_CURRENT_BINARY_DIR}/launch_equivalence 41)
+set_tests_properties(launch.equivalence PROPERTIES PASS_REGULAR_EXPRESSION "launch checks passed"
+  RESOURCE_LOCK dds TIMEOUT 900)
+foreach(bad IN ITEMS not_xml negative_delay unknown_link process_count)
+  add_test(NAME launch.rejects_${bad}
+    COMMAND wadc launch ${CMAKE_CURRENT_SOURCE_DIR}/data/launch_${bad}.yaml
+            --out ${CMAKE_CURRENT_BINARY_DIR}/launch_${bad})
+endforeach()
+set_tests_properties(launch.rejects_not_xml PROPERTIES
+  PASS_REGULAR_EXPRESSION "launch_not_xml.yaml: channel.qos: .*not_xml.xml: not a Fast DDS XML profile")
+set_tests_properties(launch.rejects_negative_delay PROPERTIES
+  PASS_REGULAR_EXPRESSION "negative_delay.xml: data_writer profile 'wams/pmu': wadc.channel.delay_min_s: expected a delay")
+set_tests_properties(launch.rejects_unknown_link PROPERTIES
+  PASS_REGULAR_EXPRESSION "unknown_link.xml: data_writer profile 'wams/pmu/G17': the link names no generator")
+set_tests_properties(launch.rejects_process_count PROPERTIES
+  PASS_REGULAR_EXPRESSION "launch.processes.area_agents: expected 5 \\(one per area of the case\\), got 4")

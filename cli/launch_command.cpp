@@ -1,0 +1,199 @@
+// wadc launch SCENARIO --out RUN: the scenario as a distributed run, one process per role
+// (grid_sim, an area_agent per area, a vsc_agent per VSC), each started the documented way.
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "cli/commands.hpp"
+#include "cli/plots.hpp"
+#include "cli/process_group.hpp"
+#include "comm/agent_node.hpp"
+#include "comm/dds_node.hpp"
+#include "comm/stop_signal.hpp"
+#include "comm/wams_profiles.hpp"
+#include "core/error.hpp"
+
+namespace wadc::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct LaunchRequest {
+  std::string scenario;
+  std::string out;
+  int domain = -1;
+  bool plot = true;
+};
+
+// The programs sit beside wadc (CMake puts every program in build/bin).
+std::string ProgramPath(const std::string& program) {
+  const fs::path self = fs::read_symlink("/proc/self/exe");
+  const fs::path path = self.parent_path() / program;
+  if (!fs::exists(path)) throw std::runtime_error("launch: " + path.string() + " is missing (build it)");
+  return path.string();
+}
+
+nlohmann::json ReadJson(const fs::path& file) {
+  std::ifstream in(file);
+  if (!in) return nullptr;
+  return nlohmann::json::parse(in, nullptr, false);
+}
+
+// The grid_sim's step count, redrawn in place on a terminal, a line per tenth elsewhere.
+class ProgressLine {
+ public:
+  explicit ProgressLine(fs::path file) : file_(std::move(file)), tty_(isatty(STDERR_FILENO) != 0) {}
+
+  void Update() {
+    long done = 0, total = 0;
+    std::ifstream(file_) >> done >> total;
+    if (total <= 0 || done == shown_) return;
+    if (!tty_ && done * 10 / total == shown_ * 10 / total) return;
+    shown_ = done;
+    const int width = 30;
+    const int filled = static_cast<int>(width * done / total);
+    fmt::print(stderr, "{}[{}{}] step {}/{}{}", tty_ ? "\r" : "", std::string(filled, '#'),
+               std::string(width - filled, '.'), done, total, tty_ ? "" : "\n");
+  }
+
+  void Finish() const {
+    if (tty_ && shown_ > 0) fmt::print(stderr, "\n");
+  }
+
+ private:
+  fs::path file_;
+  bool tty_;
+  long shown_ = 0;
+};
+
+// Per WAMS link (SG), over every actuator that used it: the delay applied and the losses.
+nlohmann::json LinkSummary(const std::vector<nlohmann::json>& agents) {
+  struct Link { double delay_min = 1e9, delay_max = 0; long lost = 0, used = 0; double age_max = 0; };
+  std::map<std::string, Link> links;
+  for (const nlohmann::json& a : agents) {
+    for (const nlohmann::json& act : a.value("actuators", nlohmann::json::array())) {
+      for (const nlohmann::json& l : act["links"]) {
+        Link& s = links[l["generator"].get<std::string>()];
+        s.delay_min = std::min(s.delay_min, l["delay_s"].get<double>());
+        s.delay_max = std::max(s.delay_max, l["delay_s"].get<double>());
+        s.lost += l["packets_lost"].get<long>();
+        s.used += l["steps_used"].get<long>();
+        s.age_max = std::max(s.age_max, l["max_age_s"].get<double>());
+      }
+    }
+  }
+  nlohmann::json out = nlohmann::json::object();
+  for (const auto& [g, s] : links) {
+    out[g] = {{"delay_s_min", s.delay_min}, {"delay_s_max", s.delay_max},
+              {"loss_rate", s.used > 0 ? static_cast<double>(s.lost) / s.used : 0.0},
+              {"max_sample_age_s", s.age_max}};
+  }
+  return out;
+}
+
+int RunLaunch(const LaunchRequest& r) {
+  // Everything a process would reject is rejected here first, before any process starts.
+  Scenario s = comm::LoadRunScenario(r.scenario);
+  for (const std::string& f : comm::RunProfileFiles(s)) comm::LoadProfiles(f);
+  const int domain = r.domain >= 0 ? r.domain : s.launch.domain_id;
+  const fs::path out = r.out;
+  fs::create_directories(out / "logs");
+  fs::remove(out / "progress");
+  comm::InstallStopHandlers();
+
+  const std::vector<std::string> common = {r.scenario, "--run-dir", out.string(), "--domain",
+                                           std::to_string(domain)};
+  const auto command = [&](std::vector<std::string> argv) {
+    argv[0] = ProgramPath(argv[0]);
+    argv.insert(argv.begin() + 1, common.begin(), common.end());
+    return argv;
+  };
+  ProcessGroup group;
+  const std::vector<comm::AgentSpec> agents = comm::AllAgents(s);
+  for (const comm::AgentSpec& a : agents) {
+    group.Start(a.name, command(a.command), (out / "logs" / (a.name + ".log")).string());
+  }
+  group.Start("grid_sim", command({"grid_sim"}), (out / "logs" / "grid_sim.log").string());
+  spdlog::info("launch: grid_sim and {} agents on DDS domain {}; logs in {}", agents.size(), domain,
+               (out / "logs").string());
+
+  ProgressLine progress(out / "progress");
+  int grid_code = -1;
+  std::map<std::string, int> codes;
+  while (grid_code < 0) {
+    for (const ProcessGroup::Exit& e : group.Reap()) {
+      codes[e.name] = e.code;
+      if (e.name == "grid_sim") grid_code = e.code;
+      else if (e.code != 0) spdlog::warn("launch: {} ended with {} (see its log)", e.name, e.code);
+    }
+    if (comm::StopRequested()) {
+      spdlog::warn("launch: interrupted: stopping every process");
+      break;
+    }
+    progress.Update();
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  progress.Finish();
+  // The agents end on grid_sim's last clock; give them time to write their reports.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  while (group.running() > 0 && std::chrono::steady_clock::now() < deadline && !comm::StopRequested()) {
+    for (const ProcessGroup::Exit& e : group.Reap()) codes[e.name] = e.code;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  group.StopAll(3.0);
+  group.RemoveLeftoverSharedMemory();
+
+  std::vector<nlohmann::json> reports;
+  for (const comm::AgentSpec& a : agents) reports.push_back(ReadJson(out / (a.name + ".json")));
+  const nlohmann::json grid = ReadJson(out / "grid_sim.json");
+  nlohmann::json summary = {{"scenario", r.scenario}, {"domain", domain},
+                            {"exit_codes", codes}, {"links", LinkSummary(reports)},
+                            {"grid_sim", grid}};
+  std::ofstream(out / "summary.json") << summary.dump(2) << "\n";
+  if (r.plot && fs::exists(out / "trajectory.csv")) {
+    PlotFrequencies((out / "trajectory.csv").string(), (out / "frequency.png").string(),
+                    fs::path(r.scenario).filename().string() + " (distributed)");
+  }
+  if (!grid.is_null()) {
+    const nlohmann::json& m = grid["measures"];
+    fmt::print("launch: {} steps in {:.2f} s wall ({:.3f} ms per step), {} deadline misses\n",
+               grid["steps"].get<long>(), grid["wall_s"].get<double>(),
+               grid["wall_per_step_ms"].get<double>(), grid["deadline_misses"].size());
+    fmt::print("        R0 {:.6g} (state cost {:.6g}), MSFD {:.4g} Hz^2, max |df| {:.4g} Hz\n",
+               m["r0"].get<double>(), m["state_cost"].get<double>(), m["msfd_hz2"].get<double>(),
+               m["max_frequency_deviation_hz"].get<double>());
+    if (!grid["failure"].get<std::string>().empty()) {
+      fmt::print("        ended early: {}\n", grid["failure"].get<std::string>());
+    }
+  }
+  fmt::print("        wrote {}\n", (out / "summary.json").string());
+  if (comm::StopRequested()) return 130;
+  return grid_code < 0 ? 4 : grid_code;
+}
+
+}  // namespace
+
+void AddLaunchCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand("launch", "run a scenario as DDS processes (grid_sim, area and VSC agents)");
+  static LaunchRequest request;
+  static bool no_plot = false;
+  cmd->add_option("scenario", request.scenario, "scenario file (YAML)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--out", request.out, "run folder")->required();
+  cmd->add_option("--domain", request.domain, "DDS domain id (default: the scenario's launch.domain)")
+      ->check(CLI::Range(0, 232));
+  cmd->add_flag("--no-plot", no_plot, "skip frequency.png");
+  cmd->callback([] {
+    request.plot = !no_plot;
+    const int code = RunLaunch(request);
+    if (code != 0) throw ExitWith{code};
+  });
+}
+
+}  // namespace wadc::cli
