@@ -16,10 +16,12 @@ PerturbationStatistics EstimateStatistics(const Eigen::MatrixXd& samples,
   return s;
 }
 
-double RiskOf(const WindowCost& c, const PerturbationStatistics& s, const Eigen::VectorXd& q) {
+double RiskOf(const WindowCost& c, const PerturbationStatistics& s, const Eigen::VectorXd& q,
+              int steps) {
   if (c.diverged) return kInfiniteCost;
   const Eigen::MatrixXd wq = s.w * q.asDiagonal();
-  return c.risk_form + s.m4 - 4.0 * (wq * wq).trace();
+  const double random_steps = static_cast<double>(steps - 1) / steps;
+  return c.risk_form + random_steps * (s.m4 - 4.0 * (wq * wq).trace());
 }
 
 Lagrangian MaxOracle(const WindowCost& c, double risk, double tolerance_c, double lambda_max) {

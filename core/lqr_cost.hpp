@@ -34,14 +34,18 @@ struct CostWeights {
 struct WindowCost {
   double state_cost = 0.0;  // 1/T sum x'Qx
   double input_cost = 0.0;  // 1/T sum u'Ru
-  double risk_form = 0.0;   // 1/T sum 4 x'QWQx + 4 x'QM3 (0 without statistics)
+  // 1/T sum_{t=1}^{T-1} 4 x_t'QWQx_t + 4 x_t'QM3 (0 without statistics): x_0 is given, its
+  // cost has no variance; the risk is that of the costs the perturbations make random.
+  double risk_form = 0.0;
   bool diverged = false;    // a state left the bound or became non-finite: costs are +inf
 
   double r0() const { return state_cost + input_cost; }
 };
 
-// The risk in the paper's units: Rc = risk_form + m4 - 4 tr((WQ)^2).
-double RiskOf(const WindowCost& c, const PerturbationStatistics& s, const Eigen::VectorXd& q);
+// The risk in the paper's units (eq. 10) over a window of T steps:
+// Rc = risk_form + (T - 1) / T (m4 - 4 tr((WQ)^2)).
+double RiskOf(const WindowCost& c, const PerturbationStatistics& s, const Eigen::VectorXd& q,
+              int steps);
 
 // L(K, lambda) and the max-oracle: lambda' = Lambda when Rc > c, else 0.
 struct Lagrangian {

@@ -46,7 +46,8 @@ ExactWindowCost ExpectedWindowCost(const Eigen::MatrixXd& a, const Eigen::Matrix
   c.state_cost = (q.asDiagonal() * s).trace() / t;
   c.input_cost = (r.head(k.rows()).asDiagonal() * (k * s * k.transpose())).trace() / t;
   if (w != nullptr) {
-    c.risk_form = 4.0 * ((*w) * q.asDiagonal() * s * q.asDiagonal()).trace() / t;
+    // From x_1 on (x_0 is given): S - Sigma0. The x'QM3 term has mean zero (E x_t = 0).
+    c.risk_form = 4.0 * ((*w) * q.asDiagonal() * (s - sigma0) * q.asDiagonal()).trace() / t;
   }
   return c;
 }

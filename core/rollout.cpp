@@ -36,7 +36,7 @@ class CostAccumulator {
     const Eigen::VectorXd& q = spec_.weights.q;
     cost_.state_cost += (x.array().square() * q.array()).sum();
     cost_.input_cost += (u.array().square() * spec_.weights.r.head(u.size()).array()).sum();
-    if (spec_.risk != nullptr) {
+    if (spec_.risk != nullptr && added_++ > 0) {  // from x_1 on: x_0 is given
       qx_ = q.cwiseProduct(x);
       cost_.risk_form += 4.0 * (spec_.risk->f.transpose() * qx_).squaredNorm() +
                          4.0 * qx_.dot(spec_.risk->m3);
@@ -54,6 +54,7 @@ class CostAccumulator {
   const WindowSpec& spec_;
   WindowCost cost_;
   Eigen::VectorXd qx_;
+  int added_ = 0;
 };
 
 // x_{t+1} = A x_t + B u_t + xi_t over the window with u_t = control(x_t, t).
@@ -112,7 +113,7 @@ double RiskByDefinition(const WindowSpec& spec, const Eigen::MatrixXd& k, const 
   }
   Eigen::VectorXd x = d.x0;
   double sum = 0.0;
-  for (int t = 0; t < spec.steps; ++t) {
+  for (int t = 0; t + 1 < spec.steps; ++t) {  // the costs of x_1 ... x_{T-1}, given the past
     const Eigen::VectorXd m = a_k * x + s.mean;
     const Eigen::VectorXd next = a_k * x + d.noise.col(t);
     const double deviation = next.cwiseProduct(q).dot(next) - (m.cwiseProduct(q).dot(m) + tr_wq);

@@ -169,7 +169,7 @@ WindowCost ExactCost(const LinearModel& lin, const Eigen::MatrixXd& k, const Eig
 Evaluation TrainingObjective::Complete(const WindowCost& cost, bool with_risk) const {
   Evaluation e;
   e.cost = cost;
-  e.risk = with_risk ? RiskOf(e.cost, *statistics_, spec_.weights.q) : 0.0;
+  e.risk = with_risk ? RiskOf(e.cost, *statistics_, spec_.weights.q, spec_.steps) : 0.0;
   e.lagrangian = scenario_.risk_constrained
                      ? MaxOracle(e.cost, e.risk, scenario_.tolerance_c, scenario_.lambda_max)
                      : Lagrangian{e.cost.diverged ? kInfiniteCost : e.cost.r0(), 0.0};

@@ -122,7 +122,7 @@ TEST(PerturbationStatistics, RiskByDefinitionEqualsTheQuadraticForm) {
   const RiskForm form = MakeRiskForm(s);
   WindowSpec spec{&a, &b, {q, Eigen::VectorXd::Ones(1)}, &form, steps};
   const double by_definition = RiskByDefinition(spec, k, d, s);
-  const double quadratic = RiskOf(Rollout(spec, k, d), s, q);
+  const double quadratic = RiskOf(Rollout(spec, k, d), s, q, spec.steps);
   EXPECT_GT(by_definition, 0.0);
   EXPECT_NEAR(quadratic, by_definition, 0.05 * by_definition);
 }
