@@ -10,6 +10,7 @@ add_library(wadc_commands STATIC
   launch_command.cpp
   plots.cpp
   process_group.cpp
+  shared_memory.cpp
   simulate_command.cpp
   train_commands.cpp
 )

@@ -23,5 +23,6 @@ void AddTrainCommand(CLI::App& app);
 void ConfigureTrain(CLI::App* cmd);
 void AddEvaluateCommand(CLI::App& app);
 void AddLaunchCommand(CLI::App& app);
+void AddShmCleanCommand(CLI::App& app);
 
 }  // namespace wadc::cli

@@ -14,6 +14,7 @@
 #include "cli/commands.hpp"
 #include "cli/plots.hpp"
 #include "cli/process_group.hpp"
+#include "cli/shared_memory.hpp"
 #include "comm/agent_node.hpp"
 #include "comm/dds_node.hpp"
 #include "comm/stop_signal.hpp"
@@ -78,6 +79,7 @@ nlohmann::json LinkSummary(const std::vector<nlohmann::json>& agents) {
   struct Link { double delay_min = 1e9, delay_max = 0; long lost = 0, used = 0; double age_max = 0; };
   std::map<std::string, Link> links;
   for (const nlohmann::json& a : agents) {
+    if (!a.is_object()) continue;  // an agent that died (or still runs, started by hand)
     for (const nlohmann::json& act : a.value("actuators", nlohmann::json::array())) {
       for (const nlohmann::json& l : act["links"]) {
         Link& s = links[l["generator"].get<std::string>()];
@@ -148,7 +150,8 @@ int RunLaunch(const LaunchRequest& r) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
   group.StopAll(3.0);
-  group.RemoveLeftoverSharedMemory();
+  for (const ProcessGroup::Exit& e : group.exits()) codes[e.name] = e.code;
+  RemoveStaleSharedMemory(domain);
 
   std::vector<nlohmann::json> reports;
   for (const comm::AgentSpec& a : agents) reports.push_back(ReadJson(out / (a.name + ".json")));
@@ -161,7 +164,7 @@ int RunLaunch(const LaunchRequest& r) {
     PlotFrequencies((out / "trajectory.csv").string(), (out / "frequency.png").string(),
                     fs::path(r.scenario).filename().string() + " (distributed)");
   }
-  if (!grid.is_null()) {
+  if (grid.is_object()) {
     const nlohmann::json& m = grid["measures"];
     fmt::print("launch: {} steps in {:.2f} s wall ({:.3f} ms per step), {} deadline misses\n",
                grid["steps"].get<long>(), grid["wall_s"].get<double>(),
@@ -179,6 +182,14 @@ int RunLaunch(const LaunchRequest& r) {
 }
 
 }  // namespace
+
+void AddShmCleanCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "shm-clean", "remove the shared memory that dead DDS processes of a domain left in /dev/shm");
+  static int domain = 0;
+  cmd->add_option("--domain", domain, "DDS domain id")->required()->check(CLI::Range(0, 232));
+  cmd->callback([] { fmt::print("removed {} stale files\n", RemoveStaleSharedMemory(domain)); });
+}
 
 void AddLaunchCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("launch", "run a scenario as DDS processes (grid_sim, area and VSC agents)");

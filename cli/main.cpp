@@ -12,5 +12,6 @@ int main(int argc, char** argv) {
   wadc::cli::AddTrainCommand(app);
   wadc::cli::AddEvaluateCommand(app);
   wadc::cli::AddLaunchCommand(app);
+  wadc::cli::AddShmCleanCommand(app);
   return wadc::cli::RunApp(app, argc, argv);
 }

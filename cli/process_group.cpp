@@ -9,10 +9,7 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdio>
 #include <cstring>
-#include <cstdlib>
-#include <filesystem>
 #include <stdexcept>
 #include <thread>
 
@@ -61,6 +58,7 @@ std::vector<ProcessGroup::Exit> ProcessGroup::Reap() {
     } else {
       exits.push_back({c.name, WEXITSTATUS(status), false});
     }
+    exits_.push_back(exits.back());
   }
   return exits;
 }
@@ -90,26 +88,7 @@ void ProcessGroup::StopAll(double grace_s) {
     kill(c.pid, SIGKILL);
     waitpid(c.pid, nullptr, 0);
     c.running = false;
-  }
-}
-
-void ProcessGroup::RemoveLeftoverSharedMemory() const {
-  if (std::system("fastdds shm clean > /dev/null 2>&1") != 0) {
-    spdlog::warn("launch: 'fastdds shm clean' failed (is fastdds-tools installed?)");
-  }
-  // fast_datasharing_<GUID prefix>_...: bytes 4 and 5 of the prefix are the writer
-  // process's pid (low 16 bits, little endian).
-  std::error_code ec;
-  for (const auto& entry : std::filesystem::directory_iterator("/dev/shm", ec)) {
-    const std::string file = entry.path().filename().string();
-    if (file.rfind("fast_datasharing_", 0) != 0) continue;
-    for (const Child& c : children_) {
-      char pid_bytes[8];
-      std::snprintf(pid_bytes, sizeof pid_bytes, "%02x.%02x", c.pid & 0xff, (c.pid >> 8) & 0xff);
-      if (file.size() > 35 && file.compare(29, 5, pid_bytes) == 0) {
-        std::filesystem::remove(entry.path(), ec);
-      }
-    }
+    exits_.push_back({c.name, 128 + SIGKILL, true});
   }
 }
 

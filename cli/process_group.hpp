@@ -1,6 +1,5 @@
 // The child processes of one launch: started in a process group of their own (Ctrl-C reaches
-// the launcher, which stops them in order), output to log files, reaped, stopped, and the
-// shared memory a killed one leaves behind removed.
+// the launcher, which stops them in order), output to log files, reaped and stopped.
 #pragma once
 
 #include <sys/types.h>
@@ -30,11 +29,10 @@ class ProcessGroup {
   std::vector<Exit> Reap();
   bool Running(const std::string& name) const;
   int running() const;
+  // Exit codes of every child that ended, by name.
+  const std::vector<Exit>& exits() const { return exits_; }
   // SIGTERM to every running child, SIGKILL to those still there after `grace_s`.
   void StopAll(double grace_s);
-  // Removes the Fast DDS shared-memory files the children left: zombie ports and segments
-  // (`fastdds shm clean`) and their data-sharing segments, named after their pids.
-  void RemoveLeftoverSharedMemory() const;
 
  private:
   struct Child {
@@ -43,6 +41,7 @@ class ProcessGroup {
     bool running = false;
   };
   std::vector<Child> children_;
+  std::vector<Exit> exits_;
   pid_t group_ = 0;
 };
 

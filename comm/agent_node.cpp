@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <nlohmann/json.hpp>
 
 #include "comm/dds_node.hpp"
@@ -76,6 +77,7 @@ class PmuPublishers {
 // What one link did at one actuator, for the run's summary.
 struct LinkRecord {
   long used = 0;          // steps the actuator used this link's state
+  long down = 0;          // of those, steps it went on without waiting: the link was down
   double age_sum_s = 0.0;
   double age_max_s = 0.0;
 };
@@ -121,9 +123,12 @@ class Actuator {
     channel_.StartAt(t0);
   }
 
-  // Commands every step up to `clock_step` whose samples have all arrived.
-  void CommandUpTo(long clock_step, double step_s, CommandWriter& writer) {
-    while (next_step_ <= clock_step && Complete(next_step_)) {
+  // Commands every step up to `clock_step` whose samples have all arrived; a link that is
+  // down (its PMU silent) is not waited for: the node holds its last state.
+  void CommandUpTo(long clock_step, double step_s, const std::vector<bool>& link_down,
+                   CommandWriter& writer) {
+    while (next_step_ <= clock_step && Complete(next_step_, link_down)) {
+      for (int i : used_) links_[i].down += !channel_.HasArrived(i, next_step_);
       channel_.Advance(next_step_);
       msg::ActuatorCommand c;
       c.node(static_cast<int16_t>(index_));
@@ -156,6 +161,7 @@ class Actuator {
                        {"delay_s", channel_.DelaySteps(i) * step_s},
                        {"packets_lost", channel_.LostPackets(i)},
                        {"steps_used", r.used},
+                       {"steps_link_down", r.down},
                        {"mean_age_s", r.used > 0 ? r.age_sum_s / r.used : 0.0},
                        {"max_age_s", r.age_max_s}});
     }
@@ -164,9 +170,11 @@ class Actuator {
   }
 
  private:
-  bool Complete(long t) const {
+  bool Complete(long t, const std::vector<bool>& link_down) const {
     return std::all_of(used_.begin(), used_.end(),
-                       [&](int i) { return channel_.HasArrived(i, t); });
+                       [&](int i) {
+                         return link_down[i] || channel_.HasArrived(i, t) || channel_.WasSkipped(i, t);
+                       });
   }
 
   // The age of each used link's state at step t; returns the oldest.
@@ -219,6 +227,9 @@ class AgentNode {
       const std::vector<ControlNode> nodes = ControlNodes(s.grid, true);
       const int ng = static_cast<int>(s.grid.generators.size());
       for (int l : spec.control_nodes) actuators_.emplace_back(nodes[l], l, s.channel, ng);
+      newest_.assign(ng, -1);
+      behind_since_.assign(ng, std::nullopt);
+      link_down_.assign(ng, false);
     }
   }
 
@@ -267,33 +278,74 @@ class AgentNode {
       }
     }
     if (measurement_) {
-      for (const msg::PlantMeasurement& m : measurement_->Take()) pmus_->Publish(m);
+      for (const msg::PlantMeasurement& m : measurement_->Take()) {
+        JoinAt(m.step());
+        pmus_->Publish(m);
+      }
     }
     if (pmu_) {
       for (const msg::PmuSample& p : pmu_->Take()) {
+        if (!measurement_) JoinAt(p.step());
         for (Actuator& a : actuators_) a.Receive(p);
+        MarkAlive(p.generator(), p.step());
       }
+      CheckLinks();
     }
     if (!announced_ && Ready()) {
       Announce(msg::kAgentReady, "");
       announced_ = true;
     }
     if (announced_ && running_) {
-      for (Actuator& a : actuators_) a.CommandUpTo(clock_step_, s_.step_s, *command_);
+      for (Actuator& a : actuators_) a.CommandUpTo(clock_step_, s_.step_s, link_down_, *command_);
     }
   }
 
   void OnClock(const msg::SimClock& c) {
     if (c.phase() == msg::kRunRunning) {
-      if (!running_ && c.step() > 0) {  // joining late (restarted): from the current step on
-        for (Actuator& a : actuators_) a.StartAt(c.step());
-        spdlog::warn("{}: joined the run at step {}", spec_.name, c.step());
-      }
+      // Joining a run under way (a restarted agent): the steps before the first measurement
+      // (or PMU sample) it receives are past for it.
+      if (!running_ && c.step() > 0) joining_ = true;
       running_ = true;
       clock_step_ = std::max<long>(clock_step_, c.step());
     } else if (c.phase() == msg::kRunFinished || c.phase() == msg::kRunAborted) {
       finished_ = true;
       reason_ = c.reason();
+    }
+  }
+
+  void JoinAt(long step) {
+    if (!joining_) return;
+    joining_ = false;
+    for (Actuator& a : actuators_) a.StartAt(step);
+    spdlog::warn("{}: joined the run at step {}", spec_.name, step);
+  }
+
+  void MarkAlive(int generator, long step) {
+    newest_[generator] = std::max<long>(newest_[generator], step);
+    newest_any_ = std::max(newest_any_, step);
+    if (link_down_[generator] && newest_[generator] >= newest_any_) {
+      link_down_[generator] = false;
+      spdlog::info("{}: the link of SG {} is back", spec_.name, generator);
+    }
+  }
+
+  // A PMU that stays behind the others for half the command deadline is down: grid_sim must
+  // not see this node miss its deadline because another process died. (A stall of the whole
+  // run, with no newer sample from anyone, takes no link down.)
+  void CheckLinks() {
+    const auto now = Clock::now();
+    for (std::size_t g = 0; g < newest_.size(); ++g) {
+      if (newest_[g] >= newest_any_) {
+        behind_since_[g].reset();
+        continue;
+      }
+      if (!behind_since_[g]) behind_since_[g] = now;
+      const double behind_s = std::chrono::duration<double>(now - *behind_since_[g]).count();
+      if (!link_down_[g] && behind_s > 0.5 * s_.launch.command_deadline_s) {
+        link_down_[g] = true;
+        spdlog::warn("{}: SG {}'s PMU is {:.2f} s behind the others: link down, holding its "
+                     "last state", spec_.name, g, behind_s);
+      }
     }
   }
 
@@ -358,6 +410,11 @@ class AgentNode {
   std::unique_ptr<CommandWriter> command_;
   std::vector<Actuator> actuators_;
   DataWaiter waiter_;
+  std::vector<long> newest_;  // per SG: the newest step received
+  long newest_any_ = -1;
+  std::vector<std::optional<Clock::time_point>> behind_since_;
+  std::vector<bool> link_down_;
+  bool joining_ = false;
   bool announced_ = false;
   double next_report_s_ = 5.0;
   bool running_ = false;

@@ -61,7 +61,8 @@ NodeChannel::NodeChannel(ControlNode node, int node_index, const ChannelModel& m
       ring_step_(static_cast<std::size_t>(num_generators) * depth_, -1),
       held_(Eigen::VectorXd::Zero(kWadcStatesPerGenerator * num_generators)),
       held_step_(num_generators, -1),
-      lost_(num_generators, 0) {
+      lost_(num_generators, 0),
+      newest_(num_generators, -1) {
   if (static_cast<int>(model.delay_steps.size()) != num_generators ||
       static_cast<int>(model.loss_probability.size()) != num_generators) {
     throw std::invalid_argument("NodeChannel: the channel model has " +
@@ -75,6 +76,7 @@ int NodeChannel::DelaySteps(int generator) const {
 }
 
 void NodeChannel::Receive(int generator, long sent, const Eigen::Ref<const Eigen::VectorXd>& state) {
+  newest_[generator] = std::max(newest_[generator], sent);
   long& slot_step = ring_step_[static_cast<std::size_t>(generator) * depth_ + sent % depth_];
   if (sent < slot_step) return;  // a late duplicate of a sample already replaced
   slot_step = sent;

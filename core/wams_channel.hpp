@@ -56,6 +56,8 @@ class NodeChannel {
   void Receive(int generator, long sent, const Eigen::Ref<const Eigen::VectorXd>& state);
   // Whether everything step t needs from SG `generator` has arrived.
   bool HasArrived(int generator, long t) const;
+  // Whether it never will: a newer sample came first (each link delivers in order).
+  bool WasSkipped(int generator, long t) const { return newest_[generator] > SentFor(generator, t); }
   // Moves to step t. A sample that has not arrived by then, or has a non-finite state (a
   // PMU's invalid data), is dropped like a lost one: the node holds the last. Lockstep
   // callers first wait, with HasArrived, for the links their gain row uses.
@@ -85,6 +87,7 @@ class NodeChannel {
   Eigen::VectorXd held_;
   std::vector<long> held_step_;
   std::vector<long> lost_;
+  std::vector<long> newest_;     // per SG, the newest step received
   long start_step_ = 0;
 };
 

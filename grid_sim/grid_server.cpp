@@ -182,16 +182,17 @@ class GridServer {
   void Drain(long t) {
     for (const msg::ActuatorCommand& c : command_.Take()) {
       const int l = c.node();
-      if (l < 0 || l >= num_nodes_ || c.step() < t) continue;  // late: that step is past
+      if (l < 0 || l >= num_nodes_) continue;
+      if (!present_[l]) {  // any command, even a late one: wait for this node again
+        spdlog::info("grid_sim: {} is back (command for step {} at step {})", node_id(l), c.step(), t);
+        present_[l] = true;
+      }
+      if (c.step() < t) continue;  // late: that step is past
       if (!std::isfinite(c.value())) {
         spdlog::error("grid_sim: command of {} for step {} is not finite: dropped", node_id(l), c.step());
         continue;
       }
       pending_[l][static_cast<long>(c.step())] = c.value();
-      if (!present_[l]) {
-        spdlog::info("grid_sim: {} is back (command for step {})", node_id(l), c.step());
-        present_[l] = true;
-      }
     }
     for (const msg::AgentStatus& st : status_.Take()) {
       if (st.state() == msg::kAgentFailed) spdlog::error("grid_sim: {} failed: {}", st.agent(), st.message());
@@ -201,7 +202,8 @@ class GridServer {
   void WaitForAgentsDone() {
     const auto started = WallClock::now();
     std::set<std::string> done;
-    while (SecondsSince(started) < 5.0 && done.size() < expected_agents_.size()) {
+    while (SecondsSince(started) < 5.0 && done.size() < expected_agents_.size() &&
+           !comm::StopRequested()) {
       for (const msg::AgentStatus& st : status_.Take()) {
         if (st.state() != msg::kAgentReady) done.insert(st.agent());
       }

@@ -49,3 +49,9 @@ set_tests_properties(launch.rejects_unknown_link PROPERTIES
   PASS_REGULAR_EXPRESSION "unknown_link.xml: data_writer profile 'wams/pmu/G17': the link names no generator")
 set_tests_properties(launch.rejects_process_count PROPERTIES
   PASS_REGULAR_EXPRESSION "launch.processes.area_agents: expected 5 \\(one per area of the case\\), got 4")
+add_test(NAME launch.agent_fault
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fault_checks.py $<TARGET_FILE:wadc>
+          $<TARGET_FILE:area_agent> ${PROJECT_SOURCE_DIR}/scenarios/launch/agent_fault.yaml
+          ${CMAKE_CURRENT_BINARY_DIR}/launch_agent_fault 42)
+set_tests_properties(launch.agent_fault PROPERTIES PASS_REGULAR_EXPRESSION "fault checks passed"
+  RESOURCE_LOCK dds TIMEOUT 900)

@@ -1,0 +1,135 @@
+#!/usr/bin/python3
+"""Killing an agent mid-run (tests/CMakeLists.txt: launch.agent_fault).
+
+Launches scenarios/launch/agent_fault.yaml, kills area_agent --area 3 with SIGKILL once the
+run is past step 300, starts it again by hand 1 s later, and checks:
+  - the launch still completes the horizon and exits 0;
+  - grid_sim saw only G14.dV miss deadlines, in one gap, and took it back;
+  - the restarted agent joined at a later step, got the current policy and commanded
+    until the end;
+  - nothing is left behind: no process of the run, no Fast DDS shared-memory file;
+  - Ctrl-C on a second launch stops every process, keeps the results so far, exits 130.
+Usage: fault_checks.py WADC AREA_AGENT SCENARIO WORK_DIR DOMAIN
+"""
+import json
+import os
+import pathlib
+import shutil
+import signal
+import subprocess
+import sys
+import time
+
+
+def fail(message):
+    print("FAIL:", message)
+    sys.exit(1)
+
+
+def shm_files():
+    return {f for f in os.listdir("/dev/shm") if f.startswith(("fastrtps_", "fast_datasharing_", "sem.fastrtps_"))}
+
+
+def progress(run):
+    try:
+        return int((run / "progress").read_text().split()[0])
+    except (OSError, ValueError, IndexError):
+        return 0
+
+
+def wait_for(predicate, timeout_s, what):
+    deadline = time.time() + timeout_s
+    while not predicate():
+        if time.time() > deadline:
+            fail(f"timed out waiting for {what}")
+        time.sleep(0.05)
+
+
+def main():
+    wadc, area_agent, scenario, work, domain = sys.argv[1:6]
+    work = pathlib.Path(work)
+    shutil.rmtree(work, ignore_errors=True)
+    run = work / "run"
+    shm_before = shm_files()
+    launch = subprocess.Popen([wadc, "launch", scenario, "--out", str(run), "--domain", domain, "--no-plot"])
+    wait_for(lambda: progress(run) >= 300, 120, "step 300")
+    victim = subprocess.run(["pgrep", "-f", f"area_agent {scenario} --run-dir {run} .*--area 3"],
+                            capture_output=True, text=True).stdout.split()
+    if len(victim) != 1:
+        fail(f"expected one area_agent --area 3, found {victim}")
+    os.kill(int(victim[0]), signal.SIGKILL)
+    killed_at = progress(run)
+    print(f"killed area-3 (pid {victim[0]}) at step {killed_at}")
+    time.sleep(1.0)
+    restarted = subprocess.Popen([area_agent, scenario, "--run-dir", str(run), "--domain", domain,
+                                  "--area", "3"], stdout=open(work / "restarted.log", "w"),
+                                 stderr=subprocess.STDOUT)
+    code = launch.wait(timeout=600)
+    restarted_code = restarted.wait(timeout=60)
+    if code != 0:
+        fail(f"wadc launch exited with {code}")
+    if restarted_code != 0:
+        fail(f"the restarted agent exited with {restarted_code}")
+
+    grid = json.loads((run / "grid_sim.json").read_text())
+    if grid["steps"] != 3000 or grid["failure"]:
+        fail(f"run did not complete: {grid['steps']} steps, {grid['failure']!r}")
+    misses = grid["deadline_misses"]
+    nodes = {m["node"] for m in misses}
+    if nodes != {"G14.dV"}:
+        fail(f"expected deadline misses of G14.dV only, got {sorted(nodes)}")
+    steps = sorted(m["step"] for m in misses)
+    if steps[-1] - steps[0] + 1 != len(steps):
+        fail(f"G14.dV missed steps {steps[0]}..{steps[-1]} with holes: not one gap")
+    print(f"G14.dV held over steps {steps[0]}..{steps[-1]} ({len(steps)} steps)")
+    if "G14.dV is back" not in (run / "logs" / "grid_sim.log").read_text():
+        fail("grid_sim never took G14.dV back")
+    joined = [line for line in (work / "restarted.log").read_text().splitlines() if "joined the run at step" in line]
+    if not joined:
+        fail("the restarted agent did not join a running run")
+    join_step = int(joined[0].rsplit(" ", 1)[1])
+    report = json.loads((run / "area-3.json").read_text())
+    actuator = report["actuators"][0]
+    if report["run_end"] != "horizon reached" or actuator["policy_version"] != 1:
+        fail(f"restarted agent: {report['run_end']!r}, policy version {actuator['policy_version']}")
+    if actuator["steps_commanded"] != 3000 or join_step <= killed_at:
+        fail(f"restarted agent joined at {join_step}, commanded up to {actuator['steps_commanded']}")
+    print(f"restarted area-3 joined at step {join_step} with policy version 1")
+
+    # The agent started by hand outlived the launcher's clean-up: what it and the killed one
+    # left is cleaned up by hand (README), the way the launcher does it.
+    subprocess.run([wadc, "shm-clean", "--domain", domain], check=True)
+    expect_nothing_left(run, shm_before)
+    interrupt(wadc, scenario, work / "interrupted", domain)
+    print("fault checks passed")
+
+
+def expect_nothing_left(run, shm_before):
+    left = subprocess.run(["pgrep", "-f", f"--run-dir {run}"], capture_output=True, text=True).stdout.split()
+    if left:
+        fail(f"processes left behind: {left}")
+    new_shm = shm_files() - shm_before
+    if new_shm:
+        fail(f"shared memory left behind: {sorted(new_shm)}")
+
+
+def interrupt(wadc, scenario, run, domain):
+    """Ctrl-C on wadc launch: every process stops, results so far are written, nothing left."""
+    shm_before = shm_files()
+    launch = subprocess.Popen([wadc, "launch", scenario, "--out", str(run), "--domain", domain, "--no-plot"])
+    wait_for(lambda: progress(run) >= 200, 120, "step 200")
+    launch.send_signal(signal.SIGINT)
+    code = launch.wait(timeout=60)
+    if code != 130:
+        fail(f"interrupted wadc launch exited with {code}, expected 130")
+    grid = json.loads((run / "grid_sim.json").read_text())
+    if not grid["failure"].startswith("stopped by a signal") or grid["steps"] < 200:
+        fail(f"interrupted run: {grid['steps']} steps, {grid['failure']!r}")
+    if not (run / "trajectory.csv").exists():
+        fail("interrupted run wrote no trajectory")
+    expect_nothing_left(run, shm_before)
+    print(f"interrupted at step {grid['steps']}: stopped cleanly")
+
+
+if __name__ == "__main__":
+    main()
