@@ -1,19 +1,19 @@
 #!/usr/bin/env bash
 # The default experiment on the IEEE 68-bus case, results in runs/main/:
 #  - the open-loop modes (modes.txt, modes.json);
-#  - the unstructured LQR reference gain and its closed-loop modes (lqr/);
-#  - a 20 s fault simulation of the 6th-order plant under that gain (fault/, with
-#    trajectory.csv, summary.json and frequency.png).
+#  - scenarios/launch/default.yaml as a distributed run: grid_sim, 5 area agents and
+#    3 VSC agents over Fast DDS in lockstep, the shipped VSC-Risk gain, WAMS delays up to
+#    0.1 s (launch/: trajectory.csv, summary.json, frequency.png, every process's log);
+#  - the same scenario in one process (simulate/), which gives the same trajectory.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 scripts/build.sh
 out=runs/main
-mkdir -p "$out/lqr"
-wadc=build/cli/wadc
+mkdir -p "$out"
+wadc=build/bin/wadc
 $wadc modes scenarios/cases/ieee68.yaml | tee "$out/modes.txt"
 $wadc modes scenarios/cases/ieee68.yaml --json > "$out/modes.json"
-$wadc lqr scenarios/cases/ieee68.yaml --r 100 --out "$out/lqr/K.csv"
-$wadc modes scenarios/cases/ieee68.yaml --model 6th --gain "$out/lqr/K.csv" | tee "$out/lqr/modes_6th.txt"
-$wadc simulate scenarios/simulate/fault.yaml --out "$out/fault"
+$wadc launch scenarios/launch/default.yaml --out "$out/launch"
+$wadc simulate scenarios/launch/default.yaml --out "$out/simulate"
 echo "results in $out/"
