@@ -156,7 +156,27 @@ int RunLaunch(const LaunchRequest& r) {
   std::vector<nlohmann::json> reports;
   for (const comm::AgentSpec& a : agents) reports.push_back(ReadJson(out / (a.name + ".json")));
   const nlohmann::json grid = ReadJson(out / "grid_sim.json");
+  // DDS traffic: every message written, by every process, over the stepping's wall time.
+  long written = 0, taken = 0;
+  nlohmann::json memory = nlohmann::json::object();
+  for (std::size_t a = 0; a < agents.size(); ++a) {
+    if (!reports[a].is_object()) continue;
+    written += reports[a].value("messages_written", 0L);
+    taken += reports[a].value("messages_taken", 0L);
+    memory[agents[a].name] = reports[a].value("peak_rss_kib", 0L);
+  }
+  if (grid.is_object()) {
+    written += grid.value("messages_written", 0L);
+    taken += grid.value("messages_taken", 0L);
+    memory["grid_sim"] = grid.value("peak_rss_kib", 0L);
+  }
+  const double wall_s = grid.is_object() ? grid.value("wall_s", 0.0) : 0.0;
   nlohmann::json summary = {{"scenario", r.scenario}, {"domain", domain},
+                            {"messages_written", written},
+                            {"messages_taken", taken},
+                            {"messages_written_per_s", wall_s > 0 ? written / wall_s : 0.0},
+                            {"messages_taken_per_s", wall_s > 0 ? taken / wall_s : 0.0},
+                            {"peak_rss_kib", memory},
                             {"exit_codes", codes}, {"links", LinkSummary(reports)},
                             {"grid_sim", grid}};
   std::ofstream(out / "summary.json") << summary.dump(2) << "\n";

@@ -388,13 +388,16 @@ class AgentNode {
     throw SolverError(spec_.name + ": " + message);
   }
 
-  void WriteReport(const std::string& run_dir) const {
+  void WriteReport(const std::string& run_dir) {
     nlohmann::json actuators = nlohmann::json::array();
     for (const Actuator& a : actuators_) actuators.push_back(a.Report(s_.grid, s_.step_s));
     nlohmann::json pmus = nlohmann::json::array();
     for (int g : spec_.pmu_generators) pmus.push_back(s_.grid.generators[g].id);
     const nlohmann::json report = {{"agent", spec_.name}, {"run_end", reason_},
-                                   {"pmus", pmus}, {"actuators", actuators}};
+                                   {"pmus", pmus}, {"actuators", actuators},
+                                   {"messages_written", dds_.traffic().written},
+                                   {"messages_taken", dds_.traffic().taken},
+                                   {"peak_rss_kib", DdsNode::PeakRssKib()}};
     std::ofstream(run_dir + "/" + spec_.name + ".json") << report.dump(2) << "\n";
   }
 

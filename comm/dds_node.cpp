@@ -3,6 +3,8 @@
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 
+#include <sys/resource.h>
+
 #include <mutex>
 #include <set>
 #include <stdexcept>
@@ -78,6 +80,12 @@ dds::DataReader* DdsNode::CreateReader(dds::Topic* topic, const std::string& pro
                              profile + "' (is it in the loaded XML profiles?)");
   }
   return r;
+}
+
+long DdsNode::PeakRssKib() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss;
 }
 
 void DataWaiter::Attach(dds::DataReader* reader) {

@@ -56,6 +56,15 @@ class DdsNode {
                                                    const std::string& profile);
   const std::string& name() const { return name_; }
 
+  // What this process has sent and taken, for the run's reports and the benchmarks.
+  struct Traffic {
+    long written = 0;
+    long taken = 0;
+  };
+  Traffic& traffic() { return traffic_; }
+  // The process's peak resident memory (getrusage), KiB.
+  static long PeakRssKib();
+
  private:
   eprosima::fastdds::dds::Topic* FindOrCreateTopic(const std::string& name,
                                                    eprosima::fastdds::dds::TypeSupport type);
@@ -65,6 +74,7 @@ class DdsNode {
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
+  Traffic traffic_;
 };
 
 template <class PubSubType>
@@ -77,12 +87,14 @@ template <class Message, class PubSubType>
 class Writer {
  public:
   Writer(DdsNode& node, const std::string& topic, const std::string& profile)
-      : writer_(node.CreateWriter(node.TopicOf<PubSubType>(topic), profile)) {}
+      : writer_(node.CreateWriter(node.TopicOf<PubSubType>(topic), profile)),
+        traffic_(&node.traffic()) {}
   void Write(Message& m);
   int matched() const;
 
  private:
   eprosima::fastdds::dds::DataWriter* writer_;
+  DdsNode::Traffic* traffic_;
 };
 
 // A typed DataReader; Take() returns every valid sample that arrived since the last call.
@@ -90,13 +102,15 @@ template <class Message, class PubSubType>
 class Reader {
  public:
   Reader(DdsNode& node, const std::string& topic, const std::string& profile)
-      : reader_(node.CreateReader(node.TopicOf<PubSubType>(topic), profile)) {}
+      : reader_(node.CreateReader(node.TopicOf<PubSubType>(topic), profile)),
+        traffic_(&node.traffic()) {}
   std::vector<Message> Take();
   int matched() const;
   eprosima::fastdds::dds::DataReader* get() const { return reader_; }
 
  private:
   eprosima::fastdds::dds::DataReader* reader_;
+  DdsNode::Traffic* traffic_;
 };
 
 // Blocks until one of the attached readers has data (or the timeout passes): one thread
@@ -118,6 +132,7 @@ void ThrowWriteFailed(const std::string& topic);
 template <class Message, class PubSubType>
 void Writer<Message, PubSubType>::Write(Message& m) {
   if (!writer_->write(&m)) ThrowWriteFailed(writer_->get_topic()->get_name());
+  ++traffic_->written;
 }
 
 template <class Message, class PubSubType>
@@ -135,6 +150,7 @@ std::vector<Message> Reader<Message, PubSubType>::Take() {
   while (reader_->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
     if (info.valid_data) out.push_back(m);
   }
+  traffic_->taken += static_cast<long>(out.size());
   return out;
 }
 

@@ -221,7 +221,7 @@ class GridServer {
     spdlog::info("grid_sim: step {}/{}", done, total);
   }
 
-  void WriteResults() const {
+  void WriteResults() {
     WriteTrajectoryCsv(run_dir_ + "/trajectory.csv", s_, traj_);
     nlohmann::json misses = nlohmann::json::array();
     for (const DeadlineMiss& m : misses_) misses.push_back({{"step", m.step}, {"node", node_id(m.node)}});
@@ -235,7 +235,10 @@ class GridServer {
         {"wall_per_step_ms", steps > 0 ? 1e3 * wall_s_ / steps : 0.0},
         {"fail_safe", s_.launch.fail_safe == LaunchOptions::FailSafe::kZero ? "zero" : "hold_last"},
         {"measures", cli::MetricsJson(Measure(traj_, s_.grid.frequency_hz))},
-        {"deadline_misses", misses}};
+        {"deadline_misses", misses},
+        {"messages_written", dds_.traffic().written},
+        {"messages_taken", dds_.traffic().taken},
+        {"peak_rss_kib", comm::DdsNode::PeakRssKib()}};
     std::ofstream(run_dir_ + "/grid_sim.json") << report.dump(2) << "\n";
   }
 
