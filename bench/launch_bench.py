@@ -11,7 +11,6 @@ Usage: bench/launch_bench.py WADC WORK_DIR [REPEATS]
 """
 import json
 import pathlib
-import re
 import shutil
 import statistics
 import subprocess
@@ -21,25 +20,31 @@ import time
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 SCENARIO = ROOT / "scenarios/launch/equivalence.yaml"
 BASE = ROOT / "scenarios/qos/wadc.xml"
+LINKS = ROOT / "scenarios/qos/wams-h100ms-loss5.xml"
 
 
 def variant_profiles(work):
-    text = BASE.read_text()
-    no_sharing = re.sub(r"(<data_(writer|reader) profile_name=\"[^\"]+\">)",
-                        r"\1\n      <data_sharing><kind>OFF</kind></data_sharing>", text)
-    udp_only = text.replace("<transport_id>wadc_shm</transport_id>\n", "")
-    variants = {"shipped": BASE}
-    for name, body in (("data sharing off", no_sharing), ("UDP loopback only", udp_only)):
-        path = work / (name.replace(" ", "_") + ".xml")
-        path.write_text(body)
-        variants[name] = path
+    """(base profiles, link profiles) per variant."""
+    def sharing_off(text):
+        return text.replace("<qos>", "<qos><data_sharing><kind>OFF</kind></data_sharing>")
+    variants = {"shipped": (BASE, LINKS)}
+    edits = {"data sharing off": (sharing_off, sharing_off),
+             "UDP loopback only": (lambda t: t.replace("<transport_id>wadc_shm</transport_id>\n", ""),
+                                   lambda t: t)}
+    for name, (edit_base, edit_links) in edits.items():
+        stem = name.replace(" ", "_")
+        base, links = work / f"{stem}_base.xml", work / f"{stem}_links.xml"
+        base.write_text(edit_base(BASE.read_text()))
+        links.write_text(edit_links(LINKS.read_text()))
+        variants[name] = (base, links)
     return variants
 
 
 def scenario_with_profiles(work, name, profiles):
-    text = SCENARIO.read_text().replace("channel: {qos: ../qos/", f"channel: {{qos: {ROOT}/scenarios/qos/")
+    base, links = profiles
+    text = SCENARIO.read_text().replace("channel: {qos: ../qos/wams-h100ms-loss5.xml}", f"channel: {{qos: {links}}}")
     text = text.replace("case: ../", f"case: {ROOT}/scenarios/").replace("gain: ../", f"gain: {ROOT}/scenarios/")
-    text = text.replace("launch: {", f"launch: {{profiles: {profiles}, ")
+    text = text.replace("launch: {", f"launch: {{profiles: {base}, ")
     path = work / f"{name.replace(' ', '_')}.yaml"
     path.write_text(text)
     return path
