@@ -2,7 +2,7 @@
 """Killing an agent mid-run (tests/CMakeLists.txt: launch.agent_fault).
 
 Launches scenarios/launch/agent_fault.yaml, kills area_agent --area 3 with SIGKILL once the
-run is past step 300, starts it again by hand 1 s later, and checks:
+run is past step 300, starts it again by hand 0.3 s later, and checks:
   - the launch still completes the horizon and exits 0;
   - grid_sim saw only G14.dV miss deadlines, in one gap, and took it back;
   - the restarted agent joined at a later step, got the current policy and commanded
@@ -60,7 +60,7 @@ def main():
     os.kill(int(victim[0]), signal.SIGKILL)
     killed_at = progress(run)
     print(f"killed area-3 (pid {victim[0]}) at step {killed_at}")
-    time.sleep(1.0)
+    time.sleep(0.3)
     restarted = subprocess.Popen([area_agent, scenario, "--run-dir", str(run), "--domain", domain,
                                   "--area", "3"], stdout=open(work / "restarted.log", "w"),
                                  stderr=subprocess.STDOUT)
