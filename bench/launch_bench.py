@@ -6,7 +6,7 @@ grid_sim's stepping loop and of `wadc simulate`'s whole run, medians of REPEATS 
 per-step overhead (launch - simulate) / steps, DDS samples written and taken per second,
 and each process's peak memory. Transport variants from the base profile
 scenarios/qos/wadc.xml: as shipped (shared memory + UDP loopback, data sharing automatic),
-data sharing off, UDP loopback only.
+data sharing off, UDP loopback only, reliable heartbeats at 100 ms instead of 10 ms.
 Usage: bench/launch_bench.py WADC WORK_DIR [REPEATS]
 """
 import json
@@ -25,12 +25,17 @@ LINKS = ROOT / "scenarios/qos/wams-h100ms-loss5.xml"
 
 def variant_profiles(work):
     """(base profiles, link profiles) per variant."""
+    def heartbeat_100ms(text):
+        return text.replace("<nanosec>10000000</nanosec></heartbeatPeriod>", "<nanosec>100000000</nanosec></heartbeatPeriod>")
+
     def sharing_off(text):
         return text.replace("<qos>", "<qos><data_sharing><kind>OFF</kind></data_sharing>")
     variants = {"shipped": (BASE, LINKS)}
     edits = {"data sharing off": (sharing_off, sharing_off),
-             "UDP loopback only": (lambda t: t.replace("<transport_id>wadc_shm</transport_id>\n", ""),
-                                   lambda t: t)}
+             "UDP loopback only": (lambda t: t.replace(
+                 "<transport_id>wadc_shm</transport_id>\n          <transport_id>wadc_loopback_udp", "<transport_id>wadc_loopback_udp"),
+                 lambda t: t),
+             "heartbeat 100 ms": (heartbeat_100ms, heartbeat_100ms)}
     for name, (edit_base, edit_links) in edits.items():
         stem = name.replace(" ", "_")
         base, links = work / f"{stem}_base.xml", work / f"{stem}_links.xml"

@@ -6,7 +6,7 @@ plant: {model: 6th, exciters: paper}
 horizon_s: 20
 step_s: 0.01
 seed: 1
-gain: ../gains/vsc.csv
+gain: ../gains/vsc-risk.csv
 channel: {qos: ../qos/wams-h100ms.xml}
 launch: {mode: lockstep, fail_safe: hold_last, command_deadline_s: 2.0}
 disturbances:
