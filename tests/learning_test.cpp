@@ -81,6 +81,43 @@ TEST(WamsChannel, LossesAreBernoulliWithHoldLast) {
   }
 }
 
+// What the DDS actuators rely on: samples in any order, a PMU's invalid sample dropped like a
+// lost one, a node that joins late, a sample that will never come.
+TEST(NodeChannel, OrderInvalidSamplesLateJoinAndSkips) {
+  ChannelModel m;
+  m.delay_steps = {2, 0};
+  m.loss_probability = {0.0, 0.0};
+  const ControlNode node{"b", 1, 1};  // owns SG 1; SG 0 arrives 2 steps late
+  NodeChannel channel(node, 1, m, 2);
+  const auto state = [](double v) { return Eigen::Vector4d::Constant(v); };
+  channel.Receive(0, 1, state(11.0));  // step 1 before step 0
+  channel.Receive(0, 0, state(10.0));
+  EXPECT_TRUE(channel.HasArrived(0, 2));
+  EXPECT_TRUE(channel.HasArrived(0, 3));
+  EXPECT_FALSE(channel.HasArrived(0, 4));
+  channel.Advance(2);
+  EXPECT_EQ(channel.held()(0), 10.0);  // SG 0's state of step 0
+  EXPECT_EQ(channel.HeldStep(0), 0);
+  channel.Receive(0, 2, state(std::nan("")));  // invalid: held like a lost one
+  channel.Advance(3);
+  channel.Advance(4);
+  EXPECT_EQ(channel.held()(0), 11.0);
+  EXPECT_EQ(channel.HeldStep(0), 1);
+  channel.Receive(0, 4, state(14.0));  // step 3 never comes
+  EXPECT_FALSE(channel.HasArrived(0, 5));
+  EXPECT_TRUE(channel.WasSkipped(0, 5));
+  EXPECT_FALSE(channel.WasSkipped(0, 6));
+
+  NodeChannel late(node, 1, m, 2);
+  late.StartAt(100);  // joined at step 100: what was sent before is not waited for
+  EXPECT_TRUE(late.HasArrived(0, 101));
+  EXPECT_FALSE(late.HasArrived(1, 100));
+  late.Receive(1, 100, state(5.0));
+  late.Advance(100);
+  EXPECT_EQ(late.held()(0), 0.0);  // the operating point until SG 0's first sample
+  EXPECT_EQ(late.held()(4), 5.0);
+}
+
 TEST(PerturbationStatistics, GaussianMomentsAndTheRiskIdentity) {
   // Gaussian samples: M3 = 0 and m4 = 2 tr((W Q)^2) (Isserlis), so Rc = 4 E[x'QWQx] - 2 tr.
   std::mt19937_64 rng(3);
