@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <optional>
 #include <nlohmann/json.hpp>
 
@@ -14,6 +15,7 @@
 #include "comm/wams_profiles.hpp"
 #include "core/error.hpp"
 #include "core/machine_model.hpp"
+#include "core/percentile.hpp"
 #include "core/structured_gain.hpp"
 #include "core/wams_channel.hpp"
 #include "idl/wadcPubSubTypes.h"
@@ -22,6 +24,12 @@ namespace wadc::comm {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// Seconds of the system clock, the one every process on a host shares.
+double WallSeconds() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
 using MeasurementReader = Reader<msg::PlantMeasurement, msg::PlantMeasurementPubSubType>;
 using PmuWriter = Writer<msg::PmuSample, msg::PmuSamplePubSubType>;
 using PmuReader = Reader<msg::PmuSample, msg::PmuSamplePubSubType>;
@@ -30,6 +38,7 @@ using PolicyReader = Reader<msg::Policy, msg::PolicyPubSubType>;
 using ClockReader = Reader<msg::SimClock, msg::SimClockPubSubType>;
 using StatusWriter = Writer<msg::AgentStatus, msg::AgentStatusPubSubType>;
 constexpr int kStates = kWadcStatesPerGenerator;
+constexpr std::size_t kLatencySamples = 200000;  // the first ones: a bounded report
 
 // The PMUs of some SGs: each samples its SG's states from the plant's measurement and sends
 // them over its own WAMS link (its own writer, with its link's profile).
@@ -58,6 +67,7 @@ class PmuPublishers {
       }
       sample.bus_frequency_hz(m.bus_frequency_hz()[g]);
       sample.quality(valid ? msg::kSampleValid : msg::kSampleInvalid);
+      sample.wall_time_s(WallSeconds());
       writers_[k]->Write(sample);
     }
   }
@@ -78,7 +88,9 @@ class PmuPublishers {
 struct LinkRecord {
   long used = 0;          // steps the actuator used this link's state
   long down = 0;          // of those, steps it went on without waiting: the link was down
+  long aged = 0;          // of those, steps with a received state (the ages below)
   double age_sum_s = 0.0;
+  double age_min_s = std::numeric_limits<double>::infinity();
   double age_max_s = 0.0;
 };
 
@@ -123,6 +135,15 @@ class Actuator {
     channel_.StartAt(t0);
   }
 
+  // Realtime: the command of step t from the freshest states held, once its samples are
+  // in or `force` (half a step has passed); steps it fell behind on are skipped.
+  void CommandFreshest(long t, bool force, double step_s, const std::vector<bool>& link_down,
+                       CommandWriter& writer) {
+    if (next_step_ > t) return;
+    next_step_ = t;
+    CommandUpTo(t, step_s, force ? std::vector<bool>(link_down.size(), true) : link_down, writer);
+  }
+
   // Commands every step up to `clock_step` whose samples have all arrived; a link that is
   // down (its PMU silent) is not waited for: the node holds its last state.
   void CommandUpTo(long clock_step, double step_s, const std::vector<bool>& link_down,
@@ -162,7 +183,8 @@ class Actuator {
                        {"packets_lost", channel_.LostPackets(i)},
                        {"steps_used", r.used},
                        {"steps_link_down", r.down},
-                       {"mean_age_s", r.used > 0 ? r.age_sum_s / r.used : 0.0},
+                       {"mean_age_s", r.aged > 0 ? r.age_sum_s / r.aged : 0.0},
+                       {"min_age_s", r.aged > 0 ? r.age_min_s : 0.0},
                        {"max_age_s", r.age_max_s}});
     }
     return {{"node", channel_.node().id}, {"policy_version", version_},
@@ -183,9 +205,12 @@ class Actuator {
     for (int i : used_) {
       LinkRecord& r = links_[i];
       const long held = channel_.HeldStep(i);
-      const double age = held < 0 ? static_cast<double>(t + 1) * step_s : (t - held) * step_s;
       ++r.used;
+      if (held < 0) continue;  // nothing received yet: the operating point, no sample's age
+      const double age = static_cast<double>(t - held) * step_s;
+      ++r.aged;
       r.age_sum_s += age;
+      r.age_min_s = std::min(r.age_min_s, age);
       r.age_max_s = std::max(r.age_max_s, age);
       oldest = std::max(oldest, age);
     }
@@ -288,6 +313,9 @@ class AgentNode {
         if (!measurement_) JoinAt(p.step());
         for (Actuator& a : actuators_) a.Receive(p);
         MarkAlive(p.generator(), p.step());
+        if (latency_ms_.size() < kLatencySamples) {
+          latency_ms_.push_back(1e3 * (WallSeconds() - p.wall_time_s()));
+        }
       }
       CheckLinks();
     }
@@ -296,7 +324,15 @@ class AgentNode {
       announced_ = true;
     }
     if (announced_ && running_) {
-      for (Actuator& a : actuators_) a.CommandUpTo(clock_step_, s_.step_s, link_down_, *command_);
+      if (s_.launch.mode == LaunchOptions::TimeMode::kRealtime) {
+        const bool force = std::chrono::duration<double>(Clock::now() - clock_seen_).count() >
+                           0.5 * s_.step_s;
+        for (Actuator& a : actuators_) {
+          a.CommandFreshest(clock_step_, force, s_.step_s, link_down_, *command_);
+        }
+      } else {
+        for (Actuator& a : actuators_) a.CommandUpTo(clock_step_, s_.step_s, link_down_, *command_);
+      }
     }
   }
 
@@ -306,6 +342,7 @@ class AgentNode {
       // (or PMU sample) it receives are past for it.
       if (!running_ && c.step() > 0) joining_ = true;
       running_ = true;
+      if (c.step() > clock_step_) clock_seen_ = Clock::now();
       clock_step_ = std::max<long>(clock_step_, c.step());
     } else if (c.phase() == msg::kRunFinished || c.phase() == msg::kRunAborted) {
       finished_ = true;
@@ -395,6 +432,10 @@ class AgentNode {
     for (int g : spec_.pmu_generators) pmus.push_back(s_.grid.generators[g].id);
     const nlohmann::json report = {{"agent", spec_.name}, {"run_end", reason_},
                                    {"pmus", pmus}, {"actuators", actuators},
+                                   {"pmu_to_actuator_latency_ms",
+                                    {{"p50", Percentile(latency_ms_, 0.5)},
+                                     {"p99", Percentile(latency_ms_, 0.99)},
+                                     {"samples", latency_ms_.size()}}},
                                    {"messages_written", dds_.traffic().written},
                                    {"messages_taken", dds_.traffic().taken},
                                    {"peak_rss_kib", DdsNode::PeakRssKib()}};
@@ -418,6 +459,8 @@ class AgentNode {
   std::vector<std::optional<Clock::time_point>> behind_since_;
   std::vector<bool> link_down_;
   bool joining_ = false;
+  Clock::time_point clock_seen_;     // when the clock's newest step arrived
+  std::vector<double> latency_ms_;   // per PMU sample received: wall-clock transport time
   bool announced_ = false;
   double next_report_s_ = 5.0;
   bool running_ = false;

@@ -181,9 +181,6 @@ std::vector<std::string> RunProfileFiles(const Scenario& s) {
 Scenario LoadRunScenario(const std::string& path) {
   Scenario s = LoadScenario(path);
   ResolveChannelProfiles(&s);
-  if (s.launch.mode == LaunchOptions::TimeMode::kRealtime) {
-    throw InputError(path + ": launch.mode: realtime is not implemented yet; expected lockstep");
-  }
   return s;
 }
 

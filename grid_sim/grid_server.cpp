@@ -15,6 +15,7 @@
 #include "comm/stop_signal.hpp"
 #include "comm/wams_profiles.hpp"
 #include "core/error.hpp"
+#include "core/percentile.hpp"
 #include "core/simulation.hpp"
 #include "idl/wadcPubSubTypes.h"
 
@@ -66,6 +67,7 @@ class GridServer {
     traj_.steps.push_back(plant.outputs());
     const int steps = NumSteps(s_);
     const auto started = WallClock::now();
+    const bool realtime = s_.launch.mode == LaunchOptions::TimeMode::kRealtime;
     for (long t = 0; t < steps; ++t) {
       if (comm::StopRequested()) {
         traj_.failure = "stopped by a signal at step " + std::to_string(t);
@@ -73,7 +75,12 @@ class GridServer {
       }
       Announce(msg::kRunRunning, t, "");
       PublishMeasurement(t, plant.outputs());
-      CollectCommands(t);
+      if (realtime) {
+        CollectFreshest(t, started + std::chrono::duration_cast<WallClock::duration>(
+                                         std::chrono::duration<double>((t + 1) * s_.step_s)));
+      } else {
+        CollectCommands(t);
+      }
       if (!AdvancePlant(plant, u_, &traj_)) break;
       if ((t + 1) % 100 == 0 || t + 1 == steps) Progress(t + 1, steps);
     }
@@ -179,6 +186,36 @@ class GridServer {
     }
   }
 
+  // Realtime: the wall clock paces the loop at step_s. Until step t's tick ends, keep the
+  // freshest command of every node; a node whose freshest is older than the deadline gets
+  // the fail-safe.
+  void CollectFreshest(long t, WallClock::time_point tick_end) {
+    while (true) {
+      for (const msg::ActuatorCommand& c : command_.Take()) {
+        const int l = c.node();
+        if (l < 0 || l >= num_nodes_ || !std::isfinite(c.value()) || c.step() < freshest_step_[l]) continue;
+        freshest_[l] = c.value();
+        freshest_step_[l] = static_cast<long>(c.step());
+      }
+      const auto now = WallClock::now();
+      if (now >= tick_end) {
+        lateness_ms_.push_back(1e3 * std::chrono::duration<double>(now - tick_end).count());
+        break;
+      }
+      waiter_.Wait(std::chrono::duration_cast<std::chrono::microseconds>(tick_end - now));
+    }
+    const long deadline_steps = std::lround(s_.launch.command_deadline_s / s_.step_s);
+    for (int l = 0; l < num_nodes_; ++l) {
+      if (freshest_step_[l] >= 0 && t - freshest_step_[l] <= deadline_steps) {
+        u_(l) = freshest_[l];
+        command_age_steps_.push_back(static_cast<double>(t - freshest_step_[l]));
+        continue;
+      }
+      if (s_.launch.fail_safe == LaunchOptions::FailSafe::kZero) u_(l) = 0.0;
+      if (freshest_step_[l] >= 0) misses_.push_back({t, l});
+    }
+  }
+
   void Drain(long t) {
     for (const msg::ActuatorCommand& c : command_.Take()) {
       const int l = c.node();
@@ -236,6 +273,10 @@ class GridServer {
         {"fail_safe", s_.launch.fail_safe == LaunchOptions::FailSafe::kZero ? "zero" : "hold_last"},
         {"measures", cli::MetricsJson(Measure(traj_, s_.grid.frequency_hz))},
         {"deadline_misses", misses},
+        {"realtime", {{"tick_lateness_ms_p50", Percentile(lateness_ms_, 0.5)},
+                      {"tick_lateness_ms_p99", Percentile(lateness_ms_, 0.99)},
+                      {"command_age_steps_p50", Percentile(command_age_steps_, 0.5)},
+                      {"command_age_steps_p99", Percentile(command_age_steps_, 0.99)}}},
         {"messages_written", dds_.traffic().written},
         {"messages_taken", dds_.traffic().taken},
         {"peak_rss_kib", comm::DdsNode::PeakRssKib()}};
@@ -264,6 +305,10 @@ class GridServer {
   Eigen::VectorXd u_;
   Trajectory traj_;
   std::vector<DeadlineMiss> misses_;
+  std::vector<double> freshest_ = std::vector<double>(num_nodes_, 0.0);  // realtime
+  std::vector<long> freshest_step_ = std::vector<long>(num_nodes_, -1);
+  std::vector<double> lateness_ms_;      // per tick: how late the loop woke
+  std::vector<double> command_age_steps_;
   double wall_s_ = 0.0;
 };
 

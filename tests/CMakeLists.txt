@@ -55,3 +55,9 @@ add_test(NAME launch.agent_fault
           ${CMAKE_CURRENT_BINARY_DIR}/launch_agent_fault 42)
 set_tests_properties(launch.agent_fault PROPERTIES PASS_REGULAR_EXPRESSION "fault checks passed"
   RESOURCE_LOCK dds TIMEOUT 900)
+add_test(NAME launch.realtime
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/realtime_checks.py $<TARGET_FILE:wadc>
+          ${PROJECT_SOURCE_DIR}/scenarios/launch/realtime.yaml
+          ${CMAKE_CURRENT_BINARY_DIR}/launch_realtime 43)
+set_tests_properties(launch.realtime PROPERTIES PASS_REGULAR_EXPRESSION "realtime checks passed"
+  RESOURCE_LOCK dds TIMEOUT 600)

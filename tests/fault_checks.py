@@ -20,14 +20,9 @@ import subprocess
 import sys
 import time
 
-
-def fail(message):
-    print("FAIL:", message)
-    sys.exit(1)
+from dds_test_support import expect_nothing_left, fail, shm_files
 
 
-def shm_files():
-    return {f for f in os.listdir("/dev/shm") if f.startswith(("fastrtps_", "fast_datasharing_", "sem.fastrtps_"))}
 
 
 def progress(run):
@@ -103,14 +98,6 @@ def main():
     interrupt(wadc, scenario, work / "interrupted", domain)
     print("fault checks passed")
 
-
-def expect_nothing_left(run, shm_before):
-    left = subprocess.run(["pgrep", "-f", f"--run-dir {run}"], capture_output=True, text=True).stdout.split()
-    if left:
-        fail(f"processes left behind: {left}")
-    new_shm = shm_files() - shm_before
-    if new_shm:
-        fail(f"shared memory left behind: {sorted(new_shm)}")
 
 
 def interrupt(wadc, scenario, run, domain):

@@ -12,11 +12,12 @@ Usage: launch_checks.py WADC SCENARIO WORK_DIR DOMAIN
 import csv
 import json
 import math
-import os
 import pathlib
 import shutil
 import subprocess
 import sys
+
+from dds_test_support import expect_nothing_left, fail, shm_files
 
 
 def read_csv(path):
@@ -25,13 +26,6 @@ def read_csv(path):
     return rows[0], [[float(v) for v in r] for r in rows[1:]]
 
 
-def shm_files():
-    return {f for f in os.listdir("/dev/shm") if f.startswith(("fastrtps_", "fast_datasharing_", "sem.fastrtps_"))}
-
-
-def fail(message):
-    print("FAIL:", message)
-    sys.exit(1)
 
 
 def main():
@@ -59,12 +53,7 @@ def main():
     if worst > 1e-9:
         fail(f"difference {worst} at row {where[0]}, column {where[1]}")
 
-    left = subprocess.run(["pgrep", "-f", f"--run-dir {work / 'dds'}"], capture_output=True, text=True)
-    if left.stdout.strip():
-        fail(f"processes left behind: {left.stdout.split()}")
-    new_shm = shm_files() - shm_before
-    if new_shm:
-        fail(f"shared memory left behind: {sorted(new_shm)}")
+    expect_nothing_left(work / "dds", shm_before)
 
     summary = json.loads((work / "dds" / "summary.json").read_text())
     if summary["grid_sim"]["deadline_misses"]:

@@ -1,0 +1,23 @@
+"""What the DDS test scripts share: failing with a message, and checking that a run left no
+process and no Fast DDS shared-memory file behind."""
+import os
+import subprocess
+import sys
+
+
+def fail(message):
+    print("FAIL:", message)
+    sys.exit(1)
+
+
+def shm_files():
+    return {f for f in os.listdir("/dev/shm") if f.startswith(("fastrtps_", "fast_datasharing_", "sem.fastrtps_"))}
+
+
+def expect_nothing_left(run_dir, shm_before):
+    left = subprocess.run(["pgrep", "-f", f"--run-dir {run_dir}"], capture_output=True, text=True).stdout.split()
+    if left:
+        fail(f"processes left behind: {left}")
+    new_shm = shm_files() - shm_before
+    if new_shm:
+        fail(f"shared memory left behind: {sorted(new_shm)}")
