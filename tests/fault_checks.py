@@ -2,7 +2,7 @@
 """Killing an agent mid-run (tests/CMakeLists.txt: launch.agent_fault).
 
 Launches scenarios/launch/agent_fault.yaml, kills area_agent --area 3 with SIGKILL once the
-run is past step 300, starts it again by hand 0.3 s later, and checks:
+run is past step 300, starts it again by hand 3.5 s later (after the dead one's discovery lease), and checks:
   - the launch still completes the horizon and exits 0;
   - grid_sim saw only G14.dV miss deadlines, in one gap, and took it back;
   - the restarted agent joined at a later step, got the current policy and commanded
@@ -55,7 +55,10 @@ def main():
     os.kill(int(victim[0]), signal.SIGKILL)
     killed_at = progress(run)
     print(f"killed area-3 (pid {victim[0]}) at step {killed_at}")
-    time.sleep(0.3)
+    # Start it again once the others' discovery has dropped the dead participant (its 3 s
+    # lease): a new participant on the dead one's ports before that missed the durable
+    # policy and clock in one run of four.
+    time.sleep(3.5)
     restarted = subprocess.Popen([area_agent, scenario, "--run-dir", str(run), "--domain", domain,
                                   "--area", "3"], stdout=open(work / "restarted.log", "w"),
                                  stderr=subprocess.STDOUT)
@@ -67,7 +70,7 @@ def main():
         fail(f"the restarted agent exited with {restarted_code}")
 
     grid = json.loads((run / "grid_sim.json").read_text())
-    if grid["steps"] != 3000 or grid["failure"]:
+    if grid["steps"] != 6000 or grid["failure"]:
         fail(f"run did not complete: {grid['steps']} steps, {grid['failure']!r}")
     misses = grid["deadline_misses"]
     nodes = {m["node"] for m in misses}
@@ -87,7 +90,7 @@ def main():
     actuator = report["actuators"][0]
     if report["run_end"] != "horizon reached" or actuator["policy_version"] != 1:
         fail(f"restarted agent: {report['run_end']!r}, policy version {actuator['policy_version']}")
-    if actuator["steps_commanded"] != 3000 or join_step <= killed_at:
+    if actuator["steps_commanded"] != 6000 or join_step <= killed_at:
         fail(f"restarted agent joined at {join_step}, commanded up to {actuator['steps_commanded']}")
     print(f"restarted area-3 joined at step {join_step} with policy version 1")
 

@@ -5,7 +5,7 @@
 # the current policy. tests/fault_checks.py does exactly this.
 case: ../cases/ieee68.yaml
 plant: {model: 6th, exciters: paper}
-horizon_s: 30
+horizon_s: 60
 step_s: 0.01
 seed: 1
 gain: ../gains/vsc.csv

@@ -5,7 +5,9 @@
      profiles live in the wams-*.xml files. Reliable writers beat their heartbeat at 10 ms,
      near the 10 ms control step: the default 3 s turns one lost packet into a stall. Keyed
      topics (one instance per SG, control node or agent) allow 256 instances: the default
-     10 would refuse the 19 control nodes of the 68-bus case. -->
+     10 would refuse the 19 control nodes of the 68-bus case. The durable topics (policy,
+     clock, status) turn data sharing off: with it, an agent restarted during a run missed
+     the current policy and clock in runs here. -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
     <transport_descriptors>
@@ -87,6 +89,7 @@
     <!-- trainer or grid_sim -> actuators: the current gain rows; late joiners get them. -->
     <data_writer profile_name="wadc/control/policy">
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
@@ -96,6 +99,7 @@
     </data_writer>
     <data_reader profile_name="wadc/control/policy">
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
@@ -106,6 +110,7 @@
     <!-- grid_sim -> all: the run's phase and the step barrier of lockstep. -->
     <data_writer profile_name="wadc/sim/clock">
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
@@ -115,6 +120,7 @@
     </data_writer>
     <data_reader profile_name="wadc/sim/clock">
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
@@ -125,6 +131,7 @@
     <!-- agents -> grid_sim and the launcher: ready, done, failed. -->
     <data_writer profile_name="wadc/sim/status">
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
@@ -134,6 +141,7 @@
     </data_writer>
     <data_reader profile_name="wadc/sim/status">
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
