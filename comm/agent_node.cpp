@@ -87,7 +87,8 @@ class PmuPublishers {
 // What one link did at one actuator, for the run's summary.
 struct LinkRecord {
   long used = 0;          // steps the actuator used this link's state
-  long down = 0;          // of those, steps it went on without waiting: the link was down
+  long down = 0;          // of those, steps it went on without this step's sample: the link
+                          // was down, the sample was skipped, or (realtime) half a step passed
   long aged = 0;          // of those, steps with a received state (the ages below)
   double age_sum_s = 0.0;
   double age_min_s = std::numeric_limits<double>::infinity();
