@@ -4,9 +4,9 @@
 For scenarios/launch/equivalence.yaml (20 s, 2000 steps, 9 processes): the wall time of
 grid_sim's stepping loop and of `wadc simulate`'s whole run, medians of REPEATS runs, the
 per-step overhead (launch - simulate) / steps, DDS samples written and taken per second,
-and each process's peak memory. Transport variants from the base profile
-scenarios/qos/wadc.xml: as shipped (shared memory + UDP loopback, data sharing automatic),
-data sharing off, UDP loopback only, reliable heartbeats at 100 ms instead of 10 ms.
+and each process's peak memory. Variants of the shipped profiles (scenarios/qos/): as shipped
+(shared memory + UDP loopback, data sharing automatic), data sharing off, UDP loopback only
+(participant-udp.xml), reliable heartbeats at 100 ms instead of 10 ms.
 Usage: bench/launch_bench.py WADC WORK_DIR [REPEATS]
 """
 import json
@@ -19,37 +19,33 @@ import time
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 SCENARIO = ROOT / "scenarios/launch/equivalence.yaml"
-BASE = ROOT / "scenarios/qos/wadc.xml"
-LINKS = ROOT / "scenarios/qos/wams-h100ms-loss5.xml"
+QOS = ROOT / "scenarios/qos"
+LINKS = QOS / "wams-h100ms-loss5.xml"
+SHIPPED = {"participant": QOS / "participant-loopback.xml", "topics": QOS / "topics.xml", "links": LINKS}
 
 
 def variant_profiles(work):
-    """(base profiles, link profiles) per variant."""
+    """{variant: {participant, topics, links}}: the shipped files, some edited."""
     def heartbeat_100ms(text):
         return text.replace("<nanosec>10000000</nanosec></heartbeatPeriod>", "<nanosec>100000000</nanosec></heartbeatPeriod>")
 
     def sharing_off(text):
         return text.replace("<qos>", "<qos><data_sharing><kind>OFF</kind></data_sharing>")
-    variants = {"shipped": (BASE, LINKS)}
-    edits = {"data sharing off": (sharing_off, sharing_off),
-             "UDP loopback only": (lambda t: t.replace(
-                 "<transport_id>wadc_shm</transport_id>\n          <transport_id>wadc_loopback_udp", "<transport_id>wadc_loopback_udp"),
-                 lambda t: t),
-             "heartbeat 100 ms": (heartbeat_100ms, heartbeat_100ms)}
-    for name, (edit_base, edit_links) in edits.items():
-        stem = name.replace(" ", "_")
-        base, links = work / f"{stem}_base.xml", work / f"{stem}_links.xml"
-        base.write_text(edit_base(BASE.read_text()))
-        links.write_text(edit_links(LINKS.read_text()))
-        variants[name] = (base, links)
+    variants = {"shipped": dict(SHIPPED),
+                "UDP loopback only": dict(SHIPPED, participant=QOS / "participant-udp.xml")}
+    for name, edit in {"data sharing off": sharing_off, "heartbeat 100 ms": heartbeat_100ms}.items():
+        files = {}
+        for role in ("topics", "links"):
+            files[role] = work / f"{name.replace(' ', '_')}_{role}.xml"
+            files[role].write_text(edit(SHIPPED[role].read_text()))
+        variants[name] = dict(SHIPPED, **files)
     return variants
 
 
-def scenario_with_profiles(work, name, profiles):
-    base, links = profiles
-    text = SCENARIO.read_text().replace("channel: {qos: ../qos/wams-h100ms-loss5.xml}", f"channel: {{qos: {links}}}")
+def scenario_with_profiles(work, name, files):
+    text = SCENARIO.read_text().replace("channel: {qos: ../qos/wams-h100ms-loss5.xml}", f"channel: {{qos: {files['links']}}}")
     text = text.replace("case: ../", f"case: {ROOT}/scenarios/").replace("gain: ../", f"gain: {ROOT}/scenarios/")
-    text = text.replace("launch: {", f"launch: {{profiles: {base}, ")
+    text = text.replace("launch: {", f"launch: {{participant: {files['participant']}, topics: {files['topics']}, ")
     path = work / f"{name.replace(' ', '_')}.yaml"
     path.write_text(text)
     return path

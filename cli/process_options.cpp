@@ -15,11 +15,16 @@ void AddProcessOptions(CLI::App& app, ProcessOptions* options) {
       ->capture_default_str();
   app.add_option("--domain", options->domain, "DDS domain id (default: the scenario's launch.domain)")
       ->check(CLI::Range(0, 232));
+  app.add_option("--participant", options->participant,
+                 "Fast DDS participant profile file for this host (default: the scenario's "
+                 "launch.participant)")
+      ->check(CLI::ExistingFile);
 }
 
 Scenario LoadProcessScenario(const ProcessOptions& options) {
   Scenario s = comm::LoadRunScenario(options.scenario);
   if (options.domain >= 0) s.launch.domain_id = options.domain;
+  if (!options.participant.empty()) s.launch.participant_file = options.participant;
   std::filesystem::create_directories(options.run_dir);
   comm::InstallStopHandlers();
   return s;

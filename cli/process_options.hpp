@@ -1,4 +1,5 @@
-// The one way every wadc-dds process starts: `<process> SCENARIO [--run-dir DIR] [--domain N]`
+// The one way every wadc-dds process starts:
+// `<process> SCENARIO [--run-dir DIR] [--domain N] [--participant XML]`
 // plus its own selector (--area, --vsc, --generator). `wadc launch` starts them this way too.
 #pragma once
 
@@ -13,6 +14,7 @@ struct ProcessOptions {
   std::string scenario;
   std::string run_dir = ".";
   int domain = -1;  // -1: the scenario's launch.domain
+  std::string participant;  // empty: the scenario's launch.participant
 };
 
 void AddProcessOptions(CLI::App& app, ProcessOptions* options);

@@ -10,6 +10,8 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
+#include "comm/rollout_service.hpp"
+#include "comm/stop_signal.hpp"
 #include "core/error.hpp"
 #include "core/seeding.hpp"
 #include "core/small_signal.hpp"
@@ -51,14 +53,46 @@ class ProgressBar {
   long done_ = 0;
 };
 
-void RunTrain(const std::string& scenario, const std::string& out, bool resume) {
+// Where the rollouts run: the rollout workers over DDS (--workers N), or this process.
+struct RolloutOptions {
+  int workers = 0;
+  int domain = 0;
+  std::string participant;
+  double startup_timeout_s = 60.0;
+
+  void AddTo(CLI::App* cmd) {
+    cmd->add_option("--domain", domain, "DDS domain of the rollout workers")
+        ->check(CLI::Range(0, 232))
+        ->capture_default_str();
+    cmd->add_option("--participant", participant,
+                    "Fast DDS participant profile file (default: scenarios/qos/participant-loopback.xml)")
+        ->check(CLI::ExistingFile);
+    cmd->add_option("--startup-timeout", startup_timeout_s, "wall-clock seconds to wait for the other side")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+  }
+  comm::RolloutServiceOptions Service() const {
+    comm::RolloutServiceOptions o;
+    o.domain_id = domain;
+    o.profile_files = comm::TrainingProfileFiles(participant);
+    o.workers = workers;
+    o.startup_timeout_s = startup_timeout_s;
+    return o;
+  }
+};
+
+void RunTrain(const std::string& scenario, const std::string& out, bool resume,
+              const RolloutOptions& rollouts) {
   const TrainingScenario s = LoadTrainingScenario(scenario);
   spdlog::info("training {} ({} iterations, M = {}, r = {}, eta = {}, {} free entries) into {}{}",
                s.design, s.sgdmax.iterations, s.sgdmax.samples, s.sgdmax.radius, s.sgdmax.step,
                FreeEntries(CommunicationPattern(LoadCase(s.case_file), s.with_vscs)), out,
                resume ? " (resuming)" : "");
+  if (rollouts.workers > 0) comm::InstallStopHandlers();
   ProgressBar bar;
-  const TrainingOutcome o = Train(s, out, resume, std::ref(bar));
+  const TrainingOutcome o =
+      Train(s, out, resume, std::ref(bar),
+            rollouts.workers > 0 ? comm::DistributeOverDds(s, rollouts.Service()) : DistributeFn{});
   fmt::print("trained {} in {:.1f} s: K in {}/K.csv (+ K.json), curve in {}/curve.csv\n",
              s.design, o.wall_s, out, out);
 }
@@ -150,10 +184,17 @@ void RunEvaluate(const std::string& case_path, const std::string& gain_path, dou
 
 void ConfigureTrain(CLI::App* cmd) {
   static std::string scenario, out, resume_dir;
+  static RolloutOptions rollouts;
   cmd->add_option("scenario", scenario, "training scenario (YAML)");
   cmd->add_option("--out", out, "run folder");
   cmd->add_option("--resume", resume_dir, "continue the run in this folder");
-  cmd->callback([] {
+  cmd->add_option("--workers", rollouts.workers,
+                  "spread each iteration's M rollouts over this many `trainer worker` "
+                  "processes over DDS (0: in this process)")
+      ->check(CLI::NonNegativeNumber);
+  rollouts.AddTo(cmd);
+  cmd->callback([cmd] {
+    if (!cmd->get_subcommands().empty()) return;  // `trainer worker` runs instead
     if (!resume_dir.empty()) {
       if (!out.empty()) throw InputError("train: give either --out or --resume, not both");
       const std::string saved = (std::filesystem::path(resume_dir) / "scenario.txt").string();
@@ -162,7 +203,7 @@ void ConfigureTrain(CLI::App* cmd) {
       if (path.empty()) {
         throw InputError(resume_dir + ": not a training run (no scenario.txt); give SCENARIO");
       }
-      RunTrain(path, resume_dir, true);
+      RunTrain(path, resume_dir, true, rollouts);
       return;
     }
     if (scenario.empty() || out.empty()) {
@@ -171,7 +212,21 @@ void ConfigureTrain(CLI::App* cmd) {
     std::filesystem::create_directories(out);
     std::ofstream(std::filesystem::path(out) / "scenario.txt")
         << std::filesystem::absolute(scenario).string() << '\n';
-    RunTrain(scenario, out, false);
+    RunTrain(scenario, out, false, rollouts);
+  });
+}
+
+void ConfigureRolloutWorker(CLI::App* cmd) {
+  static std::string scenario, name = "worker-1";
+  static RolloutOptions rollouts;
+  cmd->add_option("scenario", scenario, "the trainer's training scenario (YAML)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--name", name, "this worker's name on the DDS domain")->capture_default_str();
+  rollouts.AddTo(cmd);
+  cmd->callback([] {
+    comm::InstallStopHandlers();
+    comm::RunRolloutWorker(LoadTrainingScenario(scenario), name, rollouts.Service());
   });
 }
 

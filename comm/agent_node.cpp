@@ -10,7 +10,7 @@
 #include <optional>
 #include <nlohmann/json.hpp>
 
-#include "comm/dds_node.hpp"
+#include "comm/endpoints.hpp"
 #include "comm/stop_signal.hpp"
 #include "comm/wams_profiles.hpp"
 #include "core/error.hpp"
@@ -18,7 +18,6 @@
 #include "core/percentile.hpp"
 #include "core/structured_gain.hpp"
 #include "core/wams_channel.hpp"
-#include "idl/wadcPubSubTypes.h"
 
 namespace wadc::comm {
 namespace {
@@ -30,13 +29,6 @@ double WallSeconds() {
   return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
 }
 
-using MeasurementReader = Reader<msg::PlantMeasurement, msg::PlantMeasurementPubSubType>;
-using PmuWriter = Writer<msg::PmuSample, msg::PmuSamplePubSubType>;
-using PmuReader = Reader<msg::PmuSample, msg::PmuSamplePubSubType>;
-using CommandWriter = Writer<msg::ActuatorCommand, msg::ActuatorCommandPubSubType>;
-using PolicyReader = Reader<msg::Policy, msg::PolicyPubSubType>;
-using ClockReader = Reader<msg::SimClock, msg::SimClockPubSubType>;
-using StatusWriter = Writer<msg::AgentStatus, msg::AgentStatusPubSubType>;
 constexpr int kStates = kWadcStatesPerGenerator;
 constexpr std::size_t kLatencySamples = 200000;  // the first ones: a bounded report
 

@@ -22,7 +22,7 @@
 
 namespace wadc::comm {
 
-// The topics of DESIGN.md; their QoS profiles carry the same names in scenarios/qos/wadc.xml.
+// The topics of DESIGN.md; their QoS profiles carry the same names in scenarios/qos/topics.xml.
 namespace topic {
 inline constexpr const char* kMeasurement = "wadc/plant/measurement";
 inline constexpr const char* kPmu = "wadc/wams/pmu";
@@ -30,6 +30,9 @@ inline constexpr const char* kCommand = "wadc/control/command";
 inline constexpr const char* kPolicy = "wadc/control/policy";
 inline constexpr const char* kClock = "wadc/sim/clock";
 inline constexpr const char* kStatus = "wadc/sim/status";
+inline constexpr const char* kTrainSetup = "wadc/train/setup";
+inline constexpr const char* kTrainRequest = "wadc/train/request";
+inline constexpr const char* kTrainResult = "wadc/train/result";
 }  // namespace topic
 
 // Loads a Fast DDS XML profile file into this process (once per file). Throws InputError

@@ -166,16 +166,17 @@ void ResolveChannelProfiles(Scenario* s) {
   }
 }
 
+std::string ProfileFileOr(const std::string& file, const std::string& shipped) {
+  return file.empty() ? std::string(WADC_QOS_DIR) + "/" + shipped : file;
+}
+
 std::string LinkProfileFile(const Scenario& s) {
-  return s.channel_qos_file.empty() ? std::string(WADC_QOS_DIR) + "/wams-ideal.xml"
-                                    : s.channel_qos_file;
+  return ProfileFileOr(s.channel_qos_file, "wams-ideal.xml");
 }
 
 std::vector<std::string> RunProfileFiles(const Scenario& s) {
-  const std::string base = s.launch.profiles_file.empty()
-                               ? std::string(WADC_QOS_DIR) + "/wadc.xml"
-                               : s.launch.profiles_file;
-  return {base, LinkProfileFile(s)};
+  return {ProfileFileOr(s.launch.participant_file, "participant-loopback.xml"),
+          ProfileFileOr(s.launch.topics_file, "topics.xml"), LinkProfileFile(s)};
 }
 
 Scenario LoadRunScenario(const std::string& path) {

@@ -39,9 +39,12 @@ std::string WamsProfileFor(const std::string& generator_id, const std::vector<st
 // Fills s->channel from s->channel_qos_file (the scenario's `channel: {qos: FILE}`).
 void ResolveChannelProfiles(Scenario* s);
 
-// The XML files a process of the scenario's run loads: the base profiles (launch.profiles,
-// default scenarios/qos/wadc.xml) and the links' (channel.qos, default wams-ideal.xml).
+// The XML files a process of the scenario's run loads: the participant's (launch.participant,
+// default scenarios/qos/participant-loopback.xml), the topics' (launch.topics, default
+// scenarios/qos/topics.xml) and the links' (channel.qos, default wams-ideal.xml).
 std::vector<std::string> RunProfileFiles(const Scenario& s);
+// `file`, or when empty the shipped profile file `shipped` of scenarios/qos/.
+std::string ProfileFileOr(const std::string& file, const std::string& shipped);
 std::string LinkProfileFile(const Scenario& s);
 
 // LoadScenario plus the channel's profiles: what every process and `wadc simulate` read.

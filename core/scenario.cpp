@@ -191,12 +191,12 @@ void ParseChannel(const YamlNode& n, Scenario* s) {
   }
 }
 
-// launch: {mode, fail_safe, command_deadline_s, startup_timeout_s, domain, profiles,
+// launch: {mode, fail_safe, command_deadline_s, startup_timeout_s, domain, participant, topics,
 //          processes: {area_agents, vsc_agents}}
 void ParseLaunch(const YamlNode& n, Scenario* s) {
   LaunchOptions& o = s->launch;
   n.ExpectOnly({"mode", "fail_safe", "command_deadline_s", "startup_timeout_s", "domain",
-                "profiles", "processes"});
+                "participant", "topics", "processes"});
   const std::string mode = n.String("mode", "lockstep");
   if (mode != "lockstep" && mode != "realtime") n.Fail("mode", "expected lockstep or realtime");
   o.mode = mode == "lockstep" ? LaunchOptions::TimeMode::kLockstep
@@ -211,7 +211,8 @@ void ParseLaunch(const YamlNode& n, Scenario* s) {
   if (n.Has("startup_timeout_s")) o.startup_timeout_s = n.PositiveNumber("startup_timeout_s");
   o.domain_id = n.Integer("domain", 0);
   if (o.domain_id < 0 || o.domain_id > 232) n.Fail("domain", "expected a DDS domain id in [0, 232]");
-  if (n.Has("profiles")) o.profiles_file = PathBeside(s->file, n.String("profiles"));
+  if (n.Has("participant")) o.participant_file = PathBeside(s->file, n.String("participant"));
+  if (n.Has("topics")) o.topics_file = PathBeside(s->file, n.String("topics"));
   if (n.Has("processes")) {
     const YamlNode p = n["processes"];
     p.ExpectOnly({"area_agents", "vsc_agents"});

@@ -26,7 +26,8 @@ struct LaunchOptions {
   double command_deadline_s = 1.0;  // wall clock, lockstep: how long grid_sim waits a step
   double startup_timeout_s = 30.0;  // wall clock: every process matched and ready
   int domain_id = 0;
-  std::string profiles_file;        // the base QoS profiles (participant, topics)
+  std::string participant_file;     // the participant profile (transports, discovery)
+  std::string topics_file;          // the topics' profiles
   int area_agents = 0;              // what the case needs: one per area ...
   int vsc_agents = 0;               // ... and one per VSC
 };

@@ -2,9 +2,9 @@
 #include "core/sgdmax.hpp"
 
 #include <atomic>
+#include <chrono>
 #include <exception>
 #include <mutex>
-#include <chrono>
 #include <cmath>
 #include <random>
 #include <thread>
@@ -43,6 +43,13 @@ void ParallelFor(int n, int threads, const std::function<void(int)>& fn) {
   if (failure) std::rethrow_exception(failure);
 }
 
+std::vector<Evaluation> Objective::EvaluateAll(const std::vector<Eigen::MatrixXd>& gains,
+                                              int threads) const {
+  std::vector<Evaluation> out(gains.size());
+  ParallelFor(static_cast<int>(gains.size()), threads, [&](int s) { out[s] = Evaluate(gains[s]); });
+  return out;
+}
+
 Eigen::MatrixXd SampleDirection(const Eigen::MatrixXd& pattern, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> normal(0.0, 1.0);
@@ -64,21 +71,21 @@ Eigen::MatrixXd ZeroOrderGradient(const Objective& objective, const Eigen::Matri
   for (int s = 0; s < m; ++s) {
     directions[s] = SampleDirection(pattern, DeriveSeed(iteration_seed, static_cast<std::uint64_t>(s)));
   }
-  std::vector<double> values(m);
-  ParallelFor(m, options.threads, [&](int s) {
-    values[s] = objective.Evaluate(k + options.radius * directions[s]).lagrangian.value;
-  });
+  std::vector<Eigen::MatrixXd> perturbed(m);
+  for (int s = 0; s < m; ++s) perturbed[s] = k + options.radius * directions[s];
+  const std::vector<Evaluation> evaluations = objective.EvaluateAll(perturbed, options.threads);
   const double n_k = static_cast<double>((pattern.array() != 0.0).count());
   const double baseline = options.baseline ? at_k.lagrangian.value : 0.0;
   Eigen::MatrixXd g = Eigen::MatrixXd::Zero(k.rows(), k.cols());
   int used = 0;
   *diverged_samples = 0;
   for (int s = 0; s < m; ++s) {  // in sample order: the sum does not depend on the threads
-    if (!std::isfinite(values[s])) {
+    const double value = evaluations[s].lagrangian.value;
+    if (!std::isfinite(value)) {
       ++*diverged_samples;
       continue;
     }
-    g += (n_k / options.radius) * (values[s] - baseline) * directions[s];
+    g += (n_k / options.radius) * (value - baseline) * directions[s];
     ++used;
   }
   return used > 0 ? Eigen::MatrixXd(g / used) : g;

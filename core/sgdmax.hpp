@@ -27,6 +27,10 @@ class Objective {
   virtual void BeginIteration(std::uint64_t seed, long iteration) = 0;
   // Evaluates one gain; must be safe to call from several threads at once.
   virtual Evaluation Evaluate(const Eigen::MatrixXd& k) const = 0;
+  // Evaluates the M gains of one iteration's estimate, in their order: on `threads` threads
+  // here, or spread over rollout workers by a distributed objective.
+  virtual std::vector<Evaluation> EvaluateAll(const std::vector<Eigen::MatrixXd>& gains,
+                                              int threads) const;
   // The exact expectation of the evaluation over the disturbance distribution (not only the
   // drawn ones): what the training curve shows, free of the sampling noise.
   virtual Evaluation EvaluateExpected(const Eigen::MatrixXd& k) const = 0;

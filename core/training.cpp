@@ -244,6 +244,18 @@ PerturbationStatistics EstimatePerturbation(const LinearModel& lin, const Case& 
   return EstimateStatistics(samples, spec.weights.q);
 }
 
+std::string FileFnv1a64(const std::vector<std::string>& paths) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (const std::string& path : paths) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(path + ": cannot read");
+    for (char c; in.get(c);) h = (h ^ static_cast<unsigned char>(c)) * 0x100000001b3ULL;
+  }
+  std::ostringstream hex;
+  hex << std::hex << h;
+  return hex.str();
+}
+
 void SaveStatistics(const std::string& dir, const PerturbationStatistics& s) {
   std::filesystem::create_directories(dir);
   const std::filesystem::path d(dir);
@@ -304,16 +316,6 @@ void WriteCheckpoint(const std::filesystem::path& dir, long next_iteration,
                                              gain + "\"}\n");
   std::filesystem::rename(dir / "checkpoint.json.tmp", dir / "checkpoint.json");
   if (!previous.empty() && previous != gain) std::filesystem::remove(dir / previous);
-}
-
-// FNV-1a 64 of a file's bytes: identifies the case a gain was trained on.
-std::string FileHash(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (char c; in.get(c);) h = (h ^ static_cast<unsigned char>(c)) * 0x100000001b3ULL;
-  std::ostringstream hex;
-  hex << std::hex << h;
-  return hex.str();
 }
 
 // The curve rows of iterations < `keep` (a resumed run rewrites what came after).
@@ -380,7 +382,7 @@ Eigen::MatrixXd InitialGain(const TrainingScenario& s, const Case& c, const Line
 }  // namespace
 
 TrainingOutcome Train(const TrainingScenario& s, const std::string& run_dir, bool resume,
-                      const ProgressFn& progress) {
+                      const ProgressFn& progress, const DistributeFn& distribute) {
   const auto t0 = std::chrono::steady_clock::now();
   const LinearizedCase lc =
       LinearizeCase(LoadCase(s.case_file), ModelOrder::kFourth, ExciterChoice::kPaper, s.step_s);
@@ -422,7 +424,9 @@ TrainingOutcome Train(const TrainingScenario& s, const std::string& run_dir, boo
       SaveStatistics(stats_dir.string(), *stats);
     }
   }
-  TrainingObjective objective(lc.linear, ng, s, stats.get());
+  TrainingObjective local(lc.linear, ng, s, stats.get());
+  const std::unique_ptr<Objective> distributed = distribute ? distribute(local, *stats) : nullptr;
+  Objective& objective = distributed ? *distributed : local;
 
   const auto curve_path = dir / "curve.csv";
   if (resume) {
@@ -449,7 +453,7 @@ TrainingOutcome Train(const TrainingScenario& s, const std::string& run_dir, boo
   meta.precision(10);
   meta << "{\n  \"design\": \"" << s.design << "\",\n  \"scenario\": \"" << s.file
        << "\",\n  \"case\": \"" << s.case_file << "\",\n  \"case_fnv1a64\": \""
-       << FileHash(s.case_file) << "\",\n  \"risk_constrained\": "
+       << FileFnv1a64({s.case_file}) << "\",\n  \"risk_constrained\": "
        << (s.risk_constrained ? "true" : "false") << ",\n  \"c\": " << s.tolerance_c
        << ",\n  \"lambda_max\": " << s.lambda_max << ",\n  \"seed\": " << s.sgdmax.seed
        << ",\n  \"iterations\": " << s.sgdmax.iterations << ",\n  \"samples\": "

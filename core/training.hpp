@@ -86,6 +86,10 @@ PerturbationStatistics EstimatePerturbation(const LinearModel& lin, const Case& 
                                             const TrainingScenario& s, const Eigen::MatrixXd& k,
                                             std::uint64_t seed);
 
+// FNV-1a 64 (hex) of the files' bytes in turn: identifies a case (a gain's K.json) or a
+// training scenario with its case (trainer and rollout workers must load the same).
+std::string FileFnv1a64(const std::vector<std::string>& paths);
+
 void SaveStatistics(const std::string& dir, const PerturbationStatistics& s);
 PerturbationStatistics LoadStatistics(const std::string& dir);
 
@@ -99,11 +103,16 @@ struct TrainingOutcome {
   long first_iteration = 0;            // > 0 when resumed
 };
 
+// Where the M evaluations of each iteration run: in this process (empty), or through an
+// objective built around the local one that spreads them over rollout workers.
+using DistributeFn = std::function<std::unique_ptr<Objective>(
+    Objective& local, const PerturbationStatistics& statistics)>;
+
 // Trains into `run_dir`: curve.csv (per iteration L, R0, Rc, lambda, |G|), checkpoints
 // (checkpoint.csv + checkpoint.json every checkpoint_every iterations), statistics/, and at
 // the end K.csv with K.json. With `resume`, continues from the last checkpoint and ends
 // with the same K as an uninterrupted run.
 TrainingOutcome Train(const TrainingScenario& s, const std::string& run_dir, bool resume,
-                      const ProgressFn& progress);
+                      const ProgressFn& progress, const DistributeFn& distribute = {});
 
 }  // namespace wadc

@@ -11,19 +11,21 @@
 
 #include "cli/run_report.hpp"
 #include "comm/agent_node.hpp"
-#include "comm/dds_node.hpp"
+#include "comm/endpoints.hpp"
 #include "comm/stop_signal.hpp"
 #include "comm/wams_profiles.hpp"
 #include "core/error.hpp"
 #include "core/percentile.hpp"
 #include "core/simulation.hpp"
-#include "idl/wadcPubSubTypes.h"
 
 namespace wadc::grid_sim {
 namespace {
 
-using comm::Reader;
-using comm::Writer;
+using comm::ClockWriter;
+using comm::CommandReader;
+using comm::MeasurementWriter;
+using comm::PolicyWriter;
+using comm::StatusReader;
 namespace topic = comm::topic;
 using WallClock = std::chrono::steady_clock;
 
@@ -293,11 +295,11 @@ class GridServer {
   Eigen::MatrixXd k_;
   int num_nodes_;
   comm::DdsNode dds_;
-  Writer<msg::PlantMeasurement, msg::PlantMeasurementPubSubType> measurement_;
-  Writer<msg::SimClock, msg::SimClockPubSubType> clock_;
-  Writer<msg::Policy, msg::PolicyPubSubType> policy_;
-  Reader<msg::ActuatorCommand, msg::ActuatorCommandPubSubType> command_;
-  Reader<msg::AgentStatus, msg::AgentStatusPubSubType> status_;
+  MeasurementWriter measurement_;
+  ClockWriter clock_;
+  PolicyWriter policy_;
+  CommandReader command_;
+  StatusReader status_;
   comm::DataWaiter waiter_;
   std::set<std::string> expected_agents_;
   std::vector<std::map<long, double>> pending_;  // commands by step, per node

@@ -61,3 +61,12 @@ add_test(NAME launch.realtime
           ${CMAKE_CURRENT_BINARY_DIR}/launch_realtime 43)
 set_tests_properties(launch.realtime PROPERTIES PASS_REGULAR_EXPRESSION "realtime checks passed"
   RESOURCE_LOCK dds TIMEOUT 600)
+
+# SGDmax with its M rollouts per iteration answered by 2 `trainer worker` processes over
+# DDS ends with the K of in-process training, to the last digit.
+add_test(NAME train.workers_over_dds
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/train_workers_checks.py
+          $<TARGET_FILE:trainer> ${PROJECT_SOURCE_DIR}/scenarios/train/vsc-risk.yaml
+          ${CMAKE_CURRENT_BINARY_DIR}/train_workers 44)
+set_tests_properties(train.workers_over_dds PROPERTIES PASS_REGULAR_EXPRESSION "train workers checks passed"
+  RESOURCE_LOCK dds TIMEOUT 600)

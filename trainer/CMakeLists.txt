@@ -1,4 +1,4 @@
-# The trainer process: SGDmax on the in-process linear model (the DDS rollout workers of
-# the distributed runtime will join it here).
+# The trainer process: SGDmax on the linear model, its rollouts in-process or spread over
+# `trainer worker` processes over DDS (comm/rollout_service).
 add_executable(trainer main.cpp)
 target_link_libraries(trainer PRIVATE wadc_commands)

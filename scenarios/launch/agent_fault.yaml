@@ -3,7 +3,7 @@
 # other actuators stop waiting for G14's PMU after half of it, and the run goes on. Start the
 # agent again by hand (README, "Processes by hand") and it joins at the current step with
 # the current policy. tests/fault_checks.py does exactly this. Over UDP only
-# (../qos/wadc-udp.xml): a SIGKILLed process can leave its shared-memory port locked.
+# (../qos/participant-udp.xml): a SIGKILLed process can leave its shared-memory port locked.
 case: ../cases/ieee68.yaml
 plant: {model: 6th, exciters: paper}
 horizon_s: 60
@@ -12,6 +12,6 @@ seed: 1
 gain: ../gains/vsc.csv
 channel: {qos: ../qos/wams-h100ms.xml}
 launch: {mode: lockstep, fail_safe: hold_last, command_deadline_s: 1.0,
-         profiles: ../qos/wadc-udp.xml}
+         participant: ../qos/participant-udp.xml}
 disturbances:
   - {type: fault, bus: 29, start_s: 0.1, clear_s: 0.15, reactance_pu: 0.0001}

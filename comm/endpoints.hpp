@@ -1,0 +1,29 @@
+// The typed endpoints of DESIGN.md's topics, one writer and one reader type per wire type
+// of idl/wadc.idl. Included by the process nodes with dds_node.hpp.
+#pragma once
+
+#include "comm/dds_node.hpp"
+#include "idl/wadcPubSubTypes.h"
+
+namespace wadc::comm {
+
+using MeasurementWriter = Writer<msg::PlantMeasurement, msg::PlantMeasurementPubSubType>;
+using MeasurementReader = Reader<msg::PlantMeasurement, msg::PlantMeasurementPubSubType>;
+using PmuWriter = Writer<msg::PmuSample, msg::PmuSamplePubSubType>;
+using PmuReader = Reader<msg::PmuSample, msg::PmuSamplePubSubType>;
+using CommandWriter = Writer<msg::ActuatorCommand, msg::ActuatorCommandPubSubType>;
+using CommandReader = Reader<msg::ActuatorCommand, msg::ActuatorCommandPubSubType>;
+using PolicyWriter = Writer<msg::Policy, msg::PolicyPubSubType>;
+using PolicyReader = Reader<msg::Policy, msg::PolicyPubSubType>;
+using ClockWriter = Writer<msg::SimClock, msg::SimClockPubSubType>;
+using ClockReader = Reader<msg::SimClock, msg::SimClockPubSubType>;
+using StatusWriter = Writer<msg::AgentStatus, msg::AgentStatusPubSubType>;
+using StatusReader = Reader<msg::AgentStatus, msg::AgentStatusPubSubType>;
+using SetupWriter = Writer<msg::TrainingSetup, msg::TrainingSetupPubSubType>;
+using SetupReader = Reader<msg::TrainingSetup, msg::TrainingSetupPubSubType>;
+using RequestWriter = Writer<msg::RolloutRequest, msg::RolloutRequestPubSubType>;
+using RequestReader = Reader<msg::RolloutRequest, msg::RolloutRequestPubSubType>;
+using ResultWriter = Writer<msg::RolloutResult, msg::RolloutResultPubSubType>;
+using ResultReader = Reader<msg::RolloutResult, msg::RolloutResultPubSubType>;
+
+}  // namespace wadc::comm
