@@ -18,6 +18,7 @@
 #include "comm/agent_node.hpp"
 #include "comm/dds_node.hpp"
 #include "comm/stop_signal.hpp"
+#include "comm/link_emulation.hpp"
 #include "comm/wams_profiles.hpp"
 #include "core/error.hpp"
 
@@ -104,6 +105,7 @@ int RunLaunch(const LaunchRequest& r) {
   // Everything a process would reject is rejected here first, before any process starts.
   Scenario s = comm::LoadRunScenario(r.scenario);
   for (const std::string& f : comm::RunProfileFiles(s)) comm::LoadProfiles(f);
+  comm::TransportLinks(s);
   const int domain = r.domain >= 0 ? r.domain : s.launch.domain_id;
   const fs::path out = r.out;
   fs::create_directories(out / "logs");

@@ -3,6 +3,7 @@
 add_library(wadc_comm STATIC
   agent_node.cpp
   dds_node.cpp
+  link_emulation.cpp
   rollout_service.cpp
   stop_signal.cpp
   wams_profiles.cpp

@@ -8,9 +8,11 @@
 #include <fstream>
 #include <limits>
 #include <optional>
+#include <set>
 #include <nlohmann/json.hpp>
 
 #include "comm/endpoints.hpp"
+#include "comm/link_emulation.hpp"
 #include "comm/stop_signal.hpp"
 #include "comm/wams_profiles.hpp"
 #include "core/error.hpp"
@@ -90,15 +92,27 @@ struct LinkRecord {
 // One control node: its WAMS receiver (core's NodeChannel), its row of K, its next step.
 class Actuator {
  public:
-  Actuator(ControlNode node, int index, const ChannelModel& model, int num_generators)
+  // `newest`: the links' delays are in the transport (the model's are zero), so the node
+  // commands from the newest sample of each link instead of that of step t - h_i.
+  Actuator(ControlNode node, int index, const ChannelModel& model, int num_generators, bool newest)
       : index_(index), channel_(std::move(node), index, model, num_generators),
-        links_(num_generators) {}
+        links_(num_generators), newest_(newest) {}
 
   void Receive(const msg::PmuSample& p) {
     Eigen::Vector4d x;
     for (int q = 0; q < kStates; ++q) x(q) = p.state()[q];
     if (p.quality() != msg::kSampleValid) x.setConstant(std::nan(""));  // dropped at Advance
     channel_.Receive(p.generator(), static_cast<long>(p.step()), x);
+  }
+
+  // Its own SG's states straight from the plant's measurement, with no link between: the
+  // model's own state is undelayed, and a transport that delays every datagram of a link
+  // cannot spare one receiver in the process.
+  void ReceiveOwn(const msg::PlantMeasurement& m) {
+    const int g = channel_.node().generator;
+    if (g < 0 || kStates * (g + 1) > static_cast<int>(m.wadc_state().size())) return;
+    channel_.Receive(g, static_cast<long>(m.step()),
+                     Eigen::Map<const Eigen::Vector4d>(m.wadc_state().data() + kStates * g));
   }
 
   void SetPolicy(const msg::Policy& p) {
@@ -142,8 +156,12 @@ class Actuator {
   void CommandUpTo(long clock_step, double step_s, const std::vector<bool>& link_down,
                    CommandWriter& writer) {
     while (next_step_ <= clock_step && Complete(next_step_, link_down)) {
-      for (int i : used_) links_[i].down += !channel_.HasArrived(i, next_step_);
-      channel_.Advance(next_step_);
+      for (int i : used_) links_[i].down += !Fresh(i, next_step_);
+      if (newest_) {
+        channel_.AdvanceToNewest(next_step_);
+      } else {
+        channel_.Advance(next_step_);
+      }
       msg::ActuatorCommand c;
       c.node(static_cast<int16_t>(index_));
       c.step(next_step_);
@@ -167,12 +185,15 @@ class Actuator {
     return "";
   }
 
-  nlohmann::json Report(const Case& c, double step_s) const {
+  // `transport`: the links emulated there, whose delays the channel model does not hold.
+  nlohmann::json Report(const Case& c, double step_s, const LinkEmulation* transport) const {
     nlohmann::json links = nlohmann::json::array();
     for (int i : used_) {
       const LinkRecord& r = links_[i];
+      const bool own = i == channel_.node().generator;
       links.push_back({{"generator", c.generators[i].id},
-                       {"delay_s", channel_.DelaySteps(i) * step_s},
+                       {"delay_s", transport && !own ? transport->delay_s(i)
+                                                     : channel_.DelaySteps(i) * step_s},
                        {"packets_lost", channel_.LostPackets(i)},
                        {"steps_used", r.used},
                        {"steps_link_down", r.down},
@@ -185,11 +206,15 @@ class Actuator {
   }
 
  private:
+  // Whether SG i's link has brought what step t would use.
+  bool Fresh(int i, long t) const {
+    return newest_ ? channel_.HasNewer(i) : channel_.HasArrived(i, t);
+  }
+
   bool Complete(long t, const std::vector<bool>& link_down) const {
-    return std::all_of(used_.begin(), used_.end(),
-                       [&](int i) {
-                         return link_down[i] || channel_.HasArrived(i, t) || channel_.WasSkipped(i, t);
-                       });
+    return std::all_of(used_.begin(), used_.end(), [&](int i) {
+      return link_down[i] || Fresh(i, t) || (!newest_ && channel_.WasSkipped(i, t));
+    });
   }
 
   // The age of each used link's state at step t; returns the oldest.
@@ -216,6 +241,7 @@ class Actuator {
   unsigned version_ = 0;
   std::vector<int> used_;
   std::vector<LinkRecord> links_;
+  bool newest_;
   long next_step_ = 0;
 };
 
@@ -227,7 +253,8 @@ class AgentNode {
   AgentNode(const Scenario& s, const AgentSpec& spec)
       : s_(s),
         spec_(spec),
-        dds_(spec.name, s.launch.domain_id, RunProfileFiles(s)),
+        emulated_links_(spec.control_nodes.empty() ? nullptr : TransportLinks(s)),
+        dds_(spec.name, s.launch.domain_id, RunProfileFiles(s), emulated_links_),
         clock_(dds_, topic::kClock, topic::kClock),
         policy_(dds_, topic::kPolicy, topic::kPolicy),
         status_(dds_, topic::kStatus, topic::kStatus) {
@@ -244,7 +271,10 @@ class AgentNode {
       waiter_.Attach(*pmu_);
       const std::vector<ControlNode> nodes = ControlNodes(s.grid, true);
       const int ng = static_cast<int>(s.grid.generators.size());
-      for (int l : spec.control_nodes) actuators_.emplace_back(nodes[l], l, s.channel, ng);
+      // Links emulated in the transport deliver each sample when its delay has passed.
+      const ChannelModel channel = emulated_links_ ? IdealChannel(ng) : s.channel;
+      for (int l : spec.control_nodes) actuators_.emplace_back(nodes[l], l, channel, ng, emulated_links_ != nullptr);
+      link_latency_ms_.resize(ng);
       newest_.assign(ng, -1);
       behind_since_.assign(ng, std::nullopt);
       link_down_.assign(ng, false);
@@ -299,6 +329,9 @@ class AgentNode {
       for (const msg::PlantMeasurement& m : measurement_->Take()) {
         JoinAt(m.step());
         pmus_->Publish(m);
+        if (emulated_links_) {
+          for (Actuator& a : actuators_) a.ReceiveOwn(m);
+        }
       }
     }
     if (pmu_) {
@@ -306,9 +339,8 @@ class AgentNode {
         if (!measurement_) JoinAt(p.step());
         for (Actuator& a : actuators_) a.Receive(p);
         MarkAlive(p.generator(), p.step());
-        if (latency_ms_.size() < kLatencySamples) {
-          latency_ms_.push_back(1e3 * (WallSeconds() - p.wall_time_s()));
-        }
+        std::vector<double>& latency = link_latency_ms_[p.generator()];
+        if (latency.size() < kLatencySamples) latency.push_back(1e3 * (WallSeconds() - p.wall_time_s()));
       }
       CheckLinks();
     }
@@ -418,17 +450,44 @@ class AgentNode {
     throw SolverError(spec_.name + ": " + message);
   }
 
+  // Per SG link received: the wall-clock time from the PMU's send to this process's take
+  // (the transport's emulated delay included), and what the emulation did.
+  nlohmann::json LinkLatencies() const {
+    nlohmann::json out = nlohmann::json::array();
+    const std::vector<LinkEmulation::LinkCount> counts =
+        emulated_links_ ? emulated_links_->counts() : std::vector<LinkEmulation::LinkCount>{};
+    for (std::size_t g = 0; g < link_latency_ms_.size(); ++g) {
+      const std::vector<double>& l = link_latency_ms_[g];
+      if (l.empty()) continue;
+      nlohmann::json link = {{"generator", s_.grid.generators[g].id}, {"samples", l.size()},
+                             {"min_ms", *std::min_element(l.begin(), l.end())},
+                             {"p50_ms", Percentile(l, 0.5)}, {"p99_ms", Percentile(l, 0.99)}};
+      if (emulated_links_) {
+        link["emulated_delay_s"] = emulated_links_->delay_s(static_cast<int>(g));
+        link["emulated_loss"] = emulated_links_->loss(static_cast<int>(g));
+        link["datagrams_delayed"] = counts[g].delayed;
+        link["datagrams_dropped"] = counts[g].dropped;
+      }
+      out.push_back(link);
+    }
+    return out;
+  }
+
   void WriteReport(const std::string& run_dir) {
     nlohmann::json actuators = nlohmann::json::array();
-    for (const Actuator& a : actuators_) actuators.push_back(a.Report(s_.grid, s_.step_s));
+    for (const Actuator& a : actuators_) actuators.push_back(a.Report(s_.grid, s_.step_s, emulated_links_.get()));
     nlohmann::json pmus = nlohmann::json::array();
     for (int g : spec_.pmu_generators) pmus.push_back(s_.grid.generators[g].id);
+    std::vector<double> latency_ms;
+    for (const std::vector<double>& l : link_latency_ms_) latency_ms.insert(latency_ms.end(), l.begin(), l.end());
     const nlohmann::json report = {{"agent", spec_.name}, {"run_end", reason_},
                                    {"pmus", pmus}, {"actuators", actuators},
                                    {"pmu_to_actuator_latency_ms",
-                                    {{"p50", Percentile(latency_ms_, 0.5)},
-                                     {"p99", Percentile(latency_ms_, 0.99)},
-                                     {"samples", latency_ms_.size()}}},
+                                    {{"p50", Percentile(latency_ms, 0.5)},
+                                     {"p99", Percentile(latency_ms, 0.99)},
+                                     {"samples", latency_ms.size()}}},
+                                   {"links_received", LinkLatencies()},
+                                   {"links_emulated_in_transport", emulated_links_ != nullptr},
                                    {"messages_written", dds_.traffic().written},
                                    {"messages_taken", dds_.traffic().taken},
                                    {"peak_rss_kib", DdsNode::PeakRssKib()}};
@@ -437,6 +496,7 @@ class AgentNode {
 
   const Scenario& s_;
   AgentSpec spec_;
+  std::shared_ptr<LinkEmulation> emulated_links_;  // the WAMS links in the transport, or null
   DdsNode dds_;
   ClockReader clock_;
   PolicyReader policy_;
@@ -453,7 +513,7 @@ class AgentNode {
   std::vector<bool> link_down_;
   bool joining_ = false;
   Clock::time_point clock_seen_;     // when the clock's newest step arrived
-  std::vector<double> latency_ms_;   // per PMU sample received: wall-clock transport time
+  std::vector<std::vector<double>> link_latency_ms_;  // per SG, per sample: wall-clock transport time
   bool announced_ = false;
   double next_report_s_ = 5.0;
   bool running_ = false;

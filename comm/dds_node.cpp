@@ -2,6 +2,8 @@
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+#include <fastdds/rtps/transport/UDPTransportDescriptor.h>
+#include <fastrtps/rtps/attributes/PropertyPolicy.h>
 
 #include <sys/resource.h>
 
@@ -9,6 +11,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "comm/link_emulation.hpp"
 #include "core/error.hpp"
 
 namespace wadc::comm {
@@ -28,17 +31,45 @@ void LoadProfiles(const std::string& xml_file) {
   loaded.insert(xml_file);
 }
 
-DdsNode::DdsNode(const std::string& name, int domain_id,
-                 const std::vector<std::string>& profile_files)
-    : name_(name) {
+namespace {
+
+dds::DomainParticipantQos ParticipantQos(const std::vector<std::string>& profile_files) {
   for (const std::string& f : profile_files) LoadProfiles(f);
-  auto* factory = dds::DomainParticipantFactory::get_instance();
   dds::DomainParticipantQos qos;
-  if (factory->get_participant_qos_from_profile("wadc/participant", qos) !=
-      ReturnCode_t::RETCODE_OK) {
-    throw InputError("no participant profile 'wadc/participant' loaded (scenarios/qos/wadc.xml)");
+  if (dds::DomainParticipantFactory::get_instance()->get_participant_qos_from_profile(
+          "wadc/participant", qos) != ReturnCode_t::RETCODE_OK) {
+    throw InputError("no participant profile 'wadc/participant' loaded (scenarios/qos/participant-*.xml)");
   }
+  return qos;
+}
+
+}  // namespace
+
+bool ProfileEmulatesLinks(const std::vector<std::string>& profile_files) {
+  const dds::DomainParticipantQos qos = ParticipantQos(profile_files);
+  const std::string* mode = eprosima::fastrtps::rtps::PropertyPolicyHelper::find_property(
+      qos.properties(), kLinkEmulationProperty);
+  if (mode == nullptr) return false;
+  if (*mode != "receive") {
+    throw InputError(profile_files.front() + ": participant 'wadc/participant': property " +
+                     kLinkEmulationProperty + ": expected receive, got '" + *mode + "'");
+  }
+  return true;
+}
+
+DdsNode::DdsNode(const std::string& name, int domain_id,
+                 const std::vector<std::string>& profile_files, std::shared_ptr<LinkEmulation> links)
+    : name_(name), links_(links) {
+  auto* factory = dds::DomainParticipantFactory::get_instance();
+  dds::DomainParticipantQos qos = ParticipantQos(profile_files);
   qos.name(name);
+  if (links) {
+    for (auto& transport : qos.transport().user_transports) {
+      if (std::dynamic_pointer_cast<eprosima::fastdds::rtps::UDPTransportDescriptor>(transport)) {
+        transport = WithLinkEmulation(transport, links);
+      }
+    }
+  }
   participant_ = factory->create_participant(domain_id, qos);
   if (participant_ == nullptr) throw std::runtime_error(name + ": could not create the participant");
   publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
@@ -74,7 +105,18 @@ dds::DataWriter* DdsNode::CreateWriter(dds::Topic* topic, const std::string& pro
 }
 
 dds::DataReader* DdsNode::CreateReader(dds::Topic* topic, const std::string& profile) {
-  dds::DataReader* r = subscriber_->create_datareader_with_profile(topic, profile);
+  dds::DataReaderQos qos;
+  if (subscriber_->get_datareader_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
+    throw std::runtime_error(name_ + ": no data_reader profile '" + profile +
+                             "' in the loaded XML profiles");
+  }
+  // Emulated links must see every sample in the transport (none by data sharing) and know
+  // the PMU writers from the start.
+  if (links_) qos.data_sharing().off();
+  const bool pmu = links_ && topic->get_name() == topic::kPmu;
+  dds::DataReader* r = subscriber_->create_datareader(
+      topic, qos, pmu ? links_.get() : nullptr,
+      pmu ? dds::StatusMask::subscription_matched() : dds::StatusMask::none());
   if (r == nullptr) {
     throw std::runtime_error(name_ + ": no reader for " + topic->get_name() + " with profile '" +
                              profile + "' (is it in the loaded XML profiles?)");

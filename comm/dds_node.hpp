@@ -39,12 +39,19 @@ inline constexpr const char* kTrainResult = "wadc/train/result";
 // naming the file when Fast DDS cannot parse it.
 void LoadProfiles(const std::string& xml_file);
 
+class LinkEmulation;
+
+// Whether the participant profile "wadc/participant" of these files asks for the WAMS links
+// to be emulated in the transport (link_emulation.hpp); loads the files.
+bool ProfileEmulatesLinks(const std::vector<std::string>& profile_files);
+
 // The participant of one process, from the participant profile "wadc/participant"
 // (loopback and shared memory), with one publisher and one subscriber; `profile_files` are
-// loaded first.
+// loaded first. With `links`, its UDP transports hold and drop PMU datagrams as the links do.
 class DdsNode {
  public:
-  DdsNode(const std::string& name, int domain_id, const std::vector<std::string>& profile_files);
+  DdsNode(const std::string& name, int domain_id, const std::vector<std::string>& profile_files,
+          std::shared_ptr<LinkEmulation> links = nullptr);
   ~DdsNode();
   DdsNode(const DdsNode&) = delete;
   DdsNode& operator=(const DdsNode&) = delete;
@@ -73,6 +80,7 @@ class DdsNode {
                                                    eprosima::fastdds::dds::TypeSupport type);
 
   std::string name_;
+  std::shared_ptr<LinkEmulation> links_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;

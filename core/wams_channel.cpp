@@ -107,6 +107,19 @@ void NodeChannel::Advance(long t) {
   }
 }
 
+void NodeChannel::AdvanceToNewest(long t) {
+  constexpr int s = kWadcStatesPerGenerator;
+  for (int i = 0; i < static_cast<int>(newest_.size()); ++i) {
+    const long sent = newest_[i];
+    if (sent < 0 || sent > t || !HasNewer(i)) continue;
+    if (ring_step_[static_cast<std::size_t>(i) * depth_ + sent % depth_] != sent) continue;
+    const auto sample = ring_.block<s, 1>(s * i, sent % depth_);
+    if (!sample.allFinite()) continue;
+    held_.segment<s>(s * i) = sample;
+    held_step_[i] = sent;
+  }
+}
+
 double ControlInput(const Eigen::Ref<const Eigen::RowVectorXd>& gain_row, const NodeChannel& channel) {
   return -gain_row.dot(channel.held());
 }

@@ -62,6 +62,11 @@ class NodeChannel {
   // PMU's invalid data), is dropped like a lost one: the node holds the last. Lockstep
   // callers first wait, with HasArrived, for the links their gain row uses.
   void Advance(long t);
+  // Realtime with the delays in the transport (the model's are zero): whether SG i's link
+  // brought a sample newer than the one held, and the move to step t that holds, per SG,
+  // the newest valid sample received that was sent by step t.
+  bool HasNewer(int generator) const { return newest_[generator] > held_step_[generator]; }
+  void AdvanceToNewest(long t);
   // A node that joins a running system at step t0: samples sent before t0 never come, and
   // the node holds the operating point for those links until newer ones arrive.
   void StartAt(long t0) { start_step_ = t0; }

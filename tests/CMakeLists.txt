@@ -36,7 +36,7 @@ add_test(NAME launch.equivalence
           ${CMAKE_CURRENT_BINARY_DIR}/launch_equivalence 41)
 set_tests_properties(launch.equivalence PROPERTIES PASS_REGULAR_EXPRESSION "launch checks passed"
   RESOURCE_LOCK dds TIMEOUT 900)
-foreach(bad IN ITEMS not_xml negative_delay unknown_link process_count)
+foreach(bad IN ITEMS not_xml negative_delay unknown_link process_count emulated_lockstep)
   add_test(NAME launch.rejects_${bad}
     COMMAND wadc launch ${CMAKE_CURRENT_SOURCE_DIR}/data/launch_${bad}.yaml
             --out ${CMAKE_CURRENT_BINARY_DIR}/launch_${bad})
@@ -47,6 +47,8 @@ set_tests_properties(launch.rejects_negative_delay PROPERTIES
   PASS_REGULAR_EXPRESSION "negative_delay.xml: data_writer profile 'wams/pmu': wadc.channel.delay_min_s: expected a delay")
 set_tests_properties(launch.rejects_unknown_link PROPERTIES
   PASS_REGULAR_EXPRESSION "unknown_link.xml: data_writer profile 'wams/pmu/G17': the link names no generator")
+set_tests_properties(launch.rejects_emulated_lockstep PROPERTIES
+  PASS_REGULAR_EXPRESSION "launch_emulated_lockstep.yaml: launch.mode: the participant profile emulates the links in the transport")
 set_tests_properties(launch.rejects_process_count PROPERTIES
   PASS_REGULAR_EXPRESSION "launch.processes.area_agents: expected 5 \\(one per area of the case\\), got 4")
 add_test(NAME launch.agent_fault
@@ -69,4 +71,17 @@ add_test(NAME train.workers_over_dds
           $<TARGET_FILE:trainer> ${PROJECT_SOURCE_DIR}/scenarios/train/vsc-risk.yaml
           ${CMAKE_CURRENT_BINARY_DIR}/train_workers 44)
 set_tests_properties(train.workers_over_dds PROPERTIES PASS_REGULAR_EXPRESSION "train workers checks passed"
+  RESOURCE_LOCK dds TIMEOUT 600)
+
+# The experiment across 6 network namespaces joined by a bridge (grid_sim and the VSC agents
+# on one host, an area agent on each other), realtime, the WAMS links' delays emulated in
+# each receiver's transport: sample transport times follow the configured delays. Skips
+# where namespaces cannot be made (no root, no iproute2).
+add_test(NAME launch.across_namespaces
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/netns_checks.py
+          ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${PROJECT_SOURCE_DIR}/scenarios/launch/realtime.yaml
+          ${CMAKE_CURRENT_BINARY_DIR}/across_namespaces 46)
+set_tests_properties(launch.across_namespaces PROPERTIES
+  PASS_REGULAR_EXPRESSION "across namespaces checks passed" SKIP_RETURN_CODE 77
+  SKIP_REGULAR_EXPRESSION "SKIP: cannot make network namespaces"
   RESOURCE_LOCK dds TIMEOUT 600)

@@ -1,0 +1,230 @@
+#!/usr/bin/python3
+"""The experiment across hosts (tests/CMakeLists.txt: launch.across_namespaces).
+
+Six network namespaces stand for six hosts joined by one switch: grid_sim and the 3 VSC
+agents on host "grid", area agent k alone on host "area<k>". The switch is a bridge in the
+grid namespace with a veth pair to each area host; each host has its own 10.77.<d>.0/24
+address and no shared memory. Every process starts by hand with its host's participant
+profile (UDP on its own address only, discovery by the initial peers of all six hosts) and
+the links emulated in its transport (wadc.transport.link_emulation: receive): there is no
+netem here. The run is realtime (scenarios/launch/realtime.yaml, 5 s) with the 0.06 s links:
+with the 0.1 s links plus what the path adds (2 to 15 ms here, more on a loaded machine),
+the VSC-Risk gain lost synchronism in 1 of 3 runs here.
+Checks:
+  - every process ends with exit 0 and the run completes every step;
+  - the PMU samples crossed the veth links (the area hosts' interface counters);
+  - per link and actuator, the transport time of the samples follows the link's configured
+    delay (never less; its median the delay plus what the path adds to every link into the
+    same process, within 10 ms), and the mean age of the states used, in steps of the
+    actuator's clock, is the delay's (from half a step less to 3 steps more), the node's own
+    SG undelayed;
+  - nothing is left behind (processes, namespaces, shared memory).
+Skips (exit 77) where network namespaces cannot be made.
+Usage: netns_checks.py BIN_DIR SCENARIO WORK_DIR DOMAIN
+"""
+import json
+import pathlib
+import shutil
+import statistics
+import subprocess
+import sys
+import time
+
+from dds_test_support import expect_nothing_left, fail, shm_files
+
+HORIZON_STEPS = 500
+SKIP = 77
+
+
+def sh(*args, check=True):
+    return subprocess.run(list(args), capture_output=True, text=True, check=check)
+
+
+class Hosts:
+    """The namespaces and the switch; removed on exit whatever happened."""
+
+    def __init__(self, domain):
+        self.prefix = f"wadc{domain}"
+        self.subnet = f"10.77.{domain}"
+        self.names = ["grid"] + [f"area{k}" for k in range(1, 6)]
+        self.made = []
+
+    def ns(self, host):
+        return f"{self.prefix}-{host}"
+
+    def address(self, host):
+        return f"{self.subnet}.{1 + self.names.index(host)}"
+
+    def make(self):
+        for host in self.names:
+            sh("ip", "netns", "add", self.ns(host))
+            self.made.append(self.ns(host))
+            sh("ip", "-n", self.ns(host), "link", "set", "lo", "up")
+        grid = self.ns("grid")
+        sh("ip", "-n", grid, "link", "add", "br0", "type", "bridge")
+        sh("ip", "-n", grid, "addr", "add", f"{self.address('grid')}/24", "dev", "br0")
+        sh("ip", "-n", grid, "link", "set", "br0", "up")
+        for host in self.names[1:]:
+            port = f"p{host}"
+            sh("ip", "-n", grid, "link", "add", port, "type", "veth", "peer", "name", "eth0", "netns", self.ns(host))
+            sh("ip", "-n", grid, "link", "set", port, "master", "br0")
+            sh("ip", "-n", grid, "link", "set", port, "up")
+            sh("ip", "-n", self.ns(host), "addr", "add", f"{self.address(host)}/24", "dev", "eth0")
+            sh("ip", "-n", self.ns(host), "link", "set", "eth0", "up")
+
+    def rx_bytes(self, host):
+        return int(sh("ip", "netns", "exec", self.ns(host), "cat", "/sys/class/net/eth0/statistics/rx_bytes").stdout)
+
+    def remove(self):
+        for ns in self.made:
+            sh("ip", "netns", "del", ns, check=False)
+
+
+def participant_profile(path, hosts, host):
+    """The host's participant: UDP on its own address, the six hosts as initial peers, the
+    WAMS links emulated in the transport, no intra-process shortcut past it."""
+    peers = "\n".join(f"            <locator><udpv4><address>{hosts.address(h)}</address></udpv4></locator>"
+                      for h in hosts.names)
+    path.write_text(f"""<?xml version="1.0" encoding="UTF-8" ?>
+<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <library_settings><intraprocess_delivery>OFF</intraprocess_delivery></library_settings>
+  <profiles>
+    <transport_descriptors>
+      <transport_descriptor>
+        <transport_id>host_udp</transport_id>
+        <type>UDPv4</type>
+        <interfaceWhiteList><address>{hosts.address(host)}</address></interfaceWhiteList>
+        <maxInitialPeersRange>16</maxInitialPeersRange>
+      </transport_descriptor>
+    </transport_descriptors>
+    <participant profile_name="wadc/participant" is_default_profile="true">
+      <rtps>
+        <userTransports><transport_id>host_udp</transport_id></userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <propertiesPolicy><properties>
+          <property><name>wadc.transport.link_emulation</name><value>receive</value></property>
+        </properties></propertiesPolicy>
+        <builtin>
+          <discovery_config>
+            <leaseDuration><sec>3</sec></leaseDuration>
+            <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
+          </discovery_config>
+          <initialPeersList>
+{peers}
+          </initialPeersList>
+        </builtin>
+      </rtps>
+    </participant>
+  </profiles>
+</dds>
+""")
+
+
+def scenario_for(source, work):
+    root = source.resolve().parent.parent
+    text = source.read_text().replace("../", f"{root}/").replace("horizon_s: 10", f"horizon_s: {HORIZON_STEPS // 100}")
+    text = text.replace("wams-h100ms.xml", "wams-h60ms.xml")
+    path = work / "across_hosts.yaml"
+    path.write_text(text)
+    return path
+
+
+def check_links(work):
+    checked = 0
+    for report in sorted(work.glob("*-*.json")):
+        agent = json.loads(report.read_text())
+        if not agent["actuators"]:
+            continue
+        if not agent["links_emulated_in_transport"]:
+            fail(f"{agent['agent']}: the links were not emulated in the transport")
+        # What the path adds beyond the configured delay (UDP, the processes' load on the
+        # machine) is the same for every link into one process; the delay is what differs.
+        links = agent["links_received"]
+        excess = {l["generator"]: l["p50_ms"] - 1e3 * l["emulated_delay_s"] for l in links}
+        typical = statistics.median(excess.values())
+        for link in links:
+            delay_ms = 1e3 * link["emulated_delay_s"]
+            if link["min_ms"] < delay_ms - 1.0 or abs(excess[link["generator"]] - typical) > 10.0:
+                fail(f"{agent['agent']}: {link['generator']}'s samples took min {link['min_ms']:.1f} / "
+                     f"median {link['p50_ms']:.1f} ms over a link of {delay_ms:.0f} ms "
+                     f"(the other links add {typical:.1f} ms to their delay)")
+            checked += 1
+        if typical > 50.0:
+            fail(f"{agent['agent']}: the path adds {typical:.1f} ms beyond the links' delays")
+        print(f"{agent['agent']}: median transport time = link delay + {typical:.1f} ms "
+              f"(spread over its {len(links)} links {max(excess.values()) - min(excess.values()):.1f} ms)")
+        for actuator in agent["actuators"]:
+            # The last step's command may still wait for its samples when grid_sim finishes.
+            if actuator["steps_commanded"] < HORIZON_STEPS - 1:
+                fail(f"{actuator['node']} commanded {actuator['steps_commanded']} steps")
+            for link in actuator["links"]:
+                # In steps of the actuator's clock, which itself comes over the network late.
+                if not link["delay_s"] - 0.005 <= link["mean_age_s"] <= link["delay_s"] + 0.03:
+                    fail(f"{actuator['node']}: {link['generator']}'s states {link['mean_age_s']:.4f} s old on "
+                         f"average over a link of {link['delay_s']} s")
+    return checked
+
+
+def main():
+    bin_dir, source, work, domain = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2]), pathlib.Path(sys.argv[3]), sys.argv[4]
+    shutil.rmtree(work, ignore_errors=True)
+    work.mkdir(parents=True)
+    hosts = Hosts(int(domain))
+    try:
+        hosts.make()
+    except (subprocess.CalledProcessError, FileNotFoundError) as e:
+        hosts.remove()
+        print(f"SKIP: cannot make network namespaces here ({getattr(e, 'stderr', e)}); needs root and iproute2")
+        sys.exit(SKIP)
+    shm_before = shm_files()
+    processes = []
+    try:
+        scenario = scenario_for(source, work)
+        run = work / "run"
+        run.mkdir()
+        for host in hosts.names:
+            participant_profile(work / f"{host}.xml", hosts, host)
+
+        def start(host, program, *selector):
+            argv = ["ip", "netns", "exec", hosts.ns(host), str(bin_dir / program), str(scenario),
+                    "--run-dir", str(run), "--domain", domain, "--participant", str(work / f"{host}.xml"), *selector]
+            log = open(work / f"{program}{''.join(selector).replace('--', '-')}.log", "w")
+            processes.append((program + " " + " ".join(selector), subprocess.Popen(argv, stdout=log, stderr=subprocess.STDOUT)))
+
+        rx_before = {h: hosts.rx_bytes(h) for h in hosts.names[1:]}
+        start("grid", "grid_sim")
+        for v in ("V1", "V2", "V3"):
+            start("grid", "vsc_agent", "--vsc", v)
+        for k in range(1, 6):
+            start(f"area{k}", "area_agent", "--area", str(k))
+        deadline = time.time() + 180
+        for name, p in processes:
+            code = p.wait(timeout=max(1, deadline - time.time()))
+            if code != 0:
+                fail(f"{name} exited with {code} (logs in {work})")
+        grid = json.loads((run / "grid_sim.json").read_text())
+        if grid["steps"] != HORIZON_STEPS or grid["failure"]:
+            fail(f"grid_sim: {grid['steps']} steps, {grid['failure']!r}")
+        crossed = {h: hosts.rx_bytes(h) - rx_before[h] for h in hosts.names[1:]}
+        if min(crossed.values()) < 100_000:
+            fail(f"too little traffic crossed the veth links: {crossed}")
+        print("bytes received over veth per area host:", crossed)
+        print(f"{check_links(run)} links across hosts: sample transport times and ages follow the configured delays")
+        rt = grid["realtime"]
+        print(f"tick lateness p50 {rt['tick_lateness_ms_p50']:.3f} ms, p99 {rt['tick_lateness_ms_p99']:.3f} ms; "
+              f"R0 {grid['measures']['r0']:.4g}")
+    finally:
+        for _, p in processes:
+            if p.poll() is None:
+                p.kill()
+                p.wait()
+        hosts.remove()
+    expect_nothing_left(run, shm_before)
+    left = sh("ip", "netns", "list").stdout
+    if hosts.prefix in left:
+        fail(f"namespaces left behind: {left}")
+    print("across namespaces checks passed")
+
+
+if __name__ == "__main__":
+    main()
