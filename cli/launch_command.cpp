@@ -1,6 +1,7 @@
 // wadc launch SCENARIO --out RUN: the scenario as a distributed run, one process per role
 // (grid_sim, an area_agent per area, a vsc_agent per VSC), each started the documented way.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
@@ -14,11 +15,12 @@
 #include "cli/commands.hpp"
 #include "cli/plots.hpp"
 #include "cli/process_group.hpp"
+#include "cli/run_report.hpp"
 #include "cli/shared_memory.hpp"
 #include "comm/agent_node.hpp"
 #include "comm/dds_node.hpp"
-#include "comm/stop_signal.hpp"
 #include "comm/link_emulation.hpp"
+#include "comm/stop_signal.hpp"
 #include "comm/wams_profiles.hpp"
 #include "core/error.hpp"
 
@@ -75,7 +77,8 @@ class ProgressLine {
   long shown_ = 0;
 };
 
-// Per WAMS link (SG), over every actuator that used it: the delay applied and the losses.
+// Per WAMS link (SG), over every actuator that used it but the SG's own (its state comes
+// undelayed, no link between): the delay applied and the losses.
 nlohmann::json LinkSummary(const std::vector<nlohmann::json>& agents) {
   struct Link { double delay_min = 1e9, delay_max = 0; long lost = 0, used = 0; double age_max = 0; };
   std::map<std::string, Link> links;
@@ -83,7 +86,9 @@ nlohmann::json LinkSummary(const std::vector<nlohmann::json>& agents) {
     if (!a.is_object()) continue;  // an agent that died (or still runs, started by hand)
     for (const nlohmann::json& act : a.value("actuators", nlohmann::json::array())) {
       for (const nlohmann::json& l : act["links"]) {
-        Link& s = links[l["generator"].get<std::string>()];
+        const std::string generator = l["generator"].get<std::string>();
+        if (act["node"].get<std::string>() == generator + ".dV") continue;
+        Link& s = links[generator];
         s.delay_min = std::min(s.delay_min, l["delay_s"].get<double>());
         s.delay_max = std::max(s.delay_max, l["delay_s"].get<double>());
         s.lost += l["packets_lost"].get<long>();
@@ -99,6 +104,22 @@ nlohmann::json LinkSummary(const std::vector<nlohmann::json>& agents) {
               {"max_sample_age_s", s.age_max}};
   }
   return out;
+}
+
+// "G1 0.01 0.0, G2 0.01 0.0, ...", in the case's order: the delay each link had (its range
+// over the actuators that used it, when they differ) and the share of its packets lost.
+std::string LinkLine(const nlohmann::json& links, const Case& c) {
+  std::vector<std::string> parts;
+  for (const Generator& gen : c.generators) {
+    if (!links.contains(gen.id)) continue;
+    const std::string& g = gen.id;
+    const nlohmann::json& l = links[g];
+    const double lo = l["delay_s_min"], hi = l["delay_s_max"];
+    parts.push_back(lo == hi ? fmt::format("{} {:.2f} {:.1f}", g, lo, 100.0 * l["loss_rate"].get<double>())
+                             : fmt::format("{} {:.2f}-{:.2f} {:.1f}", g, lo, hi,
+                                           100.0 * l["loss_rate"].get<double>()));
+  }
+  return fmt::format("{}", fmt::join(parts, ", "));
 }
 
 int RunLaunch(const LaunchRequest& r) {
@@ -194,6 +215,8 @@ int RunLaunch(const LaunchRequest& r) {
     fmt::print("        R0 {:.6g} (state cost {:.6g}), MSFD {:.4g} Hz^2, max |df| {:.4g} Hz\n",
                m["r0"].get<double>(), m["state_cost"].get<double>(), m["msfd_hz2"].get<double>(),
                m["max_frequency_deviation_hz"].get<double>());
+    fmt::print("        {}\n", ModeSeenLine(m));
+    fmt::print("        links (delay s, loss %): {}\n", LinkLine(summary["links"], s.grid));
     if (!grid["failure"].get<std::string>().empty()) {
       fmt::print("        ended early: {}\n", grid["failure"].get<std::string>());
     }

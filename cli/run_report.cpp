@@ -1,13 +1,27 @@
 #include "cli/run_report.hpp"
 
+#include <fmt/format.h>
+
 namespace wadc::cli {
 
-nlohmann::json MetricsJson(const TrajectoryMetrics& m) {
+nlohmann::json MetricsJson(const TrajectoryMetrics& m, const std::vector<SeenMode>& modes) {
+  nlohmann::json seen = nlohmann::json::array();
+  for (std::size_t i = 0; i < std::min<std::size_t>(3, modes.size()); ++i) {
+    seen.push_back({{"freq_hz", modes[i].freq_hz}, {"damping", modes[i].damping}});
+  }
   return {{"r0", m.r0()},
           {"state_cost", m.state_cost},
           {"input_cost", m.input_cost},
           {"msfd_hz2", m.msfd_hz2},
-          {"max_frequency_deviation_hz", m.max_frequency_deviation_hz}};
+          {"max_frequency_deviation_hz", m.max_frequency_deviation_hz},
+          {"inter_area_modes_seen", seen}};
+}
+
+std::string ModeSeenLine(const nlohmann::json& measures) {
+  const nlohmann::json& seen = measures["inter_area_modes_seen"];
+  if (seen.empty()) return "inter-area mode seen: none (run shorter than 5 s after the disturbance, or failed)";
+  return fmt::format("inter-area mode seen: {:.3f} Hz, damping {:.3f} (Prony, bus frequencies after the disturbance)",
+                     seen[0]["freq_hz"].get<double>(), seen[0]["damping"].get<double>());
 }
 
 }  // namespace wadc::cli

@@ -8,6 +8,7 @@ add_library(wadc_core
   linear_model.cpp
   lqr_cost.cpp
   lyapunov.cpp
+  mode_estimate.cpp
   machine_model.cpp
   matrix_io.cpp
   network.cpp

@@ -85,6 +85,28 @@ TrajectoryMetrics Measure(const Trajectory& traj, double nominal_hz) {
   return m;
 }
 
+std::vector<SeenMode> InterAreaModesSeen(const Trajectory& traj, double from_s) {
+  constexpr double kSampleS = 0.05, kMinWindowS = 5.0;
+  constexpr int kPoles = 24;  // the 15 electromechanical modes of 16 SGs need 30; the
+                              // inter-area ones carry most of the frequencies' swing
+  if (!traj.failure.empty() || traj.steps.size() < 2) return {};
+  const double dt = traj.steps[1].time_s - traj.steps[0].time_s;
+  const int every = std::max(1, static_cast<int>(std::lround(kSampleS / dt)));
+  std::vector<int> rows;
+  for (int k = 0; k < static_cast<int>(traj.steps.size()); k += every) {
+    if (traj.steps[k].time_s >= from_s) rows.push_back(k);
+  }
+  if (rows.size() * every * dt < kMinWindowS) return {};
+  Eigen::MatrixXd f(static_cast<int>(rows.size()), traj.steps[0].bus_frequency_hz.size());
+  for (int r = 0; r < f.rows(); ++r) f.row(r) = traj.steps[rows[r]].bus_frequency_hz.transpose();
+  return EstimateModes(f, every * dt, kPoles, 0.1, 1.0);
+}
+
+double LastDisturbanceEnd(const Scenario& s) {
+  const std::vector<double> changes = s.disturbances.BreakpointsIn(0.0, s.horizon_s);
+  return changes.empty() ? 0.0 : changes.back();
+}
+
 void WriteTrajectoryCsv(const std::string& path, const Scenario& s, const Trajectory& traj) {
   std::vector<std::string> header{"time_s"};
   for (const std::string& n : traj.model->state_names()) header.push_back(n);

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/mode_estimate.hpp"
 #include "core/plant.hpp"
 #include "core/scenario.hpp"
 
@@ -40,6 +41,13 @@ struct TrajectoryMetrics {
   double r0() const { return state_cost + input_cost; }
 };
 TrajectoryMetrics Measure(const Trajectory& traj, double nominal_hz);
+
+// The inter-area modes (0.1-1 Hz) that the generator-bus frequencies of a run show from
+// `from_s` on (after its last disturbance): Prony analysis on 0.05 s samples, the most
+// energetic first. Empty when fewer than 5 s remain or the run failed.
+std::vector<SeenMode> InterAreaModesSeen(const Trajectory& traj, double from_s);
+// When the scenario's last disturbance event has happened (0 without any).
+double LastDisturbanceEnd(const Scenario& s);
 
 // CSV with a header: time, every model state, the paper's states, generator-bus
 // frequencies, terminal voltages, VSC P and Q.

@@ -10,6 +10,7 @@ add_executable(wadc_core_tests
   scenario_test.cpp
   riccati_test.cpp
   learning_test.cpp
+  mode_estimate_test.cpp
 )
 target_link_libraries(wadc_core_tests PRIVATE wadc_core GTest::gtest_main)
 target_compile_definitions(wadc_core_tests PRIVATE
