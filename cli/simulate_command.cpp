@@ -31,7 +31,7 @@ void RunSimulate(const std::string& scenario_path, const std::string& out_dir, b
   const double reached = traj.steps.back().time_s;
   nlohmann::json summary = {{"scenario", scenario_path},
                             {"case", s.case_file},
-                            {"model", s.model == ModelOrder::kSixth ? "6th" : "4th"},
+                            {"model", s.linear_plant ? "linear" : s.model == ModelOrder::kSixth ? "6th" : "4th"},
                             {"exciters", s.exciters == ExciterChoice::kPaper ? "paper" : "data"},
                             {"gain", s.gain_file},
                             {"seed", s.seed},

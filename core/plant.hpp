@@ -10,6 +10,7 @@
 #include "core/disturbance.hpp"
 #include "core/error.hpp"
 #include "core/grid_ode.hpp"
+#include "core/linear_model.hpp"
 
 namespace wadc {
 
@@ -38,7 +39,18 @@ struct PlantOptions {
   double max_speed_deviation_hz = 5.0;
 };
 
-class NonlinearPlant {
+// What grid_sim and the simulator step: one control step at a time, u held over it.
+class Plant {
+ public:
+  virtual ~Plant() = default;
+  // Advances one step with u = [dV (per SG); dP_v (per VSC)] held; throws SolverError when
+  // it cannot (SynchronismLost when a generator left the bound: the step's outputs stand).
+  virtual void Step(const Eigen::VectorXd& u) = 0;
+  virtual const PlantOutputs& outputs() const = 0;
+  virtual int num_inputs() const = 0;
+};
+
+class NonlinearPlant final : public Plant {
  public:
   NonlinearPlant(const Case& c, const PowerFlowResult& pf,
                  std::shared_ptr<const MachineModel> model, DisturbanceSchedule disturbances,
@@ -47,13 +59,12 @@ class NonlinearPlant {
   NonlinearPlant(const NonlinearPlant&) = delete;
   NonlinearPlant& operator=(const NonlinearPlant&) = delete;
 
-  // Advances one step with u = [dV (per SG); dP_v (per VSC)] held; throws SolverError when
-  // the integrator fails (a collapsing network, a diverging state).
-  void Step(const Eigen::VectorXd& u);
-  const PlantOutputs& outputs() const { return outputs_; }
+  // Throws SolverError also when the integrator fails (a collapsing network).
+  void Step(const Eigen::VectorXd& u) override;
+  const PlantOutputs& outputs() const override { return outputs_; }
   double time_s() const { return time_s_; }
   const MachineModel& model() const { return grid_.model(); }
-  int num_inputs() const;
+  int num_inputs() const override;
 
  public:
   struct Integrator;  // SUNDIALS objects and what the callback sees (defined in plant.cpp)
@@ -78,6 +89,30 @@ class NonlinearPlant {
   NetworkChanges network_now_;
   std::unique_ptr<Integrator> integrator_;
   std::vector<bool> kicked_;  // speed kicks already applied
+  PlantOutputs outputs_;
+};
+
+// The linear design model as a plant (scenario `plant: {model: linear}`): the paper's 4
+// states per SG, x_{k+1} = A x_k + B (u_k + the disturbances' input pulses), speed kicks
+// added to omega at their time. Bus frequencies are the generator speeds' (the model has
+// no network frequencies); terminal voltages and VSC powers are not modelled (NaN).
+class LinearPlant final : public Plant {
+ public:
+  LinearPlant(const Case& c, LinearModel lin, DisturbanceSchedule disturbances,
+              PlantOptions options = {});
+  void Step(const Eigen::VectorXd& u) override;
+  const PlantOutputs& outputs() const override { return outputs_; }
+  int num_inputs() const override { return static_cast<int>(lin_.b.cols()); }
+
+ private:
+  void ApplyKicks();
+
+  const Case& case_;
+  LinearModel lin_;
+  DisturbanceSchedule disturbances_;
+  PlantOptions options_;
+  long step_index_ = 0;
+  std::vector<bool> kicked_;
   PlantOutputs outputs_;
 };
 

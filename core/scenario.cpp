@@ -240,13 +240,16 @@ Scenario LoadScenario(const std::string& path) {
     const YamlNode p = root["plant"];
     p.ExpectOnly({"model", "exciters"});
     const std::string model = p.String("model", "6th");
-    if (model != "6th" && model != "4th") p.Fail("model", "expected 6th or 4th");
+    if (model != "6th" && model != "4th" && model != "linear") {
+      p.Fail("model", "expected 6th, 4th or linear");
+    }
     s.model = model == "6th" ? ModelOrder::kSixth : ModelOrder::kFourth;
+    s.linear_plant = model == "linear";
     const std::string exc = p.String("exciters", "paper");
     if (exc != "paper" && exc != "data") p.Fail("exciters", "expected paper or data");
     s.exciters = exc == "paper" ? ExciterChoice::kPaper : ExciterChoice::kData;
     if (s.model == ModelOrder::kFourth && s.exciters == ExciterChoice::kData) {
-      p.Fail("exciters", "the 4th-order model has the paper's exciter only");
+      p.Fail("exciters", "the 4th-order and linear models have the paper's exciter only");
     }
   }
   s.horizon_s = root.PositiveNumber("horizon_s");

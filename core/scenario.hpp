@@ -36,6 +36,7 @@ struct Scenario {
   std::string file;
   std::string case_file;
   ModelOrder model = ModelOrder::kSixth;
+  bool linear_plant = false;  // the 4th-order model linearized (the design model) instead
   ExciterChoice exciters = ExciterChoice::kPaper;
   double horizon_s = 20.0;
   double step_s = 0.01;

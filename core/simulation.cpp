@@ -27,7 +27,22 @@ PlantOptions PlantOptionsOf(const Scenario& s) {
 
 int NumSteps(const Scenario& s) { return static_cast<int>(std::lround(s.horizon_s / s.step_s)); }
 
-bool AdvancePlant(NonlinearPlant& plant, const Eigen::VectorXd& u, Trajectory* traj) {
+std::unique_ptr<Plant> MakePlant(const Scenario& s, Trajectory* traj) {
+  traj->model = MakeMachineModel(s.grid, s.power_flow, s.model, s.exciters);
+  if (!s.linear_plant) {
+    return std::make_unique<NonlinearPlant>(s.grid, s.power_flow, traj->model, s.disturbances,
+                                            PlantOptionsOf(s));
+  }
+  try {
+    return std::make_unique<LinearPlant>(
+        s.grid, LinearizeCase(s.grid, ModelOrder::kFourth, ExciterChoice::kPaper, s.step_s).linear,
+        s.disturbances, PlantOptionsOf(s));
+  } catch (const InputError& e) {
+    throw InputError(s.file + ": plant.model: linear: " + e.what());
+  }
+}
+
+bool AdvancePlant(Plant& plant, const Eigen::VectorXd& u, Trajectory* traj) {
   try {
     plant.Step(u);
   } catch (const SynchronismLost& e) {  // the step happened: keep it, then stop
@@ -46,13 +61,12 @@ bool AdvancePlant(NonlinearPlant& plant, const Eigen::VectorXd& u, Trajectory* t
 
 Trajectory Simulate(const Scenario& s) {
   Trajectory traj;
-  traj.model = MakeMachineModel(s.grid, s.power_flow, s.model, s.exciters);
+  const std::unique_ptr<Plant> plant = MakePlant(s, &traj);
   const int ng = traj.model->num_generators();
   const Eigen::MatrixXd k = FullGain(s);
-  NonlinearPlant plant(s.grid, s.power_flow, traj.model, s.disturbances, PlantOptionsOf(s));
   const int steps = NumSteps(s);
   traj.steps.reserve(steps + 1);
-  traj.steps.push_back(plant.outputs());
+  traj.steps.push_back(plant->outputs());
   // Through the WAMS channel (the same control law as the linear rollouts and the DDS
   // actuators): the scenario's, or an ideal one.
   if (s.has_channel && s.channel.delay_steps.empty()) {
@@ -62,8 +76,8 @@ Trajectory Simulate(const Scenario& s) {
   WamsChannel channel(ControlNodes(s.grid, true), s.has_channel ? s.channel : IdealChannel(ng),
                       ng);
   for (int t = 0; t < steps; ++t) {
-    channel.Publish(plant.outputs().wadc_state);
-    if (!AdvancePlant(plant, StructuredControl(k, channel), &traj)) break;
+    channel.Publish(plant->outputs().wadc_state);
+    if (!AdvancePlant(*plant, StructuredControl(k, channel), &traj)) break;
   }
   return traj;
 }

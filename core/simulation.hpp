@@ -24,9 +24,13 @@ Eigen::MatrixXd FullGain(const Scenario& s);
 PlantOptions PlantOptionsOf(const Scenario& s);
 int NumSteps(const Scenario& s);
 
+// The scenario's plant (nonlinear of its order, or linear) at its first step; sets
+// traj->model (for the linear plant the 4th-order model, whose states are the paper's).
+std::unique_ptr<Plant> MakePlant(const Scenario& s, Trajectory* traj);
+
 // Steps the plant with u held over the step and appends the step to `traj`; false when the
 // run must stop (`failure` says why; a step that lost synchronism is kept, it shows it).
-bool AdvancePlant(NonlinearPlant& plant, const Eigen::VectorXd& u, Trajectory* traj);
+bool AdvancePlant(Plant& plant, const Eigen::VectorXd& u, Trajectory* traj);
 
 // Runs the scenario; an integrator failure ends the run early with `failure` set, keeping
 // the steps computed so far.

@@ -64,9 +64,8 @@ class GridServer {
     Announce(msg::kRunStarting, -1, "");
     PublishPolicy();
     WaitUntilReady();
-    traj_.model = MakeMachineModel(s_.grid, s_.power_flow, s_.model, s_.exciters);
-    NonlinearPlant plant(s_.grid, s_.power_flow, traj_.model, s_.disturbances, PlantOptionsOf(s_));
-    traj_.steps.push_back(plant.outputs());
+    const std::unique_ptr<Plant> plant = MakePlant(s_, &traj_);
+    traj_.steps.push_back(plant->outputs());
     const int steps = NumSteps(s_);
     const auto started = WallClock::now();
     const bool realtime = s_.launch.mode == LaunchOptions::TimeMode::kRealtime;
@@ -76,14 +75,14 @@ class GridServer {
         break;
       }
       Announce(msg::kRunRunning, t, "");
-      PublishMeasurement(t, plant.outputs());
+      PublishMeasurement(t, plant->outputs());
       if (realtime) {
         CollectFreshest(t, started + std::chrono::duration_cast<WallClock::duration>(
                                          std::chrono::duration<double>((t + 1) * s_.step_s)));
       } else {
         CollectCommands(t);
       }
-      if (!AdvancePlant(plant, u_, &traj_)) break;
+      if (!AdvancePlant(*plant, u_, &traj_)) break;
       if ((t + 1) % 100 == 0 || t + 1 == steps) Progress(t + 1, steps);
     }
     wall_s_ = SecondsSince(started);

@@ -4,6 +4,8 @@
 #include "core/linear_model.hpp"
 #include "core/plant.hpp"
 #include "core/riccati.hpp"
+#include "core/scenario.hpp"
+#include "core/simulation.hpp"
 #include "tests/test_paths.hpp"
 
 namespace wadc {
@@ -119,6 +121,49 @@ TEST(Plant, LinearModelMatchesNonlinearPlantInClosedLoop) {
   EXPECT_GT(peak, 1e-3);
   EXPECT_LE(error, 0.01 * peak);
   EXPECT_LE(x.cwiseAbs().maxCoeff(), 0.05 * peak);  // and the gain really stabilizes
+}
+
+// `plant: {model: linear}` through the scenario, the WAMS channel and the control law is the
+// design model x_{t+1} = A x_t + B (-K x_t + pulse_t), step for step.
+TEST(Plant, LinearPlantScenarioIsTheDesignModel) {
+  const std::string path = test::WriteTemp("linear_plant.yaml",
+                                            "case: " + test::Ieee68() +
+                                                "\nplant: {model: linear}\nhorizon_s: 3\ngain: " +
+                                                test::SourcePath("scenarios/gains/vsc.csv") +
+                                                "\ndisturbances:\n  - {type: impulse, channel: exciter, "
+                                                "generators: all, amplitude: 0.1}\n");
+  const Scenario s = LoadScenario(path);
+  const Trajectory traj = Simulate(s);
+  ASSERT_TRUE(traj.failure.empty()) << traj.failure;
+  const LinearModel lin =
+      LinearizeCase(LoadCase(test::Ieee68()), ModelOrder::kFourth, ExciterChoice::kPaper, 0.01).linear;
+  const Eigen::MatrixXd k = FullGain(s);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(64);
+  double error = 0.0, peak = 0.0;
+  for (std::size_t t = 0; t + 1 < traj.steps.size(); ++t) {
+    Eigen::VectorXd u = -k * x;
+    if (t == 0) u.head(16).array() += 0.1;
+    x = lin.a * x + lin.b * u;
+    error = std::max(error, (traj.steps[t + 1].wadc_state - x).cwiseAbs().maxCoeff());
+    peak = std::max(peak, x.cwiseAbs().maxCoeff());
+  }
+  EXPECT_GT(peak, 1e-3);
+  EXPECT_LE(error, 1e-12 * peak);
+}
+
+TEST(Plant, LinearPlantRefusesANetworkEvent) {
+  const std::string path = test::WriteTemp(
+      "linear_fault.yaml", "case: " + test::Ieee68() +
+                               "\nplant: {model: linear}\nhorizon_s: 1\ndisturbances:\n  - {type: fault, "
+                               "bus: 29, start_s: 0.1, clear_s: 0.15, reactance_pu: 0.0001}\n");
+  try {
+    Simulate(LoadScenario(path));
+    FAIL() << "a fault on the linear plant ran";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("linear_fault.yaml: plant.model: linear: the linear plant has no network"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace
