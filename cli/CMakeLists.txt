@@ -8,6 +8,7 @@ target_link_libraries(wadc_process PUBLIC wadc_comm CLI11::CLI11 spdlog::spdlog
 add_library(wadc_commands STATIC
   grid_commands.cpp
   launch_command.cpp
+  launch_training.cpp
   plots.cpp
   process_group.cpp
   shared_memory.cpp

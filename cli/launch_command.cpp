@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "cli/commands.hpp"
+#include "cli/launch.hpp"
 #include "cli/plots.hpp"
 #include "cli/process_group.hpp"
 #include "cli/run_report.hpp"
@@ -28,21 +29,6 @@ namespace wadc::cli {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct LaunchRequest {
-  std::string scenario;
-  std::string out;
-  int domain = -1;
-  bool plot = true;
-};
-
-// The programs sit beside wadc (CMake puts every program in build/bin).
-std::string ProgramPath(const std::string& program) {
-  const fs::path self = fs::read_symlink("/proc/self/exe");
-  const fs::path path = self.parent_path() / program;
-  if (!fs::exists(path)) throw std::runtime_error("launch: " + path.string() + " is missing (build it)");
-  return path.string();
-}
 
 nlohmann::json ReadJson(const fs::path& file) {
   std::ifstream in(file);
@@ -122,9 +108,19 @@ std::string LinkLine(const nlohmann::json& links, const Case& c) {
   return fmt::format("{}", fmt::join(parts, ", "));
 }
 
+}  // namespace
+
+std::string ProgramPath(const std::string& program) {
+  const fs::path self = fs::read_symlink("/proc/self/exe");
+  const fs::path path = self.parent_path() / program;
+  if (!fs::exists(path)) throw std::runtime_error("launch: " + path.string() + " is missing (build it)");
+  return path.string();
+}
+
 int RunLaunch(const LaunchRequest& r) {
   // Everything a process would reject is rejected here first, before any process starts.
   Scenario s = comm::LoadRunScenario(r.scenario);
+  if (s.has_train) return RunTrainingLaunch(r, s);
   for (const std::string& f : comm::RunProfileFiles(s)) comm::LoadProfiles(f);
   comm::TransportLinks(s);
   const int domain = r.domain >= 0 ? r.domain : s.launch.domain_id;
@@ -225,8 +221,6 @@ int RunLaunch(const LaunchRequest& r) {
   if (comm::StopRequested()) return 130;
   return grid_code < 0 ? 4 : grid_code;
 }
-
-}  // namespace
 
 void AddShmCleanCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(

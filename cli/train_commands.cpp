@@ -81,9 +81,17 @@ struct RolloutOptions {
   }
 };
 
+// What a run changes of its training scenario (wadc launch's train section sets them).
+struct TrainingOverrides {
+  long iterations = 0;        // 0: the scenario's
+  std::string statistics_dir;  // empty: estimated in-process
+};
+
 void RunTrain(const std::string& scenario, const std::string& out, bool resume,
-              const RolloutOptions& rollouts) {
-  const TrainingScenario s = LoadTrainingScenario(scenario);
+              const RolloutOptions& rollouts, const TrainingOverrides& overrides) {
+  TrainingScenario s = LoadTrainingScenario(scenario);
+  if (overrides.iterations > 0) s.sgdmax.iterations = overrides.iterations;
+  s.statistics_dir = overrides.statistics_dir;
   spdlog::info("training {} ({} iterations, M = {}, r = {}, eta = {}, {} free entries) into {}{}",
                s.design, s.sgdmax.iterations, s.sgdmax.samples, s.sgdmax.radius, s.sgdmax.step,
                FreeEntries(CommunicationPattern(LoadCase(s.case_file), s.with_vscs)), out,
@@ -185,7 +193,14 @@ void RunEvaluate(const std::string& case_path, const std::string& gain_path, dou
 void ConfigureTrain(CLI::App* cmd) {
   static std::string scenario, out, resume_dir;
   static RolloutOptions rollouts;
+  static TrainingOverrides overrides;
   cmd->add_option("scenario", scenario, "training scenario (YAML)");
+  cmd->add_option("--iterations", overrides.iterations, "SGDmax iterations (default: the scenario's)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--statistics", overrides.statistics_dir,
+                  "the statistics of xi' from this folder (mean.csv, W.csv, M3.csv, m4.csv) "
+                  "instead of estimating them")
+      ->check(CLI::ExistingDirectory);
   cmd->add_option("--out", out, "run folder");
   cmd->add_option("--resume", resume_dir, "continue the run in this folder");
   cmd->add_option("--workers", rollouts.workers,
@@ -203,7 +218,7 @@ void ConfigureTrain(CLI::App* cmd) {
       if (path.empty()) {
         throw InputError(resume_dir + ": not a training run (no scenario.txt); give SCENARIO");
       }
-      RunTrain(path, resume_dir, true, rollouts);
+      RunTrain(path, resume_dir, true, rollouts, overrides);
       return;
     }
     if (scenario.empty() || out.empty()) {
@@ -212,7 +227,7 @@ void ConfigureTrain(CLI::App* cmd) {
     std::filesystem::create_directories(out);
     std::ofstream(std::filesystem::path(out) / "scenario.txt")
         << std::filesystem::absolute(scenario).string() << '\n';
-    RunTrain(scenario, out, false, rollouts);
+    RunTrain(scenario, out, false, rollouts, overrides);
   });
 }
 

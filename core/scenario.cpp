@@ -227,12 +227,31 @@ void ParseLaunch(const YamlNode& n, Scenario* s) {
   }
 }
 
+// train: {scenario, statistics_runs, iterations, workers}
+void ParseTrain(const YamlNode& n, Scenario* s) {
+  n.ExpectOnly({"scenario", "statistics_runs", "iterations", "workers"});
+  LaunchTraining& t = s->train;
+  s->has_train = true;
+  t.scenario_file = PathBeside(s->file, n.String("scenario"));
+  const auto positive = [&n](const char* key, long fallback) {
+    const long v = n.Has(key) ? n.Integer(key) : fallback;
+    if (v < 1) n.Fail(key, "expected a positive count, got " + std::to_string(v));
+    return v;
+  };
+  t.statistics_runs = static_cast<int>(positive("statistics_runs", t.statistics_runs));
+  t.iterations = n.Has("iterations") ? positive("iterations", 1) : 0;
+  t.workers = static_cast<int>(positive("workers", t.workers));
+  if (s->launch.mode != LaunchOptions::TimeMode::kLockstep) {
+    n.Fail("scenario", "training rollouts run in lockstep; the launch's mode is realtime");
+  }
+}
+
 }  // namespace
 
 Scenario LoadScenario(const std::string& path) {
   const YamlNode root = YamlNode::LoadFile(path);
   root.ExpectOnly({"case", "plant", "horizon_s", "step_s", "seed", "gain", "channel",
-                   "operating_point", "disturbances", "launch"});
+                   "operating_point", "disturbances", "launch", "train"});
   Scenario s;
   s.file = path;
   s.case_file = PathBeside(path, root.String("case"));
@@ -305,6 +324,7 @@ Scenario LoadScenario(const std::string& path) {
   s.launch.area_agents = static_cast<int>(s.grid.areas.size());
   s.launch.vsc_agents = static_cast<int>(s.grid.vscs.size());
   if (root.Has("launch")) ParseLaunch(root["launch"], &s);
+  if (root.Has("train")) ParseTrain(root["train"], &s);
   s.power_flow = SolvePowerFlow(s.grid);
   std::mt19937_64 rng(s.seed);
   if (root.Has("disturbances")) {

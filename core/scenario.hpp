@@ -32,6 +32,17 @@ struct LaunchOptions {
   int vsc_agents = 0;               // ... and one per VSC
 };
 
+// What `wadc launch` trains before the run (DESIGN.md: the trainer collects rollouts from
+// the running system): the statistics of xi' from lockstep rollouts of the linear plant over
+// DDS through this scenario's links, SGDmax with rollout workers over DDS, then the run
+// itself with the trained gain.
+struct LaunchTraining {
+  std::string scenario_file;  // the training scenario (design, weights, c, Lambda, SGDmax)
+  int statistics_runs = 4;    // DDS rollouts for the statistics of xi'
+  long iterations = 0;        // SGDmax iterations; 0: the training scenario's
+  int workers = 2;            // `trainer worker` processes
+};
+
 struct Scenario {
   std::string file;
   std::string case_file;
@@ -51,6 +62,8 @@ struct Scenario {
   // DDS); until then `channel` is empty and Simulate refuses to run.
   std::string channel_qos_file;
   LaunchOptions launch;
+  bool has_train = false;
+  LaunchTraining train;
   std::vector<double> vsc_power_percent;    // operating-point change of each VSC's p0
   Case grid;                                // the case with the operating point applied
   PowerFlowResult power_flow;

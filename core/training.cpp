@@ -416,6 +416,9 @@ TrainingOutcome Train(const TrainingScenario& s, const std::string& run_dir, boo
   {
     if (resume && std::filesystem::exists(stats_dir / "W.csv")) {
       stats = std::make_unique<PerturbationStatistics>(LoadStatistics(stats_dir.string()));
+    } else if (!s.statistics_dir.empty()) {
+      stats = std::make_unique<PerturbationStatistics>(LoadStatistics(s.statistics_dir));
+      SaveStatistics(stats_dir.string(), *stats);
     } else {
       const Eigen::MatrixXd k_stats =
           s.statistics_gain.empty() ? out.k : StatisticsGain(s, lc.grid, pattern);

@@ -39,6 +39,7 @@ struct TrainingScenario {
   double statistics_max_delay_s = 0.1;
   double statistics_loss = 0.0;
   int statistics_runs = 50;
+  std::string statistics_dir;   // given statistics (mean.csv, W.csv, ...) instead, e.g. from DDS
   std::string initial_gain;     // empty: K = 0, allowed only without iterations
   SgdmaxOptions sgdmax;
   long checkpoint_every = 100;

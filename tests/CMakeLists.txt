@@ -86,3 +86,12 @@ set_tests_properties(launch.across_namespaces PROPERTIES
   PASS_REGULAR_EXPRESSION "across namespaces checks passed" SKIP_RETURN_CODE 77
   SKIP_REGULAR_EXPRESSION "SKIP: cannot make network namespaces"
   RESOURCE_LOCK dds TIMEOUT 600)
+
+# wadc launch with a train section: statistics rollouts of the linear plant over DDS (equal
+# to wadc simulate's), SGDmax with 2 trainer workers on those statistics, the run with the
+# trained gain.
+add_test(NAME launch.train
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/train_launch_checks.py $<TARGET_FILE:wadc>
+          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/launch_train 45)
+set_tests_properties(launch.train PROPERTIES PASS_REGULAR_EXPRESSION "train launch checks passed"
+  RESOURCE_LOCK dds TIMEOUT 900)

@@ -174,7 +174,7 @@ TEST(Scenario, RejectsUnknownTypesFieldsAndValues) {
                  {"disturbances[0].delta_p", "expected a number"});
   ExpectRejected(OnIeee68("horizon_s: 1\nhorizon: 2\n"), {"horizon", "unknown field"});
   ExpectRejected(OnIeee68("horizon_s: 1\nplant: {model: 5th}\n"),
-                 {"plant.model", "expected 6th or 4th"});
+                 {"plant.model", "expected 6th, 4th or linear"});
   ExpectRejected(OnIeee68("horizon_s: 1\nplant: {model: 4th, exciters: data}\n"),
                  {"plant.exciters", "4th-order"});
   ExpectRejected(OnIeee68("horizon_s: 1\nseed: -3\n"), {"seed", "non-negative"});

@@ -11,7 +11,7 @@ import sys
 
 # The QoS both ends of a link share (a reader asks for what the writer offers).
 SHARED_QOS = """      <qos>
-        <reliability><kind>RELIABLE</kind></reliability>
+        <reliability><kind>{reliability}</kind></reliability>
         <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec></lease_duration>
           <announcement_period><sec>0</sec><nanosec>250000000</nanosec></announcement_period></liveliness>
         <latencyBudget><duration><sec>0</sec><nanosec>{budget_ns}</nanosec></duration></latencyBudget>
@@ -43,23 +43,31 @@ TEMPLATE = """<?xml version="1.0" encoding="UTF-8" ?>
 </dds>
 """
 
-# (file stem, title, h_max in s, delay kind, loss probability)
+# (file stem, title, h_max in s, delay kind, loss probability, reliability). Reliable links
+# for lockstep, where delay and loss are applied at the receiver in simulation time and no
+# sample may go missing; best effort for links emulated in the transport.
 SETTINGS = [
-    ("wams-ideal", "An ideal WAMS: no delay, no loss.", 0.0, "fixed", 0.0),
-    ("wams-h20ms", "Delays h_i ~ U[0, 0.02 s] per SG link (paper V-B), no loss.", 0.02, "uniform", 0.0),
-    ("wams-h60ms", "Delays h_i ~ U[0, 0.06 s] per SG link (paper V-B), no loss.", 0.06, "uniform", 0.0),
-    ("wams-h100ms", "Delays h_i ~ U[0, 0.10 s] per SG link (paper V-B), no loss.", 0.10, "uniform", 0.0),
+    ("wams-ideal", "An ideal WAMS: no delay, no loss.", 0.0, "fixed", 0.0, "RELIABLE"),
+    ("wams-h20ms", "Delays h_i ~ U[0, 0.02 s] per SG link (paper V-B), no loss.", 0.02, "uniform", 0.0, "RELIABLE"),
+    ("wams-h60ms", "Delays h_i ~ U[0, 0.06 s] per SG link (paper V-B), no loss.", 0.06, "uniform", 0.0, "RELIABLE"),
+    ("wams-h100ms", "Delays h_i ~ U[0, 0.10 s] per SG link (paper V-B), no loss.", 0.10, "uniform", 0.0, "RELIABLE"),
 ] + [
     (f"wams-h100ms-loss{p:g}", f"Delays U[0, 0.10 s] and i.i.d. packet loss p = {p:g} % with "
-     "hold-last (paper V-D).", 0.10, "uniform", p / 100.0)
+     "hold-last (paper V-D).", 0.10, "uniform", p / 100.0, "RELIABLE")
     for p in (2.5, 5, 7.5, 10)
+] + [
+    ("wams-h100ms-best-effort", "wams-h100ms.xml over best-effort links, for links emulated in "
+     "the transport\n     (participant-emulated-links.xml): a datagram the emulation drops is lost, "
+     "not repaired, as in the\n     paper's loss model, and no heartbeats or acknowledgements ride "
+     "the links (with them the\n     reliable links' traffic doubled and delayed samples were asked "
+     "for again).", 0.10, "uniform", 0.0, "BEST_EFFORT"),
 ]
 
 
 def main() -> None:
     out = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else "scenarios/qos")
-    for stem, title, h_max, delay, loss in SETTINGS:
-        shared_qos = SHARED_QOS.format(budget_ns=round(h_max * 1e9))
+    for stem, title, h_max, delay, loss, reliability in SETTINGS:
+        shared_qos = SHARED_QOS.format(budget_ns=round(h_max * 1e9), reliability=reliability)
         text = TEMPLATE.format(title=title, shared_qos=shared_qos, delay=delay, loss=loss)
         (out / f"{stem}.xml").write_text(text)
 

@@ -1,0 +1,29 @@
+// `wadc launch`: one distributed run of a scenario, and the training launch that runs
+// several (cli/launch_training.cpp).
+#pragma once
+
+#include <string>
+
+#include "core/scenario.hpp"
+
+namespace wadc::cli {
+
+struct LaunchRequest {
+  std::string scenario;
+  std::string out;
+  int domain = -1;  // -1: the scenario's launch.domain
+  bool plot = true;
+};
+
+// Runs the scenario's processes into r.out; returns the exit code (0, or grid_sim's, or
+// 130 after Ctrl-C). A scenario with a `train` section trains first (RunTrainingLaunch).
+int RunLaunch(const LaunchRequest& r);
+
+// The `train` section: rollouts of the linear plant over DDS for the statistics of xi',
+// SGDmax with trainer workers over DDS, then the run with the trained gain into r.out.
+int RunTrainingLaunch(const LaunchRequest& r, const Scenario& s);
+
+// A program beside wadc (CMake puts every program in build/bin).
+std::string ProgramPath(const std::string& program);
+
+}  // namespace wadc::cli
