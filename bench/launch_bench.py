@@ -5,8 +5,8 @@ For scenarios/launch/equivalence.yaml (20 s, 2000 steps, 9 processes): the wall 
 grid_sim's stepping loop and of `wadc simulate`'s whole run, medians of REPEATS runs, the
 per-step overhead (launch - simulate) / steps, DDS samples written and taken per second,
 and each process's peak memory. Variants of the shipped profiles (scenarios/qos/): as shipped
-(shared memory + UDP loopback, data sharing automatic), data sharing off, UDP loopback only
-(participant-udp.xml), reliable heartbeats at 100 ms instead of 10 ms.
+(shared memory + UDP loopback, data sharing off), data sharing automatic (Fast DDS's default),
+UDP loopback only (participant-udp.xml), reliable heartbeats at 100 ms instead of 10 ms.
 Usage: bench/launch_bench.py WADC WORK_DIR [REPEATS]
 """
 import json
@@ -29,11 +29,11 @@ def variant_profiles(work):
     def heartbeat_100ms(text):
         return text.replace("<nanosec>10000000</nanosec></heartbeatPeriod>", "<nanosec>100000000</nanosec></heartbeatPeriod>")
 
-    def sharing_off(text):
-        return text.replace("<qos>", "<qos><data_sharing><kind>OFF</kind></data_sharing>")
+    def sharing_automatic(text):
+        return text.replace("<data_sharing><kind>OFF</kind></data_sharing>", "")
     variants = {"shipped": dict(SHIPPED),
                 "UDP loopback only": dict(SHIPPED, participant=QOS / "participant-udp.xml")}
-    for name, edit in {"data sharing off": sharing_off, "heartbeat 100 ms": heartbeat_100ms}.items():
+    for name, edit in {"data sharing automatic": sharing_automatic, "heartbeat 100 ms": heartbeat_100ms}.items():
         files = {}
         for role in ("topics", "links"):
             files[role] = work / f"{name.replace(' ', '_')}_{role}.xml"

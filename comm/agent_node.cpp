@@ -288,7 +288,10 @@ class AgentNode {
     while (!finished_) {
       const bool woke = waiter_.Wait(std::chrono::milliseconds(200));
       if (woke) last_heard = Clock::now();
+      const long taken = dds_.traffic().taken;
       Serve();
+      wakeups_ += woke;
+      empty_wakeups_ += woke && dds_.traffic().taken == taken;
       const double quiet_s = std::chrono::duration<double>(Clock::now() - last_heard).count();
       const double waited_s = std::chrono::duration<double>(Clock::now() - started).count();
       if (!announced_ && waited_s > next_report_s_) {
@@ -473,6 +476,14 @@ class AgentNode {
     return out;
   }
 
+  // PMU instances (SG links) that went silent past their profile's deadline, in all.
+  long PmuDeadlineMisses() const {
+    if (!pmu_) return 0;
+    eprosima::fastdds::dds::RequestedDeadlineMissedStatus status;
+    pmu_->get()->get_requested_deadline_missed_status(status);
+    return status.total_count;
+  }
+
   void WriteReport(const std::string& run_dir) {
     nlohmann::json actuators = nlohmann::json::array();
     for (const Actuator& a : actuators_) actuators.push_back(a.Report(s_.grid, s_.step_s, emulated_links_.get()));
@@ -487,7 +498,10 @@ class AgentNode {
                                      {"p99", Percentile(latency_ms, 0.99)},
                                      {"samples", latency_ms.size()}}},
                                    {"links_received", LinkLatencies()},
+                                   {"pmu_deadline_misses", PmuDeadlineMisses()},
                                    {"links_emulated_in_transport", emulated_links_ != nullptr},
+                                   {"loop_wakeups", wakeups_},
+                                   {"loop_wakeups_without_data", empty_wakeups_},
                                    {"messages_written", dds_.traffic().written},
                                    {"messages_taken", dds_.traffic().taken},
                                    {"peak_rss_kib", DdsNode::PeakRssKib()}};
@@ -515,6 +529,8 @@ class AgentNode {
   Clock::time_point clock_seen_;     // when the clock's newest step arrived
   std::vector<std::vector<double>> link_latency_ms_;  // per SG, per sample: wall-clock transport time
   bool announced_ = false;
+  long wakeups_ = 0;        // the loop's: what a step costs in context switches
+  long empty_wakeups_ = 0;  // of those, with nothing to take
   double next_report_s_ = 5.0;
   bool running_ = false;
   bool finished_ = false;

@@ -5,6 +5,7 @@ Launches scenarios/launch/agent_fault.yaml, kills area_agent --area 3 with SIGKI
 run is past step 300, starts it again by hand 3.5 s later (after the dead one's discovery lease), and checks:
   - the launch still completes the horizon and exits 0;
   - grid_sim saw only G14.dV miss deadlines, in one gap, and took it back;
+  - the other agents' PMU readers saw area-3's links miss their deadline QoS;
   - the restarted agent joined at a later step, got the current policy and commanded
     until the end;
   - nothing is left behind: no process of the run, no Fast DDS shared-memory file;
@@ -93,6 +94,11 @@ def main():
     if actuator["steps_commanded"] != 6000 or join_step <= killed_at:
         fail(f"restarted agent joined at {join_step}, commanded up to {actuator['steps_commanded']}")
     print(f"restarted area-3 joined at step {join_step} with policy version 1")
+    # Its PMUs were silent for 3.5 s, past the links' 1 s deadline: the others' readers saw it.
+    misses = {a: json.loads((run / f"{a}.json").read_text())["pmu_deadline_misses"] for a in ("area-1", "vsc-V1")}
+    if min(misses.values()) < 1:
+        fail(f"no PMU deadline missed while area-3 was down: {misses}")
+    print(f"PMU deadline misses seen while area-3 was down: {misses}")
 
     # The agent started by hand outlived the launcher's clean-up: what it and the killed one
     # left is cleaned up by hand (README), the way the launcher does it.

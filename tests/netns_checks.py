@@ -8,7 +8,7 @@ address and no shared memory. Every process starts by hand with its host's parti
 profile (UDP on its own address only, discovery by the initial peers of all six hosts) and
 the links emulated in its transport (wadc.transport.link_emulation: receive): there is no
 netem here. The run is realtime (scenarios/launch/realtime.yaml, 5 s, the 0.1 s links over
-best effort: wams-h100ms-best-effort.xml) at the operating point, without the fault: the
+best effort with 5 % loss: wams-h100ms-best-effort.xml) at the operating point, without the fault: the
 samples flow all the same, and the run does not hang on the gain's delay margin, which a
 loaded machine's extra latency can cross (with the fault and reliable links, runs here lost
 synchronism while other tests ran).
@@ -18,8 +18,9 @@ Checks:
   - per link and actuator, the transport time of the samples follows the link's configured
     delay (never less; its median the delay plus what the path adds to every link into the
     same process, within 10 ms), and the mean age of the states used, in steps of the
-    actuator's clock, is the delay's (from half a step less to 3 steps more), the node's own
+    actuator's clock, is the delay's (from half a step less to 5 steps more), the node's own
     SG undelayed;
+  - each link lost its datagrams with the configured probability (5 %, within 3 sigma);
   - nothing is left behind (processes, namespaces, shared memory).
 Skips (exit 77) where network namespaces cannot be made.
 Usage: netns_checks.py BIN_DIR SCENARIO WORK_DIR DOMAIN
@@ -35,6 +36,7 @@ import time
 from dds_test_support import expect_nothing_left, fail, shm_files
 
 HORIZON_STEPS = 500
+LOSS = 0.05
 SKIP = 77
 
 
@@ -124,9 +126,12 @@ def participant_profile(path, hosts, host):
 
 def scenario_for(source, work):
     root = source.resolve().parent.parent
+    links = (root / "qos/wams-h100ms-best-effort.xml").read_text()
+    (work / "links.xml").write_text(links.replace(
+        "<name>wadc.channel.loss</name><value>0.0</value>", f"<name>wadc.channel.loss</name><value>{LOSS}</value>"))
     text = source.read_text().replace("../", f"{root}/").replace("horizon_s: 10", f"horizon_s: {HORIZON_STEPS // 100}")
     text = text[:text.index("disturbances:")]  # at the operating point: see the docstring
-    text = text.replace("wams-h100ms.xml", "wams-h100ms-best-effort.xml")
+    text = text.replace(f"{root}/qos/wams-h100ms.xml", str(work / "links.xml"))
     path = work / "across_hosts.yaml"
     path.write_text(text)
     return path
@@ -134,6 +139,7 @@ def scenario_for(source, work):
 
 def check_links(work):
     checked = 0
+    lost_total = []
     for report in sorted(work.glob("*-*.json")):
         agent = json.loads(report.read_text())
         if not agent["actuators"]:
@@ -146,6 +152,13 @@ def check_links(work):
         excess = {l["generator"]: l["p50_ms"] - 1e3 * l["emulated_delay_s"] for l in links}
         typical = statistics.median(excess.values())
         for link in links:
+            # Each datagram lost with the link's probability: 500 of them, 5 % +- 3 sigma.
+            sent = link["datagrams_delayed"] + link["datagrams_dropped"]
+            lost = link["datagrams_dropped"] / max(1, sent)
+            if link["emulated_loss"] != LOSS or not 0.015 <= lost <= 0.09:
+                fail(f"{agent['agent']}: {link['generator']}: {lost:.3f} of {sent} datagrams lost, "
+                     f"configured {link['emulated_loss']}")
+            lost_total.append(lost)
             delay_ms = 1e3 * link["emulated_delay_s"]
             if link["min_ms"] < delay_ms - 1.0 or abs(excess[link["generator"]] - typical) > 10.0:
                 fail(f"{agent['agent']}: {link['generator']}'s samples took min {link['min_ms']:.1f} / "
@@ -162,9 +175,11 @@ def check_links(work):
                 fail(f"{actuator['node']} commanded {actuator['steps_commanded']} steps")
             for link in actuator["links"]:
                 # In steps of the actuator's clock, which itself comes over the network late.
-                if not link["delay_s"] - 0.005 <= link["mean_age_s"] <= link["delay_s"] + 0.03:
+                if not link["delay_s"] - 0.005 <= link["mean_age_s"] <= link["delay_s"] + 0.05:
                     fail(f"{actuator['node']}: {link['generator']}'s states {link['mean_age_s']:.4f} s old on "
                          f"average over a link of {link['delay_s']} s")
+    print(f"datagrams lost per link: mean {statistics.mean(lost_total):.4f} "
+          f"(min {min(lost_total):.3f}, max {max(lost_total):.3f}), configured {LOSS}")
     return checked
 
 

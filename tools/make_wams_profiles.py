@@ -9,9 +9,13 @@ in properties (see comm/wams_profiles.hpp). A user changes one link by adding a 
 import pathlib
 import sys
 
-# The QoS both ends of a link share (a reader asks for what the writer offers).
+# The QoS both ends of a link share (a reader asks for what the writer offers). Deadline: a
+# PMU silent for 1 s of wall clock is reported on both ends (the agents' reports count it).
+# Data sharing off, as on every topic (scenarios/qos/topics.xml says why).
 SHARED_QOS = """      <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>{reliability}</kind></reliability>
+        <deadline><period><sec>1</sec></period></deadline>
         <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec></lease_duration>
           <announcement_period><sec>0</sec><nanosec>250000000</nanosec></announcement_period></liveliness>
         <latencyBudget><duration><sec>0</sec><nanosec>{budget_ns}</nanosec></duration></latencyBudget>

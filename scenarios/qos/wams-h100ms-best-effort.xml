@@ -9,7 +9,9 @@
   <profiles>
     <data_writer profile_name="wams/pmu">
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>BEST_EFFORT</kind></reliability>
+        <deadline><period><sec>1</sec></period></deadline>
         <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec></lease_duration>
           <announcement_period><sec>0</sec><nanosec>250000000</nanosec></announcement_period></liveliness>
         <latencyBudget><duration><sec>0</sec><nanosec>100000000</nanosec></duration></latencyBudget>
@@ -27,7 +29,9 @@
     </data_writer>
     <data_reader profile_name="wams/pmu">
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>BEST_EFFORT</kind></reliability>
+        <deadline><period><sec>1</sec></period></deadline>
         <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec></lease_duration>
           <announcement_period><sec>0</sec><nanosec>250000000</nanosec></announcement_period></liveliness>
         <latencyBudget><duration><sec>0</sec><nanosec>100000000</nanosec></duration></latencyBudget>
