@@ -124,7 +124,7 @@ Eigen::MatrixXd PerturbationSamples(const fs::path& trajectory, const Linearized
 }
 
 // Starts the trainer and its workers, shows the iterations, returns the trainer's code.
-int RunTrainer(const LaunchRequest& r, const Scenario& s, int domain, const fs::path& dir,
+int RunTrainer(const Scenario& s, int domain, const fs::path& dir,
                const fs::path& statistics) {
   ProcessGroup group;
   std::vector<std::string> dds = {"--domain", std::to_string(domain)};
@@ -209,7 +209,7 @@ int RunTrainingLaunch(const LaunchRequest& r, const Scenario& s) {
                  EstimateStatistics(samples, t.q_per_generator.replicate(lc.grid.generators.size(), 1)));
   fmt::print("train: statistics of xi' from {} samples in {}\n", samples.cols(), statistics.string());
 
-  const int code = RunTrainer(r, s, domain, dir, statistics);
+  const int code = RunTrainer(s, domain, dir, statistics);
   if (code != 0) {
     spdlog::error("launch: the trainer exited with {} (its log: {})", code, (dir / "logs" / "trainer.log").string());
     return code;
