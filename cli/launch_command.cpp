@@ -122,6 +122,7 @@ int RunLaunch(const LaunchRequest& r) {
   Scenario s = comm::LoadRunScenario(r.scenario);
   if (s.has_train) return RunTrainingLaunch(r, s);
   for (const std::string& f : comm::RunProfileFiles(s)) comm::LoadProfiles(f);
+  comm::RequireTopicProfiles(comm::RunTopics(), comm::ProfileFileOr(s.launch.topics_file, "topics.xml"));
   comm::TransportLinks(s);
   const int domain = r.domain >= 0 ? r.domain : s.launch.domain_id;
   const fs::path out = r.out;

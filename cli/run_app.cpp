@@ -9,7 +9,9 @@ int RunApp(CLI::App& app, int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version are successes; anything else is bad input on the command line.
+    const int code = app.exit(e);
+    return code == static_cast<int>(CLI::ExitCodes::Success) ? 0 : 2;
   } catch (const ExitWith& e) {
     return e.code;
   } catch (const InputError& e) {

@@ -194,7 +194,8 @@ class Actuator {
       links.push_back({{"generator", c.generators[i].id},
                        {"delay_s", transport && !own ? transport->delay_s(i)
                                                      : channel_.DelaySteps(i) * step_s},
-                       {"packets_lost", channel_.LostPackets(i)},
+                       {"packets_lost", transport && !own ? transport->counts()[i].dropped
+                                                          : channel_.LostPackets(i)},
                        {"steps_used", r.used},
                        {"steps_link_down", r.down},
                        {"mean_age_s", r.aged > 0 ? r.age_sum_s / r.aged : 0.0},

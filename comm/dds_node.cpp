@@ -4,9 +4,11 @@
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/rtps/transport/UDPTransportDescriptor.h>
 #include <fastrtps/rtps/attributes/PropertyPolicy.h>
+#include <fastrtps/xmlparser/XMLProfileManager.h>
 
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <mutex>
 #include <set>
 #include <stdexcept>
@@ -38,7 +40,10 @@ dds::DomainParticipantQos ParticipantQos(const std::vector<std::string>& profile
   dds::DomainParticipantQos qos;
   if (dds::DomainParticipantFactory::get_instance()->get_participant_qos_from_profile(
           "wadc/participant", qos) != ReturnCode_t::RETCODE_OK) {
-    throw InputError("no participant profile 'wadc/participant' loaded (scenarios/qos/participant-*.xml)");
+    std::string files;
+    for (const std::string& f : profile_files) files += (files.empty() ? "" : ", ") + f;
+    throw InputError("no participant profile 'wadc/participant' in " + files +
+                     " (see scenarios/qos/participant-*.xml)");
   }
   return qos;
 }
@@ -54,7 +59,35 @@ bool ProfileEmulatesLinks(const std::vector<std::string>& profile_files) {
     throw InputError(profile_files.front() + ": participant 'wadc/participant': property " +
                      kLinkEmulationProperty + ": expected receive, got '" + *mode + "'");
   }
+  // The emulation wraps UDP: samples that took shared memory would pass it by.
+  const auto& transports = qos.transport().user_transports;
+  const bool udp_only =
+      !transports.empty() && !qos.transport().use_builtin_transports &&
+      std::all_of(transports.begin(), transports.end(), [](const auto& t) {
+        return std::dynamic_pointer_cast<eprosima::fastdds::rtps::UDPTransportDescriptor>(t) != nullptr;
+      });
+  if (!udp_only) {
+    throw InputError(profile_files.front() + ": participant 'wadc/participant': property " +
+                     kLinkEmulationProperty +
+                     ": the links are emulated over UDP only; expected UDP user transports and "
+                     "useBuiltinTransports false (shared memory would pass the emulation by)");
+  }
   return true;
+}
+
+void RequireTopicProfiles(const std::vector<std::string>& topics, const std::string& file) {
+  namespace xml = eprosima::fastrtps::xmlparser;
+  for (const std::string& t : topics) {
+    eprosima::fastrtps::PublisherAttributes writer;
+    eprosima::fastrtps::SubscriberAttributes reader;
+    const bool has_writer = xml::XMLProfileManager::fillPublisherAttributes(t, writer, false) == xml::XMLP_ret::XML_OK;
+    const bool has_reader = xml::XMLProfileManager::fillSubscriberAttributes(t, reader, false) == xml::XMLP_ret::XML_OK;
+    if (!has_writer || !has_reader) {
+      throw InputError(file + ": no " + (has_writer ? "data_reader" : "data_writer") +
+                       " profile '" + t + "' (each topic needs a data_writer and a data_reader "
+                       "profile named as the topic)");
+    }
+  }
 }
 
 DdsNode::DdsNode(const std::string& name, int domain_id,

@@ -41,6 +41,17 @@ void LoadProfiles(const std::string& xml_file);
 
 class LinkEmulation;
 
+// The topics every run's processes use (the WAMS links have profiles of their own).
+inline const std::vector<std::string>& RunTopics() {
+  static const std::vector<std::string> topics = {topic::kMeasurement, topic::kCommand,
+                                                  topic::kPolicy, topic::kClock, topic::kStatus};
+  return topics;
+}
+
+// Throws InputError naming `file` when, of the loaded profiles, a data_writer or data_reader
+// profile named as one of `topics` is missing.
+void RequireTopicProfiles(const std::vector<std::string>& topics, const std::string& file);
+
 // Whether the participant profile "wadc/participant" of these files asks for the WAMS links
 // to be emulated in the transport (link_emulation.hpp); loads the files.
 bool ProfileEmulatesLinks(const std::vector<std::string>& profile_files);

@@ -145,7 +145,7 @@ class RolloutClient final : public Objective {
     std::vector<Evaluation> out(gains.size());
     auto progress = Clock::now();
     while (!pending.empty()) {
-      if (StopRequested()) throw SolverError("trainer: stopped by a signal");
+      if (StopRequested()) throw std::runtime_error("trainer: stopped by a signal");
       dds_->waiter.Wait(kPoll);
       for (const msg::RolloutResult& r : dds_->results.Take()) {
         if (pending.erase(r.request()) == 0) continue;  // an earlier iteration's, or a repeat
@@ -187,9 +187,9 @@ class RolloutClient final : public Objective {
                  options_.domain_id);
     while (static_cast<int>(ready.size()) < options_.workers ||
            dds_->requests.matched() < options_.workers || dds_->results.matched() < options_.workers) {
-      if (StopRequested()) throw SolverError("trainer: stopped by a signal");
+      if (StopRequested()) throw std::runtime_error("trainer: stopped by a signal");
       if (SecondsSince(t0) > options_.startup_timeout_s) {
-        throw SolverError("trainer: " + std::to_string(ready.size()) + " of " +
+        throw std::runtime_error("trainer: " + std::to_string(ready.size()) + " of " +
                           std::to_string(options_.workers) + " rollout workers ready after " +
                           std::to_string(options_.startup_timeout_s) +
                           " s (start them with `trainer worker SCENARIO --name worker-N`)");
@@ -198,7 +198,7 @@ class RolloutClient final : public Objective {
       for (const msg::AgentStatus& st : dds_->statuses.Take()) {
         if (st.agent() == kTrainerName) continue;
         if (st.state() == msg::kAgentFailed) {
-          throw SolverError("trainer: rollout worker " + st.agent() + " failed: " + st.message());
+          throw std::runtime_error("trainer: rollout worker " + st.agent() + " failed: " + st.message());
         }
         if (st.state() == msg::kAgentReady && st.message() == kWorkerRole) ready.insert(st.agent());
       }
@@ -210,7 +210,7 @@ class RolloutClient final : public Objective {
   [[noreturn]] void ThrowSilent(const std::map<std::uint64_t, std::string>& pending) const {
     std::set<std::string> silent;
     for (const auto& [request, worker] : pending) silent.insert(worker);
-    throw SolverError(fmt::format(
+    throw std::runtime_error(fmt::format(
         "trainer: iteration {}: {} request(s) unanswered for {} s by rollout worker(s) {}",
         iteration_, pending.size(), options_.result_timeout_s, fmt::join(silent, ", ")));
   }
@@ -266,7 +266,7 @@ class RolloutWorker {
     const auto t0 = Clock::now();
     while (!StopRequested()) {
       if (SecondsSince(t0) > options_.startup_timeout_s) {
-        throw SolverError(name_ + ": no trainer on domain " + std::to_string(options_.domain_id) +
+        throw std::runtime_error(name_ + ": no trainer on domain " + std::to_string(options_.domain_id) +
                           " after " + std::to_string(options_.startup_timeout_s) + " s");
       }
       waiter_.Wait(kPoll);

@@ -233,6 +233,9 @@ void ParseTrain(const YamlNode& n, Scenario* s) {
   LaunchTraining& t = s->train;
   s->has_train = true;
   t.scenario_file = PathBeside(s->file, n.String("scenario"));
+  if (!std::filesystem::exists(t.scenario_file)) {
+    n.Fail("scenario", "no such training scenario: " + t.scenario_file);
+  }
   const auto positive = [&n](const char* key, long fallback) {
     const long v = n.Has(key) ? n.Integer(key) : fallback;
     if (v < 1) n.Fail(key, "expected a positive count, got " + std::to_string(v));

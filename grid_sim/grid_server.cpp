@@ -82,6 +82,7 @@ class GridServer {
       } else {
         CollectCommands(t);
       }
+      WatchLiveliness(t);
       if (!AdvancePlant(*plant, u_, &traj_)) break;
       if ((t + 1) % 100 == 0 || t + 1 == steps) Progress(t + 1, steps);
     }
@@ -187,6 +188,20 @@ class GridServer {
     }
   }
 
+  // The command writers' liveliness (the topic's QoS): an agent that died, or came back, is
+  // logged and reported with the step it was seen at.
+  void WatchLiveliness(long t) {
+    eprosima::fastdds::dds::LivelinessChangedStatus status;
+    command_.get()->get_liveliness_changed_status(status);
+    if (status.alive_count_change == 0 && status.not_alive_count_change == 0) return;
+    // A writer whose participant's lease ran out is removed: alive drops without not_alive.
+    if (status.not_alive_count_change > 0 || status.alive_count_change < 0) {
+      spdlog::warn("grid_sim: step {}: a command writer lost its liveliness (an agent died?): "
+                   "{} alive, {} not alive", t, status.alive_count, status.not_alive_count);
+    }
+    liveliness_.push_back({{"step", t}, {"alive", status.alive_count}, {"not_alive", status.not_alive_count}});
+  }
+
   // Realtime: the wall clock paces the loop at step_s. Until step t's tick ends, keep the
   // freshest command of every node; a node whose freshest is older than the deadline gets
   // the fail-safe.
@@ -275,6 +290,7 @@ class GridServer {
         {"measures", cli::MetricsJson(Measure(traj_, s_.grid.frequency_hz),
                                       InterAreaModesSeen(traj_, LastDisturbanceEnd(s_)))},
         {"deadline_misses", misses},
+        {"command_liveliness_changes", liveliness_},
         {"realtime", {{"tick_lateness_ms_p50", Percentile(lateness_ms_, 0.5)},
                       {"tick_lateness_ms_p99", Percentile(lateness_ms_, 0.99)},
                       {"command_age_steps_p50", Percentile(command_age_steps_, 0.5)},
@@ -307,6 +323,7 @@ class GridServer {
   Eigen::VectorXd u_;
   Trajectory traj_;
   std::vector<DeadlineMiss> misses_;
+  nlohmann::json liveliness_ = nlohmann::json::array();
   std::vector<double> freshest_ = std::vector<double>(num_nodes_, 0.0);  // realtime
   std::vector<long> freshest_step_ = std::vector<long>(num_nodes_, -1);
   std::vector<double> lateness_ms_;      // per tick: how late the loop woke

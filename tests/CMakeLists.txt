@@ -37,7 +37,7 @@ add_test(NAME launch.equivalence
           ${CMAKE_CURRENT_BINARY_DIR}/launch_equivalence 41)
 set_tests_properties(launch.equivalence PROPERTIES PASS_REGULAR_EXPRESSION "launch checks passed"
   RESOURCE_LOCK dds TIMEOUT 900)
-foreach(bad IN ITEMS not_xml negative_delay unknown_link process_count emulated_lockstep)
+foreach(bad IN ITEMS not_xml negative_delay unknown_link process_count emulated_lockstep topics_missing)
   add_test(NAME launch.rejects_${bad}
     COMMAND wadc launch ${CMAKE_CURRENT_SOURCE_DIR}/data/launch_${bad}.yaml
             --out ${CMAKE_CURRENT_BINARY_DIR}/launch_${bad})
@@ -50,6 +50,8 @@ set_tests_properties(launch.rejects_unknown_link PROPERTIES
   PASS_REGULAR_EXPRESSION "unknown_link.xml: data_writer profile 'wams/pmu/G17': the link names no generator")
 set_tests_properties(launch.rejects_emulated_lockstep PROPERTIES
   PASS_REGULAR_EXPRESSION "launch_emulated_lockstep.yaml: launch.mode: the participant profile emulates the links in the transport")
+set_tests_properties(launch.rejects_topics_missing PROPERTIES
+  PASS_REGULAR_EXPRESSION "topics_no_command_writer.xml: no data_writer profile 'wadc/control/command'")
 set_tests_properties(launch.rejects_process_count PROPERTIES
   PASS_REGULAR_EXPRESSION "launch.processes.area_agents: expected 5 \\(one per area of the case\\), got 4")
 add_test(NAME launch.agent_fault

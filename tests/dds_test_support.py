@@ -15,7 +15,11 @@ def shm_files():
 
 
 def expect_nothing_left(run_dir, shm_before):
-    left = subprocess.run(["pgrep", "-f", f"--run-dir {run_dir}"], capture_output=True, text=True).stdout.split()
+    # "--": the pattern starts with a dash, which pgrep would take for an option.
+    found = subprocess.run(["pgrep", "-f", "--", f"--run-dir {run_dir}"], capture_output=True, text=True)
+    if found.returncode not in (0, 1):
+        fail(f"pgrep failed: {found.stderr}")
+    left = found.stdout.split()
     if left:
         fail(f"processes left behind: {left}")
     new_shm = shm_files() - shm_before

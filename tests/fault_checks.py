@@ -4,7 +4,8 @@
 Launches scenarios/launch/agent_fault.yaml, kills area_agent --area 3 with SIGKILL once the
 run is past step 300, starts it again by hand 3.5 s later (after the dead one's discovery lease), and checks:
   - the launch still completes the horizon and exits 0;
-  - grid_sim saw only G14.dV miss deadlines, in one gap, and took it back;
+  - grid_sim saw only G14.dV miss deadlines, in one gap, and took it back, and saw its
+    command writer lose liveliness;
   - the other agents' PMU readers saw area-3's links miss their deadline QoS;
   - the restarted agent joined at a later step, got the current policy and commanded
     until the end;
@@ -94,6 +95,12 @@ def main():
     if actuator["steps_commanded"] != 6000 or join_step <= killed_at:
         fail(f"restarted agent joined at {join_step}, commanded up to {actuator['steps_commanded']}")
     print(f"restarted area-3 joined at step {join_step} with policy version 1")
+    # grid_sim saw its command writer lose liveliness (the topic's QoS), and come back.
+    changes = grid["command_liveliness_changes"]
+    lost = [c for before, c in zip(changes, changes[1:]) if c["alive"] < before["alive"] or c["not_alive"] > 0]
+    if not lost:
+        fail(f"grid_sim saw no command writer lose liveliness: {grid['command_liveliness_changes']}")
+    print(f"grid_sim saw a command writer lose liveliness at step {lost[0]['step']}")
     # Its PMUs were silent for 3.5 s, past the links' 1 s deadline: the others' readers saw it.
     misses = {a: json.loads((run / f"{a}.json").read_text())["pmu_deadline_misses"] for a in ("area-1", "vsc-V1")}
     if min(misses.values()) < 1:

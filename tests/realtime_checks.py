@@ -2,10 +2,12 @@
 """The realtime time mode (tests/CMakeLists.txt: launch.realtime).
 
 Launches scenarios/launch/realtime.yaml (paced by the wall clock at 10 ms) and checks what
-the mode fixes, not how fast this machine is: the run completes every step; every state an
-actuator used is at least as old as its link's configured delay (a link's state of step s
-is usable from step s + h_i); the loop's tick lateness and the PMU-to-actuator latency are
-reported; nothing is left behind. The figures themselves are printed, not asserted.
+the mode fixes: the run completes every step and holds the 10 ms step (tick lateness p50
+within 1 ms, p99 within one step); every state an actuator used is at least as old as its
+link's configured delay (a link's state of step s is usable from step s + h_i; the delay is
+applied at the receiver in simulation steps, so "the freshest sample it holds" is the
+freshest its link has delivered); the PMU-to-actuator latency is reported; nothing is left
+behind.
 Usage: realtime_checks.py WADC SCENARIO WORK_DIR DOMAIN
 """
 import json
@@ -30,6 +32,11 @@ def main():
     if grid["steps"] != 1000 or grid["failure"]:
         fail(f"{grid['steps']} steps, {grid['failure']!r}")
     rt = grid["realtime"]
+    # Holding the step: the median tick within a tenth of a step, 99 % within one step (a
+    # loop that fell behind would be late by steps, and later and later).
+    if rt["tick_lateness_ms_p50"] > 1.0 or rt["tick_lateness_ms_p99"] > 10.0:
+        fail(f"the loop did not hold the 10 ms step: tick lateness p50 {rt['tick_lateness_ms_p50']} ms, "
+             f"p99 {rt['tick_lateness_ms_p99']} ms")
     print(f"tick lateness p50 {rt['tick_lateness_ms_p50']:.3f} ms, p99 {rt['tick_lateness_ms_p99']:.3f} ms; "
           f"command age p50 {rt['command_age_steps_p50']:.0f}, p99 {rt['command_age_steps_p99']:.0f} steps")
     links = 0
