@@ -15,15 +15,14 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <thread>
 
 #include "cli/launch.hpp"
 #include "cli/process_group.hpp"
 #include "comm/stop_signal.hpp"
-#include "comm/wams_profiles.hpp"
 #include "core/error.hpp"
 #include "core/seeding.hpp"
+#include "core/simulation.hpp"
 #include "core/structured_gain.hpp"
 #include "core/training.hpp"
 
@@ -39,8 +38,7 @@ YAML::Node AbsoluteScenario(const Scenario& s) {
   n.remove("train");
   n["case"] = fs::absolute(s.case_file).string();
   if (!s.gain_file.empty()) n["gain"] = fs::absolute(s.gain_file).string();
-  n["channel"] = YAML::Node(YAML::NodeType::Map);
-  n["channel"]["qos"] = fs::absolute(comm::LinkProfileFile(s)).string();
+  if (!s.channel_qos_file.empty()) n["channel"]["qos"] = fs::absolute(s.channel_qos_file).string();
   if (!s.launch.participant_file.empty()) {
     n["launch"]["participant"] = fs::absolute(s.launch.participant_file).string();
   }
@@ -78,49 +76,6 @@ std::string RolloutScenario(const YAML::Node& base, const TrainingScenario& t,
   r["disturbances"] = YAML::Node(YAML::NodeType::Sequence);
   r["disturbances"].push_back(impulse);
   return WriteScenario(r, dir / fmt::format("rollout-{}.yaml", n));
-}
-
-int HeaderColumn(const std::vector<std::string>& header, const std::string& name,
-                 const std::string& file) {
-  const auto it = std::find(header.begin(), header.end(), name);
-  if (it == header.end()) throw InputError(file + ": no column " + name);
-  return static_cast<int>(it - header.begin());
-}
-
-// xi'_t = x_{t+1} - (A - B K) x_t over a rollout's trajectory, from the step after the
-// impulse on (t = 1 ... T-2): what the channel did to the delay-free closed loop.
-Eigen::MatrixXd PerturbationSamples(const fs::path& trajectory, const LinearizedCase& lc,
-                                    const Eigen::MatrixXd& k) {
-  const auto split = [](const std::string& line) {
-    std::vector<std::string> fields;
-    for (std::stringstream ss(line); std::getline(ss, fields.emplace_back(), ',');) {}
-    fields.pop_back();
-    return fields;
-  };
-  std::ifstream in(trajectory);
-  std::string line;
-  std::getline(in, line);
-  const std::vector<std::string> header = split(line);
-  const int ng = static_cast<int>(lc.grid.generators.size());
-  std::vector<int> columns;  // the paper's states (the linear plant has no voltages: NaN)
-  for (int g = 0; g < ng; ++g) {
-    for (const char* q : {"x.delta", "x.omega", "x.E", "x.Efd"}) {
-      columns.push_back(HeaderColumn(header, lc.grid.generators[g].id + "." + q, trajectory.string()));
-    }
-  }
-  std::vector<Eigen::VectorXd> steps;
-  while (std::getline(in, line)) {
-    const std::vector<std::string> fields = split(line);
-    Eigen::VectorXd x(columns.size());
-    for (std::size_t i = 0; i < columns.size(); ++i) x(i) = std::stod(fields.at(columns[i]));
-    steps.push_back(x);
-  }
-  if (steps.size() < 3) throw InputError(trajectory.string() + ": fewer than 3 steps");
-  Eigen::MatrixXd x(columns.size(), steps.size());
-  for (std::size_t t = 0; t < steps.size(); ++t) x.col(t) = steps[t];
-  const Eigen::MatrixXd closed = lc.linear.a - lc.linear.b.leftCols(k.rows()) * k;
-  const Eigen::Index samples = x.cols() - 2;
-  return x.middleCols(2, samples) - closed * x.middleCols(1, samples);
 }
 
 // Starts the trainer and its workers, shows the iterations, returns the trainer's code.
@@ -195,19 +150,14 @@ int RunTrainingLaunch(const LaunchRequest& r, const Scenario& s) {
     const fs::path run = dir / fmt::format("rollout-{}", n);
     const int code = RunLaunch({RolloutScenario(base, t, gain, n, dir), run.string(), domain, false});
     if (code != 0) return code;
-    runs.push_back(PerturbationSamples(run / "trajectory.csv", lc, k));
-  }
-  Eigen::Index columns = 0;
-  for (const Eigen::MatrixXd& m : runs) columns += m.cols();
-  Eigen::MatrixXd samples(runs.front().rows(), columns);
-  for (Eigen::Index c = 0; const Eigen::MatrixXd& m : runs) {
-    samples.middleCols(c, m.cols()) = m;
-    c += m.cols();
+    // From t = 1: the impulse of step 0 is the disturbance, not the channel's doing.
+    runs.push_back(PerturbationSamples(
+        lc.linear, k, ReadTrajectoryStates((run / "trajectory.csv").string(), lc.grid), 1));
   }
   const fs::path statistics = dir / "statistics-over-dds";
   SaveStatistics(statistics.string(),
-                 EstimateStatistics(samples, t.q_per_generator.replicate(lc.grid.generators.size(), 1)));
-  fmt::print("train: statistics of xi' from {} samples in {}\n", samples.cols(), statistics.string());
+                 StatisticsOfRuns(t, static_cast<int>(lc.grid.generators.size()), runs));
+  fmt::print("train: statistics of xi' from {} rollouts in {}\n", runs.size(), statistics.string());
 
   const int code = RunTrainer(s, domain, dir, statistics);
   if (code != 0) {

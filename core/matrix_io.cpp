@@ -1,5 +1,7 @@
 #include "core/matrix_io.hpp"
 
+#include <algorithm>
+
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -88,6 +90,41 @@ Eigen::MatrixXd ReadMatrixCsv(const std::string& path) {
   for (std::size_t i = 0; i < rows.size(); ++i) {
     for (std::size_t j = 0; j < rows[i].size(); ++j) m(i, j) = rows[i][j];
   }
+  return m;
+}
+
+Eigen::MatrixXd ReadCsvColumns(const std::string& path, const std::vector<std::string>& columns) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": no such file");
+  std::string line;
+  std::getline(in, line);
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  const std::vector<std::string> header = SplitFields(line);
+  std::vector<std::size_t> index;
+  for (const std::string& c : columns) {
+    const auto it = std::find(header.begin(), header.end(), c);
+    if (it == header.end()) throw InputError(path + ": no column '" + c + "' in its header");
+    index.push_back(static_cast<std::size_t>(it - header.begin()));
+  }
+  std::vector<Eigen::VectorXd> rows;
+  for (int line_no = 2; std::getline(in, line); ++line_no) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    const std::vector<std::string> fields = SplitFields(line);
+    Eigen::VectorXd row(index.size());
+    for (std::size_t k = 0; k < index.size(); ++k) {
+      const std::size_t col = index[k];
+      double v = 0.0;
+      if (col >= fields.size() || !ParseNumber(fields[col], &v) || !std::isfinite(v)) {
+        throw InputError(path + ": line " + std::to_string(line_no) + ", column " +
+                         std::to_string(col + 1) + " (" + columns[k] + "): expected a finite number");
+      }
+      row(static_cast<Eigen::Index>(k)) = v;
+    }
+    rows.push_back(std::move(row));
+  }
+  Eigen::MatrixXd m(rows.size(), columns.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) m.row(static_cast<Eigen::Index>(i)) = rows[i].transpose();
   return m;
 }
 

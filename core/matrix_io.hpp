@@ -14,4 +14,9 @@ void WriteMatrixCsv(const std::string& path, const Eigen::MatrixXd& m,
 // non-numbers and non-finite values are InputErrors naming file, line and column.
 Eigen::MatrixXd ReadMatrixCsv(const std::string& path);
 
+// The named columns of a CSV with a header line, in the order asked; other columns may hold
+// anything (NaN, text). A missing column or a non-finite value in one asked for is an
+// InputError naming file, line and column.
+Eigen::MatrixXd ReadCsvColumns(const std::string& path, const std::vector<std::string>& columns);
+
 }  // namespace wadc

@@ -1,5 +1,7 @@
 #include "core/mode_estimate.hpp"
 
+#include "core/small_signal.hpp"
+
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
@@ -52,8 +54,8 @@ std::vector<SeenMode> EstimateModes(const Eigen::MatrixXd& signals, double dt_s,
     if (z(i).imag() <= 0.0 || std::abs(z(i)) == 0.0) continue;
     SeenMode mode;
     mode.eigenvalue = std::log(z(i)) / dt_s;
-    mode.freq_hz = mode.eigenvalue.imag() / (2.0 * std::numbers::pi);
-    mode.damping = -mode.eigenvalue.real() / std::abs(mode.eigenvalue);
+    mode.freq_hz = FrequencyHz(mode.eigenvalue);
+    mode.damping = DampingRatio(mode.eigenvalue);
     // What the mode puts into the signals over the window: sum_k |c z^k|^2.
     const double r2 = std::norm(z(i));
     const double window = std::abs(r2 - 1.0) < 1e-12

@@ -121,12 +121,27 @@ double LastDisturbanceEnd(const Scenario& s) {
   return changes.empty() ? 0.0 : changes.back();
 }
 
+namespace {
+
+// "G1.x.delta", ...: the paper's states in a trajectory CSV.
+std::vector<std::string> WadcStateColumns(const Case& c) {
+  std::vector<std::string> names;
+  for (const Generator& g : c.generators) {
+    for (const char* q : {"x.delta", "x.omega", "x.E", "x.Efd"}) names.push_back(g.id + "." + q);
+  }
+  return names;
+}
+
+}  // namespace
+
+Eigen::MatrixXd ReadTrajectoryStates(const std::string& path, const Case& c) {
+  return ReadCsvColumns(path, WadcStateColumns(c)).transpose();
+}
+
 void WriteTrajectoryCsv(const std::string& path, const Scenario& s, const Trajectory& traj) {
   std::vector<std::string> header{"time_s"};
   for (const std::string& n : traj.model->state_names()) header.push_back(n);
-  for (const Generator& g : s.grid.generators) {
-    for (const char* q : {"x.delta", "x.omega", "x.E", "x.Efd"}) header.push_back(g.id + "." + q);
-  }
+  for (const std::string& n : WadcStateColumns(s.grid)) header.push_back(n);
   for (const Generator& g : s.grid.generators) header.push_back("f_bus" + std::to_string(g.bus) + "_hz");
   for (const Generator& g : s.grid.generators) header.push_back("vt_bus" + std::to_string(g.bus));
   for (const Vsc& v : s.grid.vscs) {

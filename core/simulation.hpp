@@ -56,5 +56,8 @@ double LastDisturbanceEnd(const Scenario& s);
 // CSV with a header: time, every model state, the paper's states, generator-bus
 // frequencies, terminal voltages, VSC P and Q.
 void WriteTrajectoryCsv(const std::string& path, const Scenario& s, const Trajectory& traj);
+// The paper's states of every step of such a CSV: 4 per SG (the case's order), a column per
+// step.
+Eigen::MatrixXd ReadTrajectoryStates(const std::string& path, const Case& c);
 
 }  // namespace wadc

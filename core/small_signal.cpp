@@ -24,6 +24,17 @@ Eigen::VectorXcd LeftEigenvector(const Eigen::MatrixXcd& a_t, Complex lambda) {
   return w;
 }
 
+}  // namespace
+
+double FrequencyHz(Complex lambda) { return lambda.imag() / (2.0 * std::numbers::pi); }
+
+double DampingRatio(Complex lambda) {
+  const double mag = std::abs(lambda);
+  return mag > 0.0 ? -lambda.real() / mag : 0.0;
+}
+
+namespace {
+
 // lambda: the continuous eigenvalues to report; `a_t` and its eigenvalues `mu` (equal to
 // lambda for a continuous matrix, exp(lambda dt) for a discrete one) give the left vectors.
 std::vector<Mode> ModesFrom(const Eigen::VectorXcd& lambda, const Eigen::MatrixXcd& right,
@@ -37,9 +48,8 @@ std::vector<Mode> ModesFrom(const Eigen::VectorXcd& lambda, const Eigen::MatrixX
     const Complex scale = w.transpose() * right.col(k);
     Mode m;
     m.eigenvalue = lambda(k);
-    m.freq_hz = lambda(k).imag() / (2.0 * std::numbers::pi);
-    const double mag = std::abs(lambda(k));
-    m.damping = mag > 0.0 ? -lambda(k).real() / mag : 0.0;  // a zero eigenvalue: undamped
+    m.freq_hz = FrequencyHz(lambda(k));
+    m.damping = DampingRatio(lambda(k));
     m.generator_participation = Eigen::VectorXd::Zero(ng);
     for (int s = 0; s < right.rows(); ++s) {
       m.generator_participation(layout.generator_of_state(s)) +=

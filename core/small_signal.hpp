@@ -21,6 +21,11 @@ struct Mode {
   std::vector<int> group_a, group_b;
 };
 
+// Frequency (Hz) and damping ratio -Re / |lambda| of a continuous eigenvalue (a zero one is
+// undamped).
+double FrequencyHz(std::complex<double> lambda);
+double DampingRatio(std::complex<double> lambda);
+
 // Every eigenvalue of the continuous-time matrix a_c with imag >= 0, by frequency.
 std::vector<Mode> AnalyzeModes(const Eigen::MatrixXd& a_c, const MachineModel& layout);
 

@@ -239,9 +239,28 @@ PerturbationStatistics EstimatePerturbation(const LinearModel& lin, const Case& 
                       std::to_string(s.statistics_max_delay_s) + " s, loss " +
                       std::to_string(s.statistics_loss) + ")");
   }
-  Eigen::MatrixXd samples(lin.a.rows(), static_cast<Eigen::Index>(runs.size()) * spec.steps);
-  for (std::size_t n = 0; n < runs.size(); ++n) samples.middleCols(n * spec.steps, spec.steps) = runs[n];
-  return EstimateStatistics(samples, spec.weights.q);
+  return StatisticsOfRuns(s, ng, runs);
+}
+
+Eigen::MatrixXd PerturbationSamples(const LinearModel& lin, const Eigen::MatrixXd& k,
+                                    const Eigen::MatrixXd& states, int first) {
+  const Eigen::Index n = states.cols() - 1 - first;
+  if (n < 1) throw InputError("PerturbationSamples: a trajectory of " + std::to_string(states.cols()) + " steps");
+  const Eigen::MatrixXd closed = lin.a - lin.b.leftCols(k.rows()) * k;
+  return states.middleCols(first + 1, n) - closed * states.middleCols(first, n);
+}
+
+PerturbationStatistics StatisticsOfRuns(const TrainingScenario& s, int num_generators,
+                                        const std::vector<Eigen::MatrixXd>& runs) {
+  Eigen::Index columns = 0;
+  for (const Eigen::MatrixXd& r : runs) columns += r.cols();
+  Eigen::MatrixXd samples(runs.front().rows(), columns);
+  Eigen::Index c = 0;
+  for (const Eigen::MatrixXd& r : runs) {
+    samples.middleCols(c, r.cols()) = r;
+    c += r.cols();
+  }
+  return EstimateStatistics(samples, s.q_per_generator.replicate(num_generators, 1));
 }
 
 std::string FileFnv1a64(const std::vector<std::string>& paths) {

@@ -91,6 +91,15 @@ PerturbationStatistics EstimatePerturbation(const LinearModel& lin, const Case& 
 // training scenario with its case (trainer and rollout workers must load the same).
 std::string FileFnv1a64(const std::vector<std::string>& paths);
 
+// xi'_t = x_{t+1} - (A - B K) x_t along a trajectory of the linear plant (`states`: a
+// column per step, x_0 first), for t = first ... T-2: what the channel did to the delay-free
+// closed loop (eq. 7).
+Eigen::MatrixXd PerturbationSamples(const LinearModel& lin, const Eigen::MatrixXd& k,
+                                    const Eigen::MatrixXd& states, int first);
+// The statistics of xi' from the samples of several runs, with the scenario's Q.
+PerturbationStatistics StatisticsOfRuns(const TrainingScenario& s, int num_generators,
+                                        const std::vector<Eigen::MatrixXd>& runs);
+
 void SaveStatistics(const std::string& dir, const PerturbationStatistics& s);
 PerturbationStatistics LoadStatistics(const std::string& dir);
 

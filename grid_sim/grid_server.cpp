@@ -209,7 +209,7 @@ class GridServer {
     while (true) {
       for (const msg::ActuatorCommand& c : command_.Take()) {
         const int l = c.node();
-        if (l < 0 || l >= num_nodes_ || !std::isfinite(c.value()) || c.step() < freshest_step_[l]) continue;
+        if (!Valid(c) || c.step() < freshest_step_[l]) continue;
         freshest_[l] = c.value();
         freshest_step_[l] = static_cast<long>(c.step());
       }
@@ -232,19 +232,23 @@ class GridServer {
     }
   }
 
+  // A command of a control node of the case with a finite value; a NaN is logged and dropped.
+  bool Valid(const msg::ActuatorCommand& c) const {
+    if (c.node() < 0 || c.node() >= num_nodes_) return false;
+    if (std::isfinite(c.value())) return true;
+    spdlog::error("grid_sim: command of {} for step {} is not finite: dropped", node_id(c.node()), c.step());
+    return false;
+  }
+
   void Drain(long t) {
     for (const msg::ActuatorCommand& c : command_.Take()) {
       const int l = c.node();
-      if (l < 0 || l >= num_nodes_) continue;
+      if (!Valid(c)) continue;
       if (!present_[l]) {  // any command, even a late one: wait for this node again
         spdlog::info("grid_sim: {} is back (command for step {} at step {})", node_id(l), c.step(), t);
         present_[l] = true;
       }
       if (c.step() < t) continue;  // late: that step is past
-      if (!std::isfinite(c.value())) {
-        spdlog::error("grid_sim: command of {} for step {} is not finite: dropped", node_id(l), c.step());
-        continue;
-      }
       pending_[l][static_cast<long>(c.step())] = c.value();
     }
     for (const msg::AgentStatus& st : status_.Take()) {

@@ -6,6 +6,7 @@
 #include "core/riccati.hpp"
 #include "core/scenario.hpp"
 #include "core/simulation.hpp"
+#include "core/training.hpp"
 #include "tests/test_paths.hpp"
 
 namespace wadc {
@@ -125,18 +126,25 @@ TEST(Plant, LinearModelMatchesNonlinearPlantInClosedLoop) {
 
 // `plant: {model: linear}` through the scenario, the WAMS channel and the control law is the
 // design model x_{t+1} = A x_t + B (-K x_t + pulse_t), step for step.
+// The linear plant under the VSC gain, no channel, a 0.1 pu impulse on every exciter at t = 0.
+Scenario LinearImpulseScenario(const std::string& name, int horizon_s) {
+  return LoadScenario(test::WriteTemp(
+      name + ".yaml", "case: " + test::Ieee68() + "\nplant: {model: linear}\nhorizon_s: " +
+                          std::to_string(horizon_s) + "\ngain: " +
+                          test::SourcePath("scenarios/gains/vsc.csv") +
+                          "\ndisturbances:\n  - {type: impulse, channel: exciter, generators: all, "
+                          "amplitude: 0.1}\n"));
+}
+
+LinearModel DesignModel68() {
+  return LinearizeCase(LoadCase(test::Ieee68()), ModelOrder::kFourth, ExciterChoice::kPaper, 0.01).linear;
+}
+
 TEST(Plant, LinearPlantScenarioIsTheDesignModel) {
-  const std::string path = test::WriteTemp("linear_plant.yaml",
-                                            "case: " + test::Ieee68() +
-                                                "\nplant: {model: linear}\nhorizon_s: 3\ngain: " +
-                                                test::SourcePath("scenarios/gains/vsc.csv") +
-                                                "\ndisturbances:\n  - {type: impulse, channel: exciter, "
-                                                "generators: all, amplitude: 0.1}\n");
-  const Scenario s = LoadScenario(path);
+  const Scenario s = LinearImpulseScenario("linear_plant", 3);
   const Trajectory traj = Simulate(s);
   ASSERT_TRUE(traj.failure.empty()) << traj.failure;
-  const LinearModel lin =
-      LinearizeCase(LoadCase(test::Ieee68()), ModelOrder::kFourth, ExciterChoice::kPaper, 0.01).linear;
+  const LinearModel lin = DesignModel68();
   const Eigen::MatrixXd k = FullGain(s);
   Eigen::VectorXd x = Eigen::VectorXd::Zero(64);
   double error = 0.0, peak = 0.0;
@@ -149,6 +157,25 @@ TEST(Plant, LinearPlantScenarioIsTheDesignModel) {
   }
   EXPECT_GT(peak, 1e-3);
   EXPECT_LE(error, 1e-12 * peak);
+}
+
+// Through an ideal channel the control is -K x exactly, so the perturbation of eq. 7 read
+// back from the trajectory CSV is zero after the impulse of step 0.
+TEST(Plant, IdealChannelLeavesNoPerturbation) {
+  const Scenario s = LinearImpulseScenario("linear_ideal", 2);
+  const Trajectory traj = Simulate(s);
+  const std::string csv = test::WriteTemp("linear_ideal.csv", "");
+  WriteTrajectoryCsv(csv, s, traj);
+  const Eigen::MatrixXd states = ReadTrajectoryStates(csv, s.grid);
+  ASSERT_EQ(states.cols(), static_cast<Eigen::Index>(traj.steps.size()));
+  for (std::size_t t = 0; t < traj.steps.size(); ++t) {
+    ASSERT_LE((states.col(t) - traj.steps[t].wadc_state).cwiseAbs().maxCoeff(),
+              1e-15 * (1.0 + traj.steps[t].wadc_state.cwiseAbs().maxCoeff()));
+  }
+  const Eigen::MatrixXd xi = PerturbationSamples(DesignModel68(), FullGain(s), states, 1);
+  EXPECT_EQ(xi.cols(), states.cols() - 2);
+  EXPECT_LE(xi.cwiseAbs().maxCoeff(), 1e-12 * states.cwiseAbs().maxCoeff());
+  EXPECT_GT(states.cwiseAbs().maxCoeff(), 1e-3);
 }
 
 TEST(Plant, LinearPlantRefusesANetworkEvent) {
