@@ -12,6 +12,7 @@
 #include <mutex>
 #include <set>
 #include <stdexcept>
+#include <thread>
 
 #include "comm/link_emulation.hpp"
 #include "core/error.hpp"
@@ -179,6 +180,19 @@ bool DataWaiter::Wait(std::chrono::microseconds timeout) {
 
 void ThrowWriteFailed(const std::string& topic) {
   throw std::runtime_error("writing to " + topic + " failed");
+}
+
+void AwaitDeliveryOf(eprosima::fastdds::dds::DataWriter& writer, std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  eprosima::fastdds::dds::PublicationMatchedStatus status;
+  while (writer.get_publication_matched_status(status) == ReturnCode_t::RETCODE_OK &&
+         status.current_count == 0 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  const auto left = std::chrono::duration_cast<std::chrono::nanoseconds>(
+      std::max(deadline - std::chrono::steady_clock::now(), std::chrono::steady_clock::duration{}));
+  writer.wait_for_acknowledgments(eprosima::fastrtps::Duration_t(
+      static_cast<int32_t>(left.count() / 1000000000), static_cast<uint32_t>(left.count() % 1000000000)));
 }
 
 }  // namespace wadc::comm

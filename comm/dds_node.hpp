@@ -113,6 +113,10 @@ class Writer {
         traffic_(&node.traffic()) {}
   void Write(Message& m);
   int matched() const;
+  // Before a process exits on a message it must not lose (a failure report): waits up to
+  // `timeout` for a reader to match and for every matched reader to acknowledge. A reader
+  // that matches only after the writer is gone never sees a durable sample.
+  void AwaitDelivery(std::chrono::milliseconds timeout) const;
 
  private:
   eprosima::fastdds::dds::DataWriter* writer_;
@@ -149,7 +153,11 @@ class DataWaiter {
   eprosima::fastdds::dds::WaitSet wait_set_;
 };
 
+// How long a failing process waits for its failure report to reach the run's readers.
+inline constexpr std::chrono::milliseconds kFailureReportTimeout{2000};
+
 void ThrowWriteFailed(const std::string& topic);
+void AwaitDeliveryOf(eprosima::fastdds::dds::DataWriter& writer, std::chrono::milliseconds timeout);
 
 template <class Message, class PubSubType>
 void Writer<Message, PubSubType>::Write(Message& m) {
@@ -162,6 +170,11 @@ int Writer<Message, PubSubType>::matched() const {
   eprosima::fastdds::dds::PublicationMatchedStatus status;
   writer_->get_publication_matched_status(status);
   return status.current_count;
+}
+
+template <class Message, class PubSubType>
+void Writer<Message, PubSubType>::AwaitDelivery(std::chrono::milliseconds timeout) const {
+  AwaitDeliveryOf(*writer_, timeout);
 }
 
 template <class Message, class PubSubType>

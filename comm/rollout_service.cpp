@@ -256,6 +256,7 @@ class RolloutWorker {
       Serve(objective);
     } catch (const std::exception& e) {
       WriteStatus(status_, name_, msg::kAgentFailed, e.what());
+      status_.AwaitDelivery(kFailureReportTimeout);
       throw;
     }
   }
