@@ -6,6 +6,7 @@
 #include <fastrtps/rtps/attributes/PropertyPolicy.h>
 #include <fastrtps/xmlparser/XMLProfileManager.h>
 
+#include <spdlog/spdlog.h>
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -180,6 +181,34 @@ bool DataWaiter::Wait(std::chrono::microseconds timeout) {
 
 void ThrowWriteFailed(const std::string& topic) {
   throw std::runtime_error("writing to " + topic + " failed");
+}
+
+HistoryRelease::HistoryRelease(dds::DataWriter& writer)
+    : writer_(&writer),
+      applies_(writer.get_qos().reliability().kind == dds::RELIABLE_RELIABILITY_QOS &&
+               (writer.get_qos().durability().kind == dds::VOLATILE_DURABILITY_QOS ||
+                !writer.get_type()->m_isGetKeyDefined)) {}
+
+void HistoryRelease::BeforeWrite() {
+  if (!applies_) return;
+  dds::PublicationMatchedStatus status;
+  writer_->get_publication_matched_status(status);
+  // Both counts: a reader that left and one that joined between two writes leave the
+  // current count as it was.
+  if (status.total_count != total_readers_ || status.current_count != readers_) {
+    release_pending_ = true;
+  }
+  total_readers_ = status.total_count;
+  readers_ = status.current_count;
+  if (!release_pending_ ||
+      writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(0, 0)) != ReturnCode_t::RETCODE_OK) {
+    return;
+  }
+  std::size_t removed = 0;
+  writer_->clear_history(&removed);
+  release_pending_ = false;
+  spdlog::info("{}: readers changed; cleared the writer's acknowledged history ({} samples)",
+               writer_->get_topic()->get_name(), removed);
 }
 
 void AwaitDeliveryOf(eprosima::fastdds::dds::DataWriter& writer, std::chrono::milliseconds timeout) {

@@ -104,12 +104,36 @@ eprosima::fastdds::dds::Topic* DdsNode::TopicOf(const std::string& name) {
   return FindOrCreateTopic(name, eprosima::fastdds::dds::TypeSupport(new PubSubType()));
 }
 
+// Fast DDS 2.9 can keep one change in a reliable writer's history for good when its
+// readers change: in the fault test, about when the restarted agent's reader joined, a PMU
+// writer kept step 471's sample while its history went on past step 3000. Each periodic
+// heartbeat then carries a GAP over the hole behind that change, which every reader walks
+// sample by sample, so the run slowed by the step (to 300 ms a step). A reliable writer
+// whose readers changed therefore clears its history, right before its next write, once
+// its readers have acknowledged all of it. Not a durable writer of a keyed topic: late
+// joiners need every instance's last sample (of an unkeyed topic the write that follows is
+// all they need).
+class HistoryRelease {
+ public:
+  explicit HistoryRelease(eprosima::fastdds::dds::DataWriter& writer);
+  // Before each write: notes a change of readers, clears the history when that is safe.
+  void BeforeWrite();
+
+ private:
+  eprosima::fastdds::dds::DataWriter* writer_;
+  bool applies_;
+  int total_readers_ = 0;
+  int readers_ = 0;
+  bool release_pending_ = false;
+};
+
 // A typed DataWriter.
 template <class Message, class PubSubType>
 class Writer {
  public:
   Writer(DdsNode& node, const std::string& topic, const std::string& profile)
       : writer_(node.CreateWriter(node.TopicOf<PubSubType>(topic), profile)),
+        release_(*writer_),
         traffic_(&node.traffic()) {}
   void Write(Message& m);
   int matched() const;
@@ -120,6 +144,7 @@ class Writer {
 
  private:
   eprosima::fastdds::dds::DataWriter* writer_;
+  HistoryRelease release_;
   DdsNode::Traffic* traffic_;
 };
 
@@ -161,6 +186,7 @@ void AwaitDeliveryOf(eprosima::fastdds::dds::DataWriter& writer, std::chrono::mi
 
 template <class Message, class PubSubType>
 void Writer<Message, PubSubType>::Write(Message& m) {
+  release_.BeforeWrite();
   if (!writer_->write(&m)) ThrowWriteFailed(writer_->get_topic()->get_name());
   ++traffic_->written;
 }

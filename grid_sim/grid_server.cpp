@@ -29,6 +29,10 @@ using comm::StatusReader;
 namespace topic = comm::topic;
 using WallClock = std::chrono::steady_clock;
 
+// Progress (the run folder's progress file, the log, the pace in grid_sim.json) every so
+// many steps.
+constexpr long kProgressSteps = 100;
+
 double SecondsSince(WallClock::time_point t0) {
   return std::chrono::duration<double>(WallClock::now() - t0).count();
 }
@@ -84,7 +88,8 @@ class GridServer {
       }
       WatchLiveliness(t);
       if (!AdvancePlant(*plant, u_, &traj_)) break;
-      if ((t + 1) % 100 == 0 || t + 1 == steps) Progress(t + 1, steps);
+      if ((t + 1) % kProgressSteps == 0) wall_s_at_progress_.push_back(SecondsSince(started));
+      if ((t + 1) % kProgressSteps == 0 || t + 1 == steps) Progress(t + 1, steps);
     }
     wall_s_ = SecondsSince(started);
     Announce(msg::kRunFinished, static_cast<long>(traj_.inputs.size()),
@@ -290,6 +295,7 @@ class GridServer {
         {"failure", traj_.failure},
         {"wall_s", wall_s_},
         {"wall_per_step_ms", steps > 0 ? 1e3 * wall_s_ / steps : 0.0},
+        {"pace", {{"every_steps", kProgressSteps}, {"wall_s", wall_s_at_progress_}}},
         {"fail_safe", s_.launch.fail_safe == LaunchOptions::FailSafe::kZero ? "zero" : "hold_last"},
         {"measures", cli::MetricsJson(Measure(traj_, s_.grid.frequency_hz),
                                       InterAreaModesSeen(traj_, LastDisturbanceEnd(s_)))},
@@ -333,6 +339,7 @@ class GridServer {
   std::vector<double> lateness_ms_;      // per tick: how late the loop woke
   std::vector<double> command_age_steps_;
   double wall_s_ = 0.0;
+  std::vector<double> wall_s_at_progress_;  // after steps 100, 200, ...: the run's pace
 };
 
 }  // namespace

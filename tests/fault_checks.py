@@ -106,6 +106,7 @@ def main():
     if min(misses.values()) < 1:
         fail(f"no PMU deadline missed while area-3 was down: {misses}")
     print(f"PMU deadline misses seen while area-3 was down: {misses}")
+    check_pace(grid["pace"], killed_at)
 
     # The agent started by hand outlived the launcher's clean-up: what it and the killed one
     # left is cleaned up by hand (README), the way the launcher does it.
@@ -114,6 +115,23 @@ def main():
     interrupt(wadc, scenario, work / "interrupted", domain)
     print("fault checks passed")
 
+
+
+def check_pace(pace, killed_at):
+    """The run keeps its pace after the restart. A reliable writer that kept one sample
+    for good when the killed reader left sent GAPs over a hole growing by a sample a step,
+    which every reader walked: the run slowed steadily to 300 ms a step, 60 times its pace
+    (comm/dds_node.hpp, HistoryRelease). A ratio within the run, with room for a loaded
+    machine."""
+    wall = [0.0] + pace["wall_s"]
+    blocks = [b - a for a, b in zip(wall, wall[1:])]
+    before = sorted(blocks[1:killed_at // pace["every_steps"]])  # after the start-up block
+    last = blocks[-10:]
+    ratio = (sum(last) / len(last)) / before[len(before) // 2]
+    print(f"pace: {before[len(before) // 2]:.2f} s per {pace['every_steps']} steps before the kill, "
+          f"{sum(last) / len(last):.2f} s over the last {len(last)} blocks ({ratio:.1f}x)")
+    if ratio > 4:
+        fail(f"the run slowed {ratio:.1f}x after the restart")
 
 
 def interrupt(wadc, scenario, run, domain):

@@ -11,10 +11,11 @@ import sys
 
 # The QoS both ends of a link share (a reader asks for what the writer offers). Deadline: a
 # PMU silent for 1 s of wall clock is reported on both ends (the agents' reports count it).
-# Data sharing off, as on every topic (scenarios/qos/topics.xml says why).
+# Data sharing off and volatile writers, as on the topics (scenarios/qos/topics.xml says why).
 SHARED_QOS = """      <qos>
         <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>{reliability}</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
         <deadline><period><sec>1</sec></period></deadline>
         <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec></lease_duration>
           <announcement_period><sec>0</sec><nanosec>250000000</nanosec></announcement_period></liveliness>

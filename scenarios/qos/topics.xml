@@ -6,11 +6,11 @@
      default 3 s turns one lost packet into a stall. Keyed topics (one instance per SG,
      control node or agent) allow 256 instances: the default 10 would refuse the 19 control
      nodes of the 68-bus case. Data sharing is off on every topic (and link): with it, an
-     agent restarted during a run missed the current policy and clock, and its readers,
-     fed nothing by the writers' shared pools, asked them again and again for every sample
-     since it joined; the GAP replies, thousands of sequence numbers long, kept every
-     agent's receive thread busy and slowed the run to 300 ms a step (gdb, runs here).
-     Off, lockstep costs the same (bench/launch_bench.py). -->
+     agent restarted during a run missed the current policy and clock; off, lockstep costs
+     the same (bench/launch_bench.py). Topics whose late joiners need nothing old are
+     VOLATILE on both ends, the writer too (Fast DDS's writers default to TRANSIENT_LOCAL).
+     A writer that lost a reader clears its acknowledged history (comm/dds_node.hpp,
+     HistoryRelease, says why and which writers). -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
     <!-- grid_sim -> PMU publishers: the substation link, no delay. -->
@@ -18,6 +18,7 @@
       <qos>
         <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
         <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec></lease_duration>
           <announcement_period><sec>0</sec><nanosec>250000000</nanosec></announcement_period></liveliness>
       </qos>
@@ -26,7 +27,7 @@
       <times><heartbeatPeriod><sec>0</sec><nanosec>10000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="wadc/plant/measurement">
-      <qos><data_sharing><kind>OFF</kind></data_sharing><reliability><kind>RELIABLE</kind></reliability></qos>
+      <qos><data_sharing><kind>OFF</kind></data_sharing><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
         <resourceLimitsQos><max_samples>2048</max_samples><max_instances>256</max_instances><max_samples_per_instance>8</max_samples_per_instance><allocated_samples>512</allocated_samples></resourceLimitsQos></topic>
     </data_reader>
@@ -37,6 +38,7 @@
       <qos>
         <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
         <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec></lease_duration>
           <announcement_period><sec>0</sec><nanosec>250000000</nanosec></announcement_period></liveliness>
         <deadline><period><sec>1</sec></period></deadline>
@@ -49,6 +51,7 @@
       <qos>
         <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
         <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec></lease_duration>
           <announcement_period><sec>0</sec><nanosec>250000000</nanosec></announcement_period></liveliness>
         <deadline><period><sec>1</sec></period></deadline>
@@ -142,21 +145,21 @@
     <!-- trainer <-> rollout workers: the M evaluations of an iteration and their results,
          none lost (a lost one would stall the iteration until its timeout). -->
     <data_writer profile_name="wadc/train/request">
-      <qos><data_sharing><kind>OFF</kind></data_sharing><reliability><kind>RELIABLE</kind></reliability></qos>
+      <qos><data_sharing><kind>OFF</kind></data_sharing><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>4096</depth></historyQos></topic>
       <times><heartbeatPeriod><sec>0</sec><nanosec>10000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="wadc/train/request">
-      <qos><data_sharing><kind>OFF</kind></data_sharing><reliability><kind>RELIABLE</kind></reliability></qos>
+      <qos><data_sharing><kind>OFF</kind></data_sharing><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>4096</depth></historyQos></topic>
     </data_reader>
     <data_writer profile_name="wadc/train/result">
-      <qos><data_sharing><kind>OFF</kind></data_sharing><reliability><kind>RELIABLE</kind></reliability></qos>
+      <qos><data_sharing><kind>OFF</kind></data_sharing><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>4096</depth></historyQos></topic>
       <times><heartbeatPeriod><sec>0</sec><nanosec>10000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="wadc/train/result">
-      <qos><data_sharing><kind>OFF</kind></data_sharing><reliability><kind>RELIABLE</kind></reliability></qos>
+      <qos><data_sharing><kind>OFF</kind></data_sharing><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>4096</depth></historyQos></topic>
     </data_reader>
   </profiles>

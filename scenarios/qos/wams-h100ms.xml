@@ -8,6 +8,7 @@
       <qos>
         <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
         <deadline><period><sec>1</sec></period></deadline>
         <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec></lease_duration>
           <announcement_period><sec>0</sec><nanosec>250000000</nanosec></announcement_period></liveliness>
@@ -28,6 +29,7 @@
       <qos>
         <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
         <deadline><period><sec>1</sec></period></deadline>
         <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec></lease_duration>
           <announcement_period><sec>0</sec><nanosec>250000000</nanosec></announcement_period></liveliness>
