@@ -207,13 +207,15 @@ void HistoryRelease::BeforeWrite() {
   std::size_t removed = 0;
   writer_->clear_history(&removed);
   release_pending_ = false;
-  spdlog::info("{}: readers changed; cleared the writer's acknowledged history ({} samples)",
-               writer_->get_topic()->get_name(), removed);
+  if (removed > 0) {
+    spdlog::info("{}: readers changed; cleared {} acknowledged samples from the writer's history",
+                 writer_->get_topic()->get_name(), removed);
+  }
 }
 
-void AwaitDeliveryOf(eprosima::fastdds::dds::DataWriter& writer, std::chrono::milliseconds timeout) {
+void AwaitDeliveryOf(dds::DataWriter& writer, std::chrono::milliseconds timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
-  eprosima::fastdds::dds::PublicationMatchedStatus status;
+  dds::PublicationMatchedStatus status;
   while (writer.get_publication_matched_status(status) == ReturnCode_t::RETCODE_OK &&
          status.current_count == 0 && std::chrono::steady_clock::now() < deadline) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
