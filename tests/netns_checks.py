@@ -21,6 +21,9 @@ Checks:
     actuator's clock, is the delay's (from half a step less to 5 steps more), the node's own
     SG undelayed;
   - each link lost its datagrams with the configured probability (5 %, within 3 sigma);
+  - SGDmax on host "grid" with its rollouts answered by `trainer worker`s on hosts "area1"
+    and "area2" ends with the K (and curve) of in-process training with the same seed, both
+    workers having served;
   - nothing is left behind (processes, namespaces, shared memory).
 Skips (exit 77) where network namespaces cannot be made.
 Usage: netns_checks.py BIN_DIR SCENARIO WORK_DIR DOMAIN
@@ -34,6 +37,7 @@ import sys
 import time
 
 from dds_test_support import expect_nothing_left, fail, shm_files
+from train_workers_checks import curve_without_time, short_scenario
 
 HORIZON_STEPS = 500
 LOSS = 0.05
@@ -84,9 +88,13 @@ class Hosts:
             sh("ip", "netns", "del", ns, check=False)
 
 
-def participant_profile(path, hosts, host):
-    """The host's participant: UDP on its own address, the six hosts as initial peers, the
-    WAMS links emulated in the transport, no intra-process shortcut past it."""
+def participant_profile(path, hosts, host, emulated_links=True):
+    """The host's participant: UDP on its own address, the six hosts as initial peers, with
+    the WAMS links emulated in the transport, no intra-process shortcut past it."""
+    emulation = """
+        <propertiesPolicy><properties>
+          <property><name>wadc.transport.link_emulation</name><value>receive</value></property>
+        </properties></propertiesPolicy>""" if emulated_links else ""
     peers = "\n".join(f"            <locator><udpv4><address>{hosts.address(h)}</address></udpv4></locator>"
                       for h in hosts.names)
     path.write_text(f"""<?xml version="1.0" encoding="UTF-8" ?>
@@ -104,10 +112,7 @@ def participant_profile(path, hosts, host):
     <participant profile_name="wadc/participant" is_default_profile="true">
       <rtps>
         <userTransports><transport_id>host_udp</transport_id></userTransports>
-        <useBuiltinTransports>false</useBuiltinTransports>
-        <propertiesPolicy><properties>
-          <property><name>wadc.transport.link_emulation</name><value>receive</value></property>
-        </properties></propertiesPolicy>
+        <useBuiltinTransports>false</useBuiltinTransports>{emulation}
         <builtin>
           <discovery_config>
             <leaseDuration><sec>3</sec></leaseDuration>
@@ -183,6 +188,47 @@ def check_links(work):
     return checked
 
 
+def check_training(bin_dir, source, hosts, work, domain):
+    """SGDmax on host grid, its rollouts answered over the switch by workers on area1 and
+    area2: the same K as in-process training."""
+    trainer = str(bin_dir / "trainer")
+    scenario = short_scenario(source.resolve().parent.parent / "train/vsc-risk.yaml", work, "train.yaml")
+    subprocess.run([trainer, str(scenario), "--out", str(work / "train_in_process")], check=True, capture_output=True)
+    for host in ("grid", "area1", "area2"):
+        participant_profile(work / f"{host}-training.xml", hosts, host, emulated_links=False)
+
+    def in_host(host, *argv):
+        return ["ip", "netns", "exec", hosts.ns(host), trainer, *argv, "--domain", domain,
+                "--participant", str(work / f"{host}-training.xml"), "--startup-timeout", "60"]
+
+    rx_before = {h: hosts.rx_bytes(h) for h in ("area1", "area2")}
+    workers = [subprocess.Popen(in_host(f"area{k}", "worker", str(scenario), "--name", f"worker-{k}"),
+                                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True) for k in (1, 2)]
+    try:
+        run = subprocess.run(in_host("grid", str(scenario), "--out", str(work / "train_across_hosts"), "--workers", "2"),
+                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=300)
+        logs = [w.communicate(timeout=60)[0] for w in workers]
+    finally:
+        for w in workers:
+            if w.poll() is None:
+                w.kill()
+                w.wait()
+    if run.returncode != 0:
+        fail(f"the trainer across hosts exited {run.returncode}: {run.stdout[-2000:]}")
+    for k, (w, log) in enumerate(zip(workers, logs), start=1):
+        served = [line for line in log.splitlines() if "served" in line]
+        if w.returncode != 0 or not served or int(served[-1].split("served ")[1].split()[0]) == 0:
+            fail(f"worker-{k} on area{k}: exit {w.returncode}, {log[-1000:]}")
+        print(f"area{k}: {served[-1].split('] ')[-1]}")
+    if (work / "train_in_process/K.csv").read_text() != (work / "train_across_hosts/K.csv").read_text():
+        fail("K trained across hosts differs from K trained in one process")
+    if curve_without_time(work / "train_in_process") != curve_without_time(work / "train_across_hosts"):
+        fail("curve.csv across hosts differs from in-process training")
+    crossed = {h: hosts.rx_bytes(h) - rx_before[h] for h in rx_before}
+    print(f"SGDmax with workers on two other hosts: K and curve equal in-process training "
+          f"(bytes received by the worker hosts: {crossed})")
+
+
 def main():
     bin_dir, source, work, domain = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2]), pathlib.Path(sys.argv[3]), sys.argv[4]
     shutil.rmtree(work, ignore_errors=True)
@@ -231,6 +277,7 @@ def main():
         rt = grid["realtime"]
         print(f"tick lateness p50 {rt['tick_lateness_ms_p50']:.3f} ms, p99 {rt['tick_lateness_ms_p99']:.3f} ms; "
               f"R0 {grid['measures']['r0']:.4g}")
+        check_training(bin_dir, source, hosts, work, domain)
     finally:
         for _, p in processes:
             if p.poll() is None:
