@@ -147,6 +147,7 @@ class RolloutClient final : public Objective {
     while (!pending.empty()) {
       if (StopRequested()) throw std::runtime_error("trainer: stopped by a signal");
       dds_->waiter.Wait(kPoll);
+      TakeStatuses(nullptr);
       for (const msg::RolloutResult& r : dds_->results.Take()) {
         if (pending.erase(r.request()) == 0) continue;  // an earlier iteration's, or a repeat
         out[r.request() - first] = EvaluationOf(r);
@@ -195,16 +196,23 @@ class RolloutClient final : public Objective {
                           " s (start them with `trainer worker SCENARIO --name worker-N`)");
       }
       dds_->waiter.Wait(kPoll);
-      for (const msg::AgentStatus& st : dds_->statuses.Take()) {
-        if (st.agent() == kTrainerName) continue;
-        if (st.state() == msg::kAgentFailed) {
-          throw std::runtime_error("trainer: rollout worker " + st.agent() + " failed: " + st.message());
-        }
-        if (st.state() == msg::kAgentReady && st.message() == kWorkerRole) ready.insert(st.agent());
-      }
+      TakeStatuses(&ready);
     }
     workers_.assign(ready.begin(), ready.end());
     spdlog::info("trainer: rollout workers {}", fmt::join(workers_, ", "));
+  }
+
+  // The workers' statuses: a failed worker stops the training, naming it; the ready ones
+  // join `ready` while the trainer waits for them. Taken during the iterations too, or
+  // the waiter would wake at once for every status sample left unread.
+  void TakeStatuses(std::set<std::string>* ready) const {
+    for (const msg::AgentStatus& st : dds_->statuses.Take()) {
+      if (st.agent() == kTrainerName) continue;
+      if (st.state() == msg::kAgentFailed) {
+        throw std::runtime_error("trainer: rollout worker " + st.agent() + " failed: " + st.message());
+      }
+      if (ready && st.state() == msg::kAgentReady && st.message() == kWorkerRole) ready->insert(st.agent());
+    }
   }
 
   [[noreturn]] void ThrowSilent(const std::map<std::uint64_t, std::string>& pending) const {
@@ -254,6 +262,12 @@ class RolloutWorker {
       WriteStatus(status_, name_, msg::kAgentReady, kWorkerRole);
       spdlog::info("{}: serving rollouts", name_);
       Serve(objective);
+      // Stopped while the trainer still counts on it: the trainer stops at once, naming
+      // this worker, rather than after its result timeout.
+      if (StopRequested() && !TrainerGone()) {
+        WriteStatus(status_, name_, msg::kAgentFailed, "stopped by a signal");
+        status_.AwaitDelivery(kFailureReportTimeout);
+      }
     } catch (const std::exception& e) {
       WriteStatus(status_, name_, msg::kAgentFailed, e.what());
       status_.AwaitDelivery(kFailureReportTimeout);

@@ -9,24 +9,27 @@ answer its M rollouts of every iteration over DDS. Checks:
   - both workers served rollouts (the M samples were spread) and exited 0 when the trainer
     finished;
   - a worker whose training scenario is not the trainer's fails with a clear error;
+  - a worker stopped in mid-training makes the trainer stop at once, naming it;
   - nothing is left behind: no worker process, no Fast DDS shared-memory file.
 Usage: train_workers_checks.py TRAINER SCENARIO WORK_DIR DOMAIN
 """
 import csv
 import pathlib
 import shutil
+import signal
 import subprocess
 import sys
+import time
 
 from dds_test_support import fail, shm_files
 
 ITERATIONS, SAMPLES = 6, 20
 
 
-def short_scenario(source, work, name, **changes):
+def short_scenario(source, work, name, iterations=ITERATIONS, **changes):
     """The source training scenario with absolute paths and fewer iterations."""
     text = source.read_text().replace("../", f"{source.parent.parent}/")
-    text = text.replace("iterations: 15000", f"iterations: {ITERATIONS}").replace("samples: 100", f"samples: {SAMPLES}")
+    text = text.replace("iterations: 15000", f"iterations: {iterations}").replace("samples: 100", f"samples: {SAMPLES}")
     text = text.replace("runs: 50", "runs: 10").replace("checkpoint_every: 100", "checkpoint_every: 3")
     for old, new in changes.items():
         text = text.replace(old, new)
@@ -90,12 +93,39 @@ def main():
         fail(f"the trainer did not report the refused worker: {refused.stdout[-1000:]}")
     print("a worker of another scenario fails by name; the trainer reports it")
 
+    stopped_worker(trainer, source, work, dds_opts)
+
     left = subprocess.run(["pgrep", "-f", f"worker .*{work}"], capture_output=True, text=True).stdout.split()
     if left:
         fail(f"processes left behind: {left}")
     if shm_files() - shm_before:
         fail(f"shared memory left behind: {sorted(shm_files() - shm_before)}")
     print("train workers checks passed")
+
+
+def stopped_worker(trainer, source, work, dds_opts):
+    """A worker stopped (SIGTERM) in mid-training tells the trainer, which stops at once
+    naming it, not after its 60 s result timeout."""
+    long_run = short_scenario(source, work, "long.yaml", iterations=100000)
+    workers = [subprocess.Popen([trainer, "worker", str(long_run), "--name", f"worker-{i}", *dds_opts],
+                                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True) for i in (1, 2)]
+    run_dir = work / "stopped"
+    run = subprocess.Popen([trainer, str(long_run), "--out", str(run_dir), "--workers", "2", *dds_opts],
+                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    deadline = time.time() + 120
+    while not (run_dir / "curve.csv").exists() or len((run_dir / "curve.csv").read_text().splitlines()) < 3:
+        if time.time() > deadline or run.poll() is not None:
+            fail(f"the long training did not get going: {run.communicate()[0][-1000:]}")
+        time.sleep(0.1)
+    workers[1].send_signal(signal.SIGTERM)
+    stopped_at = time.time()
+    log = run.communicate(timeout=120)[0]
+    took = time.time() - stopped_at
+    for w in workers:
+        w.communicate(timeout=60)
+    if run.returncode == 0 or "worker-2 failed: stopped by a signal" not in log or took > 30:
+        fail(f"trainer after worker-2 stopped: exit {run.returncode} after {took:.1f} s: {log[-1000:]}")
+    print(f"a worker stopped mid-training: the trainer stopped {took:.1f} s later, naming it")
 
 
 if __name__ == "__main__":
