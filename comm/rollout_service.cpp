@@ -25,6 +25,10 @@ constexpr const char* kTrainerName = "trainer";
 // the domain.
 constexpr const char* kWorkerRole = "rollout worker";
 constexpr auto kPoll = std::chrono::milliseconds(100);
+// No result for this long while requests are pending: the workers they wait on are taken
+// for gone and their requests go to the others. A rollout takes milliseconds, so a live
+// worker is never this late; one taken for gone by mistake only costs repeated work.
+constexpr double kSilenceBeforeReassignS = 5.0;
 
 double SecondsSince(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
@@ -101,6 +105,8 @@ Evaluation EvaluationOf(const msg::RolloutResult& r) {
 // The trainer's side: the endpoints live behind a pointer, since evaluating (a const
 // operation of the objective) writes and takes samples.
 class RolloutClient final : public Objective {
+  using Pending = std::map<std::uint64_t, msg::RolloutRequest>;  // by request number
+
  public:
   RolloutClient(Objective& local, const PerturbationStatistics& stats, const TrainingScenario& s,
                 const RolloutServiceOptions& options)
@@ -127,10 +133,12 @@ class RolloutClient final : public Objective {
     return local_.ExactGradient(k, lambda);
   }
 
+  // A worker's results depend only on the request (gain, iteration, seed), so requests
+  // of a worker that left can go to any other with the same outcome.
   std::vector<Evaluation> EvaluateAll(const std::vector<Eigen::MatrixXd>& gains,
                                       int /*threads: the workers'*/) const override {
     const std::uint64_t first = dds_->next_request;
-    std::map<std::uint64_t, std::string> pending;  // request -> its worker
+    Pending pending;
     for (std::size_t s = 0; s < gains.size(); ++s) {
       msg::RolloutRequest r;
       r.request(dds_->next_request++);
@@ -140,20 +148,30 @@ class RolloutClient final : public Objective {
       r.rows(static_cast<std::uint16_t>(gains[s].rows()));
       r.gain(std::vector<double>(gains[s].data(), gains[s].data() + gains[s].size()));
       dds_->requests.Write(r);
-      pending.emplace(r.request(), r.worker());
+      pending.emplace(r.request(), std::move(r));
     }
     std::vector<Evaluation> out(gains.size());
     auto progress = Clock::now();
     while (!pending.empty()) {
       if (StopRequested()) throw std::runtime_error("trainer: stopped by a signal");
       dds_->waiter.Wait(kPoll);
-      TakeStatuses(nullptr);
+      const std::set<std::string> left = TakeStatuses(nullptr);
+      if (!left.empty()) Reassign(pending, left, "left");
       for (const msg::RolloutResult& r : dds_->results.Take()) {
         if (pending.erase(r.request()) == 0) continue;  // an earlier iteration's, or a repeat
         out[r.request() - first] = EvaluationOf(r);
         progress = Clock::now();
       }
+      if (pending.empty()) break;
       if (SecondsSince(progress) > options_.result_timeout_s) ThrowSilent(pending);
+      if (SecondsSince(progress) > kSilenceBeforeReassignS) {
+        std::set<std::string> silent;
+        for (const auto& [request, r] : pending) silent.insert(r.worker());
+        if (silent.size() < workers_.size()) {
+          Reassign(pending, silent, "went silent");
+          progress = Clock::now();
+        }
+      }
     }
     return out;
   }
@@ -203,21 +221,43 @@ class RolloutClient final : public Objective {
   }
 
   // The workers' statuses: a failed worker stops the training, naming it; the ready ones
-  // join `ready` while the trainer waits for them. Taken during the iterations too, or
-  // the waiter would wake at once for every status sample left unread.
-  void TakeStatuses(std::set<std::string>* ready) const {
+  // join `ready` while the trainer waits for them. Returns the workers that said they
+  // stopped. Taken during the iterations too, or the waiter would wake at once for every
+  // status sample left unread.
+  std::set<std::string> TakeStatuses(std::set<std::string>* ready) const {
+    std::set<std::string> left;
     for (const msg::AgentStatus& st : dds_->statuses.Take()) {
       if (st.agent() == kTrainerName) continue;
       if (st.state() == msg::kAgentFailed) {
         throw std::runtime_error("trainer: rollout worker " + st.agent() + " failed: " + st.message());
       }
       if (ready && st.state() == msg::kAgentReady && st.message() == kWorkerRole) ready->insert(st.agent());
+      if (st.state() == msg::kAgentDone) left.insert(st.agent());
     }
+    return left;
   }
 
-  [[noreturn]] void ThrowSilent(const std::map<std::uint64_t, std::string>& pending) const {
+  // The pending requests of `gone` to the workers left, in turn; the training stops when
+  // none is left.
+  void Reassign(Pending& pending, const std::set<std::string>& gone, const char* how) const {
+    std::erase_if(workers_, [&](const std::string& w) { return gone.count(w) > 0; });
+    if (workers_.empty()) {
+      throw std::runtime_error(fmt::format("trainer: iteration {}: no rollout worker left ({} {})",
+                                           iteration_, fmt::join(gone, ", "), how));
+    }
+    std::size_t moved = 0;
+    for (auto& [request, r] : pending) {
+      if (gone.count(r.worker()) == 0) continue;
+      r.worker(workers_[moved++ % workers_.size()]);
+      dds_->requests.Write(r);
+    }
+    spdlog::warn("trainer: iteration {}: rollout worker(s) {} {}; {} request(s) go to {}", iteration_,
+                 fmt::join(gone, ", "), how, moved, fmt::join(workers_, ", "));
+  }
+
+  [[noreturn]] void ThrowSilent(const Pending& pending) const {
     std::set<std::string> silent;
-    for (const auto& [request, worker] : pending) silent.insert(worker);
+    for (const auto& [request, r] : pending) silent.insert(r.worker());
     throw std::runtime_error(fmt::format(
         "trainer: iteration {}: {} request(s) unanswered for {} s by rollout worker(s) {}",
         iteration_, pending.size(), options_.result_timeout_s, fmt::join(silent, ", ")));
@@ -226,7 +266,8 @@ class RolloutClient final : public Objective {
   Objective& local_;
   RolloutServiceOptions options_;
   std::unique_ptr<Endpoints> dds_;
-  std::vector<std::string> workers_;
+  // The workers still serving: Evaluate* are const, but a worker that leaves is dropped.
+  mutable std::vector<std::string> workers_;
   std::uint64_t seed_ = 0;
   long iteration_ = 0;
 };
@@ -262,10 +303,10 @@ class RolloutWorker {
       WriteStatus(status_, name_, msg::kAgentReady, kWorkerRole);
       spdlog::info("{}: serving rollouts", name_);
       Serve(objective);
-      // Stopped while the trainer still counts on it: the trainer stops at once, naming
-      // this worker, rather than after its result timeout.
+      // Stopped while the trainer still counts on it: the trainer gives this worker's
+      // requests to the others at once, rather than after a silence.
       if (StopRequested() && !TrainerGone()) {
-        WriteStatus(status_, name_, msg::kAgentFailed, "stopped by a signal");
+        WriteStatus(status_, name_, msg::kAgentDone, "stopped by a signal");
         status_.AwaitDelivery(kFailureReportTimeout);
       }
     } catch (const std::exception& e) {

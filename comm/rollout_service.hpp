@@ -4,7 +4,8 @@
 // evaluate them on their own copy of the training objective and answer (wadc/train/result).
 // A worker draws an iteration's disturbances from the iteration's seed, and the trainer sums
 // the estimate in sample order, so training over DDS ends with the K of in-process training
-// bit for bit.
+// bit for bit, whichever workers answered: the requests of a worker that leaves (it says
+// so, or its results stop coming) go to the others.
 #pragma once
 
 #include <string>
@@ -27,7 +28,7 @@ std::vector<std::string> TrainingProfileFiles(const std::string& participant_fil
 
 // For Train(): an objective that sends the M evaluations of each iteration to the workers
 // and evaluates K itself, the exact expectations and the admissibility locally. Throws
-// SolverError naming the workers missing when they do not come or do not answer in time.
+// naming the workers missing when they do not come, or when none is left to answer.
 DistributeFn DistributeOverDds(const TrainingScenario& s, const RolloutServiceOptions& options);
 
 // A rollout worker named `name` ("worker-1"): serves the trainer's requests until the

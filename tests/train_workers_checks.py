@@ -9,7 +9,8 @@ answer its M rollouts of every iteration over DDS. Checks:
   - both workers served rollouts (the M samples were spread) and exited 0 when the trainer
     finished;
   - a worker whose training scenario is not the trainer's fails with a clear error;
-  - a worker stopped in mid-training makes the trainer stop at once, naming it;
+  - workers that leave in mid-training (one stopped, one killed) leave their requests to
+    the one left, and the training still ends with in-process training's K and curve;
   - nothing is left behind: no worker process, no Fast DDS shared-memory file.
 Usage: train_workers_checks.py TRAINER SCENARIO WORK_DIR DOMAIN
 """
@@ -24,6 +25,7 @@ import time
 from dds_test_support import fail, shm_files
 
 ITERATIONS, SAMPLES = 6, 20
+LONG_ITERATIONS = 200  # long enough to lose two workers on the way
 
 
 def short_scenario(source, work, name, iterations=ITERATIONS, **changes):
@@ -38,11 +40,11 @@ def short_scenario(source, work, name, iterations=ITERATIONS, **changes):
     return path
 
 
-def curve_without_time(run):
+def curve_without_time(run, iterations=ITERATIONS):
     with open(run / "curve.csv") as f:
         rows = list(csv.DictReader(f))
-    if len(rows) != ITERATIONS:
-        fail(f"{run}/curve.csv: {len(rows)} iterations, expected {ITERATIONS}")
+    if len(rows) != iterations:
+        fail(f"{run}/curve.csv: {len(rows)} iterations, expected {iterations}")
     return [{k: v for k, v in r.items() if k != "seconds"} for r in rows]
 
 
@@ -93,7 +95,7 @@ def main():
         fail(f"the trainer did not report the refused worker: {refused.stdout[-1000:]}")
     print("a worker of another scenario fails by name; the trainer reports it")
 
-    stopped_worker(trainer, source, work, dds_opts)
+    leaving_workers(trainer, source, work, dds_opts)
 
     left = subprocess.run(["pgrep", "-f", f"worker .*{work}"], capture_output=True, text=True).stdout.split()
     if left:
@@ -103,29 +105,45 @@ def main():
     print("train workers checks passed")
 
 
-def stopped_worker(trainer, source, work, dds_opts):
-    """A worker stopped (SIGTERM) in mid-training tells the trainer, which stops at once
-    naming it, not after its 60 s result timeout."""
-    long_run = short_scenario(source, work, "long.yaml", iterations=100000)
+def leaving_workers(trainer, source, work, dds_opts):
+    """Workers that leave in mid-training, one stopped (SIGTERM: it says so) and one killed
+    (SIGKILL: silent): their requests go to the worker left, and the training ends with the
+    K and curve of in-process training."""
+    long_run = short_scenario(source, work, "long.yaml", iterations=LONG_ITERATIONS)
+    subprocess.run([trainer, str(long_run), "--out", str(work / "long_in_process")], check=True, capture_output=True)
     workers = [subprocess.Popen([trainer, "worker", str(long_run), "--name", f"worker-{i}", *dds_opts],
-                                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True) for i in (1, 2)]
-    run_dir = work / "stopped"
-    run = subprocess.Popen([trainer, str(long_run), "--out", str(run_dir), "--workers", "2", *dds_opts],
+                                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True) for i in (1, 2, 3)]
+    run_dir = work / "long_over_dds"
+    run = subprocess.Popen([trainer, str(long_run), "--out", str(run_dir), "--workers", "3", *dds_opts],
                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    deadline = time.time() + 120
-    while not (run_dir / "curve.csv").exists() or len((run_dir / "curve.csv").read_text().splitlines()) < 3:
-        if time.time() > deadline or run.poll() is not None:
-            fail(f"the long training did not get going: {run.communicate()[0][-1000:]}")
-        time.sleep(0.1)
-    workers[1].send_signal(signal.SIGTERM)
-    stopped_at = time.time()
-    log = run.communicate(timeout=120)[0]
-    took = time.time() - stopped_at
-    for w in workers:
-        w.communicate(timeout=60)
-    if run.returncode == 0 or "worker-2 failed: stopped by a signal" not in log or took > 30:
-        fail(f"trainer after worker-2 stopped: exit {run.returncode} after {took:.1f} s: {log[-1000:]}")
-    print(f"a worker stopped mid-training: the trainer stopped {took:.1f} s later, naming it")
+
+    def after_iteration(n):
+        deadline = time.time() + 120
+        while not (run_dir / "curve.csv").exists() or len((run_dir / "curve.csv").read_text().splitlines()) <= n:
+            if time.time() > deadline or run.poll() is not None:
+                fail(f"the training did not reach iteration {n}: {run.communicate()[0][-1000:]}")
+            time.sleep(0.02)
+
+    after_iteration(3)
+    workers[2].send_signal(signal.SIGTERM)
+    after_iteration(8)
+    workers[1].kill()
+    log = run.communicate(timeout=300)[0]
+    codes = [w.wait(timeout=60) for w in workers]
+    if run.returncode != 0 or codes[0] != 0 or codes[2] != 0:
+        fail(f"trainer exit {run.returncode}, workers {codes}: {log[-2000:]}")
+    if "worker-3 left" not in log or "worker-2 went silent" not in log:
+        fail(f"the trainer did not report the workers that left: {log[-2000:]}")
+    if (work / "long_in_process/K.csv").read_text() != (run_dir / "K.csv").read_text():
+        fail("K after workers left differs from in-process training")
+    if curve_without_time(work / "long_in_process", LONG_ITERATIONS) != curve_without_time(run_dir, LONG_ITERATIONS):
+        fail("curve.csv after workers left differs from in-process training")
+    print(f"workers stopped and killed in mid-training: their requests went to worker-1; "
+          f"K and the curve of {LONG_ITERATIONS} iterations equal in-process training")
+    # What the killed worker left in shared memory, removed as README says.
+    wadc = pathlib.Path(trainer).parent / "wadc"
+    subprocess.run([str(wadc), "shm-clean", "--domain", dds_opts[dds_opts.index("--domain") + 1]],
+                   check=True, capture_output=True)
 
 
 if __name__ == "__main__":
