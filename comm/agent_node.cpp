@@ -451,7 +451,7 @@ class AgentNode {
 
   [[noreturn]] void Fail(const std::string& message) {
     Announce(msg::kAgentFailed, message);
-    status_.AwaitDelivery(kFailureReportTimeout);
+    status_.AwaitDelivery(kLastStatusTimeout);
     throw SolverError(spec_.name + ": " + message);
   }
 

@@ -112,7 +112,7 @@ eprosima::fastdds::dds::Topic* DdsNode::TopicOf(const std::string& name) {
 // whose readers changed therefore clears its history, right before its next write, once
 // its readers have acknowledged all of it. Not a durable writer of a keyed topic: late
 // joiners need every instance's last sample (of an unkeyed topic the write that follows is
-// all they need).
+// all they need, so a reader that matches between the check and the clear loses nothing).
 class HistoryRelease {
  public:
   explicit HistoryRelease(eprosima::fastdds::dds::DataWriter& writer);
@@ -139,7 +139,8 @@ class Writer {
   int matched() const;
   // Before a process exits on a message it must not lose (a failure report): waits up to
   // `timeout` for a reader to match and for every matched reader to acknowledge. A reader
-  // that matches only after the writer is gone never sees a durable sample.
+  // that matches only after the writer is gone never sees a durable sample. A reader of the
+  // same participant counts too: a process that must reach others keeps none of its own.
   void AwaitDelivery(std::chrono::milliseconds timeout) const;
 
  private:
@@ -178,8 +179,9 @@ class DataWaiter {
   eprosima::fastdds::dds::WaitSet wait_set_;
 };
 
-// How long a failing process waits for its failure report to reach the run's readers.
-inline constexpr std::chrono::milliseconds kFailureReportTimeout{2000};
+// How long a process that ends on a status the others must see (failed, stopped) waits for
+// it to reach their readers.
+inline constexpr std::chrono::milliseconds kLastStatusTimeout{2000};
 
 void ThrowWriteFailed(const std::string& topic);
 void AwaitDeliveryOf(eprosima::fastdds::dds::DataWriter& writer, std::chrono::milliseconds timeout);

@@ -27,7 +27,7 @@ constexpr const char* kWorkerRole = "rollout worker";
 constexpr auto kPoll = std::chrono::milliseconds(100);
 // No result for this long while requests are pending: the workers they wait on are taken
 // for gone and their requests go to the others. A rollout takes milliseconds, so a live
-// worker is never this late; one taken for gone by mistake only costs repeated work.
+// worker is never this late; one taken for gone by mistake serves again when it answers.
 constexpr double kSilenceBeforeReassignS = 5.0;
 
 double SecondsSince(Clock::time_point t0) {
@@ -155,22 +155,20 @@ class RolloutClient final : public Objective {
     while (!pending.empty()) {
       if (StopRequested()) throw std::runtime_error("trainer: stopped by a signal");
       dds_->waiter.Wait(kPoll);
-      const std::set<std::string> left = TakeStatuses(nullptr);
-      if (!left.empty()) Reassign(pending, left, "left");
       for (const msg::RolloutResult& r : dds_->results.Take()) {
+        Readmit(r.worker());
         if (pending.erase(r.request()) == 0) continue;  // an earlier iteration's, or a repeat
         out[r.request() - first] = EvaluationOf(r);
         progress = Clock::now();
       }
+      const std::set<std::string> left = WorkersLeft();
+      if (!left.empty()) Reassign(pending, left, "left");
       if (pending.empty()) break;
       if (SecondsSince(progress) > options_.result_timeout_s) ThrowSilent(pending);
-      if (SecondsSince(progress) > kSilenceBeforeReassignS) {
-        std::set<std::string> silent;
-        for (const auto& [request, r] : pending) silent.insert(r.worker());
-        if (silent.size() < workers_.size()) {
-          Reassign(pending, silent, "went silent");
-          progress = Clock::now();
-        }
+      const std::set<std::string> silent = WorkersOf(pending);
+      if (SecondsSince(progress) > kSilenceBeforeReassignS && silent.size() < workers_.size()) {
+        Reassign(pending, silent, "went silent");
+        progress = Clock::now();
       }
     }
     return out;
@@ -214,33 +212,52 @@ class RolloutClient final : public Objective {
                           " s (start them with `trainer worker SCENARIO --name worker-N`)");
       }
       dds_->waiter.Wait(kPoll);
-      TakeStatuses(&ready);
+      for (const msg::AgentStatus& st : dds_->statuses.Take()) {
+        if (st.agent() == kTrainerName) continue;
+        if (st.state() == msg::kAgentFailed) ThrowFailed(st);
+        if (st.state() == msg::kAgentReady && st.message() == kWorkerRole) ready.insert(st.agent());
+      }
     }
     workers_.assign(ready.begin(), ready.end());
     spdlog::info("trainer: rollout workers {}", fmt::join(workers_, ", "));
   }
 
-  // The workers' statuses: a failed worker stops the training, naming it; the ready ones
-  // join `ready` while the trainer waits for them. Returns the workers that said they
-  // stopped. Taken during the iterations too, or the waiter would wake at once for every
+  [[noreturn]] static void ThrowFailed(const msg::AgentStatus& st) {
+    throw std::runtime_error("trainer: rollout worker " + st.agent() + " failed: " + st.message());
+  }
+
+  // During the iterations: the training's workers that said they stopped; a failed one stops
+  // the training, naming it. Others on the domain (a late worker, a run's agents) are not
+  // the training's business. Taken all the same, or the waiter would wake at once for every
   // status sample left unread.
-  std::set<std::string> TakeStatuses(std::set<std::string>* ready) const {
+  std::set<std::string> WorkersLeft() const {
     std::set<std::string> left;
     for (const msg::AgentStatus& st : dds_->statuses.Take()) {
-      if (st.agent() == kTrainerName) continue;
-      if (st.state() == msg::kAgentFailed) {
-        throw std::runtime_error("trainer: rollout worker " + st.agent() + " failed: " + st.message());
-      }
-      if (ready && st.state() == msg::kAgentReady && st.message() == kWorkerRole) ready->insert(st.agent());
+      if (std::find(workers_.begin(), workers_.end(), st.agent()) == workers_.end()) continue;
+      if (st.state() == msg::kAgentFailed) ThrowFailed(st);
       if (st.state() == msg::kAgentDone) left.insert(st.agent());
     }
     return left;
+  }
+
+  static std::set<std::string> WorkersOf(const Pending& pending) {
+    std::set<std::string> workers;
+    for (const auto& [request, r] : pending) workers.insert(r.worker());
+    return workers;
+  }
+
+  // A worker taken for gone that answers after all serves again.
+  void Readmit(const std::string& worker) const {
+    if (dropped_.erase(worker) == 0) return;
+    workers_.push_back(worker);
+    spdlog::info("trainer: rollout worker {} answers again", worker);
   }
 
   // The pending requests of `gone` to the workers left, in turn; the training stops when
   // none is left.
   void Reassign(Pending& pending, const std::set<std::string>& gone, const char* how) const {
     std::erase_if(workers_, [&](const std::string& w) { return gone.count(w) > 0; });
+    dropped_.insert(gone.begin(), gone.end());
     if (workers_.empty()) {
       throw std::runtime_error(fmt::format("trainer: iteration {}: no rollout worker left ({} {})",
                                            iteration_, fmt::join(gone, ", "), how));
@@ -256,8 +273,7 @@ class RolloutClient final : public Objective {
   }
 
   [[noreturn]] void ThrowSilent(const Pending& pending) const {
-    std::set<std::string> silent;
-    for (const auto& [request, r] : pending) silent.insert(r.worker());
+    const std::set<std::string> silent = WorkersOf(pending);
     throw std::runtime_error(fmt::format(
         "trainer: iteration {}: {} request(s) unanswered for {} s by rollout worker(s) {}",
         iteration_, pending.size(), options_.result_timeout_s, fmt::join(silent, ", ")));
@@ -266,8 +282,10 @@ class RolloutClient final : public Objective {
   Objective& local_;
   RolloutServiceOptions options_;
   std::unique_ptr<Endpoints> dds_;
-  // The workers still serving: Evaluate* are const, but a worker that leaves is dropped.
+  // The workers serving, and those taken for gone: Evaluate* are const, but a worker that
+  // leaves is dropped.
   mutable std::vector<std::string> workers_;
+  mutable std::set<std::string> dropped_;
   std::uint64_t seed_ = 0;
   long iteration_ = 0;
 };
@@ -285,11 +303,9 @@ class RolloutWorker {
         setup_(node_, topic::kTrainSetup, topic::kTrainSetup),
         requests_(node_, topic::kTrainRequest, topic::kTrainRequest),
         results_(node_, topic::kTrainResult, topic::kTrainResult),
-        status_(node_, topic::kStatus, topic::kStatus),
-        statuses_(node_, topic::kStatus, topic::kStatus) {
+        status_(node_, topic::kStatus, topic::kStatus) {
     waiter_.Attach(setup_);
     waiter_.Attach(requests_);
-    waiter_.Attach(statuses_);
   }
 
   void Run() {
@@ -307,11 +323,11 @@ class RolloutWorker {
       // requests to the others at once, rather than after a silence.
       if (StopRequested() && !TrainerGone()) {
         WriteStatus(status_, name_, msg::kAgentDone, "stopped by a signal");
-        status_.AwaitDelivery(kFailureReportTimeout);
+        status_.AwaitDelivery(kLastStatusTimeout);
       }
     } catch (const std::exception& e) {
       WriteStatus(status_, name_, msg::kAgentFailed, e.what());
-      status_.AwaitDelivery(kFailureReportTimeout);
+      status_.AwaitDelivery(kLastStatusTimeout);
       throw;
     }
   }
@@ -369,13 +385,12 @@ class RolloutWorker {
     spdlog::info("{}: served {} rollouts", name_, served);
   }
 
-  // The trainer said it finished, or its participant left (its setup writer unmatched).
+  // The trainer's participant left (its setup writer unmatched). A worker reads no statuses:
+  // with a status reader of its own, its status writer would match that reader, and a
+  // last status would count as delivered before the trainer had it.
   bool TrainerGone() {
-    for (const msg::AgentStatus& st : statuses_.Take()) {
-      if (st.agent() == kTrainerName && st.state() != msg::kAgentReady) trainer_done_ = true;
-    }
     if (setup_.matched() > 0) trainer_seen_ = true;
-    return trainer_done_ || (trainer_seen_ && setup_.matched() == 0);
+    return trainer_seen_ && setup_.matched() == 0;
   }
 
   const TrainingScenario& s_;
@@ -386,9 +401,7 @@ class RolloutWorker {
   RequestReader requests_;
   ResultWriter results_;
   StatusWriter status_;
-  StatusReader statuses_;
   DataWaiter waiter_;
-  bool trainer_done_ = false;
   bool trainer_seen_ = false;
 };
 

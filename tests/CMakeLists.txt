@@ -67,8 +67,8 @@ add_test(NAME launch.realtime
 set_tests_properties(launch.realtime PROPERTIES PASS_REGULAR_EXPRESSION "realtime checks passed"
   RESOURCE_LOCK dds TIMEOUT 600)
 
-# SGDmax with its M rollouts per iteration answered by 2 `trainer worker` processes over
-# DDS ends with the K of in-process training, to the last digit.
+# SGDmax with its M rollouts per iteration answered by `trainer worker` processes over DDS
+# ends with the K of in-process training, to the last digit, also when workers leave.
 add_test(NAME train.workers_over_dds
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/train_workers_checks.py
           $<TARGET_FILE:trainer> ${PROJECT_SOURCE_DIR}/scenarios/train/vsc-risk.yaml

@@ -2,13 +2,15 @@
 """Killing an agent mid-run (tests/CMakeLists.txt: launch.agent_fault).
 
 Launches scenarios/launch/agent_fault.yaml, kills area_agent --area 3 with SIGKILL once the
-run is past step 300, starts it again by hand 3.5 s later (after the dead one's discovery lease), and checks:
+run is past step 500, starts it again by hand 3.5 s later (after the dead one's discovery lease), and checks:
   - the launch still completes the horizon and exits 0;
   - grid_sim saw only G14.dV miss deadlines, in one gap, and took it back, and saw its
     command writer lose liveliness;
   - the other agents' PMU readers saw area-3's links miss their deadline QoS;
   - the restarted agent joined at a later step, got the current policy and commanded
     until the end;
+  - the run kept its pace after the restart (the last 1000 steps no more than 4x slower
+    than those before the kill);
   - nothing is left behind: no process of the run, no Fast DDS shared-memory file;
   - Ctrl-C on a second launch stops every process, keeps the results so far, exits 130.
 Usage: fault_checks.py WADC AREA_AGENT SCENARIO WORK_DIR DOMAIN
@@ -23,6 +25,8 @@ import sys
 import time
 
 from dds_test_support import expect_nothing_left, fail, shm_files
+
+KILL_AFTER_STEP = 500  # leaves 4 blocks of 100 steps before the kill to measure the pace
 
 
 
@@ -49,7 +53,7 @@ def main():
     run = work / "run"
     shm_before = shm_files()
     launch = subprocess.Popen([wadc, "launch", scenario, "--out", str(run), "--domain", domain, "--no-plot"])
-    wait_for(lambda: progress(run) >= 300, 120, "step 300")
+    wait_for(lambda: progress(run) >= KILL_AFTER_STEP, 120, f"step {KILL_AFTER_STEP}")
     victim = subprocess.run(["pgrep", "-f", f"area_agent {scenario} --run-dir {run} .*--area 3"],
                             capture_output=True, text=True).stdout.split()
     if len(victim) != 1:

@@ -89,8 +89,9 @@ class Hosts:
 
 
 def participant_profile(path, hosts, host, emulated_links=True):
-    """The host's participant: UDP on its own address, the six hosts as initial peers, with
-    the WAMS links emulated in the transport, no intra-process shortcut past it."""
+    """The host's participant: UDP on its own address, the six hosts as initial peers, no
+    intra-process shortcut; with `emulated_links` the WAMS links emulated in the transport
+    (the run's processes), without them plain UDP (the trainer and its workers)."""
     emulation = """
         <propertiesPolicy><properties>
           <property><name>wadc.transport.link_emulation</name><value>receive</value></property>
@@ -207,14 +208,14 @@ def check_training(bin_dir, source, hosts, work, domain):
     try:
         run = subprocess.run(in_host("grid", str(scenario), "--out", str(work / "train_across_hosts"), "--workers", "2"),
                              stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=300)
+        if run.returncode != 0:
+            fail(f"the trainer across hosts exited {run.returncode}: {run.stdout[-2000:]}")
         logs = [w.communicate(timeout=60)[0] for w in workers]
     finally:
         for w in workers:
             if w.poll() is None:
                 w.kill()
                 w.wait()
-    if run.returncode != 0:
-        fail(f"the trainer across hosts exited {run.returncode}: {run.stdout[-2000:]}")
     for k, (w, log) in enumerate(zip(workers, logs), start=1):
         served = [line for line in log.splitlines() if "served" in line]
         if w.returncode != 0 or not served or int(served[-1].split("served ")[1].split()[0]) == 0:

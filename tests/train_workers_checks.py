@@ -105,18 +105,9 @@ def main():
     print("train workers checks passed")
 
 
-def leaving_workers(trainer, source, work, dds_opts):
-    """Workers that leave in mid-training, one stopped (SIGTERM: it says so) and one killed
-    (SIGKILL: silent): their requests go to the worker left, and the training ends with the
-    K and curve of in-process training."""
-    long_run = short_scenario(source, work, "long.yaml", iterations=LONG_ITERATIONS)
-    subprocess.run([trainer, str(long_run), "--out", str(work / "long_in_process")], check=True, capture_output=True)
-    workers = [subprocess.Popen([trainer, "worker", str(long_run), "--name", f"worker-{i}", *dds_opts],
-                                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True) for i in (1, 2, 3)]
-    run_dir = work / "long_over_dds"
-    run = subprocess.Popen([trainer, str(long_run), "--out", str(run_dir), "--workers", "3", *dds_opts],
-                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-
+def lose_two_workers(run, run_dir, workers):
+    """SIGTERM to worker-3 after iteration 3, SIGKILL to worker-2 after iteration 8; the
+    trainer's log and the workers' exit codes once it ends."""
     def after_iteration(n):
         deadline = time.time() + 120
         while not (run_dir / "curve.csv").exists() or len((run_dir / "curve.csv").read_text().splitlines()) <= n:
@@ -129,7 +120,27 @@ def leaving_workers(trainer, source, work, dds_opts):
     after_iteration(8)
     workers[1].kill()
     log = run.communicate(timeout=300)[0]
-    codes = [w.wait(timeout=60) for w in workers]
+    return log, [w.wait(timeout=60) for w in workers]
+
+
+def leaving_workers(trainer, source, work, dds_opts):
+    """Workers that leave in mid-training, one stopped (SIGTERM: it says so) and one killed
+    (SIGKILL: silent): their requests go to the worker left, and the training ends with the
+    K and curve of in-process training."""
+    long_run = short_scenario(source, work, "long.yaml", iterations=LONG_ITERATIONS)
+    subprocess.run([trainer, str(long_run), "--out", str(work / "long_in_process")], check=True, capture_output=True)
+    workers = [subprocess.Popen([trainer, "worker", str(long_run), "--name", f"worker-{i}", *dds_opts],
+                                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True) for i in (1, 2, 3)]
+    run_dir = work / "long_over_dds"
+    run = subprocess.Popen([trainer, str(long_run), "--out", str(run_dir), "--workers", "3", *dds_opts],
+                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    try:
+        log, codes = lose_two_workers(run, run_dir, workers)
+    finally:
+        for p in (run, *workers):
+            if p.poll() is None:
+                p.kill()
+                p.wait()
     if run.returncode != 0 or codes[0] != 0 or codes[2] != 0:
         fail(f"trainer exit {run.returncode}, workers {codes}: {log[-2000:]}")
     if "worker-3 left" not in log or "worker-2 went silent" not in log:
