@@ -1,5 +1,6 @@
-"""What the DDS test scripts share: failing with a message, and checking that a run left no
-process and no Fast DDS shared-memory file behind."""
+"""What the DDS test scripts share: failing with a message, reading a completed run, and
+checking that a run left no process and no Fast DDS shared-memory file behind."""
+import json
 import os
 import subprocess
 import sys
@@ -8,6 +9,14 @@ import sys
 def fail(message):
     print("FAIL:", message)
     sys.exit(1)
+
+
+def completed_run(run_dir, steps):
+    """grid_sim.json of a run that must have made all its `steps` steps without a failure."""
+    grid = json.loads((run_dir / "grid_sim.json").read_text())
+    if grid["steps"] != steps or grid["failure"]:
+        fail(f"{run_dir}: {grid['steps']} of {steps} steps, {grid['failure']!r}")
+    return grid
 
 
 def shm_files():

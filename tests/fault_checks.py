@@ -24,7 +24,7 @@ import subprocess
 import sys
 import time
 
-from dds_test_support import expect_nothing_left, fail, shm_files
+from dds_test_support import completed_run, expect_nothing_left, fail, shm_files
 
 KILL_AFTER_STEP = 500  # leaves 4 blocks of 100 steps before the kill to measure the pace
 
@@ -75,9 +75,7 @@ def main():
     if restarted_code != 0:
         fail(f"the restarted agent exited with {restarted_code}")
 
-    grid = json.loads((run / "grid_sim.json").read_text())
-    if grid["steps"] != 6000 or grid["failure"]:
-        fail(f"run did not complete: {grid['steps']} steps, {grid['failure']!r}")
+    grid = completed_run(run, 6000)
     misses = grid["deadline_misses"]
     nodes = {m["node"] for m in misses}
     if nodes != {"G14.dV"}:

@@ -36,7 +36,7 @@ import subprocess
 import sys
 import time
 
-from dds_test_support import expect_nothing_left, fail, shm_files
+from dds_test_support import completed_run, expect_nothing_left, fail, shm_files
 from train_workers_checks import curve_without_time, short_scenario
 
 HORIZON_STEPS = 500
@@ -267,9 +267,7 @@ def main():
             code = p.wait(timeout=max(1, deadline - time.time()))
             if code != 0:
                 fail(f"{name} exited with {code} (logs in {work})")
-        grid = json.loads((run / "grid_sim.json").read_text())
-        if grid["steps"] != HORIZON_STEPS or grid["failure"]:
-            fail(f"grid_sim: {grid['steps']} steps, {grid['failure']!r}")
+        grid = completed_run(run, HORIZON_STEPS)
         crossed = {h: hosts.rx_bytes(h) - rx_before[h] for h in hosts.names[1:]}
         if min(crossed.values()) < 100_000:
             fail(f"too little traffic crossed the veth links: {crossed}")

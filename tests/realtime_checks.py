@@ -16,7 +16,7 @@ import shutil
 import subprocess
 import sys
 
-from dds_test_support import expect_nothing_left, fail, shm_files
+from dds_test_support import completed_run, expect_nothing_left, fail, shm_files
 
 
 def main():
@@ -28,9 +28,7 @@ def main():
                           timeout=300).returncode
     if code != 0:
         fail(f"wadc launch exited with {code}")
-    grid = json.loads((work / "grid_sim.json").read_text())
-    if grid["steps"] != 1000 or grid["failure"]:
-        fail(f"{grid['steps']} steps, {grid['failure']!r}")
+    grid = completed_run(work, 1000)
     rt = grid["realtime"]
     # Holding the step: the median tick within a tenth of a step, 99 % within one step (a
     # loop that fell behind would be late by steps, and later and later).
