@@ -227,17 +227,33 @@ class RolloutClient final : public Objective {
   }
 
   // During the iterations: the training's workers that said they stopped; a failed one stops
-  // the training, naming it. Others on the domain (a late worker, a run's agents) are not
-  // the training's business. Taken all the same, or the waiter would wake at once for every
-  // status sample left unread.
+  // the training, naming it. A worker that says it is ready (a new one, or one that left
+  // and came back) joins once the trainer's endpoints have matched it. Others on the domain
+  // (a run's agents) are not the training's business. Taken all the same, or the waiter
+  // would wake at once for every status sample left unread.
   std::set<std::string> WorkersLeft() const {
     std::set<std::string> left;
     for (const msg::AgentStatus& st : dds_->statuses.Take()) {
-      if (std::find(workers_.begin(), workers_.end(), st.agent()) == workers_.end()) continue;
+      const bool ours = std::find(workers_.begin(), workers_.end(), st.agent()) != workers_.end();
+      if (!ours && st.state() == msg::kAgentReady && st.message() == kWorkerRole) joining_.insert(st.agent());
+      if (!ours) continue;
       if (st.state() == msg::kAgentFailed) ThrowFailed(st);
       if (st.state() == msg::kAgentDone) left.insert(st.agent());
     }
+    AdmitJoining();
     return left;
+  }
+
+  // Requests addressed to a worker whose reader the trainer's writer has not matched yet
+  // would be lost: a joiner waits for one more match on both topics than there are workers.
+  void AdmitJoining() const {
+    const auto serving = static_cast<int>(workers_.size());
+    if (joining_.empty() || dds_->requests.matched() <= serving || dds_->results.matched() <= serving) return;
+    const std::string worker = *joining_.begin();
+    joining_.erase(joining_.begin());
+    dropped_.erase(worker);
+    workers_.push_back(worker);
+    spdlog::info("trainer: rollout worker {} joins", worker);
   }
 
   static std::set<std::string> WorkersOf(const Pending& pending) {
@@ -286,6 +302,7 @@ class RolloutClient final : public Objective {
   // leaves is dropped.
   mutable std::vector<std::string> workers_;
   mutable std::set<std::string> dropped_;
+  mutable std::set<std::string> joining_;  // ready, not yet matched
   std::uint64_t seed_ = 0;
   long iteration_ = 0;
 };

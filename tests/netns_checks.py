@@ -37,7 +37,7 @@ import sys
 import time
 
 from dds_test_support import completed_run, expect_nothing_left, fail, shm_files
-from train_workers_checks import curve_without_time, short_scenario
+from train_workers_checks import curve_without_time, served, short_scenario
 
 HORIZON_STEPS = 500
 LOSS = 0.05
@@ -217,10 +217,9 @@ def check_training(bin_dir, source, hosts, work, domain):
                 w.kill()
                 w.wait()
     for k, (w, log) in enumerate(zip(workers, logs), start=1):
-        served = [line for line in log.splitlines() if "served" in line]
-        if w.returncode != 0 or not served or int(served[-1].split("served ")[1].split()[0]) == 0:
+        if w.returncode != 0 or served(log) == 0:
             fail(f"worker-{k} on area{k}: exit {w.returncode}, {log[-1000:]}")
-        print(f"area{k}: {served[-1].split('] ')[-1]}")
+        print(f"area{k}: worker-{k} served {served(log)} rollouts")
     if (work / "train_in_process/K.csv").read_text() != (work / "train_across_hosts/K.csv").read_text():
         fail("K trained across hosts differs from K trained in one process")
     if curve_without_time(work / "train_in_process") != curve_without_time(work / "train_across_hosts"):

@@ -10,7 +10,8 @@ answer its M rollouts of every iteration over DDS. Checks:
     finished;
   - a worker whose training scenario is not the trainer's fails with a clear error;
   - workers that leave in mid-training (one stopped, one killed) leave their requests to
-    the one left, and the training still ends with in-process training's K and curve;
+    the others, one started in mid-training joins, and the training still ends with
+    in-process training's K and curve;
   - nothing is left behind: no worker process, no Fast DDS shared-memory file.
 Usage: train_workers_checks.py TRAINER SCENARIO WORK_DIR DOMAIN
 """
@@ -69,10 +70,9 @@ def main():
     for i, (w, log) in enumerate(zip(workers, logs), start=1):
         if w.returncode != 0:
             fail(f"worker-{i} exited {w.returncode}: {log[-2000:]}")
-        served = [line for line in log.splitlines() if "served" in line]
-        if not served or int(served[-1].split("served ")[1].split()[0]) == 0:
+        if served(log) == 0:
             fail(f"worker-{i} served no rollouts: {log[-2000:]}")
-        print(served[-1].split("] ")[-1])
+        print(f"worker-{i}: served {served(log)} rollouts")
 
     k_local = (work / "in_process" / "K.csv").read_text()
     k_dds = (work / "over_dds" / "K.csv").read_text()
@@ -105,9 +105,15 @@ def main():
     print("train workers checks passed")
 
 
-def lose_two_workers(run, run_dir, workers):
-    """SIGTERM to worker-3 after iteration 3, SIGKILL to worker-2 after iteration 8; the
-    trainer's log and the workers' exit codes once it ends."""
+def served(log):
+    """The rollouts a worker's log says it served."""
+    lines = [line for line in log.splitlines() if "served" in line]
+    return int(lines[-1].split("served ")[1].split()[0]) if lines else 0
+
+
+def lose_two_workers(run, run_dir, workers, start_worker):
+    """SIGTERM to worker-3 after iteration 3, SIGKILL to worker-2 after iteration 8, worker-4
+    started after iteration 12; the trainer's log and the workers' logs once it ends."""
     def after_iteration(n):
         deadline = time.time() + 120
         while not (run_dir / "curve.csv").exists() or len((run_dir / "curve.csv").read_text().splitlines()) <= n:
@@ -119,8 +125,10 @@ def lose_two_workers(run, run_dir, workers):
     workers[2].send_signal(signal.SIGTERM)
     after_iteration(8)
     workers[1].kill()
+    after_iteration(12)
+    workers.append(start_worker(4))
     log = run.communicate(timeout=300)[0]
-    return log, [w.wait(timeout=60) for w in workers]
+    return log, [w.communicate(timeout=60)[0] for w in workers]
 
 
 def leaving_workers(trainer, source, work, dds_opts):
@@ -129,28 +137,34 @@ def leaving_workers(trainer, source, work, dds_opts):
     K and curve of in-process training."""
     long_run = short_scenario(source, work, "long.yaml", iterations=LONG_ITERATIONS)
     subprocess.run([trainer, str(long_run), "--out", str(work / "long_in_process")], check=True, capture_output=True)
-    workers = [subprocess.Popen([trainer, "worker", str(long_run), "--name", f"worker-{i}", *dds_opts],
-                                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True) for i in (1, 2, 3)]
+    def start_worker(i):
+        return subprocess.Popen([trainer, "worker", str(long_run), "--name", f"worker-{i}", *dds_opts],
+                                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    workers = [start_worker(i) for i in (1, 2, 3)]
     run_dir = work / "long_over_dds"
     run = subprocess.Popen([trainer, str(long_run), "--out", str(run_dir), "--workers", "3", *dds_opts],
                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     try:
-        log, codes = lose_two_workers(run, run_dir, workers)
+        log, worker_logs = lose_two_workers(run, run_dir, workers, start_worker)
     finally:
         for p in (run, *workers):
             if p.poll() is None:
                 p.kill()
                 p.wait()
-    if run.returncode != 0 or codes[0] != 0 or codes[2] != 0:
+    codes = [w.returncode for w in workers]
+    if run.returncode != 0 or codes[0] != 0 or codes[2] != 0 or codes[3] != 0:
         fail(f"trainer exit {run.returncode}, workers {codes}: {log[-2000:]}")
-    if "worker-3 left" not in log or "worker-2 went silent" not in log:
-        fail(f"the trainer did not report the workers that left: {log[-2000:]}")
+    if "worker-3 left" not in log or "worker-2 went silent" not in log or "worker-4 joins" not in log:
+        fail(f"the trainer did not report the workers that left and joined: {log[-2000:]}")
+    if served(worker_logs[3]) == 0:
+        fail(f"worker-4, started in mid-training, served nothing: {worker_logs[3][-1000:]}")
     if (work / "long_in_process/K.csv").read_text() != (run_dir / "K.csv").read_text():
         fail("K after workers left differs from in-process training")
     if curve_without_time(work / "long_in_process", LONG_ITERATIONS) != curve_without_time(run_dir, LONG_ITERATIONS):
         fail("curve.csv after workers left differs from in-process training")
-    print(f"workers stopped and killed in mid-training: their requests went to worker-1; "
-          f"K and the curve of {LONG_ITERATIONS} iterations equal in-process training")
+    print(f"workers stopped and killed in mid-training, their requests went to the others; worker-4 "
+          f"joined and served {served(worker_logs[3])}; K and the curve of {LONG_ITERATIONS} iterations "
+          f"equal in-process training")
     # What the killed worker left in shared memory, removed as README says.
     wadc = pathlib.Path(trainer).parent / "wadc"
     subprocess.run([str(wadc), "shm-clean", "--domain", dds_opts[dds_opts.index("--domain") + 1]],
