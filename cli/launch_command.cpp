@@ -96,14 +96,12 @@ nlohmann::json LinkSummary(const std::vector<nlohmann::json>& agents) {
 // over the actuators that used it, when they differ) and the share of its packets lost.
 std::string LinkLine(const nlohmann::json& links, const Case& c) {
   std::vector<std::string> parts;
-  for (const Generator& gen : c.generators) {
-    if (!links.contains(gen.id)) continue;
-    const std::string& g = gen.id;
-    const nlohmann::json& l = links[g];
+  for (const Generator& g : c.generators) {
+    if (!links.contains(g.id)) continue;
+    const nlohmann::json& l = links[g.id];
     const double lo = l["delay_s_min"], hi = l["delay_s_max"];
-    parts.push_back(lo == hi ? fmt::format("{} {:.2f} {:.1f}", g, lo, 100.0 * l["loss_rate"].get<double>())
-                             : fmt::format("{} {:.2f}-{:.2f} {:.1f}", g, lo, hi,
-                                           100.0 * l["loss_rate"].get<double>()));
+    const std::string delay = lo == hi ? fmt::format("{:.2f}", lo) : fmt::format("{:.2f}-{:.2f}", lo, hi);
+    parts.push_back(fmt::format("{} {} {:.1f}", g.id, delay, 100.0 * l["loss_rate"].get<double>()));
   }
   return fmt::format("{}", fmt::join(parts, ", "));
 }

@@ -161,7 +161,7 @@ class RolloutClient final : public Objective {
         out[r.request() - first] = EvaluationOf(r);
         progress = Clock::now();
       }
-      const std::set<std::string> left = WorkersLeft();
+      const std::set<std::string> left = TakeWorkerStatuses();
       if (!left.empty()) Reassign(pending, left, "left");
       if (pending.empty()) break;
       if (SecondsSince(progress) > options_.result_timeout_s) ThrowSilent(pending);
@@ -231,7 +231,7 @@ class RolloutClient final : public Objective {
   // and came back) joins once the trainer's endpoints have matched it. Others on the domain
   // (a run's agents) are not the training's business. Taken all the same, or the waiter
   // would wake at once for every status sample left unread.
-  std::set<std::string> WorkersLeft() const {
+  std::set<std::string> TakeWorkerStatuses() const {
     std::set<std::string> left;
     for (const msg::AgentStatus& st : dds_->statuses.Take()) {
       const bool ours = std::find(workers_.begin(), workers_.end(), st.agent()) != workers_.end();

@@ -1,13 +1,12 @@
 #include "core/mode_estimate.hpp"
 
-#include "core/small_signal.hpp"
-
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <stdexcept>
 #include <string>
+
+#include "core/small_signal.hpp"
 
 namespace wadc {
 

@@ -23,8 +23,8 @@ inline constexpr double kMaxOscillationDamping = 0.5;
 // `signals`: one column per signal, rows every dt_s. Fits `order` poles (oscillatory modes
 // take two) and the value each signal settles at, and returns the oscillations (imag > 0,
 // damping below kMaxOscillationDamping) with freq_hz in [min_hz, max_hz], the most
-// energetic first (energy: what the mode puts into the signals over the window). Throws std::invalid_argument when
-// there are fewer than 3 * order samples.
+// energetic first (energy: what the mode puts into the signals over the window). Throws
+// std::invalid_argument when there are fewer than 3 * order samples.
 std::vector<SeenMode> EstimateModes(const Eigen::MatrixXd& signals, double dt_s, int order,
                                     double min_hz, double max_hz);
 

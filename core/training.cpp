@@ -252,6 +252,7 @@ Eigen::MatrixXd PerturbationSamples(const LinearModel& lin, const Eigen::MatrixX
 
 PerturbationStatistics StatisticsOfRuns(const TrainingScenario& s, int num_generators,
                                         const std::vector<Eigen::MatrixXd>& runs) {
+  if (runs.empty()) throw InputError("StatisticsOfRuns: no runs to estimate the statistics of xi' from");
   Eigen::Index columns = 0;
   for (const Eigen::MatrixXd& r : runs) columns += r.cols();
   Eigen::MatrixXd samples(runs.front().rows(), columns);

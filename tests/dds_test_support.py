@@ -1,5 +1,5 @@
-"""What the DDS test scripts share: failing with a message, reading a completed run, and
-checking that a run left no process and no Fast DDS shared-memory file behind."""
+"""What the DDS test scripts share: failing with a message, reading a completed run and a
+worker's log, and checking that a run left no process and no Fast DDS shared-memory file behind."""
 import json
 import os
 import subprocess
@@ -17,6 +17,12 @@ def completed_run(run_dir, steps):
     if grid["steps"] != steps or grid["failure"]:
         fail(f"{run_dir}: {grid['steps']} of {steps} steps, {grid['failure']!r}")
     return grid
+
+
+def served(log):
+    """The rollouts a trainer worker's log says it served (0 without the line)."""
+    lines = [line for line in log.splitlines() if "served" in line]
+    return int(lines[-1].split("served ")[1].split()[0]) if lines else 0
 
 
 def shm_files():

@@ -36,8 +36,8 @@ import subprocess
 import sys
 import time
 
-from dds_test_support import completed_run, expect_nothing_left, fail, shm_files
-from train_workers_checks import curve_without_time, served, short_scenario
+from dds_test_support import completed_run, expect_nothing_left, fail, served, shm_files
+from train_workers_checks import curve_without_time, short_scenario
 
 HORIZON_STEPS = 500
 LOSS = 0.05

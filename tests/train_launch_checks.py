@@ -17,7 +17,7 @@ import shutil
 import subprocess
 import sys
 
-from dds_test_support import expect_nothing_left, fail, shm_files
+from dds_test_support import expect_nothing_left, fail, served, shm_files
 
 
 def write_scenarios(root, work):
@@ -84,7 +84,7 @@ def main():
         fail(f"{len(curve) - 1} iterations trained, 4 asked")
     for w in (1, 2):
         log = (train / "logs" / f"worker-{w}.log").read_text()
-        if "served 0 rollouts" in log or "served" not in log:
+        if served(log) == 0:
             fail(f"worker-{w} served no rollouts: {log[-1000:]}")
     evaluation = (run / "evaluation.yaml").read_text()
     if f"gain: {train}/K.csv" not in evaluation:

@@ -23,7 +23,7 @@ import subprocess
 import sys
 import time
 
-from dds_test_support import fail, shm_files
+from dds_test_support import fail, served, shm_files
 
 ITERATIONS, SAMPLES = 6, 20
 LONG_ITERATIONS = 200  # long enough to lose two workers on the way
@@ -103,12 +103,6 @@ def main():
     if shm_files() - shm_before:
         fail(f"shared memory left behind: {sorted(shm_files() - shm_before)}")
     print("train workers checks passed")
-
-
-def served(log):
-    """The rollouts a worker's log says it served."""
-    lines = [line for line in log.splitlines() if "served" in line]
-    return int(lines[-1].split("served ")[1].split()[0]) if lines else 0
 
 
 def lose_two_workers(run, run_dir, workers, start_worker):
