@@ -15,11 +15,14 @@ import subprocess
 import sys
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
-SOURCE = ROOT / "scenarios/train/vsc-risk.yaml"
+sys.path.insert(0, str(ROOT / "tests"))
+from dds_test_support import absolute_paths  # noqa: E402
+
+SOURCE = ROOT / "scenarios/train/paper/vsc-risk.yaml"
 
 
 def scenario(work, iterations):
-    text = SOURCE.read_text().replace("../", f"{ROOT}/scenarios/").replace("iterations: 15000", f"iterations: {iterations}")
+    text = absolute_paths(SOURCE).replace("iterations: 15000", f"iterations: {iterations}")
     path = work / "train.yaml"
     path.write_text(text)
     return path

@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -13,6 +14,7 @@
 #include "comm/rollout_service.hpp"
 #include "comm/stop_signal.hpp"
 #include "core/error.hpp"
+#include "core/exact_design.hpp"
 #include "core/seeding.hpp"
 #include "core/small_signal.hpp"
 #include "core/structured_gain.hpp"
@@ -92,10 +94,15 @@ void RunTrain(const std::string& scenario, const std::string& out, bool resume,
   TrainingScenario s = LoadTrainingScenario(scenario);
   if (overrides.iterations > 0) s.sgdmax.iterations = overrides.iterations;
   s.statistics_dir = overrides.statistics_dir;
-  spdlog::info("training {} ({} iterations, M = {}, r = {}, eta = {}, {} free entries) into {}{}",
-               s.design, s.sgdmax.iterations, s.sgdmax.samples, s.sgdmax.radius, s.sgdmax.step,
-               FreeEntries(CommunicationPattern(LoadCase(s.case_file), s.with_vscs)), out,
-               resume ? " (resuming)" : "");
+  const int free = FreeEntries(CommunicationPattern(LoadCase(s.case_file), s.with_vscs));
+  if (s.exact_design) {
+    spdlog::info("training {} (L-BFGS with the exact gradient to {} of its start's, {} free entries) into {}",
+                 s.design, s.lbfgs.relative_gradient, free, out);
+  } else {
+    spdlog::info("training {} ({} iterations, M = {}, r = {}, eta = {}, {} free entries) into {}{}",
+                 s.design, s.sgdmax.iterations, s.sgdmax.samples, s.sgdmax.radius, s.sgdmax.step,
+                 free, out, resume ? " (resuming)" : "");
+  }
   if (rollouts.workers > 0) comm::InstallStopHandlers();
   ProgressBar bar;
   const TrainingOutcome o =
@@ -105,20 +112,53 @@ void RunTrain(const std::string& scenario, const std::string& out, bool resume,
              s.design, o.wall_s, out, out);
 }
 
+// Mean and standard error of the mean.
+struct Estimate {
+  double mean = 0.0, standard_error = 0.0;
+};
+Estimate MeanOf(const std::vector<double>& v) {
+  Estimate e;
+  for (double x : v) e.mean += x / v.size();
+  double ss = 0.0;
+  for (double x : v) ss += (x - e.mean) * (x - e.mean);
+  e.standard_error = v.size() > 1 ? std::sqrt(ss / (v.size() - 1.0) / v.size()) : 0.0;
+  return e;
+}
+
+// Rc of gain k on a pool, with its jackknife standard error over groups of channel draws.
+Estimate RiskWithError(const DesignProblem& p, const GapPool& pool, const Eigen::MatrixXd& k) {
+  DesignProblem q = p;
+  q.gaps = &pool;
+  Estimate e{ExactDesignCost(q, k, 0.0, false, true).rc, 0.0};
+  std::vector<double> leave_one_out(pool.groups());
+  for (int g = 0; g < pool.groups(); ++g) {
+    const GapPool without = WithoutGroup(pool, g);
+    q.gaps = &without;
+    leave_one_out[g] = ExactDesignCost(q, k, 0.0, false, true).rc;
+  }
+  const Estimate j = MeanOf(leave_one_out);
+  e.standard_error = j.standard_error * (pool.groups() - 1.0);  // jackknife: sqrt((n-1)/n sum (.)^2)
+  return e;
+}
+
 void RunEvaluate(const std::string& case_path, const std::string& gain_path, double max_delay_s,
-                 double loss, double c, double lambda_max, int runs, int seed,
+                 double loss, double c, double lambda_max, int runs, int draws, int kept, int seed,
                  const std::string& statistics_dir, bool as_json) {
   if (!(max_delay_s >= 0.0 && max_delay_s <= 10.0)) {
     throw InputError("--delay-max: expected a delay in [0, 10] s");
   }
   if (!(loss >= 0.0 && loss < 1.0)) throw InputError("--loss: expected a probability in [0, 1)");
   if (!(c > 0.0)) throw InputError("--c: expected a positive risk tolerance");
+  if (draws < 2) throw InputError("--draws: expected at least 2 channel draws");
+  if (kept < 1) throw InputError("--kept-per-draw: expected at least 1 step");
   TrainingScenario s;
   s.case_file = case_path;
   s.statistics_max_delay_s = max_delay_s;
   s.statistics_loss = loss;
-  s.statistics_runs = runs;
+  s.statistics_runs = draws;
+  s.statistics_kept_per_run = kept;
   s.tolerance_c = c;
+  s.sgdmax.seed = static_cast<std::uint64_t>(seed);
   const LinearizedCase lc =
       LinearizeCase(LoadCase(case_path), ModelOrder::kFourth, ExciterChoice::kPaper, s.step_s);
   const int ng = static_cast<int>(lc.grid.generators.size());
@@ -126,33 +166,33 @@ void RunEvaluate(const std::string& case_path, const std::string& gain_path, dou
   const Eigen::MatrixXd k = LoadGain(gain_path, ng, nv);
   const Eigen::MatrixXd pattern = CommunicationPattern(lc.grid, k.rows() > ng);
   const bool structured = !(k.array() != 0.0 && pattern.array() == 0.0).any();
-  // The statistics of a training run (so that testing uses the same numbers), or estimated
-  // for this gain and channel.
-  const PerturbationStatistics stats =
-      statistics_dir.empty()
-          ? EstimatePerturbation(lc.linear, lc.grid, s, k, static_cast<std::uint64_t>(seed))
-          : LoadStatistics(statistics_dir);
-  // The design model's costs (no delay) with the risk of the channel's perturbation, and
-  // the mean cost of `runs` rollouts through sampled channels.
+  // The gain's own statistics: the gaps of its closed loop through sampled channels (the
+  // pool a training with the same seed builds), or frozen ones from a training run.
   s.risk_constrained = true;  // L = R0 + lambda (Rc - c) with the max-oracle's lambda
   s.lambda_max = lambda_max;
-  TrainingObjective objective(lc.linear, ng, s, &stats);
-  // R0, Rc and L exactly expected over the disturbance distribution (design model, no
-  // delay); then the mean of `runs` rollouts through sampled channels.
+  const bool frozen = !statistics_dir.empty();
+  const PerturbationStatistics frozen_stats = frozen ? LoadStatistics(statistics_dir) : PerturbationStatistics{};
+  const GapPool pool = frozen || k.isZero() ? GapPool{} : ScenarioGapPool(s, lc, k);
+  TrainingObjective objective(lc.linear, ng, s, frozen ? &frozen_stats : nullptr,
+                              frozen || k.isZero() ? nullptr : &pool);
   const Evaluation expected = objective.EvaluateExpected(k);
-  const double r0 = expected.cost.r0(), rc = expected.risk;
-  double r0_channel = 0.0, state_channel = 0.0;
-  for (int n = 0; n < runs; ++n) {
+  const double r0 = expected.cost.r0();
+  const Estimate rc = frozen || k.isZero()
+                          ? Estimate{expected.risk, 0.0}
+                          : RiskWithError(ScenarioProblem(s, lc.linear, ng, nullptr), pool, k);
+  // The mean costs of `runs` rollouts through sampled channels, each its own disturbance.
+  std::vector<double> r0_runs(runs), state_runs(runs);
+  ParallelFor(runs, 0, [&](int n) {
     const std::uint64_t run_seed = IterationSeed(static_cast<std::uint64_t>(seed), n);
     WamsChannel channel(ControlNodes(lc.grid, k.rows() > ng),
-                        SampleChannel(ng, max_delay_s, s.step_s, loss, DeriveSeed(run_seed, 1)),
-                        ng);
+                        SampleChannel(ng, max_delay_s, s.step_s, loss, DeriveSeed(run_seed, 1)), ng);
     const Disturbance d = SampleDisturbances(lc.linear, ng, s, DeriveSeed(run_seed, 2)).front();
     const WindowCost wc = RolloutThroughChannel(objective.spec(), k, d, channel);
-    r0_channel += wc.r0() / runs;
-    state_channel += wc.state_cost / runs;
-  }
-  const Lagrangian l = expected.lagrangian;
+    r0_runs[n] = wc.r0();
+    state_runs[n] = wc.state_cost;
+  });
+  const Estimate r0_channel = MeanOf(r0_runs), state_channel = MeanOf(state_runs);
+  const Lagrangian l = MaxOracle(expected.cost, rc.mean, c, lambda_max);
   const ClosedLoop closed = CloseLoop(lc.linear, k, Eigen::MatrixXd::Identity(4 * ng, 4 * ng));
   const std::vector<Mode> modes =
       ModesInBand(AnalyzeDiscreteModes(closed.a, lc.linear.dt_s, *lc.model), 0.1, 2.0);
@@ -163,10 +203,15 @@ void RunEvaluate(const std::string& case_path, const std::string& gain_path, dou
                    {"freq_hz", mode.freq_hz}, {"damping", mode.damping}});
     }
     std::cout << json{{"gain", gain_path},         {"structured", structured},
-                      {"R0", r0},                  {"Rc", rc},
+                      {"R0", r0},                  {"Rc", rc.mean},
+                      {"Rc_standard_error", rc.standard_error},
+                      {"statistics", frozen ? "frozen: " + statistics_dir : "own (gap pool at this gain)"},
+                      {"channel_draws", frozen ? 0 : draws},
                       {"c", c},                    {"L", l.value},
-                      {"lambda", l.lambda},        {"R0_through_channel", r0_channel},
-                      {"state_cost_through_channel", state_channel},
+                      {"lambda", l.lambda},        {"R0_through_channel", r0_channel.mean},
+                      {"R0_through_channel_standard_error", r0_channel.standard_error},
+                      {"state_cost_through_channel", state_channel.mean},
+                      {"state_cost_through_channel_standard_error", state_channel.standard_error},
                       {"max_delay_s", max_delay_s}, {"loss", loss},
                       {"runs", runs},              {"modes_0p1_to_2hz", m}}
                      .dump(2)
@@ -175,12 +220,16 @@ void RunEvaluate(const std::string& case_path, const std::string& gain_path, dou
   }
   fmt::print("{}: {} gain, {} rows\n", gain_path, structured ? "WAMS-structured" : "unstructured",
              k.rows());
-  fmt::print("  expected over x0 (design model, no delay): R0 = {:.6g}  Rc = {:.6g} (c = {})  "
+  fmt::print("  expected over x0 (design model, no delay): R0 = {:.6g}\n", r0);
+  fmt::print("  risk with {} (delays U[0, {} s], loss {}): Rc = {:.4g} +- {:.2g} (c = {}) "
              "L = {:.6g} (lambda = {})\n",
-             r0, rc, c, l.value, l.lambda);
-  fmt::print("  through the channel (delays U[0, {} s], loss {}): R0 = {:.6g}, state cost = "
-             "{:.6g} (mean of {} runs)\n",
-             max_delay_s, loss, r0_channel, state_channel, runs);
+             frozen ? "frozen statistics from " + statistics_dir
+                    : fmt::format("this gain's own statistics, {} channel draws", draws),
+             max_delay_s, loss, rc.mean, rc.standard_error, c, l.value, l.lambda);
+  fmt::print("  through the channel: R0 = {:.6g} +- {:.2g}, state cost = {:.6g} +- {:.2g} "
+             "(mean of {} runs +- standard error)\n",
+             r0_channel.mean, r0_channel.standard_error, state_channel.mean,
+             state_channel.standard_error, runs);
   fmt::print("  closed-loop modes of A - B K in 0.1-2 Hz:\n");
   for (const Mode& mode : modes) {
     fmt::print("    {:9.4f} {:+9.4f}j  {:6.3f} Hz  damping {:6.3f}\n", mode.eigenvalue.real(),
@@ -253,7 +302,8 @@ void AddEvaluateCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("evaluate", "R0, Rc, L and closed-loop modes of a gain");
   static std::string case_path, gain_path;
   static double max_delay_s = 0.1, loss = 0.0, c = 0.5, lambda_max = 10.0;
-  static int runs = 20, seed = 1;
+  static int runs = 100, draws = TrainingScenario{}.statistics_runs,
+             kept = TrainingScenario{}.statistics_kept_per_run, seed = 1;
   static std::string statistics_dir;
   static bool as_json = false;
   cmd->add_option("case", case_path, "case file (YAML)")->required();
@@ -263,11 +313,17 @@ void AddEvaluateCommand(CLI::App& app) {
   cmd->add_option("--loss", loss, "packet-loss probability");
   cmd->add_option("--c", c, "risk tolerance c of the Lagrangian");
   cmd->add_option("--lambda-max", lambda_max, "Lambda of the max-oracle")->check(CLI::PositiveNumber);
-  cmd->add_option("--runs", runs, "disturbances / channel draws averaged")->check(CLI::PositiveNumber);
+  cmd->add_option("--runs", runs, "rollouts through sampled channels averaged")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--draws", draws, "channel draws of the gain's own statistics (Rc)")
+      ->capture_default_str();
+  cmd->add_option("--kept-per-draw", kept, "steps of each draw the importance thinning keeps")
+      ->capture_default_str();
   cmd->add_option("--seed", seed, "seed of the draws");
   cmd->add_flag("--json", as_json, "print JSON");
   cmd->callback([] {
-    RunEvaluate(case_path, gain_path, max_delay_s, loss, c, lambda_max, runs, seed,
+    RunEvaluate(case_path, gain_path, max_delay_s, loss, c, lambda_max, runs, draws, kept, seed,
                 statistics_dir, as_json);
   });
 }

@@ -331,8 +331,13 @@ class RolloutWorker {
       if (!stats) return;
       const LinearizedCase lc = LinearizeCase(LoadCase(s_.case_file), ModelOrder::kFourth,
                                               ExciterChoice::kPaper, s_.step_s);
+      // Empty statistics: they follow the gain; the pool is rebuilt from the scenario, as the
+      // trainer's (it is deterministic in the scenario's seed).
+      const bool follow = stats->mean.size() == 0;
+      const GapPool gaps =
+          follow ? ScenarioGapPool(s_, lc, StatisticsReferenceGain(s_, lc)) : GapPool{};
       TrainingObjective objective(lc.linear, static_cast<int>(lc.grid.generators.size()), s_,
-                                  &*stats);
+                                  follow ? nullptr : &*stats, follow ? &gaps : nullptr);
       WriteStatus(status_, name_, msg::kAgentReady, kWorkerRole);
       spdlog::info("{}: serving rollouts", name_);
       Serve(objective);

@@ -1,9 +1,12 @@
 # The numerical core: grid model, simulation, analysis, scenario I/O. No DDS here.
 add_library(wadc_core
   case.cpp
+  design_optimizer.cpp
   disturbance.cpp
+  exact_design.cpp
   plant.cpp
   exciter.cpp
+  gap_statistics.cpp
   grid_ode.cpp
   linear_model.cpp
   lqr_cost.cpp
@@ -26,5 +29,5 @@ add_library(wadc_core
   yaml_node.cpp
 )
 target_include_directories(wadc_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(wadc_core PUBLIC Eigen3::Eigen yaml-cpp
+target_link_libraries(wadc_core PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json
   SUNDIALS::arkode SUNDIALS::nvecserial)

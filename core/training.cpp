@@ -8,6 +8,7 @@
 #include <fstream>
 #include <random>
 #include <sstream>
+#include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
 #include "core/lyapunov.hpp"
@@ -55,7 +56,7 @@ void ParseSgdmax(const YamlNode& n, TrainingScenario* s) {
 TrainingScenario LoadTrainingScenario(const std::string& path) {
   const YamlNode root = YamlNode::LoadFile(path);
   root.ExpectOnly({"design", "case", "vscs", "window_s", "step_s", "disturbance", "weights",
-                   "risk", "initial_gain", "sgdmax"});
+                   "risk", "initial_gain", "optimizer", "lbfgs", "sgdmax"});
   TrainingScenario s;
   s.file = path;
   s.design = root.String("design");
@@ -94,18 +95,34 @@ TrainingScenario LoadTrainingScenario(const std::string& path) {
     s.lambda_max = r.PositiveNumber("lambda_max");
     if (r.Has("statistics")) {
       const YamlNode st = r["statistics"];
-      st.ExpectOnly({"gain", "max_delay_s", "loss", "runs"});
+      st.ExpectOnly({"gain", "max_delay_s", "loss", "runs", "kept_per_run", "zopg_samples"});
       if (st.Has("gain")) s.statistics_gain = PathBeside(path, st.String("gain"));
       s.statistics_max_delay_s = st.NonNegativeNumber("max_delay_s", s.statistics_max_delay_s);
       if (s.statistics_max_delay_s > 10.0) st.Fail("max_delay_s", "expected a delay of at most 10 s");
       s.statistics_loss = st.NonNegativeNumber("loss", 0.0);
       if (s.statistics_loss >= 1.0) st.Fail("loss", "expected a probability in [0, 1)");
       s.statistics_runs = st.Integer("runs", s.statistics_runs);
-      if (s.statistics_runs < 1) st.Fail("runs", "expected at least 1");
+      if (s.statistics_runs < 2) st.Fail("runs", "expected at least 2 channel draws");
+      s.statistics_kept_per_run = st.Integer("kept_per_run", s.statistics_kept_per_run);
+      if (s.statistics_kept_per_run < 1) st.Fail("kept_per_run", "expected at least 1");
+      s.statistics_zopg_samples = st.Integer("zopg_samples", s.statistics_zopg_samples);
+      if (s.statistics_zopg_samples < 0) st.Fail("zopg_samples", "expected 0 (all) or more");
     }
   }
   if (root.Has("initial_gain")) s.initial_gain = PathBeside(path, root.String("initial_gain"));
   if (root.Has("sgdmax")) ParseSgdmax(root["sgdmax"], &s);
+  const std::string optimizer = root.String("optimizer", "sgdmax");
+  if (optimizer != "sgdmax" && optimizer != "lbfgs") root.Fail("optimizer", "expected sgdmax or lbfgs");
+  s.exact_design = optimizer == "lbfgs";
+  if (root.Has("lbfgs")) {
+    const YamlNode l = root["lbfgs"];
+    l.ExpectOnly({"relative_gradient", "max_iterations", "refreshes"});
+    if (l.Has("relative_gradient")) s.lbfgs.relative_gradient = l.PositiveNumber("relative_gradient");
+    s.lbfgs.max_iterations = l.Integer("max_iterations", s.lbfgs.max_iterations);
+    if (s.lbfgs.max_iterations < 1) l.Fail("max_iterations", "expected at least 1");
+    s.refreshes = l.Integer("refreshes", s.refreshes);
+    if (s.refreshes < 1) l.Fail("refreshes", "expected at least 1");
+  }
   return s;
 }
 
@@ -129,10 +146,44 @@ std::vector<Disturbance> SampleDisturbances(const LinearModel& lin, int num_gene
   return out;
 }
 
+GapPoolOptions PoolOptions(const TrainingScenario& s) {
+  GapPoolOptions o;
+  o.max_delay_s = s.statistics_max_delay_s;
+  o.loss = s.statistics_loss;
+  o.channel_draws = s.statistics_runs;
+  o.steps = static_cast<int>(std::lround(s.window_s / s.step_s));
+  o.step_s = s.step_s;
+  o.amplitude = s.impulse_amplitude_pu;
+  o.kept_per_draw = s.statistics_kept_per_run;
+  o.threads = s.sgdmax.threads;
+  return o;
+}
+
+GapPool ScenarioGapPool(const TrainingScenario& s, const LinearizedCase& lc, const Eigen::MatrixXd& k) {
+  const int ng = static_cast<int>(lc.grid.generators.size());
+  return BuildGapPool(lc.linear.a, lc.linear.b, k, ControlNodes(lc.grid, k.rows() > ng), ng,
+                      PoolOptions(s), DeriveSeed(s.sgdmax.seed, kStatisticsSalt));
+}
+
+DesignProblem ScenarioProblem(const TrainingScenario& s, const LinearModel& lin, int num_generators,
+                              const GapPool* gaps) {
+  DesignProblem p;
+  p.a = &lin.a;
+  p.b = &lin.b;
+  p.q = s.q_per_generator.replicate(num_generators, 1);
+  p.r = Eigen::VectorXd::Constant(lin.b.cols(), s.r_weight);
+  const Eigen::MatrixXd b_v = lin.b.leftCols(num_generators);
+  p.sigma0 = s.impulse_amplitude_pu * s.impulse_amplitude_pu * b_v * b_v.transpose();
+  p.steps = static_cast<int>(std::lround(s.window_s / s.step_s));
+  p.gaps = gaps;
+  return p;
+}
+
 TrainingObjective::TrainingObjective(const LinearModel& lin, int num_generators,
                                      const TrainingScenario& s,
-                                     const PerturbationStatistics* statistics)
-    : lin_(lin), num_generators_(num_generators), scenario_(s), statistics_(statistics) {
+                                     const PerturbationStatistics* frozen, const GapPool* gaps)
+    : lin_(lin), num_generators_(num_generators), scenario_(s),
+      statistics_(gaps != nullptr ? nullptr : frozen), gaps_(gaps) {
   spec_.a = &lin_.a;
   spec_.b = &lin_.b;
   spec_.weights.q = s.q_per_generator.replicate(num_generators, 1);
@@ -148,6 +199,9 @@ TrainingObjective::TrainingObjective(const LinearModel& lin, int num_generators,
 
 void TrainingObjective::BeginIteration(std::uint64_t seed, long) {
   disturbances_ = SampleDisturbances(lin_, num_generators_, scenario_, seed);
+  if (gaps_ != nullptr && scenario_.risk_constrained) {
+    iteration_gaps_ = Subsample(*gaps_, scenario_.statistics_zopg_samples, DeriveSeed(seed, 3));
+  }
 }
 
 namespace {
@@ -166,10 +220,16 @@ WindowCost ExactCost(const LinearModel& lin, const Eigen::MatrixXd& k, const Eig
 
 }  // namespace
 
-Evaluation TrainingObjective::Complete(const WindowCost& cost, bool with_risk) const {
+Evaluation TrainingObjective::Complete(const WindowCost& cost, bool with_risk,
+                                       double stationary) const {
   Evaluation e;
   e.cost = cost;
-  e.risk = with_risk ? RiskOf(e.cost, *statistics_, spec_.weights.q, spec_.steps) : 0.0;
+  if (gaps_ != nullptr && with_risk) {
+    const double t = static_cast<double>(spec_.steps);
+    e.risk = cost.diverged ? kInfiniteCost : cost.risk_form + (t - 1.0) / t * stationary;
+  } else {
+    e.risk = with_risk ? RiskOf(e.cost, *statistics_, spec_.weights.q, spec_.steps) : 0.0;
+  }
   e.lagrangian = scenario_.risk_constrained
                      ? MaxOracle(e.cost, e.risk, scenario_.tolerance_c, scenario_.lambda_max)
                      : Lagrangian{e.cost.diverged ? kInfiniteCost : e.cost.r0(), 0.0};
@@ -177,21 +237,46 @@ Evaluation TrainingObjective::Complete(const WindowCost& cost, bool with_risk) c
 }
 
 Evaluation TrainingObjective::EvaluateExpected(const Eigen::MatrixXd& k) const {
-  return Complete(ExactCost(lin_, k, sigma0_, spec_, statistics_), statistics_ != nullptr);
+  if (gaps_ == nullptr) {
+    return Complete(ExactCost(lin_, k, sigma0_, spec_, statistics_), statistics_ != nullptr);
+  }
+  const DesignCost d =
+      ExactDesignCost(ScenarioProblem(scenario_, lin_, num_generators_, gaps_), k, 0.0, false, true);
+  WindowCost c{d.state_cost, d.input_cost, d.rc, !d.stable};
+  Evaluation e = Complete(c, true);
+  e.risk = d.rc;  // the window-exact risk, stationary part included
+  if (!scenario_.risk_constrained) e.lagrangian = {d.stable ? d.r0 : kInfiniteCost, 0.0};
+  else e.lagrangian = MaxOracle(c, d.rc, scenario_.tolerance_c, scenario_.lambda_max);
+  return e;
 }
 
 Evaluation TrainingObjective::Evaluate(const Eigen::MatrixXd& k) const {
   if (scenario_.exact_evaluator) return EvaluateExpected(k);
+  // With the gap pool the risk term's W is K's own: its factor and stationary part per gain.
+  WindowSpec spec = spec_;
+  RiskForm form;
+  double stationary = 0.0;
+  if (gaps_ != nullptr && scenario_.risk_constrained) {
+    const Eigen::MatrixXd b_k = lin_.b.leftCols(k.rows());
+    const GainPerturbation p = PerturbationAt(iteration_gaps_, k, b_k, spec_.weights.q);
+    try {
+      stationary = StationaryRisk(lin_.a - b_k * k, p.stats, spec_.weights.q);
+    } catch (const SolverError&) {  // an unstable loop: the perturbation's risk is unbounded
+      return Complete({kInfiniteCost, kInfiniteCost, kInfiniteCost, true}, true);
+    }
+    form = MakeRiskForm(p.stats);
+    spec.risk = &form;
+  }
   WindowCost total;
   const double n = static_cast<double>(disturbances_.size());
   for (const Disturbance& d : disturbances_) {
-    const WindowCost c = Rollout(spec_, k, d);
-    if (c.diverged) return Complete(c, spec_.risk != nullptr);
+    const WindowCost c = Rollout(spec, k, d);
+    if (c.diverged) return Complete(c, spec.risk != nullptr, stationary);
     total.state_cost += c.state_cost / n;
     total.input_cost += c.input_cost / n;
     total.risk_form += c.risk_form / n;
   }
-  return Complete(total, spec_.risk != nullptr);
+  return Complete(total, spec.risk != nullptr, stationary);
 }
 
 bool TrainingObjective::Admissible(const Eigen::MatrixXd& k) const {
@@ -202,6 +287,10 @@ bool TrainingObjective::Admissible(const Eigen::MatrixXd& k) const {
 }
 
 Eigen::MatrixXd TrainingObjective::ExactGradient(const Eigen::MatrixXd& k, double lambda) const {
+  if (gaps_ != nullptr) {
+    return ExactDesignCost(ScenarioProblem(scenario_, lin_, num_generators_, gaps_), k, lambda, true, false)
+        .gradient;
+  }
   Eigen::MatrixXd q_lambda = spec_.weights.q.asDiagonal();
   if (statistics_ != nullptr && lambda > 0.0) {
     q_lambda += 4.0 * lambda * spec_.weights.q.asDiagonal() * statistics_->w *
@@ -221,7 +310,7 @@ PerturbationStatistics EstimatePerturbation(const LinearModel& lin, const Case& 
   std::vector<Eigen::MatrixXd> runs(s.statistics_runs);
   std::vector<char> diverged(s.statistics_runs, 0);
   // Streams apart from the training iterations' and from each other (channel, disturbance).
-  const std::uint64_t statistics_seed = DeriveSeed(seed, 0x57a7157c5ULL);
+  const std::uint64_t statistics_seed = DeriveSeed(seed, kStatisticsSalt);
   ParallelFor(s.statistics_runs, s.sgdmax.threads, [&](int n) {
     const std::uint64_t run_seed = DeriveSeed(statistics_seed, static_cast<std::uint64_t>(n));
     WamsChannel channel(ControlNodes(c, k.rows() > ng),
@@ -399,7 +488,120 @@ Eigen::MatrixXd InitialGain(const TrainingScenario& s, const Case& c, const Line
   return k;
 }
 
+// What K.json says of a design: the scenario, the case's fingerprint and the settings.
+nlohmann::json DesignMetadata(const TrainingScenario& s, const Eigen::MatrixXd& pattern, double wall_s,
+                              long resumed_from) {
+  return {{"design", s.design},
+          {"scenario", s.file},
+          {"case", s.case_file},
+          {"case_fnv1a64", FileFnv1a64({s.case_file})},
+          {"risk_constrained", s.risk_constrained},
+          {"c", s.tolerance_c},
+          {"lambda_max", s.lambda_max},
+          {"seed", s.sgdmax.seed},
+          {"iterations", s.sgdmax.iterations},
+          {"samples", s.sgdmax.samples},
+          {"radius", s.sgdmax.radius},
+          {"step", s.sgdmax.step},
+          {"estimator", s.sgdmax.baseline ? "baseline" : "one_point"},
+          {"free_entries", FreeEntries(pattern)},
+          {"rows", pattern.rows()},
+          {"statistics", {{"max_delay_s", s.statistics_max_delay_s},
+                          {"loss", s.statistics_loss},
+                          {"channel_draws", s.statistics_runs},
+                          {"kept_per_draw", s.statistics_kept_per_run}}},
+          {"wall_time_s", wall_s},
+          {"resumed_from", resumed_from}};
+}
+
+// The converged design: L-BFGS with the exact gradient on the pool of the reference gain; a
+// risk design searches its multiplier and rebuilds the pool at the design it found until its
+// own Rc meets c and agrees with the one it was trained on (5 %).
+TrainingOutcome TrainExact(const TrainingScenario& s, const LinearizedCase& lc,
+                           const Eigen::MatrixXd& pattern, const std::filesystem::path& dir,
+                           Eigen::MatrixXd k, GapPool gaps, const ProgressFn& progress,
+                           std::chrono::steady_clock::time_point t0) {
+  const int ng = static_cast<int>(lc.grid.generators.size());
+  std::ofstream curve(dir / "curve.csv", std::ios::trunc);
+  curve << "evaluation,refresh,lambda,L,R0,state_cost,Rc,gradient_norm,seconds\n";
+  curve.precision(10);
+  std::ofstream refreshes(dir / "refreshes.csv", std::ios::trunc);
+  refreshes << "refresh,lambda,R0,Rc_trained,Rc_own,start_gradient_norm,gradient_norm,iterations\n";
+  refreshes.precision(10);
+  long count = 0;
+  int refresh = 0;
+  const DesignProgress report = [&](const DesignIterate& it) {
+    curve << it.iteration << ',' << refresh << ',' << it.lambda << ',' << it.cost.r0 + it.lambda * it.cost.rc
+          << ',' << it.cost.r0 << ',' << it.cost.state_cost << ',' << it.cost.rc << ','
+          << it.gradient_norm << ',' << it.seconds << '\n';
+    if (progress && it.iteration % 50 == 0) {
+      IterationRecord rec;
+      rec.iteration = it.iteration;
+      rec.at_k.cost = {it.cost.state_cost, it.cost.input_cost, 0.0, false};
+      rec.at_k.risk = it.cost.rc;
+      rec.at_k.lagrangian = {it.cost.r0 + it.lambda * it.cost.rc, it.lambda};
+      rec.gradient_norm = it.gradient_norm;
+      progress(rec, s.lbfgs.max_iterations);
+    }
+  };
+  RiskSearchOptions search;
+  search.c = s.tolerance_c;
+  nlohmann::json meta_refreshes = nlohmann::json::array();
+  MinimizeResult result;
+  double lambda = 0.0, rc_own = 0.0;
+  // Every solve to the same accuracy: relative to R0's gradient at the design's start K0.
+  LbfgsOptions lbfgs = s.lbfgs;
+  lbfgs.reference_gradient =
+      ExactDesignCost(ScenarioProblem(s, lc.linear, ng, nullptr), k, 0.0, true, false)
+          .gradient.cwiseProduct(pattern).norm();
+  for (refresh = 0; refresh < s.refreshes; ++refresh) {
+    const DesignProblem problem = ScenarioProblem(s, lc.linear, ng, &gaps);
+    if (s.risk_constrained) {
+      search.lambda_start = lambda;  // a rebuilt pool moves the multiplier, not to 0
+      const RiskDesign d = SolveRiskConstrained(problem, k, pattern, search, lbfgs, &count, report);
+      result = d.result;
+      lambda = d.lambda;
+    } else {
+      result = MinimizeLagrangian(problem, k, pattern, 0.0, lbfgs, &count, report);
+    }
+    k = result.k;
+    const double rc_trained = ExactDesignCost(problem, k, 0.0, false, true).rc;
+    GapPool own = ScenarioGapPool(s, lc, k);
+    rc_own = ExactDesignCost(ScenarioProblem(s, lc.linear, ng, &own), k, 0.0, false, true).rc;
+    refreshes << refresh << ',' << lambda << ',' << result.cost.r0 << ',' << rc_trained << ',' << rc_own
+              << ',' << result.start_gradient_norm << ',' << result.gradient_norm << ','
+              << result.iterations << '\n';
+    refreshes.flush();
+    gaps = std::move(own);
+    if (!s.risk_constrained) break;
+    if (rc_own <= s.tolerance_c && std::abs(rc_own - rc_trained) <= 0.05 * rc_own) break;
+  }
+  TrainingOutcome out;
+  out.k = k;
+  out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  WriteMatrixCsv((dir / "K.csv").string(), k);
+  SaveStatistics((dir / "statistics").string(),
+                 PerturbationAt(gaps, k, lc.linear.b.leftCols(k.rows()),
+                                s.q_per_generator.replicate(ng, 1)).stats);
+  nlohmann::json meta = DesignMetadata(s, pattern, out.wall_s, 0);
+  meta["optimizer"] = "lbfgs";
+  meta["lambda"] = lambda;
+  meta["Rc_own_statistics"] = rc_own;
+  meta["refreshes"] = std::min(refresh + 1, s.refreshes);
+  meta["evaluations"] = count;
+  meta["start_gradient_norm"] = lbfgs.reference_gradient;  // of R0 at K0
+  meta["gradient_norm"] = result.gradient_norm;
+  WriteJson(dir / "K.json", meta.dump(2) + "\n");
+  return out;
+}
+
 }  // namespace
+
+Eigen::MatrixXd StatisticsReferenceGain(const TrainingScenario& s, const LinearizedCase& lc) {
+  const Eigen::MatrixXd pattern = CommunicationPattern(lc.grid, s.with_vscs);
+  return s.statistics_gain.empty() ? InitialGain(s, lc.grid, lc.linear, pattern)
+                                   : StatisticsGain(s, lc.grid, pattern);
+}
 
 TrainingOutcome Train(const TrainingScenario& s, const std::string& run_dir, bool resume,
                       const ProgressFn& progress, const DistributeFn& distribute) {
@@ -429,26 +631,26 @@ TrainingOutcome Train(const TrainingScenario& s, const std::string& run_dir, boo
   }
   out.first_iteration = first;
 
-  // The statistics of xi': estimated once, saved beside the run, reloaded on resume.
-  // Estimated for every design, so that risk-neutral designs report their Rc too.
-  std::unique_ptr<PerturbationStatistics> stats;
-  const auto stats_dir = dir / "statistics";
-  {
-    if (resume && std::filesystem::exists(stats_dir / "W.csv")) {
-      stats = std::make_unique<PerturbationStatistics>(LoadStatistics(stats_dir.string()));
-    } else if (!s.statistics_dir.empty()) {
-      stats = std::make_unique<PerturbationStatistics>(LoadStatistics(s.statistics_dir));
-      SaveStatistics(stats_dir.string(), *stats);
-    } else {
-      const Eigen::MatrixXd k_stats =
-          s.statistics_gain.empty() ? out.k : StatisticsGain(s, lc.grid, pattern);
-      stats = std::make_unique<PerturbationStatistics>(
-          EstimatePerturbation(lc.linear, lc.grid, s, k_stats, s.sgdmax.seed));
-      SaveStatistics(stats_dir.string(), *stats);
-    }
+  // The risk's statistics follow the gain through the gap pool of the reference gain (rebuilt
+  // from the scenario on resume: it is deterministic), or are frozen when given.
+  std::unique_ptr<PerturbationStatistics> frozen;
+  std::unique_ptr<GapPool> gaps;
+  if (!s.statistics_dir.empty()) {
+    frozen = std::make_unique<PerturbationStatistics>(LoadStatistics(s.statistics_dir));
+    SaveStatistics((dir / "statistics").string(), *frozen);
+  } else {
+    const Eigen::MatrixXd k_ref = StatisticsReferenceGain(s, lc);
+    if (!k_ref.isZero()) gaps = std::make_unique<GapPool>(ScenarioGapPool(s, lc, k_ref));
   }
-  TrainingObjective local(lc.linear, ng, s, stats.get());
-  const std::unique_ptr<Objective> distributed = distribute ? distribute(local, *stats) : nullptr;
+  if (s.exact_design) {
+    if (resume) throw InputError(s.file + ": optimizer: lbfgs keeps no checkpoints (a design takes minutes); train it again");
+    if (!gaps) throw InputError(s.file + ": optimizer: lbfgs needs the statistics to follow the gain (no --statistics)");
+    return TrainExact(s, lc, pattern, dir, out.k, std::move(*gaps), progress, t0);
+  }
+  TrainingObjective local(lc.linear, ng, s, frozen.get(), gaps.get());
+  // Workers rebuild the pool from the scenario; empty statistics say so.
+  const std::unique_ptr<Objective> distributed =
+      distribute ? distribute(local, frozen ? *frozen : PerturbationStatistics{}) : nullptr;
   Objective& objective = distributed ? *distributed : local;
 
   const auto curve_path = dir / "curve.csv";
@@ -472,21 +674,9 @@ TrainingOutcome Train(const TrainingScenario& s, const std::string& run_dir, boo
   }
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   WriteMatrixCsv((dir / "K.csv").string(), out.k);
-  std::ostringstream meta;
-  meta.precision(10);
-  meta << "{\n  \"design\": \"" << s.design << "\",\n  \"scenario\": \"" << s.file
-       << "\",\n  \"case\": \"" << s.case_file << "\",\n  \"case_fnv1a64\": \""
-       << FileFnv1a64({s.case_file}) << "\",\n  \"risk_constrained\": "
-       << (s.risk_constrained ? "true" : "false") << ",\n  \"c\": " << s.tolerance_c
-       << ",\n  \"lambda_max\": " << s.lambda_max << ",\n  \"seed\": " << s.sgdmax.seed
-       << ",\n  \"iterations\": " << s.sgdmax.iterations << ",\n  \"samples\": "
-       << s.sgdmax.samples << ",\n  \"radius\": " << s.sgdmax.radius << ",\n  \"step\": "
-       << s.sgdmax.step << ",\n  \"estimator\": \""
-       << (s.sgdmax.baseline ? "baseline" : "one_point") << "\",\n  \"free_entries\": "
-       << FreeEntries(pattern) << ",\n  \"rows\": " << pattern.rows()
-       << ",\n  \"wall_time_s\": " << out.wall_s << ",\n  \"resumed_from\": " << first
-       << "\n}\n";
-  WriteJson(dir / "K.json", meta.str());
+  nlohmann::json meta = DesignMetadata(s, pattern, out.wall_s, first);
+  meta["optimizer"] = "sgdmax";
+  WriteJson(dir / "K.json", meta.dump(2) + "\n");
   return out;
 }
 

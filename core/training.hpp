@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "core/design_optimizer.hpp"
+#include "core/gap_statistics.hpp"
 #include "core/linear_model.hpp"
 #include "core/lqr_cost.hpp"
 #include "core/rollout.hpp"
@@ -33,15 +35,24 @@ struct TrainingScenario {
   bool risk_constrained = false;
   double tolerance_c = 0.5;   // c
   double lambda_max = 10.0;   // Lambda
-  // The statistics of xi' = xi - B beta (eq. 7): from rollouts through the channel under
-  // `statistics_gain` with delays U[0, max_delay_s] and losses, over `statistics_runs`.
+  // The statistics of xi' = xi - B beta (eq. 7), following the gain: the gaps of rollouts
+  // through sampled channels (delays U[0, max_delay_s], losses) under `statistics_gain`, over
+  // `statistics_runs` channel draws (core/gap_statistics).
   std::string statistics_gain;  // empty: the initial gain
   double statistics_max_delay_s = 0.1;
   double statistics_loss = 0.0;
-  int statistics_runs = 50;
-  std::string statistics_dir;   // given statistics (mean.csv, W.csv, ...) instead, e.g. from DDS
+  int statistics_runs = 16;
+  int statistics_kept_per_run = 64;    // importance-thinned steps kept of each draw (m4)
+  int statistics_zopg_samples = 256;   // ZOPG: the pool subsample of an iteration (0: all)
+  std::string statistics_dir;   // frozen statistics (mean.csv, W.csv, ...) instead, e.g. from DDS
   std::string initial_gain;     // empty: K = 0, allowed only without iterations
   SgdmaxOptions sgdmax;
+  // `sgdmax` (Algorithm 1) or `lbfgs`: the converged design, L-BFGS with the exact gradient
+  // (core/design_optimizer), the risk's multiplier searched and the gap pool rebuilt at the
+  // design until its own Rc meets c (`lbfgs.refreshes` at most).
+  bool exact_design = false;
+  LbfgsOptions lbfgs;
+  int refreshes = 4;
   long checkpoint_every = 100;
   // `rollout` (the paper: one window per disturbance drawn) or `lyapunov` (the exact
   // expectation over x0 by doubling, beyond the paper; ignores noise_std).
@@ -50,16 +61,31 @@ struct TrainingScenario {
 
 TrainingScenario LoadTrainingScenario(const std::string& path);
 
+// Salt of the statistics' random streams, apart from the training iterations' (seeding.hpp).
+inline constexpr std::uint64_t kStatisticsSalt = 0x57a7157c5ULL;
+
 // Disturbance realizations for one iteration (or one test), from a seed.
 std::vector<Disturbance> SampleDisturbances(const LinearModel& lin, int num_generators,
                                             const TrainingScenario& s, std::uint64_t seed);
 
+// The gap pool options of a scenario (the statistics' channel, draws, window, amplitude).
+GapPoolOptions PoolOptions(const TrainingScenario& s);
+// The gap pool of a scenario under gain k: deterministic in the scenario's seed, so that
+// rollout workers rebuild the trainer's pool.
+GapPool ScenarioGapPool(const TrainingScenario& s, const LinearizedCase& lc, const Eigen::MatrixXd& k);
+// The gain the statistics' rollouts run under: risk.statistics.gain, else the initial gain.
+Eigen::MatrixXd StatisticsReferenceGain(const TrainingScenario& s, const LinearizedCase& lc);
+// The design problem of the exact optimizer for a scenario (Q, R, Sigma0, T) on `gaps`.
+DesignProblem ScenarioProblem(const TrainingScenario& s, const LinearModel& lin, int num_generators,
+                              const GapPool* gaps);
+
 // The objective of Algorithm 1 on the linear model: window costs without delay, the risk
-// through its quadratic form (eq. 10), the Lagrangian with the max-oracle (eq. 11).
+// through its quadratic form (eq. 10), the Lagrangian with the max-oracle (eq. 11). The risk's
+// statistics follow the gain through `gaps`, or are `frozen` (given, e.g. over DDS).
 class TrainingObjective final : public Objective {
  public:
   TrainingObjective(const LinearModel& lin, int num_generators, const TrainingScenario& s,
-                    const PerturbationStatistics* statistics);
+                    const PerturbationStatistics* frozen, const GapPool* gaps = nullptr);
   void BeginIteration(std::uint64_t seed, long iteration) override;
   Evaluation Evaluate(const Eigen::MatrixXd& k) const override;
   Evaluation EvaluateExpected(const Eigen::MatrixXd& k) const override;
@@ -74,9 +100,12 @@ class TrainingObjective final : public Objective {
   int num_generators_;
   TrainingScenario scenario_;
   const PerturbationStatistics* statistics_;
+  const GapPool* gaps_;
+  GapPool iteration_gaps_;  // ZOPG's common subsample of the pool for this iteration
   RiskForm risk_form_;
-  // Adds Rc (when the cost carries the risk term) and the max-oracle's lambda and L.
-  Evaluation Complete(const WindowCost& cost, bool with_risk) const;
+  // Adds Rc (when the cost carries the risk term) and the max-oracle's lambda and L;
+  // `stationary` is the perturbation-driven part of a gap-pool risk.
+  Evaluation Complete(const WindowCost& cost, bool with_risk, double stationary = 0.0) const;
   WindowSpec spec_;
   Eigen::MatrixXd sigma0_;
   std::vector<Disturbance> disturbances_;

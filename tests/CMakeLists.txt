@@ -11,6 +11,7 @@ add_executable(wadc_core_tests
   riccati_test.cpp
   learning_test.cpp
   mode_estimate_test.cpp
+  design_test.cpp
 )
 target_link_libraries(wadc_core_tests PRIVATE wadc_core GTest::gtest_main)
 target_compile_definitions(wadc_core_tests PRIVATE
@@ -71,7 +72,7 @@ set_tests_properties(launch.realtime PROPERTIES PASS_REGULAR_EXPRESSION "realtim
 # ends with the K of in-process training, to the last digit, also when workers leave.
 add_test(NAME train.workers_over_dds
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/train_workers_checks.py
-          $<TARGET_FILE:trainer> ${PROJECT_SOURCE_DIR}/scenarios/train/vsc-risk.yaml
+          $<TARGET_FILE:trainer> ${PROJECT_SOURCE_DIR}/scenarios/train/paper/vsc-risk.yaml
           ${CMAKE_CURRENT_BINARY_DIR}/train_workers 44)
 set_tests_properties(train.workers_over_dds PROPERTIES PASS_REGULAR_EXPRESSION "train workers checks passed"
   RESOURCE_LOCK dds TIMEOUT 600)

@@ -2,6 +2,7 @@
 worker's log, and checking that a run left no process and no Fast DDS shared-memory file behind."""
 import json
 import os
+import re
 import subprocess
 import sys
 
@@ -40,3 +41,9 @@ def expect_nothing_left(run_dir, shm_before):
     new_shm = shm_files() - shm_before
     if new_shm:
         fail(f"shared memory left behind: {sorted(new_shm)}")
+
+
+def absolute_paths(source):
+    """The text of a scenario file with its relative paths (../...) made absolute."""
+    return re.sub(r"(\.\./[^\s,}]+)", lambda m: str((source.parent / m.group(1)).resolve()),
+                  source.read_text())

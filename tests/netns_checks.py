@@ -193,7 +193,7 @@ def check_training(bin_dir, source, hosts, work, domain):
     """SGDmax on host grid, its rollouts answered over the switch by workers on area1 and
     area2: the same K as in-process training."""
     trainer = str(bin_dir / "trainer")
-    scenario = short_scenario(source.resolve().parent.parent / "train/vsc-risk.yaml", work, "train.yaml")
+    scenario = short_scenario(source.resolve().parent.parent / "train/paper/vsc-risk.yaml", work, "train.yaml")
     subprocess.run([trainer, str(scenario), "--out", str(work / "train_in_process")], check=True, capture_output=True)
     for host in ("grid", "area1", "area2"):
         participant_profile(work / f"{host}-training.xml", hosts, host, emulated_links=False)

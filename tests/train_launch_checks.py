@@ -17,11 +17,14 @@ import shutil
 import subprocess
 import sys
 
-from dds_test_support import expect_nothing_left, fail, served, shm_files
+from dds_test_support import absolute_paths, expect_nothing_left, fail, served, shm_files
 
 
 def write_scenarios(root, work):
-    train = (root / "scenarios/train/vsc-risk.yaml").read_text().replace("../", f"{root}/scenarios/")
+    # From the shipped VSC gain, which holds the 6th-order plant through 0.1 s links: the
+    # test is of the distributed pipeline, not of a design.
+    train = absolute_paths(root / "scenarios/train/paper/vsc-risk.yaml").replace(
+        "gains/lqr-structured-vsc.csv", "gains/vsc.csv")
     for old, new in {"window_s: 20": "window_s: 4", "samples: 100": "samples: 10"}.items():
         train = train.replace(old, new)
     (work / "train.yaml").write_text(train)

@@ -23,7 +23,7 @@ import subprocess
 import sys
 import time
 
-from dds_test_support import fail, served, shm_files
+from dds_test_support import absolute_paths, fail, served, shm_files
 
 ITERATIONS, SAMPLES = 6, 20
 LONG_ITERATIONS = 200  # long enough to lose two workers on the way
@@ -31,9 +31,9 @@ LONG_ITERATIONS = 200  # long enough to lose two workers on the way
 
 def short_scenario(source, work, name, iterations=ITERATIONS, **changes):
     """The source training scenario with absolute paths and fewer iterations."""
-    text = source.read_text().replace("../", f"{source.parent.parent}/")
+    text = absolute_paths(source)
     text = text.replace("iterations: 15000", f"iterations: {iterations}").replace("samples: 100", f"samples: {SAMPLES}")
-    text = text.replace("runs: 50", "runs: 10").replace("checkpoint_every: 100", "checkpoint_every: 3")
+    text = text.replace("runs: 16", "runs: 4").replace("checkpoint_every: 100", "checkpoint_every: 3")
     for old, new in changes.items():
         text = text.replace(old, new)
     path = work / name
@@ -82,8 +82,8 @@ def main():
         fail("curve.csv over DDS differs from in-process")
     print(f"K and the curve of {ITERATIONS} iterations (M = {SAMPLES}) equal in-process training")
 
-    # A worker of another scenario (other c) is refused by name of the file.
-    other = short_scenario(source, work, "other.yaml", **{"c: 6.93e-7": "c: 5.0e-7"})
+    # A worker of another scenario (another Lambda) is refused by name of the file.
+    other = short_scenario(source, work, "other.yaml", **{"lambda_max: 1.0e6": "lambda_max: 2.0e6"})
     bad = subprocess.Popen([trainer, "worker", str(other), "--name", "worker-x", *dds_opts],
                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     refused = subprocess.run([trainer, str(scenario), "--out", str(work / "refused"), "--workers", "1", *dds_opts],

@@ -12,6 +12,6 @@ seed: 1
 gain: ../gains/vsc-risk.csv
 channel: {qos: ../qos/wams-h100ms.xml}
 launch: {mode: lockstep, fail_safe: hold_last, command_deadline_s: 2.0}
-train: {scenario: ../train/vsc-risk.yaml, statistics_runs: 4, iterations: 50, workers: 2}
+train: {scenario: ../train/paper/vsc-risk.yaml, statistics_runs: 4, iterations: 50, workers: 2}
 disturbances:
   - {type: fault, bus: 29, start_s: 0.1, clear_s: 0.15, reactance_pu: 0.0001}

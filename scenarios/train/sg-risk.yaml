@@ -1,13 +1,12 @@
-# The risk-constrained SG-Risk design of Table II: SGDmax with the mean-variance risk
-# constraint Rc(K) <= c, the max-oracle lambda in {0, Lambda} (paper eqs. 10-12).
-# The statistics of xi' (W, M3, m4) come from the delay-induced perturbation of eq. 7 over
-# rollouts with delays U[0, 0.1 s] per SG under the risk-neutral SG design, as the paper's
-# offline analysis; they are saved in the run's statistics/ and reused on resume.
-# c: Rc of the risk-neutral SG design is 8.11e-7 here (wadc evaluate with these
-# statistics), of which m4 - 4 tr((WQ)^2), which no gain changes, is 0.64. The
-# paper's c = 0.5 against its risk-neutral 0.84 (a ratio of 0.6) would lie below that floor;
-# c = 0.8 x 8.11e-7 asks the design to cut the part a gain can change by more than half.
-# Lambda = 1e6 makes Lambda (Rc - c) comparable to R0 (our Rc is ~1e-6 where the paper's ~1).
+# The risk-constrained SG-Risk design of Table II, converged: min R0 s.t. Rc <= c over gains
+# on the WAMS pattern of the case, from the same start and with the same budget as its
+# risk-neutral twin (sg.yaml). The risk's statistics follow the gain: W, M3 and m4 of the
+# delay-induced perturbation xi' = -B K Delta (eq. 7) come, for every gain evaluated, from the
+# gaps Delta of rollouts through sampled channels (delays U[0, 0.1 s] per SG) under a
+# reference gain, rebuilt at the design until its own Rc (the pool `wadc evaluate` builds for
+# it by default) meets c. The multiplier lambda is searched (KKT point), not bounded by Lambda.
+# c = 0.6 Rc(SG), the paper's ratio (0.5 against 0.84): Rc of the risk-neutral twin is
+# 2.964e-7 +- 0.15e-7 by `wadc evaluate scenarios/cases/ieee68.yaml --gain ../gains/sg.csv`.
 design: sg-risk
 case: ../cases/ieee68.yaml
 vscs: false
@@ -15,10 +14,11 @@ window_s: 20
 step_s: 0.01
 disturbance: {impulse_amplitude_pu: 1.0, initial_states: 1}
 weights: {q: [1, 1, 1, 1], r: 1}
-initial_gain: ../gains/sg.csv
+initial_gain: ../gains/lqr-structured-sg.csv
 risk:
-  c: 6.49e-7
-  lambda_max: 1.0e6
-  statistics: {gain: ../gains/sg.csv, max_delay_s: 0.1, loss: 0.0, runs: 50}
-sgdmax: {radius: 0.1, samples: 100, step: 1.0e-4, iterations: 15000, estimator: baseline,
-         seed: 1, checkpoint_every: 100}
+  c: 1.778e-7
+  lambda_max: 1.0e9
+  statistics: {max_delay_s: 0.1, loss: 0.0, runs: 16, kept_per_run: 64}
+optimizer: lbfgs
+lbfgs: {relative_gradient: 1.0e-3, max_iterations: 4000, refreshes: 4}
+sgdmax: {seed: 1}

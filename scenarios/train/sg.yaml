@@ -1,10 +1,10 @@
-# The risk-neutral SG design of Table II: SGDmax without the risk constraint (lambda = 0),
-# the 16 SG exciters only as control nodes, on the WAMS pattern of the case.
-# Paper V-A: Q = R = I, dt = 0.01 s, a 20 s window, random impulses on every generator,
-# r = 0.1, M = 100, eta = 1e-4, J = 15000. Start: the LQR optimum projected onto the WAMS
-# pattern (stabilizing; the open loop is not, see the README). Impulses of N(0, 1) pu on
-# every exciter reference for one step (the paper gives no size; with 1 pu the paper's
-# eta = 1e-4 moves K by O(1) over J iterations, with 0.1 pu it would barely move it).
+# The risk-neutral SG design of Table II, converged: min R0 over gains on the WAMS pattern
+# of the case (the 16 SG exciters as control nodes), by L-BFGS with the
+# exact gradient of the infinite-horizon cost from the projected LQR start, to a gradient
+# 1e-3 of its start's. Paper V-A: Q = R = I, dt = 0.01 s, a 20 s window, random impulses on
+# every generator (N(0, 1) pu on every exciter reference for one step; the paper gives no
+# size). The paper's SGDmax with ZOPG on the same problem: paper/sg.yaml.
+# The statistics (delays U[0, 0.1 s]) only report this design's own Rc.
 design: sg
 case: ../cases/ieee68.yaml
 vscs: false
@@ -13,5 +13,6 @@ step_s: 0.01
 disturbance: {impulse_amplitude_pu: 1.0, initial_states: 1}
 weights: {q: [1, 1, 1, 1], r: 1}
 initial_gain: ../gains/lqr-structured-sg.csv
-sgdmax: {radius: 0.1, samples: 100, step: 1.0e-4, iterations: 15000, estimator: baseline,
-         seed: 1, checkpoint_every: 100}
+optimizer: lbfgs
+lbfgs: {relative_gradient: 1.0e-3, max_iterations: 4000}
+sgdmax: {seed: 1}

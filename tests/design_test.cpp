@@ -1,0 +1,210 @@
+// The risk whose statistics follow the gain (core/gap_statistics, core/exact_design) and the
+// converged designs (core/design_optimizer), on the 3-machine case: the gradients match
+// finite differences, the quadratic form matches Rc by its definition, the pool's W is the
+// perturbation the channel makes, and a constrained optimum is no better than the free one.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "core/design_optimizer.hpp"
+#include "core/rollout.hpp"
+#include "core/sgdmax.hpp"
+#include "core/structured_gain.hpp"
+#include "core/training.hpp"
+#include "tests/test_paths.hpp"
+
+namespace wadc {
+namespace {
+
+constexpr int kSteps = 300;
+
+struct Small {
+  Case c = LoadCase(test::Wscc9());
+  LinearizedCase lc = LinearizeCase(c, ModelOrder::kFourth, ExciterChoice::kPaper, 0.01);
+  int ng = static_cast<int>(c.generators.size());
+  Eigen::MatrixXd pattern = CommunicationPattern(c, true);
+  Eigen::MatrixXd k0 = ReferenceLqrGain(c, lc.linear.a, lc.linear.b, Eigen::Vector4d::Ones(), 10.0,
+                                        true, true);
+  double amplitude = 0.1;
+
+  GapPool Pool(const Eigen::MatrixXd& k, double loss, int draws, int kept) const {
+    GapPoolOptions o;
+    o.max_delay_s = 0.05;
+    o.loss = loss;
+    o.channel_draws = draws;
+    o.steps = kSteps;
+    o.amplitude = amplitude;
+    o.kept_per_draw = kept;
+    return BuildGapPool(lc.linear.a, lc.linear.b, k, ControlNodes(c, true), ng, o, 7);
+  }
+  DesignProblem Problem(const GapPool* pool) const {
+    DesignProblem p;
+    p.a = &lc.linear.a;
+    p.b = &lc.linear.b;
+    p.q = Eigen::VectorXd::Ones(lc.linear.a.rows());
+    p.r = Eigen::VectorXd::Ones(lc.linear.b.cols());
+    const Eigen::MatrixXd b_v = lc.linear.b.leftCols(ng);
+    p.sigma0 = amplitude * amplitude * b_v * b_v.transpose();
+    p.steps = kSteps;
+    p.gaps = pool;
+    return p;
+  }
+};
+
+const Small& Case3() {
+  static const Small s;
+  return s;
+}
+
+double Lagrangian(const DesignProblem& p, const Eigen::MatrixXd& k, double lambda) {
+  const DesignCost c = ExactDesignCost(p, k, lambda, false, false);
+  return c.r0 + lambda * c.rc;
+}
+
+void ExpectGradientMatchesFiniteDifferences(const GapPool& pool, double lambda) {
+  const Small& s = Case3();
+  const DesignProblem p = s.Problem(&pool);
+  const DesignCost c = ExactDesignCost(p, s.k0, lambda, true, false);
+  ASSERT_TRUE(c.stable);
+  for (std::uint64_t seed : {3u, 4u, 5u}) {
+    const Eigen::MatrixXd dir = SampleDirection(s.pattern, seed);
+    const double h = 1e-5;
+    const double fd = (Lagrangian(p, s.k0 + h * dir, lambda) - Lagrangian(p, s.k0 - h * dir, lambda)) / (2 * h);
+    const double analytic = (c.gradient.array() * dir.array()).sum();
+    EXPECT_NEAR(analytic, fd, 1e-5 * c.gradient.norm() + 1e-6 * std::abs(fd)) << "seed " << seed;
+  }
+}
+
+TEST(ExactDesign, GradientMatchesFiniteDifferences) {
+  const GapPool pool = Case3().Pool(Case3().k0, 0.0, 2, 30);
+  const double rc = ExactDesignCost(Case3().Problem(&pool), Case3().k0, 0.0, false, false).rc;
+  const double r0 = ExactDesignCost(Case3().Problem(&pool), Case3().k0, 0.0, false, false).r0;
+  ExpectGradientMatchesFiniteDifferences(pool, 0.0);
+  ExpectGradientMatchesFiniteDifferences(pool, r0 / rc);  // the risk weighs like R0
+}
+
+TEST(ExactDesign, GradientMatchesFiniteDifferencesWithLosses) {
+  const GapPool pool = Case3().Pool(Case3().k0, 0.1, 2, 30);
+  ASSERT_TRUE(pool.per_node);
+  const double rc = ExactDesignCost(Case3().Problem(&pool), Case3().k0, 0.0, false, false).rc;
+  ExpectGradientMatchesFiniteDifferences(pool, 0.1 / rc);
+}
+
+// The pool's W is the covariance of what the channel adds to the dynamics: -B beta of eq. 7
+// recorded along rollouts from random starts through random channels (an independent
+// estimate; it agrees within its Monte Carlo error).
+TEST(GapStatistics, PoolCovarianceIsThePerturbationTheChannelMakes) {
+  const Small& s = Case3();
+  const GapPool pool = s.Pool(s.k0, 0.0, 60, 30);
+  const Eigen::VectorXd q = Eigen::VectorXd::Ones(s.lc.linear.a.rows());
+  const GainPerturbation at_k = PerturbationAt(pool, s.k0, s.lc.linear.b, q);
+  TrainingScenario ts;
+  ts.window_s = kSteps * 0.01;
+  ts.impulse_amplitude_pu = s.amplitude;
+  ts.statistics_max_delay_s = 0.05;
+  ts.statistics_runs = 3000;
+  const PerturbationStatistics sampled = EstimatePerturbation(s.lc.linear, s.c, ts, s.k0, 9);
+  const double tr_pool = (at_k.stats.w * q.asDiagonal()).trace();
+  const double tr_sampled = (sampled.w * q.asDiagonal()).trace();
+  EXPECT_NEAR(tr_pool, tr_sampled, 0.1 * tr_sampled);
+  EXPECT_LE((at_k.stats.w - sampled.w).norm(), 0.2 * sampled.w.norm());
+}
+
+// Rc by its definition: x_{t+1} = A_K x_t + xi'_t with xi' drawn i.i.d. from the pool (a
+// step of a draw, w ~ N(0, a^2 I)), the conditional variance of x_{t+1}'Qx_{t+1} given
+// x_t estimated by inner draws at every step, averaged over the window and the starts (x0 of
+// the training disturbance plus the stationary perturbation-driven state, from a burn-in).
+TEST(ExactDesign, RiskByDefinitionEqualsTheQuadraticForm) {
+  const Small& s = Case3();
+  const GapPool pool = s.Pool(s.k0, 0.0, 4, kSteps);  // every step kept: the pool's measure
+  const DesignProblem p = s.Problem(&pool);
+  const Eigen::MatrixXd b_k = s.lc.linear.b.leftCols(s.k0.rows());
+  const Eigen::MatrixXd a_k = s.lc.linear.a - b_k * s.k0;
+  std::mt19937_64 rng(21);
+  std::normal_distribution<double> normal;
+  std::discrete_distribution<int> pick(pool.weight.begin(), pool.weight.end());
+  const auto draw_xi = [&] {
+    const Eigen::MatrixXd d = pool.sample(pick(rng));
+    Eigen::VectorXd w(d.cols());
+    for (int i = 0; i < w.size(); ++i) w(i) = normal(rng);
+    return Eigen::VectorXd(-b_k * (pool.amplitude * s.k0.cwiseProduct(pool.own_mask) * d * w));
+  };
+  const int runs = 40, inner = 400;
+  double sum = 0.0;
+  for (int run = 0; run < runs; ++run) {
+    Eigen::VectorXd z = Eigen::VectorXd::Zero(a_k.rows());
+    for (int t = 0; t < 3000; ++t) z = a_k * z + draw_xi();
+    Eigen::VectorXd w0(s.ng);
+    for (int g = 0; g < s.ng; ++g) w0(g) = s.amplitude * normal(rng);
+    Eigen::VectorXd x = s.lc.linear.b.leftCols(s.ng) * w0 + z;
+    for (int t = 0; t + 1 < kSteps; ++t) {
+      const Eigen::VectorXd m = a_k * x;
+      double mean = 0.0, second = 0.0;
+      Eigen::VectorXd next;
+      for (int j = 0; j < inner; ++j) {
+        next = m + draw_xi();
+        const double cost = next.squaredNorm();
+        mean += cost / inner;
+        second += cost * cost / inner;
+      }
+      sum += (second - mean * mean) * inner / (inner - 1.0);
+      x = next;
+    }
+  }
+  const double by_definition = sum / (runs * static_cast<double>(kSteps));
+  const double quadratic = ExactDesignCost(p, s.k0, 0.0, false, true).rc;
+  EXPECT_GT(by_definition, 0.0);
+  EXPECT_NEAR(quadratic, by_definition, 0.1 * by_definition);
+}
+
+// L-BFGS reaches a stationary point of R0; the risk-constrained optimum meets Rc <= c and its
+// R0 is no lower than the free optimum's.
+TEST(DesignOptimizer, ConstrainedOptimumIsNoBetterThanTheFreeOne) {
+  const Small& s = Case3();
+  const GapPool pool = s.Pool(s.k0, 0.0, 4, 60);
+  const DesignProblem p = s.Problem(&pool);
+  long count = 0;
+  LbfgsOptions o;
+  o.relative_gradient = 1e-5;
+  const MinimizeResult free = MinimizeLagrangian(p, s.k0, s.pattern, 0.0, o, &count, {});
+  EXPECT_LE(free.gradient_norm, 1e-4 * free.start_gradient_norm);
+  EXPECT_LE(free.cost.r0, ExactDesignCost(p, s.k0, 0.0, false, false).r0);
+  RiskSearchOptions r;
+  r.c = 0.6 * free.cost.rc;
+  const RiskDesign risk = SolveRiskConstrained(p, free.k, s.pattern, r, o, &count, {});
+  EXPECT_GT(risk.lambda, 0.0);
+  EXPECT_LE(risk.result.cost.rc, r.c);
+  EXPECT_GE(risk.result.cost.r0, free.cost.r0 * (1.0 - 1e-9));
+  EXPECT_TRUE(((risk.result.k.array() != 0.0) <= (s.pattern.array() != 0.0)).all());
+}
+
+}  // namespace
+}  // namespace wadc
+
+namespace wadc {
+namespace {
+
+// The VSC-Risk gain this project shipped before its statistics followed the gain: trained
+// against W, M3, m4 frozen at its risk-neutral start, it meets its c = 6.93e-7 with those,
+// while the perturbation it makes itself gives an Rc orders of magnitude above c.
+TEST(GapStatistics, FrozenStatisticsPassADesignItsOwnFail) {
+  const std::string dir = test::SourcePath("tests/data/frozen_design");
+  const Case c = LoadCase(test::Ieee68());
+  const LinearizedCase lc = LinearizeCase(c, ModelOrder::kFourth, ExciterChoice::kPaper, 0.01);
+  const int ng = static_cast<int>(c.generators.size());
+  const Eigen::MatrixXd k = LoadGain(dir + "/vsc-risk.csv", ng, static_cast<int>(c.vscs.size()));
+  TrainingScenario s;
+  s.case_file = test::Ieee68();
+  s.risk_constrained = true;
+  s.tolerance_c = 6.93e-7;
+  s.statistics_runs = 4;
+  const PerturbationStatistics frozen = LoadStatistics(dir);
+  const double rc_frozen = TrainingObjective(lc.linear, ng, s, &frozen).EvaluateExpected(k).risk;
+  const GapPool own = ScenarioGapPool(s, lc, k);
+  const double rc_own = TrainingObjective(lc.linear, ng, s, nullptr, &own).EvaluateExpected(k).risk;
+  EXPECT_LE(rc_frozen, s.tolerance_c);
+  EXPECT_GT(rc_own, 100.0 * s.tolerance_c);
+}
+
+}  // namespace
+}  // namespace wadc
