@@ -192,6 +192,11 @@ void RunEvaluate(const std::string& case_path, const std::string& gain_path, dou
     state_runs[n] = wc.state_cost;
   });
   const Estimate r0_channel = MeanOf(r0_runs), state_channel = MeanOf(state_runs);
+  const int early_steps = static_cast<int>(std::lround(max_delay_s / s.step_s)) + 1;
+  const RiskOrigin origin = frozen || k.isZero()
+                                ? RiskOrigin{}
+                                : OriginOfRisk(pool, k, lc.linear.b.leftCols(k.rows()),
+                                               s.q_per_generator.replicate(ng, 1), early_steps);
   const Lagrangian l = MaxOracle(expected.cost, rc.mean, c, lambda_max);
   const ClosedLoop closed = CloseLoop(lc.linear, k, Eigen::MatrixXd::Identity(4 * ng, 4 * ng));
   const std::vector<Mode> modes =
@@ -207,6 +212,12 @@ void RunEvaluate(const std::string& case_path, const std::string& gain_path, dou
                       {"Rc_standard_error", rc.standard_error},
                       {"statistics", frozen ? "frozen: " + statistics_dir : "own (gap pool at this gain)"},
                       {"channel_draws", frozen ? 0 : draws},
+                      {"risk_origin",
+                       {{"m4_share_of_the_first_steps", origin.m4_share_early},
+                        {"first_steps", early_steps},
+                        {"trWQ_share_by_state",
+                         {{"delta", origin.w_share_by_state(0)}, {"omega", origin.w_share_by_state(1)},
+                          {"E", origin.w_share_by_state(2)}, {"Efd", origin.w_share_by_state(3)}}}}},
                       {"c", c},                    {"L", l.value},
                       {"lambda", l.lambda},        {"R0_through_channel", r0_channel.mean},
                       {"R0_through_channel_standard_error", r0_channel.standard_error},
@@ -226,6 +237,12 @@ void RunEvaluate(const std::string& case_path, const std::string& gain_path, dou
              frozen ? "frozen statistics from " + statistics_dir
                     : fmt::format("this gain's own statistics, {} channel draws", draws),
              max_delay_s, loss, rc.mean, rc.standard_error, c, l.value, l.lambda);
+  fmt::print("  where it comes from: {:.0f} % of E[(e'Qe)^2] in the first {} steps after the "
+             "impulse; tr(WQ) from the gaps of delta {:.0f} %, omega {:.0f} %, E {:.0f} %, Efd {:.0f} % "
+             "(each alone)\n",
+             100 * origin.m4_share_early, early_steps, 100 * origin.w_share_by_state(0),
+             100 * origin.w_share_by_state(1), 100 * origin.w_share_by_state(2),
+             100 * origin.w_share_by_state(3));
   fmt::print("  through the channel: R0 = {:.6g} +- {:.2g}, state cost = {:.6g} +- {:.2g} "
              "(mean of {} runs +- standard error)\n",
              r0_channel.mean, r0_channel.standard_error, state_channel.mean,

@@ -46,8 +46,9 @@ class FreeEntryObjective {
       grad.setZero();
       return kInfiniteCost;
     }
-    grad = FreeEntriesOf(c.gradient, pattern_);
     const double value = c.r0 + lambda_ * c.rc;
+    if (scale_ == 0.0) scale_ = value;  // L / L(start): the decrease test is then relative
+    grad = FreeEntriesOf(c.gradient, pattern_) / scale_;
     if (value < best_value_) {
       best_value_ = value;
       best_ = v;
@@ -56,8 +57,10 @@ class FreeEntryObjective {
       progress_({(*count_)++, lambda_, c, grad.norm(),
                  std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count()});
     }
-    return value;
+    return value / scale_;
   }
+
+  double scale() const { return scale_; }
 
  private:
   const DesignProblem& p_;
@@ -67,6 +70,7 @@ class FreeEntryObjective {
   const DesignProgress& progress_;
   std::chrono::steady_clock::time_point t0_;
   double best_value_ = kInfiniteCost;
+  double scale_ = 0.0;
   Eigen::VectorXd best_;
 
  public:
@@ -85,11 +89,11 @@ MinimizeResult MinimizeLagrangian(const DesignProblem& p, const Eigen::MatrixXd&
   Eigen::VectorXd v = FreeEntriesOf(k0, pattern), g(v.size());
   MinimizeResult out;
   f(v, g);
-  out.start_gradient_norm = g.norm();
+  out.start_gradient_norm = g.norm() * f.scale();
   LBFGSpp::LBFGSParam<double> param;
   param.m = 20;
   param.epsilon = o.relative_gradient *
-                  (o.reference_gradient > 0.0 ? o.reference_gradient : out.start_gradient_norm);
+                  (o.reference_gradient > 0.0 ? o.reference_gradient : out.start_gradient_norm) / f.scale();
   param.epsilon_rel = 0.0;
   param.max_iterations = o.max_iterations;
   param.max_linesearch = 60;
@@ -142,6 +146,9 @@ RiskDesign SolveRiskConstrained(const DesignProblem& p, const Eigen::MatrixXd& k
   for (int step = 0; step < r.max_lambda_steps && at_hi.cost.rc < (1.0 - r.relative_tolerance) * r.c; ++step) {
     const double mid = lo > 0.0 ? std::sqrt(lo * hi) : hi / 4.0;
     MinimizeResult at_mid = solve(at_hi.k, mid);
+    // A solve that stopped where it started (its gradient already within the tolerance) says
+    // nothing about a smaller lambda: the multiplier is the last one that moved the design.
+    if (at_mid.cost.rc <= r.c && at_mid.iterations <= 1) break;
     if (at_mid.cost.rc <= r.c) {
       hi = mid;
       at_hi = at_mid;

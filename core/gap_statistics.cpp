@@ -95,6 +95,7 @@ GapPool BuildGapPool(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const E
   std::vector<std::vector<Eigen::MatrixXd>> kept(o.channel_draws);
   std::vector<std::vector<double>> keep_probabilities(o.channel_draws);
   std::vector<Eigen::MatrixXd> draw_covariance(o.channel_draws);
+  std::vector<std::vector<int>> kept_steps(o.channel_draws);
   ParallelFor(o.channel_draws, o.threads, [&](int c) {
     const std::uint64_t draw_seed = DeriveSeed(seed, static_cast<std::uint64_t>(c));
     const ChannelModel model =
@@ -119,6 +120,7 @@ GapPool BuildGapPool(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const E
                   if (keep_probability[t] <= 0.0) return;
                   kept[c].push_back(d);
                   keep_probabilities[c].push_back(keep_probability[t]);
+                  kept_steps[c].push_back(t);
                 });
   });
   const int groups = std::min(o.channel_draws, kMaxJackknifeGroups);
@@ -135,6 +137,7 @@ GapPool BuildGapPool(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const E
       pool.gaps.middleCols(static_cast<Eigen::Index>(pool.weight.size()) * num_generators, num_generators) = kept[c][s];
       pool.weight.push_back(1.0 / (keep_probabilities[c][s] * all_steps));
       pool.group.push_back(c % groups);
+      pool.step.push_back(kept_steps[c][s]);
     }
   }
   pool.covariance = Eigen::MatrixXd::Zero(rows, rows);
@@ -221,6 +224,32 @@ Eigen::MatrixXd PerturbationGradient(const GapPool& pool, const Eigen::MatrixXd&
   return FromBlockRows(pool, grad_kb);
 }
 
+RiskOrigin OriginOfRisk(const GapPool& pool, const Eigen::MatrixXd& k, const Eigen::MatrixXd& b_k,
+                        const Eigen::VectorXd& q, int early_steps) {
+  RiskOrigin o;
+  const GainPerturbation p = PerturbationAt(pool, k, b_k, q);
+  const Eigen::MatrixXd h = b_k.transpose() * q.asDiagonal() * b_k;
+  const Eigen::MatrixXd hy = h * p.y;
+  const int f = pool.factors;
+  double early = 0.0, all = 0.0;
+  Eigen::MatrixXd g(f, f);
+  for (int s = 0; s < pool.samples(); ++s) {
+    g.noalias() = p.y.middleCols(s * f, f).transpose() * hy.middleCols(s * f, f);
+    const double second = pool.weight[s] * (2.0 * g.squaredNorm() + g.trace() * g.trace());
+    all += second;
+    if (pool.step[s] < early_steps) early += second;
+  }
+  o.m4_share_early = all > 0.0 ? early / all : 0.0;
+  const double tr_wq = (p.cov_y * h).trace();
+  for (int state = 0; state < kWadcStatesPerGenerator; ++state) {
+    Eigen::MatrixXd k_state = Eigen::MatrixXd::Zero(k.rows(), k.cols());
+    for (int j = state; j < k.cols(); j += kWadcStatesPerGenerator) k_state.col(j) = k.col(j);
+    const double alone = (PerturbationAt(pool, k_state, b_k, q).cov_y * h).trace();
+    o.w_share_by_state(state) = tr_wq > 0.0 ? alone / tr_wq : 0.0;
+  }
+  return o;
+}
+
 namespace {
 
 // The pool with the fourth-moment samples `chosen`, weighted `weight`.
@@ -228,9 +257,11 @@ GapPool WithSamples(const GapPool& pool, const std::vector<int>& chosen, std::ve
   GapPool out = pool;
   out.gaps.resize(pool.gaps.rows(), static_cast<Eigen::Index>(chosen.size()) * pool.factors);
   out.group.clear();
+  out.step.clear();
   for (std::size_t i = 0; i < chosen.size(); ++i) {
     out.gaps.middleCols(static_cast<Eigen::Index>(i) * pool.factors, pool.factors) = pool.sample(chosen[i]);
     out.group.push_back(pool.group[chosen[i]]);
+    out.step.push_back(pool.step[chosen[i]]);
   }
   out.weight = std::move(weight);
   return out;

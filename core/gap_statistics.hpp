@@ -42,6 +42,7 @@ struct GapPool {
   // Jackknife groups of channel draws (draw mod groups): each group's share of `covariance`
   // and the group of each sample, for the standard error of what the pool estimates.
   std::vector<int> group;
+  std::vector<int> step;                // per sample, its step of the window
   std::vector<Eigen::MatrixXd> group_covariance;  // sum over the group's steps of D D'
   std::vector<long> group_steps;
   long raw_samples = 0;                 // (draw, step) pairs before thinning
@@ -87,6 +88,16 @@ GainPerturbation PerturbationAt(const GapPool& pool, const Eigen::MatrixXd& k,
 Eigen::MatrixXd PerturbationGradient(const GapPool& pool, const Eigen::MatrixXd& k,
                                      const GainPerturbation& p, const Eigen::MatrixXd& gamma,
                                      double beta, const Eigen::MatrixXd& b_k, const Eigen::VectorXd& q);
+
+// Where the risk of gain k comes from: the share of E[(e'Qe)^2] (m4's raw moment) that the
+// window's first `early_steps` steps carry, and the share of tr(WQ) that the gaps of each of
+// a generator's four states (delta, omega, E, Efd) would make alone.
+struct RiskOrigin {
+  double m4_share_early = 0.0;
+  Eigen::Vector4d w_share_by_state = Eigen::Vector4d::Zero();
+};
+RiskOrigin OriginOfRisk(const GapPool& pool, const Eigen::MatrixXd& k, const Eigen::MatrixXd& b_k,
+                        const Eigen::VectorXd& q, int early_steps);
 
 // The pool without jackknife group `g`.
 GapPool WithoutGroup(const GapPool& pool, int g);

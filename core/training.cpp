@@ -497,13 +497,7 @@ nlohmann::json DesignMetadata(const TrainingScenario& s, const Eigen::MatrixXd& 
           {"case_fnv1a64", FileFnv1a64({s.case_file})},
           {"risk_constrained", s.risk_constrained},
           {"c", s.tolerance_c},
-          {"lambda_max", s.lambda_max},
           {"seed", s.sgdmax.seed},
-          {"iterations", s.sgdmax.iterations},
-          {"samples", s.sgdmax.samples},
-          {"radius", s.sgdmax.radius},
-          {"step", s.sgdmax.step},
-          {"estimator", s.sgdmax.baseline ? "baseline" : "one_point"},
           {"free_entries", FreeEntries(pattern)},
           {"rows", pattern.rows()},
           {"statistics", {{"max_delay_s", s.statistics_max_delay_s},
@@ -585,6 +579,7 @@ TrainingOutcome TrainExact(const TrainingScenario& s, const LinearizedCase& lc,
                                 s.q_per_generator.replicate(ng, 1)).stats);
   nlohmann::json meta = DesignMetadata(s, pattern, out.wall_s, 0);
   meta["optimizer"] = "lbfgs";
+  meta["relative_gradient"] = s.lbfgs.relative_gradient;
   meta["lambda"] = lambda;
   meta["Rc_own_statistics"] = rc_own;
   meta["refreshes"] = std::min(refresh + 1, s.refreshes);
@@ -676,6 +671,12 @@ TrainingOutcome Train(const TrainingScenario& s, const std::string& run_dir, boo
   WriteMatrixCsv((dir / "K.csv").string(), out.k);
   nlohmann::json meta = DesignMetadata(s, pattern, out.wall_s, first);
   meta["optimizer"] = "sgdmax";
+  meta["lambda_max"] = s.lambda_max;
+  meta["iterations"] = s.sgdmax.iterations;
+  meta["samples"] = s.sgdmax.samples;
+  meta["radius"] = s.sgdmax.radius;
+  meta["step"] = s.sgdmax.step;
+  meta["estimator"] = s.sgdmax.baseline ? "baseline" : "one_point";
   WriteJson(dir / "K.json", meta.dump(2) + "\n");
   return out;
 }

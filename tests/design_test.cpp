@@ -166,6 +166,8 @@ TEST(DesignOptimizer, ConstrainedOptimumIsNoBetterThanTheFreeOne) {
   long count = 0;
   LbfgsOptions o;
   o.relative_gradient = 1e-5;
+  o.relative_decrease = 0.0;  // the gradient test alone: a converged free optimum
+  o.max_iterations = 20000;
   const MinimizeResult free = MinimizeLagrangian(p, s.k0, s.pattern, 0.0, o, &count, {});
   EXPECT_LE(free.gradient_norm, 1e-4 * free.start_gradient_norm);
   EXPECT_LE(free.cost.r0, ExactDesignCost(p, s.k0, 0.0, false, false).r0);
