@@ -1,9 +1,3 @@
-# What every process main shares: the process options and the error-to-exit-code mapping.
-add_library(wadc_process STATIC process_options.cpp run_app.cpp run_report.cpp)
-target_include_directories(wadc_process PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(wadc_process PUBLIC wadc_comm CLI11::CLI11 spdlog::spdlog
-  nlohmann_json::nlohmann_json)
-
 # The user's entry point `wadc <command>`; the commands also serve the trainer.
 add_library(wadc_commands STATIC
   grid_commands.cpp

@@ -5,14 +5,6 @@
 
 namespace wadc::cli {
 
-// Parses and runs; maps errors to exit codes (2 input, 3 numerical, 4 other).
-int RunApp(CLI::App& app, int argc, char** argv);
-
-// A command that already reported its outcome and ends with this exit code.
-struct ExitWith {
-  int code;
-};
-
 void AddPowerFlowCommand(CLI::App& app);
 void AddLinearizeCommand(CLI::App& app);
 void AddModesCommand(CLI::App& app);

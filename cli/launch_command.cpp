@@ -16,14 +16,15 @@
 #include "cli/launch.hpp"
 #include "cli/plots.hpp"
 #include "cli/process_group.hpp"
-#include "cli/run_report.hpp"
 #include "cli/shared_memory.hpp"
-#include "comm/agent_node.hpp"
 #include "comm/dds_node.hpp"
 #include "comm/link_emulation.hpp"
 #include "comm/stop_signal.hpp"
 #include "comm/wams_profiles.hpp"
 #include "core/error.hpp"
+#include "process/roles.hpp"
+#include "process/run_app.hpp"
+#include "process/run_report.hpp"
 
 namespace wadc::cli {
 namespace {
@@ -136,8 +137,8 @@ int RunLaunch(const LaunchRequest& r) {
     return argv;
   };
   ProcessGroup group;
-  const std::vector<comm::AgentSpec> agents = comm::AllAgents(s);
-  for (const comm::AgentSpec& a : agents) {
+  const std::vector<process::AgentSpec> agents = process::AllAgents(s);
+  for (const process::AgentSpec& a : agents) {
     group.Start(a.name, command(a.command), (out / "logs" / (a.name + ".log")).string());
   }
   group.Start("grid_sim", command({"grid_sim"}), (out / "logs" / "grid_sim.log").string());
@@ -172,7 +173,7 @@ int RunLaunch(const LaunchRequest& r) {
   RemoveStaleSharedMemory(domain);
 
   std::vector<nlohmann::json> reports;
-  for (const comm::AgentSpec& a : agents) reports.push_back(ReadJson(out / (a.name + ".json")));
+  for (const process::AgentSpec& a : agents) reports.push_back(ReadJson(out / (a.name + ".json")));
   const nlohmann::json grid = ReadJson(out / "grid_sim.json");
   // DDS traffic: every message written, by every process, over the stepping's wall time.
   long written = 0, taken = 0;
@@ -210,7 +211,7 @@ int RunLaunch(const LaunchRequest& r) {
     fmt::print("        R0 {:.6g} (state cost {:.6g}), MSFD {:.4g} Hz^2, max |df| {:.4g} Hz\n",
                m["r0"].get<double>(), m["state_cost"].get<double>(), m["msfd_hz2"].get<double>(),
                m["max_frequency_deviation_hz"].get<double>());
-    fmt::print("        {}\n", ModeSeenLine(m));
+    fmt::print("        {}\n", process::ModeSeenLine(m));
     fmt::print("        links (delay s, loss %): {}\n", LinkLine(summary["links"], s.grid));
     if (!grid["failure"].get<std::string>().empty()) {
       fmt::print("        ended early: {}\n", grid["failure"].get<std::string>());
@@ -241,7 +242,7 @@ void AddLaunchCommand(CLI::App& app) {
   cmd->callback([] {
     request.plot = !no_plot;
     const int code = RunLaunch(request);
-    if (code != 0) throw ExitWith{code};
+    if (code != 0) throw process::ExitWith{code};
   });
 }
 

@@ -1,5 +1,6 @@
 // wadc: power flow, linearization, modes and simulation of WADC experiments.
 #include "cli/commands.hpp"
+#include "process/run_app.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"wadc: communication-aware wide-area damping control simulator"};
@@ -13,5 +14,5 @@ int main(int argc, char** argv) {
   wadc::cli::AddEvaluateCommand(app);
   wadc::cli::AddLaunchCommand(app);
   wadc::cli::AddShmCleanCommand(app);
-  return wadc::cli::RunApp(app, argc, argv);
+  return wadc::process::RunApp(app, argc, argv);
 }

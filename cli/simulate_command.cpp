@@ -10,10 +10,10 @@
 
 #include "cli/commands.hpp"
 #include "cli/plots.hpp"
-#include "cli/run_report.hpp"
 #include "comm/wams_profiles.hpp"
 #include "core/error.hpp"
 #include "core/simulation.hpp"
+#include "process/run_report.hpp"
 
 namespace wadc::cli {
 namespace {
@@ -41,7 +41,7 @@ void RunSimulate(const std::string& scenario_path, const std::string& out_dir, b
                             {"completed", traj.failure.empty()},
                             {"failure", traj.failure},
                             {"wall_time_s", wall},
-                            {"measures", MetricsJson(Measure(traj, s.grid.frequency_hz),
+                            {"measures", process::MetricsJson(Measure(traj, s.grid.frequency_hz),
                                                      InterAreaModesSeen(traj, LastDisturbanceEnd(s)))},
                             {"trajectory", "trajectory.csv"}};
   std::ofstream(std::filesystem::path(out_dir) / "summary.json") << summary.dump(2) << '\n';
@@ -55,7 +55,7 @@ void RunSimulate(const std::string& scenario_path, const std::string& out_dir, b
   }
   fmt::print("simulated {} s in {:.3f} s wall; wrote {}, summary.json{}\n", reached, wall, csv,
              plot ? " and frequency.png" : "");
-  fmt::print("  {}\n", ModeSeenLine(summary["measures"]));
+  fmt::print("  {}\n", process::ModeSeenLine(summary["measures"]));
 }
 
 }  // namespace

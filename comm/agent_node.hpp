@@ -7,26 +7,12 @@
 #include <vector>
 
 #include "core/scenario.hpp"
+#include "process/roles.hpp"
 
 namespace wadc::comm {
 
-struct AgentSpec {
-  std::string name;                 // "area-1", "vsc-V2", "pmu-G5": its status key and file names
-  std::vector<int> pmu_generators;  // SGs whose PMU this process hosts
-  std::vector<int> control_nodes;   // its control nodes, indices in u's order
-  std::vector<std::string> command; // how it starts: program and selector ("area_agent --area 1")
-};
-
-// Throw InputError naming the id and the case's ids when the id is unknown.
-AgentSpec AreaAgentSpec(const Scenario& s, int area_id);
-AgentSpec VscAgentSpec(const Scenario& s, const std::string& vsc_id);
-AgentSpec PmuPublisherSpec(const Scenario& s, const std::string& generator_id);
-
-// Every agent a full launch of the scenario starts, in a fixed order (areas, then VSCs).
-std::vector<AgentSpec> AllAgents(const Scenario& s);
-
 // Serves until grid_sim's clock says the run finished or aborted, then writes
 // <run_dir>/<name>.json (per link: the delay applied, the packets lost, the sample ages).
-void RunAgent(const Scenario& s, const AgentSpec& spec, const std::string& run_dir);
+void RunAgent(const Scenario& s, const process::AgentSpec& spec, const std::string& run_dir);
 
 }  // namespace wadc::comm

@@ -9,14 +9,14 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
-#include "cli/run_report.hpp"
-#include "comm/agent_node.hpp"
 #include "comm/endpoints.hpp"
 #include "comm/stop_signal.hpp"
 #include "comm/wams_profiles.hpp"
 #include "core/error.hpp"
 #include "core/percentile.hpp"
 #include "core/simulation.hpp"
+#include "process/roles.hpp"
+#include "process/run_report.hpp"
 
 namespace wadc::grid_sim {
 namespace {
@@ -61,7 +61,7 @@ class GridServer {
         u_(Eigen::VectorXd::Zero(num_nodes_)) {
     waiter_.Attach(command_);
     waiter_.Attach(status_);
-    for (const comm::AgentSpec& a : comm::AllAgents(s)) expected_agents_.insert(a.name);
+    for (const process::AgentSpec& a : process::AllAgents(s)) expected_agents_.insert(a.name);
   }
 
   void Run() {
@@ -297,7 +297,7 @@ class GridServer {
         {"wall_per_step_ms", steps > 0 ? 1e3 * wall_s_ / steps : 0.0},
         {"pace", {{"every_steps", kProgressSteps}, {"wall_s", wall_s_at_progress_}}},
         {"fail_safe", s_.launch.fail_safe == LaunchOptions::FailSafe::kZero ? "zero" : "hold_last"},
-        {"measures", cli::MetricsJson(Measure(traj_, s_.grid.frequency_hz),
+        {"measures", process::MetricsJson(Measure(traj_, s_.grid.frequency_hz),
                                       InterAreaModesSeen(traj_, LastDisturbanceEnd(s_)))},
         {"deadline_misses", misses},
         {"command_liveliness_changes", liveliness_},

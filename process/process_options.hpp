@@ -8,7 +8,7 @@
 
 #include "core/scenario.hpp"
 
-namespace wadc::cli {
+namespace wadc::process {
 
 struct ProcessOptions {
   std::string scenario;
@@ -22,4 +22,4 @@ void AddProcessOptions(CLI::App& app, ProcessOptions* options);
 // The scenario with its link profiles read, the domain override applied, the run folder made.
 Scenario LoadProcessScenario(const ProcessOptions& options);
 
-}  // namespace wadc::cli
+}  // namespace wadc::process

@@ -1,8 +1,8 @@
-#include "cli/run_report.hpp"
+#include "process/run_report.hpp"
 
 #include <fmt/format.h>
 
-namespace wadc::cli {
+namespace wadc::process {
 
 nlohmann::json MetricsJson(const TrajectoryMetrics& m, const std::vector<SeenMode>& modes) {
   nlohmann::json seen = nlohmann::json::array();
@@ -24,4 +24,4 @@ std::string ModeSeenLine(const nlohmann::json& measures) {
                      seen[0]["freq_hz"].get<double>(), seen[0]["damping"].get<double>());
 }
 
-}  // namespace wadc::cli
+}  // namespace wadc::process

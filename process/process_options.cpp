@@ -1,11 +1,11 @@
-#include "cli/process_options.hpp"
+#include "process/process_options.hpp"
 
 #include <filesystem>
 
 #include "comm/stop_signal.hpp"
 #include "comm/wams_profiles.hpp"
 
-namespace wadc::cli {
+namespace wadc::process {
 
 void AddProcessOptions(CLI::App& app, ProcessOptions* options) {
   app.add_option("scenario", options->scenario, "scenario YAML (docs/scenario-format.md)")
@@ -30,4 +30,4 @@ Scenario LoadProcessScenario(const ProcessOptions& options) {
   return s;
 }
 
-}  // namespace wadc::cli
+}  // namespace wadc::process

@@ -5,11 +5,11 @@
 
 #include "core/simulation.hpp"
 
-namespace wadc::cli {
+namespace wadc::process {
 
 // With the inter-area modes the run showed (InterAreaModesSeen), the three most energetic.
 nlohmann::json MetricsJson(const TrajectoryMetrics& m, const std::vector<SeenMode>& modes);
 // "inter-area mode seen: 0.61 Hz, damping 0.214" or why none was.
 std::string ModeSeenLine(const nlohmann::json& measures);
 
-}  // namespace wadc::cli
+}  // namespace wadc::process

@@ -1,9 +1,10 @@
+#include "process/run_app.hpp"
+
 #include <spdlog/spdlog.h>
 
-#include "cli/commands.hpp"
 #include "core/error.hpp"
 
-namespace wadc::cli {
+namespace wadc::process {
 
 int RunApp(CLI::App& app, int argc, char** argv) {
   try {
@@ -27,4 +28,4 @@ int RunApp(CLI::App& app, int argc, char** argv) {
   return 0;
 }
 
-}  // namespace wadc::cli
+}  // namespace wadc::process

@@ -1,0 +1,29 @@
+// The roles of a case in a distributed run: which agent processes a full launch starts and
+// what each hosts. area_agent hosts its area's PMUs and SG exciter actuators, vsc_agent one
+// VSC's actuator, pmu_publisher one PMU. grid_sim waits for these by name; `wadc launch`
+// starts them by their command.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/scenario.hpp"
+
+namespace wadc::process {
+
+struct AgentSpec {
+  std::string name;                 // "area-1", "vsc-V2", "pmu-G5": its status key and file names
+  std::vector<int> pmu_generators;  // SGs whose PMU this process hosts
+  std::vector<int> control_nodes;   // its control nodes, indices in u's order
+  std::vector<std::string> command; // how it starts: program and selector ("area_agent --area 1")
+};
+
+// Throw InputError naming the id and the case's ids when the id is unknown.
+AgentSpec AreaAgentSpec(const Scenario& s, int area_id);
+AgentSpec VscAgentSpec(const Scenario& s, const std::string& vsc_id);
+AgentSpec PmuPublisherSpec(const Scenario& s, const std::string& generator_id);
+
+// Every agent a full launch of the scenario starts, in a fixed order (areas, then VSCs).
+std::vector<AgentSpec> AllAgents(const Scenario& s);
+
+}  // namespace wadc::process
