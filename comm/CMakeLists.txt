@@ -1,7 +1,7 @@
-# The DDS glue: participants from XML profiles, typed endpoints, the WAMS link profiles, the
-# agents' node. The only library that includes Fast DDS (with idl/).
+# The DDS plumbing any process needs: participants from XML profiles, typed endpoints, the
+# WAMS link profiles, the links emulated in the transport, the stop signal (and, until it
+# moves to trainer/, the trainer's rollout service).
 add_library(wadc_comm STATIC
-  agent_node.cpp
   dds_node.cpp
   link_emulation.cpp
   rollout_service.cpp

@@ -1,0 +1,18 @@
+#include "agent/agent.hpp"
+#include "process/process_options.hpp"
+#include "process/run_app.hpp"
+
+namespace wadc::agent {
+
+int AgentMain(CLI::App& app, int argc, char** argv,
+              const std::function<process::AgentSpec(const Scenario&)>& role) {
+  process::ProcessOptions options;
+  process::AddProcessOptions(app, &options);
+  app.callback([&] {
+    const Scenario s = process::LoadProcessScenario(options);
+    RunAgent(s, role(s), options.run_dir);
+  });
+  return process::RunApp(app, argc, argv);
+}
+
+}  // namespace wadc::agent
