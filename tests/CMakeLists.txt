@@ -17,6 +17,12 @@ target_compile_definitions(wadc_core_tests PRIVATE
   WADC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(wadc_core_tests DISCOVERY_TIMEOUT 60)
 
+# What and when an agent's actuator commands, and which links it waits for, step by step:
+# a test binary that links no DDS.
+add_executable(wadc_actuator_tests actuator_test.cpp)
+target_link_libraries(wadc_actuator_tests PRIVATE wadc_actuator GTest::gtest_main)
+gtest_discover_tests(wadc_actuator_tests DISCOVERY_TIMEOUT 60)
+
 # The wadc command end to end: JSON output, and a clear error for bad input.
 set(IEEE68 ${PROJECT_SOURCE_DIR}/scenarios/cases/ieee68.yaml)
 add_test(NAME cli.outputs
