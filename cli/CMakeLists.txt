@@ -1,4 +1,4 @@
-# The user's entry point `wadc <command>`; the commands also serve the trainer.
+# The user's entry point `wadc <command>`; `wadc train` is the trainer's command (trainer/).
 add_library(wadc_commands STATIC
   grid_commands.cpp
   launch_command.cpp
@@ -10,7 +10,7 @@ add_library(wadc_commands STATIC
   train_commands.cpp
 )
 target_include_directories(wadc_commands PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(wadc_commands PUBLIC wadc_process wadc_core CLI11::CLI11
+target_link_libraries(wadc_commands PUBLIC wadc_process wadc_trainer wadc_core CLI11::CLI11
   nlohmann_json::nlohmann_json spdlog::spdlog)
 target_compile_definitions(wadc_commands PRIVATE WADC_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
 

@@ -11,10 +11,6 @@ void AddModesCommand(CLI::App& app);
 void AddLqrCommand(CLI::App& app);
 void AddSimulateCommand(CLI::App& app);
 void AddTrainCommand(CLI::App& app);
-// The training options and action on `cmd` (a subcommand of wadc, or the trainer itself).
-void ConfigureTrain(CLI::App* cmd);
-// `trainer worker`: answers a trainer's rollout requests over DDS.
-void ConfigureRolloutWorker(CLI::App* cmd);
 void AddEvaluateCommand(CLI::App& app);
 void AddLaunchCommand(CLI::App& app);
 void AddShmCleanCommand(CLI::App& app);

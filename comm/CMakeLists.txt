@@ -1,10 +1,8 @@
 # The DDS plumbing any process needs: participants from XML profiles, typed endpoints, the
-# WAMS link profiles, the links emulated in the transport, the stop signal (and, until it
-# moves to trainer/, the trainer's rollout service).
+# WAMS link profiles, the links emulated in the transport, the stop signal.
 add_library(wadc_comm STATIC
   dds_node.cpp
   link_emulation.cpp
-  rollout_service.cpp
   stop_signal.cpp
   wams_profiles.cpp
 )

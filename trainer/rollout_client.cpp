@@ -1,106 +1,27 @@
-#include "comm/rollout_service.hpp"
-
+// The trainer's side of the rollout service (rollout_service.hpp).
 #include <fmt/ranges.h>
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
-#include <chrono>
 #include <map>
-#include <optional>
 #include <set>
 
-#include "comm/endpoints.hpp"
 #include "comm/stop_signal.hpp"
 #include "comm/wams_profiles.hpp"
-#include "core/error.hpp"
-#include "core/small_signal.hpp"
+#include "trainer/rollout_service.hpp"
+#include "trainer/rollout_wire.hpp"
 
-namespace wadc::comm {
+namespace wadc::trainer {
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using comm::StatusReader;
+using comm::StopRequested;
+namespace topic = comm::topic;
 
-constexpr const char* kTrainerName = "trainer";
-// A worker's status message: it tells the trainer's workers from a run's agents that share
-// the domain.
-constexpr const char* kWorkerRole = "rollout worker";
-constexpr auto kPoll = std::chrono::milliseconds(100);
 // No result for this long while requests are pending: the workers they wait on are taken
 // for gone and their requests go to the others. A rollout takes milliseconds, so a live
 // worker is never this late; one taken for gone by mistake serves again when it answers.
 constexpr double kSilenceBeforeReassignS = 5.0;
-
-double SecondsSince(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
-std::string TrainingFingerprint(const TrainingScenario& s) {
-  return FileFnv1a64({s.file, s.case_file});
-}
-
-void WriteStatus(StatusWriter& writer, const std::string& agent, msg::AgentState state,
-                 const std::string& message) {
-  msg::AgentStatus st;
-  st.agent(agent);
-  st.state(state);
-  st.message(message);
-  writer.Write(st);
-}
-
-msg::TrainingSetup SetupMessage(const TrainingScenario& s, const PerturbationStatistics& stats) {
-  msg::TrainingSetup m;
-  m.trainer(kTrainerName);
-  m.scenario_fnv1a64(TrainingFingerprint(s));
-  m.states(static_cast<std::uint16_t>(stats.mean.size()));
-  m.xi_mean(std::vector<double>(stats.mean.data(), stats.mean.data() + stats.mean.size()));
-  m.xi_w(std::vector<double>(stats.w.data(), stats.w.data() + stats.w.size()));
-  m.xi_m3(std::vector<double>(stats.m3.data(), stats.m3.data() + stats.m3.size()));
-  m.xi_m4(stats.m4);
-  return m;
-}
-
-PerturbationStatistics StatisticsOf(const msg::TrainingSetup& m) {
-  const Eigen::Index n = m.states();
-  if (static_cast<Eigen::Index>(m.xi_mean().size()) != n ||
-      static_cast<Eigen::Index>(m.xi_w().size()) != n * n ||
-      static_cast<Eigen::Index>(m.xi_m3().size()) != n) {
-    throw InputError("wadc/train/setup: statistics of inconsistent sizes for " +
-                     std::to_string(n) + " states");
-  }
-  PerturbationStatistics s;
-  s.mean = Eigen::Map<const Eigen::VectorXd>(m.xi_mean().data(), n);
-  s.w = Eigen::Map<const Eigen::MatrixXd>(m.xi_w().data(), n, n);
-  s.m3 = Eigen::Map<const Eigen::VectorXd>(m.xi_m3().data(), n);
-  s.m4 = m.xi_m4();
-  return s;
-}
-
-msg::RolloutResult ResultMessage(std::uint64_t request, const std::string& worker,
-                                 const Evaluation& e) {
-  msg::RolloutResult r;
-  r.request(request);
-  r.worker(worker);
-  r.state_cost(e.cost.state_cost);
-  r.input_cost(e.cost.input_cost);
-  r.risk_form(e.cost.risk_form);
-  r.diverged(e.cost.diverged);
-  r.risk(e.risk);
-  r.lambda(e.lagrangian.lambda);
-  r.lagrangian(e.lagrangian.value);
-  return r;
-}
-
-Evaluation EvaluationOf(const msg::RolloutResult& r) {
-  Evaluation e;
-  e.cost.state_cost = r.state_cost();
-  e.cost.input_cost = r.input_cost();
-  e.cost.risk_form = r.risk_form();
-  e.cost.diverged = r.diverged();
-  e.risk = r.risk();
-  e.lagrangian.lambda = r.lambda();
-  e.lagrangian.value = r.lagrangian();
-  return e;
-}
 
 // The trainer's side: the endpoints live behind a pointer, since evaluating (a const
 // operation of the objective) writes and takes samples.
@@ -175,24 +96,15 @@ class RolloutClient final : public Objective {
   }
 
  private:
-  struct Endpoints {
+  // The trainer also reads the statuses: its workers' ready, done and failed.
+  struct Endpoints : TrainerEndpoints {
     explicit Endpoints(const RolloutServiceOptions& o)
-        : node(kTrainerName, o.domain_id, o.profile_files),
-          setup(node, topic::kTrainSetup, topic::kTrainSetup),
-          requests(node, topic::kTrainRequest, topic::kTrainRequest),
-          results(node, topic::kTrainResult, topic::kTrainResult),
-          status(node, topic::kStatus, topic::kStatus),
-          statuses(node, topic::kStatus, topic::kStatus) {
+        : TrainerEndpoints(kTrainerName, o.domain_id, o.profile_files),
+          statuses(participant, topic::kStatus, topic::kStatus) {
       waiter.Attach(results);
       waiter.Attach(statuses);
     }
-    DdsNode node;
-    SetupWriter setup;
-    RequestWriter requests;
-    ResultReader results;
-    StatusWriter status;
     StatusReader statuses;
-    DataWaiter waiter;
     std::uint64_t next_request = 0;
   };
 
@@ -307,126 +219,11 @@ class RolloutClient final : public Objective {
   long iteration_ = 0;
 };
 
-// The worker's side: its own objective on the scenario's linear model and the trainer's
-// statistics.
-class RolloutWorker {
- public:
-  RolloutWorker(const TrainingScenario& s, const std::string& name,
-                const RolloutServiceOptions& options)
-      : s_(s),
-        name_(name),
-        options_(options),
-        node_(name, options.domain_id, options.profile_files),
-        setup_(node_, topic::kTrainSetup, topic::kTrainSetup),
-        requests_(node_, topic::kTrainRequest, topic::kTrainRequest),
-        results_(node_, topic::kTrainResult, topic::kTrainResult),
-        status_(node_, topic::kStatus, topic::kStatus) {
-    waiter_.Attach(setup_);
-    waiter_.Attach(requests_);
-  }
-
-  void Run() {
-    try {
-      const std::optional<PerturbationStatistics> stats = AwaitSetup();
-      if (!stats) return;
-      const LinearizedCase lc = LinearizeCase(LoadCase(s_.case_file), ModelOrder::kFourth,
-                                              ExciterChoice::kPaper, s_.step_s);
-      TrainingObjective objective(lc.linear, static_cast<int>(lc.grid.generators.size()), s_,
-                                  &*stats);
-      WriteStatus(status_, name_, msg::kAgentReady, kWorkerRole);
-      spdlog::info("{}: serving rollouts", name_);
-      Serve(objective);
-      // Stopped while the trainer still counts on it: the trainer gives this worker's
-      // requests to the others at once, rather than after a silence.
-      if (StopRequested() && !TrainerGone()) {
-        WriteStatus(status_, name_, msg::kAgentDone, "stopped by a signal");
-        status_.AwaitDelivery(kLastStatusTimeout);
-      }
-    } catch (const std::exception& e) {
-      WriteStatus(status_, name_, msg::kAgentFailed, e.what());
-      status_.AwaitDelivery(kLastStatusTimeout);
-      throw;
-    }
-  }
-
- private:
-  // The trainer's statistics, once its scenario is known to be ours; none when stopped.
-  std::optional<PerturbationStatistics> AwaitSetup() {
-    const auto t0 = Clock::now();
-    while (!StopRequested()) {
-      if (SecondsSince(t0) > options_.startup_timeout_s) {
-        throw std::runtime_error(name_ + ": no trainer on domain " + std::to_string(options_.domain_id) +
-                          " after " + std::to_string(options_.startup_timeout_s) + " s");
-      }
-      waiter_.Wait(kPoll);
-      for (const msg::TrainingSetup& m : setup_.Take()) {
-        if (m.scenario_fnv1a64() != TrainingFingerprint(s_)) {
-          throw InputError(name_ + ": " + s_.file + " (with " + s_.case_file +
-                           ") is not the training scenario of the trainer (fingerprint " +
-                           m.scenario_fnv1a64() + ", ours " + TrainingFingerprint(s_) + ")");
-        }
-        return StatisticsOf(m);
-      }
-    }
-    return std::nullopt;
-  }
-
-  void Serve(TrainingObjective& objective) {
-    long served = 0;
-    bool drawn = false;
-    std::uint64_t seed = 0;
-    std::uint32_t iteration = 0;
-    while (!StopRequested() && !TrainerGone()) {
-      waiter_.Wait(kPoll);
-      for (const msg::RolloutRequest& r : requests_.Take()) {
-        if (r.worker() != name_) continue;
-        if (!drawn || r.seed() != seed || r.iteration() != iteration) {
-          seed = r.seed();
-          iteration = r.iteration();
-          objective.BeginIteration(seed, iteration);
-          drawn = true;
-        }
-        const Eigen::Index rows = r.rows();
-        if (rows == 0 || r.gain().size() % rows != 0) {
-          throw InputError(name_ + ": request " + std::to_string(r.request()) + ": a gain of " +
-                           std::to_string(r.gain().size()) + " entries in " +
-                           std::to_string(rows) + " rows");
-        }
-        const Eigen::Map<const Eigen::MatrixXd> k(r.gain().data(), rows,
-                                                  static_cast<Eigen::Index>(r.gain().size()) / rows);
-        msg::RolloutResult result = ResultMessage(r.request(), name_, objective.Evaluate(k));
-        results_.Write(result);
-        ++served;
-      }
-    }
-    spdlog::info("{}: served {} rollouts", name_, served);
-  }
-
-  // The trainer's participant left (its setup writer unmatched). A worker reads no statuses:
-  // with a status reader of its own, its status writer would match that reader, and a
-  // last status would count as delivered before the trainer had it.
-  bool TrainerGone() {
-    if (setup_.matched() > 0) trainer_seen_ = true;
-    return trainer_seen_ && setup_.matched() == 0;
-  }
-
-  const TrainingScenario& s_;
-  std::string name_;
-  RolloutServiceOptions options_;
-  DdsNode node_;
-  SetupReader setup_;
-  RequestReader requests_;
-  ResultWriter results_;
-  StatusWriter status_;
-  DataWaiter waiter_;
-  bool trainer_seen_ = false;
-};
-
 }  // namespace
 
 std::vector<std::string> TrainingProfileFiles(const std::string& participant_file) {
-  return {ProfileFileOr(participant_file, "participant-loopback.xml"),
-          ProfileFileOr("", "topics.xml")};
+  return {comm::ProfileFileOr(participant_file, "participant-loopback.xml"),
+          comm::ProfileFileOr("", "topics.xml")};
 }
 
 DistributeFn DistributeOverDds(const TrainingScenario& s, const RolloutServiceOptions& options) {
@@ -435,9 +232,4 @@ DistributeFn DistributeOverDds(const TrainingScenario& s, const RolloutServiceOp
   };
 }
 
-void RunRolloutWorker(const TrainingScenario& s, const std::string& name,
-                      const RolloutServiceOptions& options) {
-  RolloutWorker(s, name, options).Run();
-}
-
-}  // namespace wadc::comm
+}  // namespace wadc::trainer

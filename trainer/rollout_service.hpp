@@ -13,7 +13,7 @@
 
 #include "core/training.hpp"
 
-namespace wadc::comm {
+namespace wadc::trainer {
 
 struct RolloutServiceOptions {
   int domain_id = 0;
@@ -37,4 +37,4 @@ DistributeFn DistributeOverDds(const TrainingScenario& s, const RolloutServiceOp
 void RunRolloutWorker(const TrainingScenario& s, const std::string& name,
                       const RolloutServiceOptions& options);
 
-}  // namespace wadc::comm
+}  // namespace wadc::trainer
