@@ -12,11 +12,11 @@
 #include "agent/agent_report.hpp"
 #include "agent/link_health.hpp"
 #include "agent/pmu_publishers.hpp"
+#include "comm/comm_error.hpp"
 #include "comm/endpoints.hpp"
 #include "comm/link_emulation.hpp"
 #include "comm/stop_signal.hpp"
 #include "comm/wams_profiles.hpp"
-#include "core/error.hpp"
 
 namespace wadc::agent {
 namespace {
@@ -36,22 +36,22 @@ class Agent {
       : s_(s),
         spec_(spec),
         emulated_links_(spec.control_nodes.empty() ? nullptr : comm::TransportLinks(s)),
-        dds_(spec.name, s.launch.domain_id, comm::RunProfileFiles(s), emulated_links_),
-        clock_(dds_, topic::kClock, topic::kClock),
-        policy_(dds_, topic::kPolicy, topic::kPolicy),
-        status_(dds_, topic::kStatus, topic::kStatus),
+        participant_(spec.name, s.launch.domain_id, comm::RunProfileFiles(s), emulated_links_),
+        clock_(participant_, topic::kClock, topic::kClock),
+        policy_(participant_, topic::kPolicy, topic::kPolicy),
+        status_(participant_, topic::kStatus, topic::kStatus),
         links_(spec.name, static_cast<int>(s.grid.generators.size()), s.launch.command_deadline_s),
         latency_(static_cast<int>(s.grid.generators.size())) {
     waiter_.Attach(clock_);
     waiter_.Attach(policy_);
     if (!spec.pmu_generators.empty()) {
-      measurement_ = std::make_unique<comm::MeasurementReader>(dds_, topic::kMeasurement, topic::kMeasurement);
-      pmu_publishers_ = std::make_unique<PmuPublishers>(dds_, s, spec.pmu_generators);
+      measurement_ = std::make_unique<comm::MeasurementReader>(participant_, topic::kMeasurement, topic::kMeasurement);
+      pmu_publishers_ = std::make_unique<PmuPublishers>(participant_, s, spec.pmu_generators);
       waiter_.Attach(*measurement_);
     }
     if (!spec.control_nodes.empty()) {
-      pmu_reader_ = std::make_unique<comm::PmuReader>(dds_, topic::kPmu, comm::kWamsProfile);
-      command_ = std::make_unique<comm::CommandWriter>(dds_, topic::kCommand, topic::kCommand);
+      pmu_reader_ = std::make_unique<comm::PmuReader>(participant_, topic::kPmu, comm::kWamsProfile);
+      command_ = std::make_unique<comm::CommandWriter>(participant_, topic::kCommand, topic::kCommand);
       waiter_.Attach(*pmu_reader_);
       MakeActuators();
     }
@@ -64,10 +64,10 @@ class Agent {
     while (!finished_) {
       const bool woke = waiter_.Wait(std::chrono::milliseconds(200));
       if (woke) last_heard = Clock::now();
-      const long taken = dds_.traffic().taken;
+      const long taken = participant_.traffic().taken;
       Serve();
       wakeups_ += woke;
-      empty_wakeups_ += woke && dds_.traffic().taken == taken;
+      empty_wakeups_ += woke && participant_.traffic().taken == taken;
       if (!announced_ && SecondsSince(started) > next_report_s_) {
         next_report_s_ += 5.0;
         spdlog::info("{}: waiting to be ready: {}", spec_.name, Readiness());
@@ -103,7 +103,7 @@ class Agent {
     for (const msg::SimClock& c : clock_.Take()) OnClock(c);
     for (const msg::Policy& p : policy_.Take()) {
       for (Actuator& a : actuators_) {
-        if (a.index() == p.node()) a.SetGainRow(p.gain_row(), p.version());
+        if (a.index() == p.control_node()) a.SetGainRow(p.gain_row(), p.version());
       }
     }
     if (measurement_) {
@@ -165,9 +165,9 @@ class Agent {
     }
   }
 
-  void Write(int node, const agent::Command& c) {
+  void Write(int control_node, const agent::Command& c) {
     msg::ActuatorCommand m;
-    m.node(static_cast<int16_t>(node));
+    m.control_node(static_cast<int16_t>(control_node));
     m.step(c.step);
     m.value(c.value);
     m.oldest_sample_age_s(c.oldest_sample_age_s);
@@ -217,6 +217,7 @@ class Agent {
   void Announce(msg::AgentState state, const std::string& message) {
     msg::AgentStatus st;
     st.agent(spec_.name);
+    st.role(msg::kRoleRunAgent);
     st.state(state);
     st.policy_version(actuators_.empty() ? 0u : actuators_.front().version());
     st.message(message);
@@ -226,7 +227,7 @@ class Agent {
   [[noreturn]] void Fail(const std::string& message) {
     Announce(msg::kAgentFailed, message);
     status_.AwaitDelivery(comm::kLastStatusTimeout);
-    throw SolverError(spec_.name + ": " + message);
+    throw comm::CommunicationError(spec_.name + ": " + message);
   }
 
   // PMU instances (SG links) that went silent past their profile's deadline, in all.
@@ -252,16 +253,16 @@ class Agent {
                                    {"links_emulated_in_transport", emulated_links_ != nullptr},
                                    {"loop_wakeups", wakeups_},
                                    {"loop_wakeups_without_data", empty_wakeups_},
-                                   {"messages_written", dds_.traffic().written},
-                                   {"messages_taken", dds_.traffic().taken},
-                                   {"peak_rss_kib", comm::DdsNode::PeakRssKib()}};
+                                   {"messages_written", participant_.traffic().written},
+                                   {"messages_taken", participant_.traffic().taken},
+                                   {"peak_rss_kib", comm::Participant::PeakRssKib()}};
     std::ofstream(run_dir + "/" + spec_.name + ".json") << report.dump(2) << "\n";
   }
 
   const Scenario& s_;
   process::AgentSpec spec_;
   std::shared_ptr<comm::LinkEmulation> emulated_links_;  // the WAMS links in the transport, or null
-  comm::DdsNode dds_;
+  comm::Participant participant_;
   comm::ClockReader clock_;
   comm::PolicyReader policy_;
   comm::StatusWriter status_;

@@ -12,7 +12,7 @@
 namespace wadc::agent {
 
 // Serves until grid_sim's clock says the run finished or aborted, then writes
-// <run_dir>/<name>.json (agent_report.hpp). Throws naming what did not
+// <run_dir>/<name>.json (agent_report.hpp). Throws CommunicationError naming what did not
 // come when grid_sim does not start the run or falls silent.
 void RunAgent(const Scenario& s, const process::AgentSpec& spec, const std::string& run_dir);
 

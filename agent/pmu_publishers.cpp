@@ -13,12 +13,12 @@ double WallSeconds() {
   return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
 }
 
-PmuPublishers::PmuPublishers(comm::DdsNode& dds, const Scenario& s, const std::vector<int>& generators)
+PmuPublishers::PmuPublishers(comm::Participant& participant, const Scenario& s, const std::vector<int>& generators)
     : s_(s) {
   const comm::WamsProfiles profiles = comm::ReadWamsProfiles(comm::LinkProfileFile(s), s.grid);
   for (int g : generators) {
     generators_.push_back(g);
-    writers_.push_back(std::make_unique<comm::PmuWriter>(dds, comm::topic::kPmu, profiles.profile_names[g]));
+    writers_.push_back(std::make_unique<comm::PmuWriter>(participant, comm::topic::kPmu, profiles.profile_names[g]));
   }
 }
 

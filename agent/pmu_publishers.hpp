@@ -12,7 +12,7 @@ namespace wadc::agent {
 
 class PmuPublishers {
  public:
-  PmuPublishers(comm::DdsNode& dds, const Scenario& s, const std::vector<int>& generators);
+  PmuPublishers(comm::Participant& participant, const Scenario& s, const std::vector<int>& generators);
 
   // One sample per SG of measurement `m`, flagged invalid when a state is not finite.
   void Publish(const msg::PlantMeasurement& m);

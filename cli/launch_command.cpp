@@ -17,7 +17,7 @@
 #include "cli/plots.hpp"
 #include "cli/process_group.hpp"
 #include "cli/shared_memory.hpp"
-#include "comm/dds_node.hpp"
+#include "comm/participant.hpp"
 #include "comm/link_emulation.hpp"
 #include "comm/stop_signal.hpp"
 #include "comm/wams_profiles.hpp"

@@ -1,7 +1,7 @@
 # The DDS plumbing any process needs: participants from XML profiles, typed endpoints, the
 # WAMS link profiles, the links emulated in the transport, the stop signal.
 add_library(wadc_comm STATIC
-  dds_node.cpp
+  participant.cpp
   link_emulation.cpp
   stop_signal.cpp
   wams_profiles.cpp

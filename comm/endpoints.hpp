@@ -1,8 +1,8 @@
 // The typed endpoints of DESIGN.md's topics, one writer and one reader type per wire type
-// of idl/wadc.idl. Included by the process nodes with dds_node.hpp.
+// of idl/wadc.idl. Included by the processes with participant.hpp.
 #pragma once
 
-#include "comm/dds_node.hpp"
+#include "comm/participant.hpp"
 #include "idl/wadcPubSubTypes.h"
 
 namespace wadc::comm {

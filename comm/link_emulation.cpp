@@ -8,7 +8,7 @@
 #include <queue>
 #include <thread>
 
-#include "comm/dds_node.hpp"
+#include "comm/participant.hpp"
 #include "comm/wams_profiles.hpp"
 #include "core/error.hpp"
 

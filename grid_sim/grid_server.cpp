@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "comm/comm_error.hpp"
 #include "comm/endpoints.hpp"
 #include "comm/stop_signal.hpp"
 #include "comm/wams_profiles.hpp"
@@ -50,12 +51,12 @@ class GridServer {
         run_dir_(std::move(run_dir)),
         k_(FullGain(s)),
         num_nodes_(static_cast<int>(k_.rows())),
-        dds_("grid_sim", s.launch.domain_id, comm::RunProfileFiles(s)),
-        measurement_(dds_, topic::kMeasurement, topic::kMeasurement),
-        clock_(dds_, topic::kClock, topic::kClock),
-        policy_(dds_, topic::kPolicy, topic::kPolicy),
-        command_(dds_, topic::kCommand, topic::kCommand),
-        status_(dds_, topic::kStatus, topic::kStatus),
+        participant_("grid_sim", s.launch.domain_id, comm::RunProfileFiles(s)),
+        measurement_(participant_, topic::kMeasurement, topic::kMeasurement),
+        clock_(participant_, topic::kClock, topic::kClock),
+        policy_(participant_, topic::kPolicy, topic::kPolicy),
+        command_(participant_, topic::kCommand, topic::kCommand),
+        status_(participant_, topic::kStatus, topic::kStatus),
         pending_(num_nodes_),
         present_(num_nodes_, true),
         u_(Eigen::VectorXd::Zero(num_nodes_)) {
@@ -114,7 +115,7 @@ class GridServer {
   void PublishPolicy() {
     for (int l = 0; l < num_nodes_; ++l) {
       msg::Policy p;
-      p.node(static_cast<int16_t>(l));
+      p.control_node(static_cast<int16_t>(l));
       p.version(1);
       const Eigen::RowVectorXd row = k_.row(l);  // K is column-major: copy the row out
       p.gain_row(std::vector<double>(row.data(), row.data() + row.size()));
@@ -172,7 +173,7 @@ class GridServer {
       for (int l = 0; l < num_nodes_; ++l) complete = complete && (!present_[l] || pending_[l].count(t));
       if (complete) break;
       const double left_s = s_.launch.command_deadline_s - SecondsSince(started);
-      if (left_s <= 0.0) break;
+      if (left_s <= 0.0 || comm::StopRequested()) break;  // the run ends at this step
       waiter_.Wait(std::chrono::microseconds(static_cast<long>(left_s * 1e6) + 1));
     }
     for (int l = 0; l < num_nodes_; ++l) {
@@ -213,7 +214,7 @@ class GridServer {
   void CollectFreshest(long t, WallClock::time_point tick_end) {
     while (true) {
       for (const msg::ActuatorCommand& c : command_.Take()) {
-        const int l = c.node();
+        const int l = c.control_node();
         if (!Valid(c) || c.step() < freshest_step_[l]) continue;
         freshest_[l] = c.value();
         freshest_step_[l] = static_cast<long>(c.step());
@@ -239,15 +240,15 @@ class GridServer {
 
   // A command of a control node of the case with a finite value; a NaN is logged and dropped.
   bool Valid(const msg::ActuatorCommand& c) const {
-    if (c.node() < 0 || c.node() >= num_nodes_) return false;
+    if (c.control_node() < 0 || c.control_node() >= num_nodes_) return false;
     if (std::isfinite(c.value())) return true;
-    spdlog::error("grid_sim: command of {} for step {} is not finite: dropped", node_id(c.node()), c.step());
+    spdlog::error("grid_sim: command of {} for step {} is not finite: dropped", node_id(c.control_node()), c.step());
     return false;
   }
 
   void Drain(long t) {
     for (const msg::ActuatorCommand& c : command_.Take()) {
-      const int l = c.node();
+      const int l = c.control_node();
       if (!Valid(c)) continue;
       if (!present_[l]) {  // any command, even a late one: wait for this node again
         spdlog::info("grid_sim: {} is back (command for step {} at step {})", node_id(l), c.step(), t);
@@ -273,9 +274,10 @@ class GridServer {
     }
   }
 
+  // Before the run: the agents, not the plant, let it down.
   [[noreturn]] void Abort(const std::string& reason) {
     Announce(msg::kRunAborted, -1, reason);
-    throw SolverError("grid_sim: " + reason);
+    throw comm::CommunicationError("grid_sim: " + reason);
   }
 
   void Progress(long done, long total) const {
@@ -305,9 +307,9 @@ class GridServer {
                       {"tick_lateness_ms_p99", Percentile(lateness_ms_, 0.99)},
                       {"command_age_steps_p50", Percentile(command_age_steps_, 0.5)},
                       {"command_age_steps_p99", Percentile(command_age_steps_, 0.99)}}},
-        {"messages_written", dds_.traffic().written},
-        {"messages_taken", dds_.traffic().taken},
-        {"peak_rss_kib", comm::DdsNode::PeakRssKib()}};
+        {"messages_written", participant_.traffic().written},
+        {"messages_taken", participant_.traffic().taken},
+        {"peak_rss_kib", comm::Participant::PeakRssKib()}};
     std::ofstream(run_dir_ + "/grid_sim.json") << report.dump(2) << "\n";
   }
 
@@ -320,7 +322,7 @@ class GridServer {
   std::string run_dir_;
   Eigen::MatrixXd k_;
   int num_nodes_;
-  comm::DdsNode dds_;
+  comm::Participant participant_;
   MeasurementWriter measurement_;
   ClockWriter clock_;
   PolicyWriter policy_;

@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "comm/comm_error.hpp"
 #include "core/error.hpp"
 
 namespace wadc::process {
@@ -21,6 +22,9 @@ int RunApp(CLI::App& app, int argc, char** argv) {
   } catch (const SolverError& e) {
     spdlog::error("{}", e.what());
     return 3;
+  } catch (const comm::CommunicationError& e) {  // a process that did not come or fell silent
+    spdlog::error("{}", e.what());
+    return 4;
   } catch (const std::exception& e) {  // file system, memory: still a message, not an abort
     spdlog::error("{}", e.what());
     return 4;

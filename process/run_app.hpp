@@ -6,7 +6,7 @@
 
 namespace wadc::process {
 
-// Parses and runs; maps errors to exit codes (2 input, 3 numerical, 4 other).
+// Parses and runs; maps errors to exit codes (2 input, 3 numerical, 4 communication or other).
 int RunApp(CLI::App& app, int argc, char** argv);
 
 // A command that already reported its outcome and ends with this exit code.

@@ -123,7 +123,7 @@ def check_pace(pace, killed_at):
     """The run keeps its pace after the restart. A reliable writer that kept one sample
     for good when the killed reader left sent GAPs over a hole growing by a sample a step,
     which every reader walked: the run slowed steadily to 300 ms a step, 60 times its pace
-    (comm/dds_node.hpp, HistoryRelease). A ratio within the run, with room for a loaded
+    (comm/participant.hpp, HistoryRelease). A ratio within the run, with room for a loaded
     machine."""
     wall = [0.0] + pace["wall_s"]
     blocks = [b - a for a, b in zip(wall, wall[1:])]

@@ -6,6 +6,7 @@
 #include <map>
 #include <set>
 
+#include "comm/comm_error.hpp"
 #include "comm/stop_signal.hpp"
 #include "comm/wams_profiles.hpp"
 #include "trainer/rollout_service.hpp"
@@ -37,7 +38,7 @@ class RolloutClient final : public Objective {
     WaitForWorkers();
   }
   ~RolloutClient() override {
-    WriteStatus(dds_->status, kTrainerName, msg::kAgentDone, "training finished");
+    WriteStatus(dds_->status, kTrainerName, msg::kRoleTrainer, msg::kAgentDone, "training finished");
   }
 
   void BeginIteration(std::uint64_t seed, long iteration) override {
@@ -118,16 +119,16 @@ class RolloutClient final : public Objective {
            dds_->requests.matched() < options_.workers || dds_->results.matched() < options_.workers) {
       if (StopRequested()) throw std::runtime_error("trainer: stopped by a signal");
       if (SecondsSince(t0) > options_.startup_timeout_s) {
-        throw std::runtime_error("trainer: " + std::to_string(ready.size()) + " of " +
-                          std::to_string(options_.workers) + " rollout workers ready after " +
-                          std::to_string(options_.startup_timeout_s) +
-                          " s (start them with `trainer worker SCENARIO --name worker-N`)");
+        throw comm::CommunicationError(
+            "trainer: " + std::to_string(ready.size()) + " of " + std::to_string(options_.workers) +
+            " rollout workers ready after " + std::to_string(options_.startup_timeout_s) +
+            " s (start them with `trainer worker SCENARIO --name worker-N`)");
       }
       dds_->waiter.Wait(kPoll);
       for (const msg::AgentStatus& st : dds_->statuses.Take()) {
         if (st.agent() == kTrainerName) continue;
         if (st.state() == msg::kAgentFailed) ThrowFailed(st);
-        if (st.state() == msg::kAgentReady && st.message() == kWorkerRole) ready.insert(st.agent());
+        if (st.state() == msg::kAgentReady && st.role() == msg::kRoleRolloutWorker) ready.insert(st.agent());
       }
     }
     workers_.assign(ready.begin(), ready.end());
@@ -135,7 +136,8 @@ class RolloutClient final : public Objective {
   }
 
   [[noreturn]] static void ThrowFailed(const msg::AgentStatus& st) {
-    throw std::runtime_error("trainer: rollout worker " + st.agent() + " failed: " + st.message());
+    throw comm::CommunicationError("trainer: rollout worker " + st.agent() +
+                                   " failed: " + st.message());
   }
 
   // During the iterations: the training's workers that said they stopped; a failed one stops
@@ -147,7 +149,9 @@ class RolloutClient final : public Objective {
     std::set<std::string> left;
     for (const msg::AgentStatus& st : dds_->statuses.Take()) {
       const bool ours = std::find(workers_.begin(), workers_.end(), st.agent()) != workers_.end();
-      if (!ours && st.state() == msg::kAgentReady && st.message() == kWorkerRole) joining_.insert(st.agent());
+      if (!ours && st.state() == msg::kAgentReady && st.role() == msg::kRoleRolloutWorker) {
+        joining_.insert(st.agent());
+      }
       if (!ours) continue;
       if (st.state() == msg::kAgentFailed) ThrowFailed(st);
       if (st.state() == msg::kAgentDone) left.insert(st.agent());
@@ -187,8 +191,8 @@ class RolloutClient final : public Objective {
     std::erase_if(workers_, [&](const std::string& w) { return gone.count(w) > 0; });
     dropped_.insert(gone.begin(), gone.end());
     if (workers_.empty()) {
-      throw std::runtime_error(fmt::format("trainer: iteration {}: no rollout worker left ({} {})",
-                                           iteration_, fmt::join(gone, ", "), how));
+      throw comm::CommunicationError(fmt::format(
+          "trainer: iteration {}: no rollout worker left ({} {})", iteration_, fmt::join(gone, ", "), how));
     }
     std::size_t moved = 0;
     for (auto& [request, r] : pending) {
@@ -202,7 +206,7 @@ class RolloutClient final : public Objective {
 
   [[noreturn]] void ThrowSilent(const Pending& pending) const {
     const std::set<std::string> silent = WorkersOf(pending);
-    throw std::runtime_error(fmt::format(
+    throw comm::CommunicationError(fmt::format(
         "trainer: iteration {}: {} request(s) unanswered for {} s by rollout worker(s) {}",
         iteration_, pending.size(), options_.result_timeout_s, fmt::join(silent, ", ")));
   }

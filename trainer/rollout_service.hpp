@@ -28,12 +28,14 @@ std::vector<std::string> TrainingProfileFiles(const std::string& participant_fil
 
 // For Train(): an objective that sends the M evaluations of each iteration to the workers
 // and evaluates K itself, the exact expectations and the admissibility locally. Throws
-// naming the workers missing when they do not come, or when none is left to answer.
+// CommunicationError naming the workers missing when they do not come, or when none is left
+// to answer.
 DistributeFn DistributeOverDds(const TrainingScenario& s, const RolloutServiceOptions& options);
 
 // A rollout worker named `name` ("worker-1"): serves the trainer's requests until the
 // trainer says it finished or goes away, or SIGINT/SIGTERM. Throws InputError when the
-// trainer trains another scenario than `s` (the files differ).
+// trainer trains another scenario than `s` (the files differ), CommunicationError when no
+// trainer comes.
 void RunRolloutWorker(const TrainingScenario& s, const std::string& name,
                       const RolloutServiceOptions& options);
 

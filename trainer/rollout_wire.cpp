@@ -12,10 +12,11 @@ std::string TrainingFingerprint(const TrainingScenario& s) {
   return FileFnv1a64({s.file, s.case_file});
 }
 
-void WriteStatus(comm::StatusWriter& writer, const std::string& agent, msg::AgentState state,
-                 const std::string& message) {
+void WriteStatus(comm::StatusWriter& writer, const std::string& name, msg::ProcessRole role,
+                 msg::AgentState state, const std::string& message) {
   msg::AgentStatus st;
-  st.agent(agent);
+  st.agent(name);
+  st.role(role);
   st.state(state);
   st.message(message);
   writer.Write(st);

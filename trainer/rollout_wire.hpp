@@ -15,9 +15,6 @@ namespace wadc::trainer {
 using Clock = std::chrono::steady_clock;
 
 inline constexpr const char* kTrainerName = "trainer";
-// A worker's status message: it tells the trainer's workers from a run's agents that share
-// the domain.
-inline constexpr const char* kWorkerRole = "rollout worker";
 // How long a loop waits for data before it looks at its timeouts and the stop signal.
 inline constexpr auto kPoll = std::chrono::milliseconds(100);
 
@@ -33,7 +30,7 @@ struct TrainingEndpoints {
         requests(participant, comm::topic::kTrainRequest, comm::topic::kTrainRequest),
         results(participant, comm::topic::kTrainResult, comm::topic::kTrainResult),
         status(participant, comm::topic::kStatus, comm::topic::kStatus) {}
-  comm::DdsNode participant;
+  comm::Participant participant;
   Setup setup;
   Requests requests;
   Results results;
@@ -46,8 +43,9 @@ using WorkerEndpoints = TrainingEndpoints<comm::SetupReader, comm::RequestReader
 // The training scenario's files (scenario and case), hashed.
 std::string TrainingFingerprint(const TrainingScenario& s);
 
-void WriteStatus(comm::StatusWriter& writer, const std::string& agent, msg::AgentState state,
-                 const std::string& message);
+// The status of the trainer or of a worker (`role`).
+void WriteStatus(comm::StatusWriter& writer, const std::string& name, msg::ProcessRole role,
+                 msg::AgentState state, const std::string& message);
 
 msg::TrainingSetup SetupMessage(const TrainingScenario& s, const PerturbationStatistics& stats);
 // Throws InputError naming the topic when the sizes do not agree.

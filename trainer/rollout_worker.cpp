@@ -3,6 +3,7 @@
 
 #include <optional>
 
+#include "comm/comm_error.hpp"
 #include "comm/stop_signal.hpp"
 #include "core/error.hpp"
 #include "core/small_signal.hpp"
@@ -38,30 +39,35 @@ class RolloutWorker {
                                               ExciterChoice::kPaper, s_.step_s);
       TrainingObjective objective(lc.linear, static_cast<int>(lc.grid.generators.size()), s_,
                                   &*stats);
-      WriteStatus(dds_.status, name_, msg::kAgentReady, kWorkerRole);
+      Say(msg::kAgentReady, "");
       spdlog::info("{}: serving rollouts", name_);
       Serve(objective);
       // Stopped while the trainer still counts on it: the trainer gives this worker's
       // requests to the others at once, rather than after a silence.
       if (StopRequested() && !TrainerGone()) {
-        WriteStatus(dds_.status, name_, msg::kAgentDone, "stopped by a signal");
+        Say(msg::kAgentDone, "stopped by a signal");
         dds_.status.AwaitDelivery(kLastStatusTimeout);
       }
     } catch (const std::exception& e) {
-      WriteStatus(dds_.status, name_, msg::kAgentFailed, e.what());
+      Say(msg::kAgentFailed, e.what());
       dds_.status.AwaitDelivery(kLastStatusTimeout);
       throw;
     }
   }
 
  private:
+  void Say(msg::AgentState state, const std::string& message) {
+    WriteStatus(dds_.status, name_, msg::kRoleRolloutWorker, state, message);
+  }
+
   // The trainer's statistics, once its scenario is known to be ours; none when stopped.
   std::optional<PerturbationStatistics> AwaitSetup() {
     const auto t0 = Clock::now();
     while (!StopRequested()) {
       if (SecondsSince(t0) > options_.startup_timeout_s) {
-        throw std::runtime_error(name_ + ": no trainer on domain " + std::to_string(options_.domain_id) +
-                          " after " + std::to_string(options_.startup_timeout_s) + " s");
+        throw comm::CommunicationError(name_ + ": no trainer on domain " +
+                                       std::to_string(options_.domain_id) + " after " +
+                                       std::to_string(options_.startup_timeout_s) + " s");
       }
       dds_.waiter.Wait(kPoll);
       for (const msg::TrainingSetup& m : dds_.setup.Take()) {

@@ -9,7 +9,7 @@
      agent restarted during a run missed the current policy and clock; off, lockstep costs
      the same (bench/launch_bench.py). Topics whose late joiners need nothing old are
      VOLATILE on both ends, the writer too (Fast DDS's writers default to TRANSIENT_LOCAL).
-     A writer whose readers changed clears its acknowledged history (comm/dds_node.hpp,
+     A writer whose readers changed clears its acknowledged history (comm/participant.hpp,
      HistoryRelease, says why and which writers). -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>

@@ -1,7 +1,7 @@
 // One process's DDS participant and its typed endpoints. Everything about Fast DDS that the
 // processes need goes through here: QoS comes from XML profiles by name (the topic's name
 // for the project's topics, "wams/pmu[/<id>]" for the WAMS links), never from code.
-// Included only by comm/ sources and process nodes: it pulls in Fast DDS headers.
+// Included only by comm/ sources and the processes: it pulls in Fast DDS headers.
 #pragma once
 
 #include <fastdds/dds/core/condition/WaitSet.hpp>
@@ -59,13 +59,13 @@ bool ProfileEmulatesLinks(const std::vector<std::string>& profile_files);
 // The participant of one process, from the participant profile "wadc/participant"
 // (loopback and shared memory), with one publisher and one subscriber; `profile_files` are
 // loaded first. With `links`, its UDP transports hold and drop PMU datagrams as the links do.
-class DdsNode {
+class Participant {
  public:
-  DdsNode(const std::string& name, int domain_id, const std::vector<std::string>& profile_files,
-          std::shared_ptr<LinkEmulation> links = nullptr);
-  ~DdsNode();
-  DdsNode(const DdsNode&) = delete;
-  DdsNode& operator=(const DdsNode&) = delete;
+  Participant(const std::string& name, int domain_id, const std::vector<std::string>& profile_files,
+              std::shared_ptr<LinkEmulation> links = nullptr);
+  ~Participant();
+  Participant(const Participant&) = delete;
+  Participant& operator=(const Participant&) = delete;
 
   // The topic `name` of type T (its PubSubType registered on first use).
   template <class PubSubType>
@@ -100,7 +100,7 @@ class DdsNode {
 };
 
 template <class PubSubType>
-eprosima::fastdds::dds::Topic* DdsNode::TopicOf(const std::string& name) {
+eprosima::fastdds::dds::Topic* Participant::TopicOf(const std::string& name) {
   return FindOrCreateTopic(name, eprosima::fastdds::dds::TypeSupport(new PubSubType()));
 }
 
@@ -131,10 +131,10 @@ class HistoryRelease {
 template <class Message, class PubSubType>
 class Writer {
  public:
-  Writer(DdsNode& node, const std::string& topic, const std::string& profile)
-      : writer_(node.CreateWriter(node.TopicOf<PubSubType>(topic), profile)),
+  Writer(Participant& participant, const std::string& topic, const std::string& profile)
+      : writer_(participant.CreateWriter(participant.TopicOf<PubSubType>(topic), profile)),
         release_(*writer_),
-        traffic_(&node.traffic()) {}
+        traffic_(&participant.traffic()) {}
   void Write(Message& m);
   int matched() const;
   // Before a process exits on a message it must not lose (a failure report): waits up to
@@ -146,32 +146,37 @@ class Writer {
  private:
   eprosima::fastdds::dds::DataWriter* writer_;
   HistoryRelease release_;
-  DdsNode::Traffic* traffic_;
+  Participant::Traffic* traffic_;
 };
 
 // A typed DataReader; Take() returns every valid sample that arrived since the last call.
 template <class Message, class PubSubType>
 class Reader {
  public:
-  Reader(DdsNode& node, const std::string& topic, const std::string& profile)
-      : reader_(node.CreateReader(node.TopicOf<PubSubType>(topic), profile)),
-        traffic_(&node.traffic()) {}
+  Reader(Participant& participant, const std::string& topic, const std::string& profile)
+      : reader_(participant.CreateReader(participant.TopicOf<PubSubType>(topic), profile)),
+        traffic_(&participant.traffic()) {}
   std::vector<Message> Take();
   int matched() const;
   eprosima::fastdds::dds::DataReader* get() const { return reader_; }
 
  private:
   eprosima::fastdds::dds::DataReader* reader_;
-  DdsNode::Traffic* traffic_;
+  Participant::Traffic* traffic_;
 };
 
-// Blocks until one of the attached readers has data (or the timeout passes): one thread
-// serves all of a process's readers, no listener threads.
+// Blocks until one of the attached readers has data, a stop is requested (stop_signal.hpp)
+// or the timeout passes: one thread serves all of a process's readers, no listener threads.
 class DataWaiter {
  public:
+  DataWaiter();
+  ~DataWaiter();
+  DataWaiter(const DataWaiter&) = delete;
+  DataWaiter& operator=(const DataWaiter&) = delete;
+
   template <class M, class P>
   void Attach(const Reader<M, P>& reader) { Attach(reader.get()); }
-  // False on timeout.
+  // False on timeout; true once a stop is requested, at every call.
   bool Wait(std::chrono::microseconds timeout);
 
  private:

@@ -1,5 +1,6 @@
-#include "comm/dds_node.hpp"
+#include "comm/participant.hpp"
 
+#include <fastdds/dds/core/condition/GuardCondition.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/rtps/transport/UDPTransportDescriptor.h>
@@ -16,6 +17,7 @@
 #include <thread>
 
 #include "comm/link_emulation.hpp"
+#include "comm/stop_signal.hpp"
 #include "core/error.hpp"
 
 namespace wadc::comm {
@@ -92,8 +94,9 @@ void RequireTopicProfiles(const std::vector<std::string>& topics, const std::str
   }
 }
 
-DdsNode::DdsNode(const std::string& name, int domain_id,
-                 const std::vector<std::string>& profile_files, std::shared_ptr<LinkEmulation> links)
+Participant::Participant(const std::string& name, int domain_id,
+                         const std::vector<std::string>& profile_files,
+                         std::shared_ptr<LinkEmulation> links)
     : name_(name), links_(links) {
   auto* factory = dds::DomainParticipantFactory::get_instance();
   dds::DomainParticipantQos qos = ParticipantQos(profile_files);
@@ -114,13 +117,13 @@ DdsNode::DdsNode(const std::string& name, int domain_id,
   }
 }
 
-DdsNode::~DdsNode() {
+Participant::~Participant() {
   if (participant_ == nullptr) return;
   participant_->delete_contained_entities();
   dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
 }
 
-dds::Topic* DdsNode::FindOrCreateTopic(const std::string& name, dds::TypeSupport type) {
+dds::Topic* Participant::FindOrCreateTopic(const std::string& name, dds::TypeSupport type) {
   const auto found = topics_.find(name);
   if (found != topics_.end()) return found->second;
   if (participant_->find_type(type.get_type_name()).empty()) type.register_type(participant_);
@@ -130,7 +133,7 @@ dds::Topic* DdsNode::FindOrCreateTopic(const std::string& name, dds::TypeSupport
   return t;
 }
 
-dds::DataWriter* DdsNode::CreateWriter(dds::Topic* topic, const std::string& profile) {
+dds::DataWriter* Participant::CreateWriter(dds::Topic* topic, const std::string& profile) {
   dds::DataWriter* w = publisher_->create_datawriter_with_profile(topic, profile);
   if (w == nullptr) {
     throw std::runtime_error(name_ + ": no writer for " + topic->get_name() + " with profile '" +
@@ -139,7 +142,7 @@ dds::DataWriter* DdsNode::CreateWriter(dds::Topic* topic, const std::string& pro
   return w;
 }
 
-dds::DataReader* DdsNode::CreateReader(dds::Topic* topic, const std::string& profile) {
+dds::DataReader* Participant::CreateReader(dds::Topic* topic, const std::string& profile) {
   dds::DataReaderQos qos;
   if (subscriber_->get_datareader_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
     throw std::runtime_error(name_ + ": no data_reader profile '" + profile +
@@ -159,11 +162,15 @@ dds::DataReader* DdsNode::CreateReader(dds::Topic* topic, const std::string& pro
   return r;
 }
 
-long DdsNode::PeakRssKib() {
+long Participant::PeakRssKib() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   return usage.ru_maxrss;
 }
+
+DataWaiter::DataWaiter() { wait_set_.attach_condition(StopCondition()); }
+
+DataWaiter::~DataWaiter() { wait_set_.detach_condition(StopCondition()); }
 
 void DataWaiter::Attach(dds::DataReader* reader) {
   dds::StatusCondition& condition = reader->get_statuscondition();
