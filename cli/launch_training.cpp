@@ -1,4 +1,4 @@
-// wadc launch of a scenario with a `train` section (DESIGN.md: the trainer collects
+// wadc launch of a scenario with a `train` section (docs/architecture.md: the trainer collects
 // rollouts from the running system):
 //   1. statistics_runs lockstep runs over DDS of the linear plant (the design model) under
 //      the statistics gain, one random exciter impulse each, through this scenario's links;

@@ -1,4 +1,4 @@
-// The typed endpoints of DESIGN.md's topics, one writer and one reader type per wire type
+// The typed endpoints of the project's topics (docs/architecture.md), one writer and one reader type per wire type
 // of idl/wadc.idl. Included by the processes with participant.hpp.
 #pragma once
 

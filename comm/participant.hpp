@@ -22,7 +22,8 @@
 
 namespace wadc::comm {
 
-// The topics of DESIGN.md; their QoS profiles carry the same names in scenarios/qos/topics.xml.
+// The topics (docs/architecture.md); their QoS profiles carry the same names in
+// scenarios/qos/topics.xml.
 namespace topic {
 inline constexpr const char* kMeasurement = "wadc/plant/measurement";
 inline constexpr const char* kPmu = "wadc/wams/pmu";
@@ -104,15 +105,13 @@ eprosima::fastdds::dds::Topic* Participant::TopicOf(const std::string& name) {
   return FindOrCreateTopic(name, eprosima::fastdds::dds::TypeSupport(new PubSubType()));
 }
 
-// Fast DDS 2.9 can keep one change in a reliable writer's history for good when its
-// readers change: in the fault test, about when the restarted agent's reader joined, a PMU
-// writer kept step 471's sample while its history went on past step 3000. Each periodic
-// heartbeat then carries a GAP over the hole behind that change, which every reader walks
-// sample by sample, so the run slowed by the step (to 300 ms a step). A reliable writer
-// whose readers changed therefore clears its history, right before its next write, once
-// its readers have acknowledged all of it. Not a durable writer of a keyed topic: late
-// joiners need every instance's last sample (of an unkeyed topic the write that follows is
-// all they need, so a reader that matches between the check and the clear loses nothing).
+// A reliable writer whose readers changed clears its history, right before its next write,
+// once its readers have acknowledged all of it: Fast DDS 2.9 can keep one change in such a
+// writer's history for good when its readers change, and every heartbeat then carries a GAP
+// over the hole behind it that each reader walks sample by sample, slowing the run by the
+// step. Not a durable writer of a keyed topic: late joiners need every instance's last
+// sample (of an unkeyed topic the write that follows is all they need, so a reader that
+// matches between the check and the clear loses nothing).
 class HistoryRelease {
  public:
   explicit HistoryRelease(eprosima::fastdds::dds::DataWriter& writer);

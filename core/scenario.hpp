@@ -17,7 +17,7 @@
 
 namespace wadc {
 
-// How `wadc launch` runs the scenario as DDS processes (DESIGN.md, "Two time modes").
+// How `wadc launch` runs the scenario as DDS processes (docs/architecture.md, "Two time modes").
 struct LaunchOptions {
   enum class TimeMode { kLockstep, kRealtime };
   enum class FailSafe { kHoldLast, kZero };  // a control input whose command did not come
@@ -32,7 +32,7 @@ struct LaunchOptions {
   int vsc_agents = 0;               // ... and one per VSC
 };
 
-// What `wadc launch` trains before the run (DESIGN.md: the trainer collects rollouts from
+// What `wadc launch` trains before the run (docs/architecture.md: the trainer collects rollouts from
 // the running system): the statistics of xi' from lockstep rollouts of the linear plant over
 // DDS through this scenario's links, SGDmax with rollout workers over DDS, then the run
 // itself with the trained gain.

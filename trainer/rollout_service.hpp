@@ -1,4 +1,4 @@
-// SGDmax's rollouts over DDS (DESIGN.md, wadc/train/*): the trainer publishes the statistics
+// SGDmax's rollouts over DDS (docs/architecture.md, wadc/train/*): the trainer publishes the statistics
 // of xi' once (wadc/train/setup) and the M gain evaluations of every iteration as requests
 // (wadc/train/request), each addressed to one worker in turn; `trainer worker` processes
 // evaluate them on their own copy of the training objective and answer (wadc/train/result).

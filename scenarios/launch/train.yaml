@@ -1,4 +1,4 @@
-# A launch that trains before it runs (DESIGN.md: the trainer collects rollouts from the
+# A launch that trains before it runs (docs/architecture.md: the trainer collects rollouts from the
 # running system): 4 lockstep rollouts over DDS of the linear plant under the risk-neutral
 # VSC gain, each from a random exciter impulse, through these links (delays U[0, 0.1 s]);
 # the statistics of xi' from their trajectories; 50 SGDmax iterations of the VSC-Risk

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8" ?>
-<!-- The QoS of the topics of DESIGN.md other than the WAMS links (whose profiles live in
+<!-- The QoS of the topics of docs/architecture.md other than the WAMS links (whose profiles live in
      the wams-*.xml files), one data_writer and one data_reader profile per topic, named as
      the topic. Every process loads this file with one participant file (participant-*.xml).
      Reliable writers beat their heartbeat at 10 ms, near the 10 ms control step: the

@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8" ?>
 <!-- Bad input (tests/CMakeLists.txt, launch.rejects_topics_missing): scenarios/qos/topics.xml
      without the data_writer profile of wadc/control/command. -->
-<!-- The QoS of the topics of DESIGN.md other than the WAMS links (whose profiles live in
+<!-- The QoS of the topics of docs/architecture.md other than the WAMS links (whose profiles live in
      the wams-*.xml files), one data_writer and one data_reader profile per topic, named as
      the topic. Every process loads this file with one participant file (participant-*.xml).
      Reliable writers beat their heartbeat at 10 ms, near the 10 ms control step: the
