@@ -28,11 +28,13 @@ double SecondsSince(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
+}  // namespace
+
 // The agent's loop: PMUs forward measurements, actuators command each step the clock has
 // opened once their samples are complete; the status topic tells grid_sim when it is ready.
-class Agent {
+class Agent::Impl {
  public:
-  Agent(const Scenario& s, const process::AgentSpec& spec)
+  Impl(const Scenario& s, const process::AgentSpec& spec)
       : s_(s),
         spec_(spec),
         emulated_links_(spec.control_nodes.empty() ? nullptr : comm::TransportLinks(s)),
@@ -57,7 +59,7 @@ class Agent {
     }
   }
 
-  void Run(const std::string& run_dir) {
+  void Serve() {
     const double silence_s = std::max(10.0, 10.0 * s_.launch.command_deadline_s);
     auto last_heard = Clock::now();
     const auto started = Clock::now();
@@ -65,7 +67,7 @@ class Agent {
       const bool woke = waiter_.Wait(std::chrono::milliseconds(200));
       if (woke) last_heard = Clock::now();
       const long taken = participant_.traffic().taken;
-      Serve();
+      TakeAndCommand();
       wakeups_ += woke;
       empty_wakeups_ += woke && participant_.traffic().taken == taken;
       if (!announced_ && SecondsSince(started) > next_report_s_) {
@@ -85,6 +87,9 @@ class Agent {
         Fail("nothing heard from grid_sim for " + std::to_string(silence_s) + " s");
       }
     }
+  }
+
+  void Finish(const std::string& run_dir) {
     WriteReport(run_dir);
     Announce(msg::kAgentDone, reason_);
   }
@@ -99,7 +104,8 @@ class Agent {
     for (int l : spec_.control_nodes) actuators_.emplace_back(nodes[l], l, channel, ng, delays);
   }
 
-  void Serve() {
+  // One wake-up's work: what arrived, readiness, the commands it allows.
+  void TakeAndCommand() {
     for (const msg::SimClock& c : clock_.Take()) OnClock(c);
     for (const msg::Policy& p : policy_.Take()) {
       for (Actuator& a : actuators_) {
@@ -286,11 +292,10 @@ class Agent {
   std::string reason_;
 };
 
-}  // namespace
-
-void RunAgent(const Scenario& s, const process::AgentSpec& spec, const std::string& run_dir) {
-  Agent agent(s, spec);
-  agent.Run(run_dir);
-}
+Agent::Agent(const Scenario& s, const process::AgentSpec& spec)
+    : impl_(std::make_unique<Impl>(s, spec)) {}
+Agent::~Agent() = default;
+void Agent::Serve() { impl_->Serve(); }
+void Agent::Finish(const std::string& run_dir) { impl_->Finish(run_dir); }
 
 }  // namespace wadc::agent

@@ -10,7 +10,9 @@ int AgentMain(CLI::App& app, int argc, char** argv,
   process::AddProcessOptions(app, &options);
   app.callback([&] {
     const Scenario s = process::LoadProcessScenario(options);
-    RunAgent(s, role(s), options.run_dir);
+    Agent agent(s, role(s));
+    agent.Serve();
+    agent.Finish(options.run_dir);
   });
   return process::RunApp(app, argc, argv);
 }

@@ -44,9 +44,11 @@ struct DeadlineMiss {
   int node;
 };
 
-class GridServer {
+}  // namespace
+
+class GridServer::Impl {
  public:
-  GridServer(const Scenario& s, std::string run_dir)
+  Impl(const Scenario& s, std::string run_dir)
       : s_(s),
         run_dir_(std::move(run_dir)),
         k_(FullGain(s)),
@@ -65,10 +67,13 @@ class GridServer {
     for (const process::AgentSpec& a : process::AllAgents(s)) expected_agents_.insert(a.name);
   }
 
-  void Run() {
+  void AwaitAgents() {
     Announce(msg::kRunStarting, -1, "");
     PublishPolicy();
     WaitUntilReady();
+  }
+
+  void Run() {
     const std::unique_ptr<Plant> plant = MakePlant(s_, &traj_);
     traj_.steps.push_back(plant->outputs());
     const int steps = NumSteps(s_);
@@ -93,6 +98,9 @@ class GridServer {
       if ((t + 1) % kProgressSteps == 0 || t + 1 == steps) Progress(t + 1, steps);
     }
     wall_s_ = SecondsSince(started);
+  }
+
+  void Finish() {
     Announce(msg::kRunFinished, static_cast<long>(traj_.inputs.size()),
              traj_.failure.empty() ? "horizon reached" : traj_.failure);
     WriteResults();
@@ -344,11 +352,11 @@ class GridServer {
   std::vector<double> wall_s_at_progress_;  // after steps 100, 200, ...: the run's pace
 };
 
-}  // namespace
-
-void ServeRun(const Scenario& s, const std::string& run_dir) {
-  GridServer server(s, run_dir);
-  server.Run();
-}
+GridServer::GridServer(const Scenario& s, const std::string& run_dir)
+    : impl_(std::make_unique<Impl>(s, run_dir)) {}
+GridServer::~GridServer() = default;
+void GridServer::AwaitAgents() { impl_->AwaitAgents(); }
+void GridServer::Run() { impl_->Run(); }
+void GridServer::Finish() { impl_->Finish(); }
 
 }  // namespace wadc::grid_sim

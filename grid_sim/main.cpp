@@ -1,4 +1,6 @@
-// grid_sim SCENARIO [--run-dir DIR] [--domain N]: serves the plant of a distributed run.
+// grid_sim SCENARIO [--run-dir DIR] [--domain N] [--participant XML]: the plant of a
+// distributed run (docs/architecture.md). It joins the domain, serves the gain and waits for
+// the agents, steps the plant with their commands, then writes the run's results.
 #include "grid_sim/grid_server.hpp"
 #include "process/process_options.hpp"
 #include "process/run_app.hpp"
@@ -7,6 +9,12 @@ int main(int argc, char** argv) {
   CLI::App app{"grid_sim: the plant of a wadc-dds run (measurements, commands, clock)"};
   wadc::process::ProcessOptions options;
   wadc::process::AddProcessOptions(app, &options);
-  app.callback([&] { wadc::grid_sim::ServeRun(wadc::process::LoadProcessScenario(options), options.run_dir); });
+  app.callback([&] {
+    const wadc::Scenario s = wadc::process::LoadProcessScenario(options);
+    wadc::grid_sim::GridServer server(s, options.run_dir);
+    server.AwaitAgents();
+    server.Run();
+    server.Finish();
+  });
   return wadc::process::RunApp(app, argc, argv);
 }
