@@ -1,4 +1,4 @@
-// wadc launch of a scenario with a `train` section (DESIGN.md: the trainer collects
+// wadc launch of a scenario with a `train` section (docs/architecture.md: the trainer collects
 // rollouts from the running system):
 //   1. statistics_runs lockstep runs over DDS of the linear plant (the design model) under
 //      the statistics gain, one random exciter impulse each, through this scenario's links;
@@ -64,7 +64,7 @@ std::string RolloutScenario(const YAML::Node& base, const TrainingScenario& t,
   r["horizon_s"] = t.window_s;
   r["step_s"] = t.step_s;
   // A scenario's seed is in [0, 1e9]: the rollout's own stream, apart from the training's.
-  r["seed"] = static_cast<int>(DeriveSeed(t.sgdmax.seed, 0x57a7157c5ULL + static_cast<std::uint64_t>(n)) % 1000000000);
+  r["seed"] = static_cast<int>(DeriveSeed(t.sgdmax.seed, kStatisticsSalt + static_cast<std::uint64_t>(n)) % 1000000000);
   r["gain"] = fs::absolute(gain).string();
   YAML::Node impulse;
   impulse["type"] = "impulse";
@@ -138,7 +138,7 @@ int RunTrainingLaunch(const LaunchRequest& r, const Scenario& s) {
   fs::create_directories(dir / "logs");
   const YAML::Node base = AbsoluteScenario(s);
   const LinearizedCase lc =
-      LinearizeCase(LoadCase(t.case_file), ModelOrder::kFourth, ExciterChoice::kPaper, t.step_s);
+      DesignModel(t);
   const Eigen::MatrixXd k = LoadGain(gain, static_cast<int>(lc.grid.generators.size()),
                                      static_cast<int>(lc.grid.vscs.size()));
 

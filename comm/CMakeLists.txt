@@ -1,10 +1,8 @@
-# The DDS glue: participants from XML profiles, typed endpoints, the WAMS link profiles, the
-# agents' node. The only library that includes Fast DDS (with idl/).
+# The DDS plumbing any process needs: participants from XML profiles, typed endpoints, the
+# WAMS link profiles, the links emulated in the transport, the stop signal.
 add_library(wadc_comm STATIC
-  agent_node.cpp
-  dds_node.cpp
+  participant.cpp
   link_emulation.cpp
-  rollout_service.cpp
   stop_signal.cpp
   wams_profiles.cpp
 )

@@ -146,6 +146,10 @@ std::vector<Disturbance> SampleDisturbances(const LinearModel& lin, int num_gene
   return out;
 }
 
+LinearizedCase DesignModel(const TrainingScenario& s) {
+  return LinearizeCase(LoadCase(s.case_file), ModelOrder::kFourth, ExciterChoice::kPaper, s.step_s);
+}
+
 GapPoolOptions PoolOptions(const TrainingScenario& s) {
   GapPoolOptions o;
   o.max_delay_s = s.statistics_max_delay_s;
@@ -299,6 +303,20 @@ Eigen::MatrixXd TrainingObjective::ExactGradient(const Eigen::MatrixXd& k, doubl
   return ExactPolicyGradient(lin_.a, lin_.b, k, sigma0_, q_lambda, spec_.weights.r, spec_.steps);
 }
 
+WindowCost ChannelRollout(const LinearModel& lin, const Case& c, const TrainingScenario& s,
+                          const WindowSpec& spec, const Eigen::MatrixXd& k, std::uint64_t run_seed,
+                          Eigen::MatrixXd* perturbation) {
+  const int ng = static_cast<int>(c.generators.size());
+  WamsChannel channel(ControlNodes(c, k.rows() > ng),
+                      SampleChannel(ng, s.statistics_max_delay_s, s.step_s, s.statistics_loss,
+                                    DeriveSeed(run_seed, 1)),
+                      ng);
+  const Disturbance d = SampleDisturbances(lin, ng, s, DeriveSeed(run_seed, 2)).front();
+  const WindowCost cost = RolloutThroughChannel(spec, k, d, channel, perturbation);
+  if (perturbation != nullptr && d.noise.cols() > 0) *perturbation += d.noise;  // xi' = xi + the channel's
+  return cost;
+}
+
 PerturbationStatistics EstimatePerturbation(const LinearModel& lin, const Case& c,
                                             const TrainingScenario& s, const Eigen::MatrixXd& k,
                                             std::uint64_t seed) {
@@ -313,13 +331,7 @@ PerturbationStatistics EstimatePerturbation(const LinearModel& lin, const Case& 
   const std::uint64_t statistics_seed = DeriveSeed(seed, kStatisticsSalt);
   ParallelFor(s.statistics_runs, s.sgdmax.threads, [&](int n) {
     const std::uint64_t run_seed = DeriveSeed(statistics_seed, static_cast<std::uint64_t>(n));
-    WamsChannel channel(ControlNodes(c, k.rows() > ng),
-                        SampleChannel(ng, s.statistics_max_delay_s, s.step_s, s.statistics_loss,
-                                      DeriveSeed(run_seed, 1)),
-                        ng);
-    const Disturbance d = SampleDisturbances(lin, ng, one, DeriveSeed(run_seed, 2)).front();
-    diverged[n] = RolloutThroughChannel(spec, k, d, channel, &runs[n]).diverged;
-    if (d.noise.cols() > 0) runs[n] += d.noise;  // xi' = xi + (the channel's share)
+    diverged[n] = ChannelRollout(lin, c, one, spec, k, run_seed, &runs[n]).diverged;
   });
   const auto bad = std::find(diverged.begin(), diverged.end(), 1);
   if (bad != diverged.end()) {
@@ -601,8 +613,7 @@ Eigen::MatrixXd StatisticsReferenceGain(const TrainingScenario& s, const Lineari
 TrainingOutcome Train(const TrainingScenario& s, const std::string& run_dir, bool resume,
                       const ProgressFn& progress, const DistributeFn& distribute) {
   const auto t0 = std::chrono::steady_clock::now();
-  const LinearizedCase lc =
-      LinearizeCase(LoadCase(s.case_file), ModelOrder::kFourth, ExciterChoice::kPaper, s.step_s);
+  const LinearizedCase lc = DesignModel(s);
   const int ng = static_cast<int>(lc.grid.generators.size());
   const Eigen::MatrixXd pattern = CommunicationPattern(lc.grid, s.with_vscs);
   const std::filesystem::path dir(run_dir);

@@ -61,12 +61,20 @@ struct TrainingScenario {
 
 TrainingScenario LoadTrainingScenario(const std::string& path);
 
+// R = r I of the shipped designs: with R = I the LQR optimum of the 4th-order design model,
+// full-information or structured, destabilizes the 6th-order test plant (docs/training-format.md).
+inline constexpr double kShippedInputWeight = 100.0;
+
 // Salt of the statistics' random streams, apart from the training iterations' (seeding.hpp).
 inline constexpr std::uint64_t kStatisticsSalt = 0x57a7157c5ULL;
 
 // Disturbance realizations for one iteration (or one test), from a seed.
 std::vector<Disturbance> SampleDisturbances(const LinearModel& lin, int num_generators,
                                             const TrainingScenario& s, std::uint64_t seed);
+
+// The design model of a training scenario: its case linearized (4th-order SGs, the paper's
+// exciters) at its control step.
+LinearizedCase DesignModel(const TrainingScenario& s);
 
 // The gap pool options of a scenario (the statistics' channel, draws, window, amplitude).
 GapPoolOptions PoolOptions(const TrainingScenario& s);
@@ -110,6 +118,13 @@ class TrainingObjective final : public Objective {
   Eigen::MatrixXd sigma0_;
   std::vector<Disturbance> disturbances_;
 };
+
+// One rollout of u = -K x~ through a channel drawn from `run_seed` (delays U[0, the
+// statistics' max], their loss), from the first disturbance drawn from it; `perturbation`
+// (if not null) receives xi' per step.
+WindowCost ChannelRollout(const LinearModel& lin, const Case& c, const TrainingScenario& s,
+                          const WindowSpec& spec, const Eigen::MatrixXd& k, std::uint64_t run_seed,
+                          Eigen::MatrixXd* perturbation = nullptr);
 
 // Estimates the statistics of xi' from rollouts through sampled channels under gain k.
 PerturbationStatistics EstimatePerturbation(const LinearModel& lin, const Case& c,

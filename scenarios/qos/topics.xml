@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8" ?>
-<!-- The QoS of the topics of DESIGN.md other than the WAMS links (whose profiles live in
+<!-- The QoS of the topics of docs/architecture.md other than the WAMS links (whose profiles live in
      the wams-*.xml files), one data_writer and one data_reader profile per topic, named as
      the topic. Every process loads this file with one participant file (participant-*.xml).
      Reliable writers beat their heartbeat at 10 ms, near the 10 ms control step: the
@@ -9,7 +9,7 @@
      agent restarted during a run missed the current policy and clock; off, lockstep costs
      the same (bench/launch_bench.py). Topics whose late joiners need nothing old are
      VOLATILE on both ends, the writer too (Fast DDS's writers default to TRANSIENT_LOCAL).
-     A writer whose readers changed clears its acknowledged history (comm/dds_node.hpp,
+     A writer whose readers changed clears its acknowledged history (comm/participant.hpp,
      HistoryRelease, says why and which writers). -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>

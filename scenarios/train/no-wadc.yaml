@@ -7,5 +7,5 @@ vscs: false
 window_s: 20
 step_s: 0.01
 disturbance: {impulse_amplitude_pu: 1.0, initial_states: 1}
-weights: {q: [1, 1, 1, 1], r: 1}
+weights: {q: [1, 1, 1, 1], r: 100}  # R = 100 I: docs/training-format.md, "Weights"
 sgdmax: {iterations: 0}

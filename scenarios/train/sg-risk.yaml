@@ -6,19 +6,19 @@
 # reference gain, rebuilt at the design until its own Rc (the pool `wadc evaluate` builds for
 # it by default) meets c. The multiplier lambda is searched (KKT point), not bounded by Lambda.
 # c = 0.6 Rc(SG), the paper's ratio (0.5 against 0.84): Rc of the risk-neutral twin is
-# 2.964e-7 +- 0.15e-7 by `wadc evaluate scenarios/cases/ieee68.yaml --gain ../gains/sg.csv`.
+# 1.243e-6 (+- 4 %) by `wadc evaluate scenarios/cases/ieee68.yaml --gain ../gains/sg.csv`.
 design: sg-risk
 case: ../cases/ieee68.yaml
 vscs: false
 window_s: 20
 step_s: 0.01
 disturbance: {impulse_amplitude_pu: 1.0, initial_states: 1}
-weights: {q: [1, 1, 1, 1], r: 1}
+weights: {q: [1, 1, 1, 1], r: 100}  # R = 100 I: docs/training-format.md, "Weights"
 initial_gain: ../gains/lqr-structured-sg.csv
 risk:
-  c: 1.778e-7
+  c: 7.458e-07
   lambda_max: 1.0e9
   statistics: {max_delay_s: 0.1, loss: 0.0, runs: 16, kept_per_run: 64}
 optimizer: lbfgs
-lbfgs: {relative_gradient: 1.0e-3, max_iterations: 4000, refreshes: 4}
+lbfgs: {relative_gradient: 1.0e-3, max_iterations: 400, refreshes: 3}
 sgdmax: {seed: 1}

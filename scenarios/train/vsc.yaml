@@ -11,7 +11,7 @@ vscs: true
 window_s: 20
 step_s: 0.01
 disturbance: {impulse_amplitude_pu: 1.0, initial_states: 1}
-weights: {q: [1, 1, 1, 1], r: 1}
+weights: {q: [1, 1, 1, 1], r: 100}  # R = 100 I: docs/training-format.md, "Weights"
 initial_gain: ../gains/lqr-structured-vsc.csv
 optimizer: lbfgs
 lbfgs: {relative_gradient: 1.0e-3, max_iterations: 4000}

@@ -10,10 +10,10 @@ vscs: true
 window_s: 20
 step_s: 0.01
 disturbance: {impulse_amplitude_pu: 1.0, initial_states: 1}
-weights: {q: [1, 1, 1, 1], r: 1}
+weights: {q: [1, 1, 1, 1], r: 100}  # R = 100 I: docs/training-format.md, "Weights"
 initial_gain: ../../gains/lqr-structured-vsc.csv
 risk:
-  c: 1.554e-7
+  c: 7.369e-07
   lambda_max: 1.0e6
   statistics: {max_delay_s: 0.1, loss: 0.0, runs: 16, kept_per_run: 64, zopg_samples: 256}
 sgdmax: {radius: 0.1, samples: 100, step: 1.0e-4, iterations: 15000, estimator: baseline,

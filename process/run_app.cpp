@@ -1,9 +1,11 @@
+#include "process/run_app.hpp"
+
 #include <spdlog/spdlog.h>
 
-#include "cli/commands.hpp"
+#include "comm/comm_error.hpp"
 #include "core/error.hpp"
 
-namespace wadc::cli {
+namespace wadc::process {
 
 int RunApp(CLI::App& app, int argc, char** argv) {
   try {
@@ -20,6 +22,9 @@ int RunApp(CLI::App& app, int argc, char** argv) {
   } catch (const SolverError& e) {
     spdlog::error("{}", e.what());
     return 3;
+  } catch (const comm::CommunicationError& e) {  // a process that did not come or fell silent
+    spdlog::error("{}", e.what());
+    return 4;
   } catch (const std::exception& e) {  // file system, memory: still a message, not an abort
     spdlog::error("{}", e.what());
     return 4;
@@ -27,4 +32,4 @@ int RunApp(CLI::App& app, int argc, char** argv) {
   return 0;
 }
 
-}  // namespace wadc::cli
+}  // namespace wadc::process

@@ -1,6 +1,7 @@
-// An agent process of the distributed run: the PMU publishers of some SGs and the actuators
-// of some control nodes (DESIGN.md). area_agent hosts its area's PMUs and SG exciter
-// actuators, vsc_agent one VSC's actuator, pmu_publisher one PMU. They share this node.
+// The roles of a case in a distributed run: which agent processes a full launch starts and
+// what each hosts. area_agent hosts its area's PMUs and SG exciter actuators, vsc_agent one
+// VSC's actuator, pmu_publisher one PMU. grid_sim waits for these by name; `wadc launch`
+// starts them by their command.
 #pragma once
 
 #include <string>
@@ -8,7 +9,7 @@
 
 #include "core/scenario.hpp"
 
-namespace wadc::comm {
+namespace wadc::process {
 
 struct AgentSpec {
   std::string name;                 // "area-1", "vsc-V2", "pmu-G5": its status key and file names
@@ -25,8 +26,4 @@ AgentSpec PmuPublisherSpec(const Scenario& s, const std::string& generator_id);
 // Every agent a full launch of the scenario starts, in a fixed order (areas, then VSCs).
 std::vector<AgentSpec> AllAgents(const Scenario& s);
 
-// Serves until grid_sim's clock says the run finished or aborted, then writes
-// <run_dir>/<name>.json (per link: the delay applied, the packets lost, the sample ages).
-void RunAgent(const Scenario& s, const AgentSpec& spec, const std::string& run_dir);
-
-}  // namespace wadc::comm
+}  // namespace wadc::process
