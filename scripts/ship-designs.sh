@@ -25,3 +25,5 @@ for design in sg vsc sg-risk vsc-risk; do
     > "scenarios/gains/$design.evaluation.json"
 done
 tools/design_table.py $wadc "$runs/table"
+cp "$runs/table/table.md" scenarios/gains/design-table.md
+cp "$runs/table/table.json" scenarios/gains/design-table.json
