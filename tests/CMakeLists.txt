@@ -104,3 +104,11 @@ add_test(NAME launch.train
           ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/launch_train 45)
 set_tests_properties(launch.train PROPERTIES PASS_REGULAR_EXPRESSION "train launch checks passed"
   RESOURCE_LOCK dds TIMEOUT 900)
+
+# The design table's delay margins: the exact linear test against the delay-lifted system's
+# eigenvalues, and the delay system against wadc simulate of the linear plant.
+add_test(NAME tools.delay_margin
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/design_table_checks.py $<TARGET_FILE:wadc>
+          ${CMAKE_CURRENT_BINARY_DIR}/design_table_checks)
+set_tests_properties(tools.delay_margin PROPERTIES PASS_REGULAR_EXPRESSION "design table checks passed"
+  TIMEOUT 600)
