@@ -17,9 +17,9 @@
 #include <string>
 #include <vector>
 
-#include "core/machine_model.hpp"
-#include "core/structured_gain.hpp"
-#include "core/wams_channel.hpp"
+#include "core/models/machine_model.hpp"
+#include "core/control/structured_gain.hpp"
+#include "core/control/wams_channel.hpp"
 
 namespace wadc::agent {
 

@@ -7,7 +7,7 @@
 #include <memory>
 #include <string>
 
-#include "core/scenario.hpp"
+#include "core/io/scenario.hpp"
 #include "process/roles.hpp"
 
 namespace wadc::agent {

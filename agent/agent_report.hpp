@@ -8,7 +8,7 @@
 
 #include "agent/actuator.hpp"
 #include "comm/link_emulation.hpp"
-#include "core/case.hpp"
+#include "core/io/case.hpp"
 
 namespace wadc::agent {
 

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "comm/wams_profiles.hpp"
-#include "core/machine_model.hpp"
+#include "core/models/machine_model.hpp"
 
 namespace wadc::agent {
 

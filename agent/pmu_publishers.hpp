@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "comm/endpoints.hpp"
-#include "core/scenario.hpp"
+#include "core/io/scenario.hpp"
 
 namespace wadc::agent {
 

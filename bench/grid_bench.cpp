@@ -9,9 +9,9 @@
 
 #include <cstdio>
 
-#include "core/grid_ode.hpp"
-#include "core/linear_model.hpp"
-#include "core/simulation.hpp"
+#include "core/models/grid_ode.hpp"
+#include "core/analysis/linear_model.hpp"
+#include "core/analysis/simulation.hpp"
 
 namespace wadc {
 namespace {

@@ -6,8 +6,8 @@
 // Run: build/bench/wadc_learning_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only
 #include <benchmark/benchmark.h>
 
-#include "core/structured_gain.hpp"
-#include "core/training.hpp"
+#include "core/control/structured_gain.hpp"
+#include "core/learning/training.hpp"
 
 namespace wadc {
 namespace {

@@ -7,15 +7,15 @@
 #include <numbers>
 
 #include "cli/commands.hpp"
-#include "core/case.hpp"
+#include "core/io/case.hpp"
 #include "core/error.hpp"
-#include "core/grid_ode.hpp"
-#include "core/linear_model.hpp"
-#include "core/matrix_io.hpp"
-#include "core/power_flow.hpp"
-#include "core/riccati.hpp"
-#include "core/structured_gain.hpp"
-#include "core/small_signal.hpp"
+#include "core/models/grid_ode.hpp"
+#include "core/analysis/linear_model.hpp"
+#include "core/io/matrix_io.hpp"
+#include "core/analysis/power_flow.hpp"
+#include "core/analysis/riccati.hpp"
+#include "core/control/structured_gain.hpp"
+#include "core/analysis/small_signal.hpp"
 
 namespace wadc::cli {
 namespace {

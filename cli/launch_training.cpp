@@ -22,9 +22,9 @@
 #include "comm/stop_signal.hpp"
 #include "core/error.hpp"
 #include "core/seeding.hpp"
-#include "core/simulation.hpp"
-#include "core/structured_gain.hpp"
-#include "core/training.hpp"
+#include "core/analysis/simulation.hpp"
+#include "core/control/structured_gain.hpp"
+#include "core/learning/training.hpp"
 
 namespace wadc::cli {
 namespace {

@@ -12,7 +12,7 @@
 #include "cli/plots.hpp"
 #include "comm/wams_profiles.hpp"
 #include "core/error.hpp"
-#include "core/simulation.hpp"
+#include "core/analysis/simulation.hpp"
 #include "process/run_report.hpp"
 
 namespace wadc::cli {

@@ -8,11 +8,11 @@
 
 #include "cli/commands.hpp"
 #include "core/error.hpp"
-#include "core/exact_design.hpp"
+#include "core/learning/exact_design.hpp"
 #include "core/seeding.hpp"
-#include "core/small_signal.hpp"
-#include "core/structured_gain.hpp"
-#include "core/training.hpp"
+#include "core/analysis/small_signal.hpp"
+#include "core/control/structured_gain.hpp"
+#include "core/learning/training.hpp"
 #include "trainer/train_command.hpp"
 
 namespace wadc::cli {

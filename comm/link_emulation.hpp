@@ -24,8 +24,8 @@
 #include <set>
 #include <vector>
 
-#include "core/scenario.hpp"
-#include "core/wams_channel.hpp"
+#include "core/io/scenario.hpp"
+#include "core/control/wams_channel.hpp"
 
 namespace wadc::comm {
 

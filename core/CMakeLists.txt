@@ -1,32 +1,38 @@
-# The numerical core: grid model, simulation, analysis, scenario I/O. No DDS here.
+# The numerical core, no DDS, grouped by what it is:
+#   io/        the case, scenario and matrix files (parameter data apart from equations)
+#   models/    the network and machine models, the nonlinear plant, disturbances
+#   analysis/  power flow, linearization, small-signal and mode estimation, Riccati and
+#              Lyapunov equations, the simulation routine
+#   control/   the WAMS channel, the structured gain and its closed-loop rollouts
+#   learning/  the costs, the risk's statistics, SGDmax and the converged designs
 add_library(wadc_core
-  case.cpp
-  design_optimizer.cpp
-  disturbance.cpp
-  exact_design.cpp
-  plant.cpp
-  exciter.cpp
-  gap_statistics.cpp
-  grid_ode.cpp
-  linear_model.cpp
-  lqr_cost.cpp
-  lyapunov.cpp
-  mode_estimate.cpp
-  machine_model.cpp
-  matrix_io.cpp
-  network.cpp
-  power_flow.cpp
-  reduced_network.cpp
-  riccati.cpp
-  rollout.cpp
-  scenario.cpp
-  sgdmax.cpp
-  simulation.cpp
-  small_signal.cpp
-  structured_gain.cpp
-  training.cpp
-  wams_channel.cpp
-  yaml_node.cpp
+  io/case.cpp
+  io/scenario.cpp
+  io/yaml_node.cpp
+  io/matrix_io.cpp
+  models/network.cpp
+  models/reduced_network.cpp
+  models/machine_model.cpp
+  models/exciter.cpp
+  models/grid_ode.cpp
+  models/plant.cpp
+  models/disturbance.cpp
+  analysis/power_flow.cpp
+  analysis/linear_model.cpp
+  analysis/small_signal.cpp
+  analysis/mode_estimate.cpp
+  analysis/riccati.cpp
+  analysis/lyapunov.cpp
+  analysis/simulation.cpp
+  control/wams_channel.cpp
+  control/structured_gain.cpp
+  control/rollout.cpp
+  learning/lqr_cost.cpp
+  learning/sgdmax.cpp
+  learning/training.cpp
+  learning/gap_statistics.cpp
+  learning/exact_design.cpp
+  learning/design_optimizer.cpp
 )
 target_include_directories(wadc_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(wadc_core PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json

@@ -15,7 +15,7 @@
 #include "comm/wams_profiles.hpp"
 #include "core/error.hpp"
 #include "core/percentile.hpp"
-#include "core/simulation.hpp"
+#include "core/analysis/simulation.hpp"
 #include "process/roles.hpp"
 #include "process/run_report.hpp"
 

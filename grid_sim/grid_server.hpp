@@ -5,7 +5,7 @@
 #include <memory>
 #include <string>
 
-#include "core/scenario.hpp"
+#include "core/io/scenario.hpp"
 
 namespace wadc::grid_sim {
 

@@ -6,7 +6,7 @@
 #include <CLI/CLI.hpp>
 #include <string>
 
-#include "core/scenario.hpp"
+#include "core/io/scenario.hpp"
 
 namespace wadc::process {
 

@@ -3,7 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/simulation.hpp"
+#include "core/analysis/simulation.hpp"
 
 namespace wadc::process {
 

@@ -9,7 +9,7 @@
 #include "agent/actuator.hpp"
 #include "agent/link_health.hpp"
 #include "core/error.hpp"
-#include "core/wams_channel.hpp"
+#include "core/control/wams_channel.hpp"
 
 namespace wadc::agent {
 namespace {

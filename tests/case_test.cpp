@@ -1,7 +1,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "core/case.hpp"
+#include "core/io/case.hpp"
 #include "core/error.hpp"
 #include "tests/test_paths.hpp"
 

@@ -1,16 +1,16 @@
-// The risk whose statistics follow the gain (core/gap_statistics, core/exact_design) and the
-// converged designs (core/design_optimizer), on the 3-machine case: the gradients match
+// The risk whose statistics follow the gain (core/learning/gap_statistics, core/learning/exact_design) and the
+// converged designs (core/learning/design_optimizer), on the 3-machine case: the gradients match
 // finite differences, the quadratic form matches Rc by its definition, the pool's W is the
 // perturbation the channel makes, and a constrained optimum is no better than the free one.
 #include <gtest/gtest.h>
 
 #include <random>
 
-#include "core/design_optimizer.hpp"
-#include "core/rollout.hpp"
-#include "core/sgdmax.hpp"
-#include "core/structured_gain.hpp"
-#include "core/training.hpp"
+#include "core/learning/design_optimizer.hpp"
+#include "core/control/rollout.hpp"
+#include "core/learning/sgdmax.hpp"
+#include "core/control/structured_gain.hpp"
+#include "core/learning/training.hpp"
 #include "tests/test_paths.hpp"
 
 namespace wadc {

@@ -5,15 +5,15 @@
 #include <random>
 
 #include "core/error.hpp"
-#include "core/lqr_cost.hpp"
-#include "core/lyapunov.hpp"
-#include "core/riccati.hpp"
-#include "core/matrix_io.hpp"
-#include "core/rollout.hpp"
-#include "core/sgdmax.hpp"
-#include "core/structured_gain.hpp"
-#include "core/training.hpp"
-#include "core/wams_channel.hpp"
+#include "core/learning/lqr_cost.hpp"
+#include "core/analysis/lyapunov.hpp"
+#include "core/analysis/riccati.hpp"
+#include "core/io/matrix_io.hpp"
+#include "core/control/rollout.hpp"
+#include "core/learning/sgdmax.hpp"
+#include "core/control/structured_gain.hpp"
+#include "core/learning/training.hpp"
+#include "core/control/wams_channel.hpp"
 #include "tests/test_paths.hpp"
 
 namespace wadc {

@@ -2,10 +2,10 @@
 
 #include <unsupported/Eigen/MatrixFunctions>
 
-#include "core/grid_ode.hpp"
-#include "core/linear_model.hpp"
-#include "core/power_flow.hpp"
-#include "core/reduced_network.hpp"
+#include "core/models/grid_ode.hpp"
+#include "core/analysis/linear_model.hpp"
+#include "core/analysis/power_flow.hpp"
+#include "core/models/reduced_network.hpp"
 #include "tests/test_paths.hpp"
 
 namespace wadc {

@@ -1,12 +1,12 @@
-#include "core/mode_estimate.hpp"
+#include "core/analysis/mode_estimate.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
-#include "core/linear_model.hpp"
-#include "core/small_signal.hpp"
+#include "core/analysis/linear_model.hpp"
+#include "core/analysis/small_signal.hpp"
 #include "tests/test_paths.hpp"
 
 namespace wadc {

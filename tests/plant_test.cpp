@@ -1,12 +1,12 @@
 #include <gtest/gtest.h>
 
-#include "core/grid_ode.hpp"
-#include "core/linear_model.hpp"
-#include "core/plant.hpp"
-#include "core/riccati.hpp"
-#include "core/scenario.hpp"
-#include "core/simulation.hpp"
-#include "core/training.hpp"
+#include "core/models/grid_ode.hpp"
+#include "core/analysis/linear_model.hpp"
+#include "core/models/plant.hpp"
+#include "core/analysis/riccati.hpp"
+#include "core/io/scenario.hpp"
+#include "core/analysis/simulation.hpp"
+#include "core/learning/training.hpp"
 #include "tests/test_paths.hpp"
 
 namespace wadc {

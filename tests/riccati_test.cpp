@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "core/error.hpp"
-#include "core/riccati.hpp"
+#include "core/analysis/riccati.hpp"
 
 namespace wadc {
 namespace {

@@ -8,10 +8,10 @@
 #include <vector>
 
 #include "core/error.hpp"
-#include "core/matrix_io.hpp"
-#include "core/scenario.hpp"
-#include "core/simulation.hpp"
-#include "core/structured_gain.hpp"
+#include "core/io/matrix_io.hpp"
+#include "core/io/scenario.hpp"
+#include "core/analysis/simulation.hpp"
+#include "core/control/structured_gain.hpp"
 #include "tests/test_paths.hpp"
 
 namespace wadc {

@@ -3,9 +3,9 @@
 #include <numbers>
 #include <set>
 
-#include "core/grid_ode.hpp"
-#include "core/linear_model.hpp"
-#include "core/small_signal.hpp"
+#include "core/models/grid_ode.hpp"
+#include "core/analysis/linear_model.hpp"
+#include "core/analysis/small_signal.hpp"
 #include "tests/test_paths.hpp"
 
 namespace wadc {

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Delay margin of a WADC gain: the largest fixed, equal WAMS link delay it keeps stable.
 
-The project's channel model (core/wams_channel.hpp): control node l computes
+The project's channel model (core/control/wams_channel.hpp): control node l computes
 u_l = -K_l x~(l), where x~(l) holds its own SG's state undelayed and every other SG's state
 h steps old (a VSC node has no SG of its own: all its states are h steps old). With every
 link's delay fixed at h steps the closed loop is the delay difference equation

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "core/training.hpp"
+#include "core/learning/training.hpp"
 
 namespace wadc::trainer {
 

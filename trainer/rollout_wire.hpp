@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "comm/endpoints.hpp"
-#include "core/training.hpp"
+#include "core/learning/training.hpp"
 
 namespace wadc::trainer {
 

@@ -6,7 +6,7 @@
 #include "comm/comm_error.hpp"
 #include "comm/stop_signal.hpp"
 #include "core/error.hpp"
-#include "core/small_signal.hpp"
+#include "core/analysis/small_signal.hpp"
 #include "trainer/rollout_service.hpp"
 #include "trainer/rollout_wire.hpp"
 

@@ -12,8 +12,8 @@
 
 #include "comm/stop_signal.hpp"
 #include "core/error.hpp"
-#include "core/structured_gain.hpp"
-#include "core/training.hpp"
+#include "core/control/structured_gain.hpp"
+#include "core/learning/training.hpp"
 #include "trainer/rollout_service.hpp"
 
 namespace wadc::trainer {

@@ -1,0 +1,40 @@
+// Small-signal analysis: eigenvalues with frequency and damping ratio, participation
+// factors, and which generators swing against which in each mode.
+#pragma once
+
+#include <Eigen/Dense>
+#include <complex>
+#include <string>
+#include <vector>
+
+#include "core/models/machine_model.hpp"
+
+namespace wadc {
+
+struct Mode {
+  std::complex<double> eigenvalue;  // continuous time, 1/s
+  double freq_hz = 0.0;
+  double damping = 0.0;                      // -Re / |lambda|
+  Eigen::VectorXd generator_participation;  // sums of participation factors, total 1
+  // Generators taking part (participation >= 10 % of the largest), split by the phase of
+  // their speed in the right eigenvector: group_a swings against group_b.
+  std::vector<int> group_a, group_b;
+};
+
+// Frequency (Hz) and damping ratio -Re / |lambda| of a continuous eigenvalue (a zero one is
+// undamped).
+double FrequencyHz(std::complex<double> lambda);
+double DampingRatio(std::complex<double> lambda);
+
+// Every eigenvalue of the continuous-time matrix a_c with imag >= 0, by frequency.
+std::vector<Mode> AnalyzeModes(const Eigen::MatrixXd& a_c, const MachineModel& layout);
+
+// Discrete-time matrix a_d at step dt_s: modes of its equivalent continuous eigenvalues
+// log(z) / dt_s.
+std::vector<Mode> AnalyzeDiscreteModes(const Eigen::MatrixXd& a_d, double dt_s,
+                                       const MachineModel& layout);
+
+// Modes with freq in [f_lo, f_hi] Hz (the paper's Table III uses 0.1-2 Hz).
+std::vector<Mode> ModesInBand(const std::vector<Mode>& modes, double f_lo_hz, double f_hi_hz);
+
+}  // namespace wadc

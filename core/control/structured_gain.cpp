@@ -1,0 +1,66 @@
+#include "core/control/structured_gain.hpp"
+
+#include "core/error.hpp"
+#include "core/models/machine_model.hpp"
+#include "core/io/matrix_io.hpp"
+#include "core/analysis/riccati.hpp"
+
+namespace wadc {
+
+Eigen::MatrixXd LoadGain(const std::string& path, int num_generators, int num_vscs) {
+  const Eigen::MatrixXd k = ReadMatrixCsv(path);
+  const int states = kWadcStatesPerGenerator * num_generators;
+  if (k.cols() != states || (k.rows() != num_generators && k.rows() != num_generators + num_vscs)) {
+    throw InputError(path + ": gain is " + std::to_string(k.rows()) + "x" +
+                     std::to_string(k.cols()) + ", expected " + std::to_string(num_generators) +
+                     " (SG) or " + std::to_string(num_generators + num_vscs) +
+                     " (SG+VSC) rows and " + std::to_string(states) + " columns");
+  }
+  return k;
+}
+
+std::vector<ControlNode> ControlNodes(const Case& c, bool with_vscs) {
+  std::vector<ControlNode> nodes;
+  for (int g = 0; g < static_cast<int>(c.generators.size()); ++g) {
+    nodes.push_back({c.generators[g].id + ".dV", c.AreaOfGenerator(g), g});
+  }
+  if (with_vscs) {
+    for (int v = 0; v < static_cast<int>(c.vscs.size()); ++v) {
+      nodes.push_back({c.vscs[v].id + ".dP", c.AreaOfVsc(v), -1});
+    }
+  }
+  return nodes;
+}
+
+Eigen::MatrixXd CommunicationPattern(const Case& c, bool with_vscs) {
+  const std::vector<ControlNode> nodes = ControlNodes(c, with_vscs);
+  const int ng = static_cast<int>(c.generators.size());
+  Eigen::MatrixXd pattern = Eigen::MatrixXd::Zero(static_cast<int>(nodes.size()),
+                                                  kWadcStatesPerGenerator * ng);
+  for (int l = 0; l < pattern.rows(); ++l) {
+    for (int i = 0; i < ng; ++i) {
+      if (c.AreasCommunicate(nodes[l].area, c.AreaOfGenerator(i))) {
+        pattern.block(l, kWadcStatesPerGenerator * i, 1, kWadcStatesPerGenerator).setOnes();
+      }
+    }
+  }
+  return pattern;
+}
+
+int FreeEntries(const Eigen::MatrixXd& pattern) {
+  return static_cast<int>((pattern.array() != 0.0).count());
+}
+
+Eigen::MatrixXd ReferenceLqrGain(const Case& c, const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
+                                 const Eigen::Vector4d& q_per_generator, double r,
+                                 bool with_vscs, bool structured) {
+  const int ng = static_cast<int>(c.generators.size());
+  const int m = with_vscs ? static_cast<int>(b.cols()) : ng;
+  const Eigen::VectorXd q = q_per_generator.replicate(ng, 1);
+  Eigen::MatrixXd k =
+      LqrGain(a, b.leftCols(m), q.asDiagonal(), r * Eigen::MatrixXd::Identity(m, m));
+  if (structured) k = k.cwiseProduct(CommunicationPattern(c, with_vscs));
+  return k;
+}
+
+}  // namespace wadc

@@ -1,0 +1,42 @@
+// Feedback gains on the paper's states: u = -K x, K rows = control inputs in u's order
+// ([dV of every SG; dP of every VSC], or the SG rows only), columns = the 64 states.
+#pragma once
+
+#include <Eigen/Dense>
+#include <string>
+#include <vector>
+
+#include "core/io/case.hpp"
+
+namespace wadc {
+
+// Reads K from CSV and checks its shape: num_generators or num_generators + num_vscs rows,
+// 4 * num_generators columns, finite entries. Errors name the file and the expectation.
+Eigen::MatrixXd LoadGain(const std::string& path, int num_generators, int num_vscs);
+
+// A control node of the WADC: the exciter of one SG or the active power of one VSC.
+struct ControlNode {
+  std::string id;      // "G3.dV", "V1.dP"
+  int area = 0;
+  int generator = -1;  // the SG whose exciter it drives (its own state arrives undelayed)
+};
+
+// The control nodes of a design in u's order: the 16 SGs, then (with VSCs) the 3 VSCs.
+std::vector<ControlNode> ControlNodes(const Case& c, bool with_vscs);
+
+// The WAMS sparsity pattern of the paper (section III): entry (l, 4i + k) is 1 when control
+// node l may use SG i's state (its area and SG i's area communicate in the case's area
+// graph, or are the same), 0 otherwise.
+Eigen::MatrixXd CommunicationPattern(const Case& c, bool with_vscs);
+
+// Number of free entries n_K of a pattern.
+int FreeEntries(const Eigen::MatrixXd& pattern);
+
+// The DARE-optimal gain of the discrete model (a, b) for Q = diag(q_per_generator repeated
+// over the SGs) and R = r I, over the SG inputs (and the VSC inputs `with_vscs`); with
+// `structured`, projected onto the WAMS pattern (not optimal then, but often stabilizing).
+Eigen::MatrixXd ReferenceLqrGain(const Case& c, const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
+                                 const Eigen::Vector4d& q_per_generator, double r,
+                                 bool with_vscs, bool structured);
+
+}  // namespace wadc

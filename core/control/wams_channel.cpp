@@ -1,0 +1,150 @@
+#include "core/control/wams_channel.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <stdexcept>
+#include <string>
+
+#include "core/models/machine_model.hpp"
+#include "core/seeding.hpp"
+
+namespace wadc {
+
+int ChannelModel::max_delay_steps() const {
+  return delay_steps.empty() ? 0 : *std::max_element(delay_steps.begin(), delay_steps.end());
+}
+
+ChannelModel SampleChannel(const std::vector<LinkSpec>& links, double step_s, std::uint64_t seed) {
+  ChannelModel m;
+  m.seed = seed;
+  std::mt19937_64 rng(seed);
+  for (const LinkSpec& link : links) {
+    std::uniform_real_distribution<double> uniform(link.min_delay_s, link.max_delay_s);
+    m.delay_steps.push_back(static_cast<int>(std::lround(uniform(rng) / step_s)));
+    m.loss_probability.push_back(link.loss_probability);
+  }
+  return m;
+}
+
+ChannelModel SampleChannel(int num_generators, double max_delay_s, double step_s,
+                           double loss_probability, std::uint64_t seed) {
+  return SampleChannel(std::vector<LinkSpec>(num_generators, {0.0, max_delay_s, loss_probability}),
+                       step_s, seed);
+}
+
+ChannelModel IdealChannel(int num_generators) {
+  ChannelModel m;
+  m.delay_steps.assign(num_generators, 0);
+  m.loss_probability.assign(num_generators, 0.0);
+  return m;
+}
+
+bool PacketLost(const ChannelModel& channel, int node, int generator, long t) {
+  const double p = channel.loss_probability[generator];
+  if (p <= 0.0) return false;
+  std::uint64_t h = SplitMix64(channel.seed);
+  h = SplitMix64(h ^ static_cast<std::uint64_t>(node));
+  h = SplitMix64(h ^ static_cast<std::uint64_t>(generator));
+  h = SplitMix64(h ^ static_cast<std::uint64_t>(t));
+  const double u = static_cast<double>(h >> 11) * 0x1.0p-53;  // uniform in [0, 1)
+  return u < p;
+}
+
+NodeChannel::NodeChannel(ControlNode node, int node_index, const ChannelModel& model,
+                         int num_generators)
+    : node_(std::move(node)),
+      node_index_(node_index),
+      model_(model),
+      depth_(model.max_delay_steps() + 1),
+      ring_(Eigen::MatrixXd::Zero(kWadcStatesPerGenerator * num_generators, depth_)),
+      ring_step_(static_cast<std::size_t>(num_generators) * depth_, -1),
+      held_(Eigen::VectorXd::Zero(kWadcStatesPerGenerator * num_generators)),
+      held_step_(num_generators, -1),
+      lost_(num_generators, 0),
+      newest_(num_generators, -1) {
+  if (static_cast<int>(model.delay_steps.size()) != num_generators ||
+      static_cast<int>(model.loss_probability.size()) != num_generators) {
+    throw std::invalid_argument("NodeChannel: the channel model has " +
+                                std::to_string(model.delay_steps.size()) + " links for " +
+                                std::to_string(num_generators) + " SGs");
+  }
+}
+
+int NodeChannel::DelaySteps(int generator) const {
+  return generator == node_.generator ? 0 : model_.delay_steps[generator];
+}
+
+void NodeChannel::Receive(int generator, long sent, const Eigen::Ref<const Eigen::VectorXd>& state) {
+  newest_[generator] = std::max(newest_[generator], sent);
+  long& slot_step = ring_step_[static_cast<std::size_t>(generator) * depth_ + sent % depth_];
+  if (sent < slot_step) return;  // a late duplicate of a sample already replaced
+  slot_step = sent;
+  ring_.block(kWadcStatesPerGenerator * generator, sent % depth_, kWadcStatesPerGenerator, 1) = state;
+}
+
+bool NodeChannel::HasArrived(int generator, long t) const {
+  const long sent = SentFor(generator, t);
+  return sent < start_step_ ||
+         ring_step_[static_cast<std::size_t>(generator) * depth_ + sent % depth_] == sent;
+}
+
+void NodeChannel::Advance(long t) {
+  constexpr int s = kWadcStatesPerGenerator;
+  const int num_generators = static_cast<int>(model_.delay_steps.size());
+  for (int i = 0; i < num_generators; ++i) {
+    const long sent = SentFor(i, t);
+    if (sent < start_step_) continue;  // nothing has arrived yet: still the operating point
+    if (!HasArrived(i, t)) continue;  // not (yet) here: hold, as for a lost one
+    if (i != node_.generator && PacketLost(model_, node_index_, i, sent)) {
+      ++lost_[i];
+      continue;  // hold the last one
+    }
+    const auto sample = ring_.block<s, 1>(s * i, sent % depth_);
+    if (!sample.allFinite()) continue;
+    held_.segment<s>(s * i) = sample;
+    held_step_[i] = sent;
+  }
+}
+
+void NodeChannel::AdvanceToNewest(long t) {
+  constexpr int s = kWadcStatesPerGenerator;
+  for (int i = 0; i < static_cast<int>(newest_.size()); ++i) {
+    const long sent = newest_[i];
+    if (sent < 0 || sent > t || !HasNewer(i)) continue;
+    if (ring_step_[static_cast<std::size_t>(i) * depth_ + sent % depth_] != sent) continue;
+    const auto sample = ring_.block<s, 1>(s * i, sent % depth_);
+    if (!sample.allFinite()) continue;
+    held_.segment<s>(s * i) = sample;
+    held_step_[i] = sent;
+  }
+}
+
+double ControlInput(const Eigen::Ref<const Eigen::RowVectorXd>& gain_row, const NodeChannel& channel) {
+  return -gain_row.dot(channel.held());
+}
+
+WamsChannel::WamsChannel(const std::vector<ControlNode>& nodes, ChannelModel model,
+                         int num_generators)
+    : model_(std::move(model)), num_generators_(num_generators) {
+  for (std::size_t l = 0; l < nodes.size(); ++l) {
+    nodes_.emplace_back(nodes[l], static_cast<int>(l), model_, num_generators);
+  }
+}
+
+void WamsChannel::Publish(const Eigen::VectorXd& x) {
+  ++t_;
+  constexpr int s = kWadcStatesPerGenerator;
+  for (NodeChannel& node : nodes_) {
+    for (int i = 0; i < num_generators_; ++i) node.Receive(i, t_, x.segment<s>(s * i));
+    node.Advance(t_);
+  }
+}
+
+Eigen::VectorXd StructuredControl(const Eigen::MatrixXd& k, const WamsChannel& channel) {
+  Eigen::VectorXd u(k.rows());
+  for (int l = 0; l < k.rows(); ++l) u(l) = ControlInput(k.row(l), channel.node(l));
+  return u;
+}
+
+}  // namespace wadc

@@ -1,0 +1,341 @@
+#include "core/io/scenario.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <random>
+
+#include "core/error.hpp"
+#include "core/control/structured_gain.hpp"
+
+namespace wadc {
+namespace {
+
+constexpr double kForever = std::numeric_limits<double>::infinity();
+
+int GeneratorOf(const Case& c, const YamlNode& n, const std::string& key) {
+  const std::string id = n.String(key);
+  const int g = c.GeneratorIndex(id);
+  if (g < 0) n.Fail(key, "unknown generator '" + id + "'");
+  return g;
+}
+
+int VscOf(const Case& c, const YamlNode& n) {
+  const std::string id = n.String("vsc");
+  const int v = c.VscIndex(id);
+  if (v < 0) n.Fail("vsc", "unknown VSC '" + id + "'");
+  return v;
+}
+
+int BusOf(const Case& c, const YamlNode& n, const std::string& key) {
+  const int id = n.Integer(key);
+  const int b = c.BusIndex(id);
+  if (b < 0) n.Fail(key, "unknown bus " + std::to_string(id));
+  return b;
+}
+
+std::vector<int> BranchesOf(const Case& c, const YamlNode& n, const std::string& key) {
+  std::vector<int> out;
+  for (const YamlNode& b : n.Sequence(key)) {
+    b.ExpectOnly({"from", "to", "circuit"});
+    const int k = c.BranchIndex(b.Integer("from"), b.Integer("to"), b.Integer("circuit", 1));
+    if (k < 0) b.Fail("no such branch in " + c.source_file);
+    out.push_back(k);
+  }
+  return out;
+}
+
+double StartTime(const YamlNode& n, double horizon) {
+  const double t = n.NonNegativeNumber("start_s", 0.0);
+  if (t > horizon) n.Fail("start_s", "after the horizon");
+  return t;
+}
+
+double EndTime(const YamlNode& n, double start) {
+  if (!n.Has("duration_s")) return kForever;
+  const double d = n.PositiveNumber("duration_s");
+  return start + d;
+}
+
+std::vector<int> GeneratorList(const Case& c, const YamlNode& n) {
+  std::vector<int> out;
+  const YamlNode list = n["generators"];
+  if (list.IsScalar() && list.String() == "all") {
+    for (int g = 0; g < static_cast<int>(c.generators.size()); ++g) out.push_back(g);
+    return out;
+  }
+  for (const YamlNode& id : list.Elements()) {
+    const int g = c.GeneratorIndex(id.String());
+    if (g < 0) id.Fail("unknown generator '" + id.String() + "'");
+    out.push_back(g);
+  }
+  return out;
+}
+
+// Random or fixed one-step impulses on every listed generator: the paper's training
+// disturbance ("random impulse inputs applied to all generators").
+void AddImpulse(const Scenario& s, const YamlNode& n, std::mt19937_64& rng,
+                DisturbanceSchedule* out) {
+  n.ExpectOnly({"type", "channel", "generators", "amplitude", "random", "start_s"});
+  const std::string channel = n.String("channel");
+  const double amplitude = n.Number("amplitude");
+  const bool random = n.Bool("random", false);
+  const double start = StartTime(n, s.horizon_s);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  for (int g : GeneratorList(s.grid, n)) {
+    const double value = random ? amplitude * normal(rng) : amplitude;
+    if (channel == "speed") {
+      out->kicks.push_back({g, value, start});
+    } else if (channel == "exciter" || channel == "mechanical") {
+      const auto ch = channel == "exciter" ? InputPulse::Channel::kExciterReference
+                                           : InputPulse::Channel::kMechanicalPower;
+      out->pulses.push_back({ch, g, value, start, start + s.step_s});
+    } else {
+      n.Fail("channel", "expected exciter, mechanical or speed, got '" + channel + "'");
+    }
+  }
+}
+
+void AddDisturbance(const Scenario& s, const YamlNode& n, std::mt19937_64& rng,
+                    DisturbanceSchedule* out) {
+  const Case& c = s.grid;
+  const std::string type = n.String("type");
+  if (type == "impulse") {
+    AddImpulse(s, n, rng, out);
+  } else if (type == "mechanical_power") {
+    n.ExpectOnly({"type", "generator", "delta_pu", "start_s", "duration_s"});
+    const double start = StartTime(n, s.horizon_s);
+    out->pulses.push_back({InputPulse::Channel::kMechanicalPower, GeneratorOf(c, n, "generator"),
+                           n.Number("delta_pu"), start, EndTime(n, start)});
+  } else if (type == "vsc_power") {
+    n.ExpectOnly({"type", "vsc", "percent", "start_s", "duration_s"});
+    const int v = VscOf(c, n);
+    const double start = StartTime(n, s.horizon_s);
+    out->pulses.push_back({InputPulse::Channel::kVscActivePower, v,
+                           c.vscs[v].p0 * n.Number("percent") / 100.0, start, EndTime(n, start)});
+  } else if (type == "vsc_reactive_power") {
+    n.ExpectOnly({"type", "vsc", "delta_pu", "start_s", "duration_s"});
+    const int v = VscOf(c, n);
+    const double start = StartTime(n, s.horizon_s);
+    out->pulses.push_back({InputPulse::Channel::kVscReactivePower, v, n.Number("delta_pu"), start,
+                           EndTime(n, start)});
+  } else if (type == "load_step") {
+    n.ExpectOnly({"type", "bus", "delta_p", "delta_q", "start_s", "duration_s"});
+    const int b = BusOf(c, n, "bus");
+    const double start = StartTime(n, s.horizon_s);
+    const double v2 = s.power_flow.vm(b) * s.power_flow.vm(b);
+    // Loads are constant admittances in the dynamics: the step is one at the PF voltage.
+    const std::complex<double> dy(n.Number("delta_p") / v2, -n.Number("delta_q", 0.0) / v2);
+    out->network_events.push_back({start, EndTime(n, start), {}, {{b, dy}}});
+  } else if (type == "fault") {
+    n.ExpectOnly({"type", "bus", "start_s", "clear_s", "reactance_pu", "trip"});
+    const int b = BusOf(c, n, "bus");
+    const double start = StartTime(n, s.horizon_s);
+    const double clear = n.Number("clear_s");
+    if (!(clear > start)) n.Fail("clear_s", "expected clear_s > start_s");
+    const double x_fault = n.PositiveNumber("reactance_pu");
+    out->network_events.push_back(
+        {start, clear, {}, {{b, std::complex<double>(0.0, -1.0 / x_fault)}}});
+    if (n.Has("trip")) {
+      out->network_events.push_back({clear, kForever,
+                                     BranchesOf(c, n, "trip"), {}});
+    }
+  } else if (type == "line_outage") {
+    n.ExpectOnly({"type", "branches", "start_s", "duration_s"});
+    const double start = StartTime(n, s.horizon_s);
+    out->network_events.push_back({start, EndTime(n, start),
+                                   BranchesOf(c, n, "branches"), {}});
+  } else {
+    n.Fail("type",
+           "expected impulse, mechanical_power, vsc_power, vsc_reactive_power, load_step, fault "
+           "or line_outage, got '" +
+               type + "'");
+  }
+}
+
+// channel: {max_delay_s: 0.1, loss: 0.05, seed: 3} draws h_i ~ U[0, max] per SG, or
+// {delays_s: [...one per SG...], loss: ...} gives them.
+// {qos: FILE} names the links' Fast DDS profiles instead.
+void ParseChannel(const YamlNode& n, Scenario* s) {
+  s->has_channel = true;
+  if (n.Has("qos")) {
+    n.ExpectOnly({"qos"});
+    s->channel_qos_file = PathBeside(s->file, n.String("qos"));
+    return;
+  }
+  n.ExpectOnly({"max_delay_s", "delays_s", "loss", "seed"});
+  const int ng = static_cast<int>(s->grid.generators.size());
+  const double loss = n.NonNegativeNumber("loss", 0.0);
+  if (loss >= 1.0) n.Fail("loss", "expected a probability in [0, 1)");
+  const int seed = n.Integer("seed", static_cast<int>(s->seed));
+  if (seed < 0) n.Fail("seed", "expected a non-negative integer");
+  if (n.Has("delays_s") == n.Has("max_delay_s")) {
+    n.Fail("expected either max_delay_s or delays_s");
+  }
+  if (n.Has("max_delay_s")) {
+    const double max_delay = n.NonNegativeNumber("max_delay_s", 0.0);
+    if (max_delay > 10.0) n.Fail("max_delay_s", "expected a delay of at most 10 s");
+    s->channel = SampleChannel(ng, max_delay, s->step_s, loss, static_cast<std::uint64_t>(seed));
+  } else {
+    const auto delays = n.Sequence("delays_s");
+    if (static_cast<int>(delays.size()) != ng) {
+      n.Fail("delays_s", "expected one delay per SG (" + std::to_string(ng) + ")");
+    }
+    std::vector<LinkSpec> links;
+    for (const YamlNode& d : delays) {
+      const double h = d.Number();
+      if (!(h >= 0.0 && h <= 10.0)) d.Fail("expected a delay in [0, 10] s");
+      links.push_back({h, h, loss});
+    }
+    s->channel = SampleChannel(links, s->step_s, static_cast<std::uint64_t>(seed));
+  }
+}
+
+// launch: {mode, fail_safe, command_deadline_s, startup_timeout_s, domain, participant, topics,
+//          processes: {area_agents, vsc_agents}}
+void ParseLaunch(const YamlNode& n, Scenario* s) {
+  LaunchOptions& o = s->launch;
+  n.ExpectOnly({"mode", "fail_safe", "command_deadline_s", "startup_timeout_s", "domain",
+                "participant", "topics", "processes"});
+  const std::string mode = n.String("mode", "lockstep");
+  if (mode != "lockstep" && mode != "realtime") n.Fail("mode", "expected lockstep or realtime");
+  o.mode = mode == "lockstep" ? LaunchOptions::TimeMode::kLockstep
+                              : LaunchOptions::TimeMode::kRealtime;
+  const std::string fail_safe = n.String("fail_safe", "hold_last");
+  if (fail_safe != "hold_last" && fail_safe != "zero") {
+    n.Fail("fail_safe", "expected hold_last or zero");
+  }
+  o.fail_safe = fail_safe == "zero" ? LaunchOptions::FailSafe::kZero
+                                    : LaunchOptions::FailSafe::kHoldLast;
+  if (n.Has("command_deadline_s")) o.command_deadline_s = n.PositiveNumber("command_deadline_s");
+  if (n.Has("startup_timeout_s")) o.startup_timeout_s = n.PositiveNumber("startup_timeout_s");
+  o.domain_id = n.Integer("domain", 0);
+  if (o.domain_id < 0 || o.domain_id > 232) n.Fail("domain", "expected a DDS domain id in [0, 232]");
+  if (n.Has("participant")) o.participant_file = PathBeside(s->file, n.String("participant"));
+  if (n.Has("topics")) o.topics_file = PathBeside(s->file, n.String("topics"));
+  if (n.Has("processes")) {
+    const YamlNode p = n["processes"];
+    p.ExpectOnly({"area_agents", "vsc_agents"});
+    const auto expect = [&p](const char* key, int needed, const char* what) {
+      if (p.Has(key) && p.Integer(key) != needed) {
+        p.Fail(key, "expected " + std::to_string(needed) + " (one per " + what +
+                        " of the case), got " + std::to_string(p.Integer(key)));
+      }
+    };
+    expect("area_agents", o.area_agents, "area");
+    expect("vsc_agents", o.vsc_agents, "VSC");
+  }
+}
+
+// train: {scenario, statistics_runs, iterations, workers}
+void ParseTrain(const YamlNode& n, Scenario* s) {
+  n.ExpectOnly({"scenario", "statistics_runs", "iterations", "workers"});
+  LaunchTraining& t = s->train;
+  s->has_train = true;
+  t.scenario_file = PathBeside(s->file, n.String("scenario"));
+  if (!std::filesystem::exists(t.scenario_file)) {
+    n.Fail("scenario", "no such training scenario: " + t.scenario_file);
+  }
+  const auto positive = [&n](const char* key, long fallback) {
+    const long v = n.Has(key) ? n.Integer(key) : fallback;
+    if (v < 1) n.Fail(key, "expected a positive count, got " + std::to_string(v));
+    return v;
+  };
+  t.statistics_runs = static_cast<int>(positive("statistics_runs", t.statistics_runs));
+  t.iterations = n.Has("iterations") ? positive("iterations", 1) : 0;
+  t.workers = static_cast<int>(positive("workers", t.workers));
+  if (s->launch.mode != LaunchOptions::TimeMode::kLockstep) {
+    n.Fail("scenario", "training rollouts run in lockstep; the launch's mode is realtime");
+  }
+}
+
+}  // namespace
+
+Scenario LoadScenario(const std::string& path) {
+  const YamlNode root = YamlNode::LoadFile(path);
+  root.ExpectOnly({"case", "plant", "horizon_s", "step_s", "seed", "gain", "channel",
+                   "operating_point", "disturbances", "launch", "train"});
+  Scenario s;
+  s.file = path;
+  s.case_file = PathBeside(path, root.String("case"));
+  if (root.Has("plant")) {
+    const YamlNode p = root["plant"];
+    p.ExpectOnly({"model", "exciters"});
+    const std::string model = p.String("model", "6th");
+    if (model != "6th" && model != "4th" && model != "linear") {
+      p.Fail("model", "expected 6th, 4th or linear");
+    }
+    s.model = model == "6th" ? ModelOrder::kSixth : ModelOrder::kFourth;
+    s.linear_plant = model == "linear";
+    const std::string exc = p.String("exciters", "paper");
+    if (exc != "paper" && exc != "data") p.Fail("exciters", "expected paper or data");
+    s.exciters = exc == "paper" ? ExciterChoice::kPaper : ExciterChoice::kData;
+    if (s.model == ModelOrder::kFourth && s.exciters == ExciterChoice::kData) {
+      p.Fail("exciters", "the 4th-order and linear models have the paper's exciter only");
+    }
+  }
+  s.horizon_s = root.PositiveNumber("horizon_s");
+  s.step_s = root.Has("step_s") ? root.PositiveNumber("step_s") : 0.01;
+  if (s.step_s < 1e-4 || s.step_s > 1.0) root.Fail("step_s", "expected a step in [1e-4, 1] s");
+  const double steps = s.horizon_s / s.step_s;
+  constexpr double kMaxSteps = 1e7;  // every step is kept in memory (~1 kB each)
+  if (steps > kMaxSteps) {
+    root.Fail("horizon_s", "expected at most " + std::to_string(static_cast<long>(kMaxSteps)) +
+                               " steps of step_s");
+  }
+  if (std::abs(steps - std::round(steps)) > 1e-9 * steps) {
+    root.Fail("horizon_s", "expected a whole number of steps of " + std::to_string(s.step_s) + " s");
+  }
+  const int seed = root.Integer("seed", 1);
+  if (seed < 0) root.Fail("seed", "expected a non-negative integer");
+  s.seed = static_cast<std::uint64_t>(seed);
+  try {
+    s.grid = LoadCase(s.case_file);
+  } catch (const InputError& e) {
+    root["case"].Fail(e.what());
+  }
+  if (root.Has("operating_point")) {
+    const YamlNode op = root["operating_point"];
+    op.ExpectOnly({"vsc_power_percent"});
+    const auto pct = op.Sequence("vsc_power_percent");
+    if (pct.size() != s.grid.vscs.size()) {
+      op.Fail("vsc_power_percent", "expected one value per VSC (" +
+                                       std::to_string(s.grid.vscs.size()) + ")");
+    }
+    for (std::size_t v = 0; v < pct.size(); ++v) {
+      s.vsc_power_percent.push_back(pct[v].Number());
+      Vsc& vsc = s.grid.vscs[v];
+      vsc.p0 *= 1.0 + s.vsc_power_percent.back() / 100.0;
+      if (std::hypot(vsc.p0, vsc.q0) > vsc.rating) {
+        pct[v].Fail("VSC " + vsc.id + " would inject " + std::to_string(vsc.p0) +
+                    " pu, beyond its rating " + std::to_string(vsc.rating) + " pu");
+      }
+    }
+  }
+  const int ng = static_cast<int>(s.grid.generators.size());
+  if (root.Has("gain")) {
+    s.gain_file = PathBeside(path, root.String("gain"));
+    try {
+      s.gain = LoadGain(s.gain_file, ng, static_cast<int>(s.grid.vscs.size()));
+    } catch (const InputError& e) {
+      root["gain"].Fail(e.what());
+    }
+  } else {
+    s.gain = Eigen::MatrixXd::Zero(0, kWadcStatesPerGenerator * ng);
+  }
+  if (root.Has("channel")) ParseChannel(root["channel"], &s);
+  s.launch.area_agents = static_cast<int>(s.grid.areas.size());
+  s.launch.vsc_agents = static_cast<int>(s.grid.vscs.size());
+  if (root.Has("launch")) ParseLaunch(root["launch"], &s);
+  if (root.Has("train")) ParseTrain(root["train"], &s);
+  s.power_flow = SolvePowerFlow(s.grid);
+  std::mt19937_64 rng(s.seed);
+  if (root.Has("disturbances")) {
+    for (const YamlNode& d : root.Sequence("disturbances")) {
+      AddDisturbance(s, d, rng, &s.disturbances);
+    }
+  }
+  return s;
+}
+
+}  // namespace wadc

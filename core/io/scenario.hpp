@@ -1,0 +1,76 @@
+// The scenario file: which case, which plant, how long, which disturbances, which gain.
+// Paths inside a scenario are relative to the scenario file. Documented in
+// docs/scenario-format.md; later tools (training, launch) extend the same format.
+#pragma once
+
+#include <Eigen/Dense>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/io/case.hpp"
+#include "core/models/disturbance.hpp"
+#include "core/models/machine_model.hpp"
+#include "core/analysis/power_flow.hpp"
+#include "core/control/wams_channel.hpp"
+#include "core/io/yaml_node.hpp"
+
+namespace wadc {
+
+// How `wadc launch` runs the scenario as DDS processes (docs/architecture.md, "Two time modes").
+struct LaunchOptions {
+  enum class TimeMode { kLockstep, kRealtime };
+  enum class FailSafe { kHoldLast, kZero };  // a control input whose command did not come
+  TimeMode mode = TimeMode::kLockstep;
+  FailSafe fail_safe = FailSafe::kHoldLast;
+  double command_deadline_s = 1.0;  // wall clock, lockstep: how long grid_sim waits a step
+  double startup_timeout_s = 30.0;  // wall clock: every process matched and ready
+  int domain_id = 0;
+  std::string participant_file;     // the participant profile (transports, discovery)
+  std::string topics_file;          // the topics' profiles
+  int area_agents = 0;              // what the case needs: one per area ...
+  int vsc_agents = 0;               // ... and one per VSC
+};
+
+// What `wadc launch` trains before the run (docs/architecture.md: the trainer collects rollouts from
+// the running system): the statistics of xi' from lockstep rollouts of the linear plant over
+// DDS through this scenario's links, SGDmax with rollout workers over DDS, then the run
+// itself with the trained gain.
+struct LaunchTraining {
+  std::string scenario_file;  // the training scenario (design, weights, c, Lambda, SGDmax)
+  int statistics_runs = 4;    // DDS rollouts for the statistics of xi'
+  long iterations = 0;        // SGDmax iterations; 0: the training scenario's
+  int workers = 2;            // `trainer worker` processes
+};
+
+struct Scenario {
+  std::string file;
+  std::string case_file;
+  ModelOrder model = ModelOrder::kSixth;
+  bool linear_plant = false;  // the 4th-order model linearized (the design model) instead
+  ExciterChoice exciters = ExciterChoice::kPaper;
+  double horizon_s = 20.0;
+  double step_s = 0.01;
+  std::uint64_t seed = 1;
+  std::string gain_file;                    // empty: no WADC (K = 0)
+  Eigen::MatrixXd gain;                     // K, checked at load (0 rows without a gain)
+  // The WAMS channel between the PMUs and the control nodes: delays and losses (paper
+  // III, V-D). Absent: every node sees every state at once.
+  bool has_channel = false;
+  ChannelModel channel;
+  // channel: {qos: FILE}: the links are a Fast DDS profile file, read by comm/ (core has no
+  // DDS); until then `channel` is empty and Simulate refuses to run.
+  std::string channel_qos_file;
+  LaunchOptions launch;
+  bool has_train = false;
+  LaunchTraining train;
+  std::vector<double> vsc_power_percent;    // operating-point change of each VSC's p0
+  Case grid;                                // the case with the operating point applied
+  PowerFlowResult power_flow;
+  DisturbanceSchedule disturbances;
+};
+
+// Loads and validates the scenario, its case and its disturbances, and solves the power flow.
+Scenario LoadScenario(const std::string& path);
+
+}  // namespace wadc

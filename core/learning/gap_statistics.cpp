@@ -1,0 +1,303 @@
+#include "core/learning/gap_statistics.hpp"
+
+#include <cmath>
+#include <random>
+#include <string>
+
+#include "core/error.hpp"
+#include "core/models/machine_model.hpp"
+#include "core/seeding.hpp"
+#include "core/learning/sgdmax.hpp"
+
+namespace wadc {
+namespace {
+
+// Which node's held state stands for "the WAMS" of SG i when every node holds the same: any
+// node that does not own SG i.
+int ObserverOf(const std::vector<ControlNode>& nodes, int generator) {
+  for (int l = 0; l < static_cast<int>(nodes.size()); ++l) {
+    if (nodes[l].generator != generator) return l;
+  }
+  throw InputError("gap statistics: every control node owns SG " + std::to_string(generator));
+}
+
+// Runs the 16 unit-impulse rollouts of one channel draw in lockstep and hands `visit` the gap
+// sample D_t of every step t (states x 16, or nodes*states x 16 per node).
+template <typename Visit>
+void RolloutGaps(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const Eigen::MatrixXd& k,
+                 const std::vector<ControlNode>& nodes, int num_generators,
+                 const ChannelModel& model, bool per_node, int steps, Visit&& visit) {
+  const int n = static_cast<int>(a.rows());
+  const int nodes_n = static_cast<int>(nodes.size());
+  const Eigen::MatrixXd b_k = b.leftCols(k.rows());
+  std::vector<WamsChannel> channels(num_generators, WamsChannel(nodes, model, num_generators));
+  Eigen::MatrixXd x = b.leftCols(num_generators);  // x0 of impulse g: column g of B_V
+  Eigen::MatrixXd d(per_node ? nodes_n * n : n, num_generators);
+  for (int t = 0; t < steps; ++t) {
+    for (int g = 0; g < num_generators; ++g) {
+      channels[g].Publish(x.col(g));
+      if (per_node) {
+        for (int l = 0; l < nodes_n; ++l) d.block(l * n, g, n, 1) = channels[g].Received(l) - x.col(g);
+      } else {
+        for (int i = 0; i < num_generators; ++i) {
+          const int s = kWadcStatesPerGenerator * i;
+          d.block(s, g, kWadcStatesPerGenerator, 1) =
+              channels[g].Received(ObserverOf(nodes, i)).segment(s, kWadcStatesPerGenerator) -
+              x.block(s, g, kWadcStatesPerGenerator, 1);
+        }
+      }
+    }
+    visit(t, d);
+    Eigen::MatrixXd u(k.rows(), num_generators);
+    for (int g = 0; g < num_generators; ++g) u.col(g) = StructuredControl(k, channels[g]);
+    x = a * x + b_k * u;
+    if (!(x.cwiseAbs().maxCoeff() <= kDivergenceBound)) {
+      throw SolverError("gap statistics: the reference gain diverges through a sampled channel "
+                        "(delays up to the bound; step " + std::to_string(t) + ")");
+    }
+  }
+}
+
+// tau with sum_t min(1, n_t / tau) = kept (bisection in log tau).
+double ThinningThreshold(const std::vector<double>& norms, double kept) {
+  double lo = 1e-300, hi = 0.0;
+  for (double v : norms) hi += v;
+  if (hi <= 0.0 || kept >= static_cast<double>(norms.size())) return 0.0;
+  for (int it = 0; it < 200; ++it) {
+    const double tau = std::sqrt(lo * hi);
+    double expected = 0.0;
+    for (double v : norms) expected += std::min(1.0, v / tau);
+    (expected > kept ? lo : hi) = tau;
+  }
+  return hi;
+}
+
+}  // namespace
+
+constexpr int kMaxJackknifeGroups = 16;
+
+GapPool BuildGapPool(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const Eigen::MatrixXd& k_ref,
+                     const std::vector<ControlNode>& nodes, int num_generators,
+                     const GapPoolOptions& o, std::uint64_t seed) {
+  GapPool pool;
+  pool.num_states = static_cast<int>(a.rows());
+  pool.num_nodes = static_cast<int>(nodes.size());
+  pool.per_node = o.loss > 0.0;
+  pool.amplitude = o.amplitude;
+  pool.factors = num_generators;
+  pool.own_mask = Eigen::MatrixXd::Ones(pool.num_nodes, pool.num_states);
+  for (int l = 0; l < pool.num_nodes; ++l) {
+    if (nodes[l].generator >= 0) {
+      pool.own_mask.block(l, kWadcStatesPerGenerator * nodes[l].generator, 1, kWadcStatesPerGenerator).setZero();
+    }
+  }
+  const int rows = pool.per_node ? pool.num_nodes * pool.num_states : pool.num_states;
+  std::vector<std::vector<Eigen::MatrixXd>> kept(o.channel_draws);
+  std::vector<std::vector<double>> keep_probabilities(o.channel_draws);
+  std::vector<Eigen::MatrixXd> draw_covariance(o.channel_draws);
+  std::vector<std::vector<int>> kept_steps(o.channel_draws);
+  ParallelFor(o.channel_draws, o.threads, [&](int c) {
+    const std::uint64_t draw_seed = DeriveSeed(seed, static_cast<std::uint64_t>(c));
+    const ChannelModel model =
+        SampleChannel(num_generators, o.max_delay_s, o.step_s, o.loss, DeriveSeed(draw_seed, 1));
+    std::vector<double> norms(o.steps);
+    draw_covariance[c] = Eigen::MatrixXd::Zero(rows, rows);
+    RolloutGaps(a, b, k_ref, nodes, num_generators, model, pool.per_node, o.steps,
+                [&](int t, const Eigen::MatrixXd& d) {
+                  norms[t] = d.squaredNorm() * d.squaredNorm();
+                  draw_covariance[c].noalias() += d * d.transpose();
+                });
+    const double tau = ThinningThreshold(norms, o.kept_per_draw);
+    std::mt19937_64 rng(DeriveSeed(draw_seed, 2));
+    std::uniform_real_distribution<double> uniform(0.0, 1.0);
+    std::vector<double> keep_probability(o.steps);
+    for (int t = 0; t < o.steps; ++t) {
+      keep_probability[t] = tau > 0.0 ? std::min(1.0, norms[t] / tau) : 1.0;
+      if (uniform(rng) >= keep_probability[t]) keep_probability[t] = 0.0;
+    }
+    RolloutGaps(a, b, k_ref, nodes, num_generators, model, pool.per_node, o.steps,
+                [&](int t, const Eigen::MatrixXd& d) {
+                  if (keep_probability[t] <= 0.0) return;
+                  kept[c].push_back(d);
+                  keep_probabilities[c].push_back(keep_probability[t]);
+                  kept_steps[c].push_back(t);
+                });
+  });
+  const int groups = std::min(o.channel_draws, kMaxJackknifeGroups);
+  pool.group_covariance.assign(groups, Eigen::MatrixXd::Zero(rows, rows));
+  pool.group_steps.assign(groups, 0);
+  long count = 0;
+  for (int c = 0; c < o.channel_draws; ++c) count += static_cast<long>(kept[c].size());
+  pool.gaps.resize(rows, count * num_generators);
+  const double all_steps = static_cast<double>(o.channel_draws) * o.steps;
+  for (int c = 0; c < o.channel_draws; ++c) {
+    pool.group_covariance[c % groups] += draw_covariance[c];
+    pool.group_steps[c % groups] += o.steps;
+    for (std::size_t s = 0; s < kept[c].size(); ++s) {
+      pool.gaps.middleCols(static_cast<Eigen::Index>(pool.weight.size()) * num_generators, num_generators) = kept[c][s];
+      pool.weight.push_back(1.0 / (keep_probabilities[c][s] * all_steps));
+      pool.group.push_back(c % groups);
+      pool.step.push_back(kept_steps[c][s]);
+    }
+  }
+  pool.covariance = Eigen::MatrixXd::Zero(rows, rows);
+  for (const Eigen::MatrixXd& g : pool.group_covariance) pool.covariance += g;
+  pool.covariance /= all_steps;
+  pool.raw_samples = static_cast<long>(all_steps);
+  return pool;
+}
+
+namespace {
+
+// Row l of K in block l: the per-node gain that meets the stacked gaps of every node.
+Eigen::MatrixXd BlockRows(const GapPool& pool, const Eigen::MatrixXd& k) {
+  if (!pool.per_node) return k.cwiseProduct(pool.own_mask);
+  const int n = pool.num_states;
+  Eigen::MatrixXd kb = Eigen::MatrixXd::Zero(k.rows(), k.rows() * n);
+  for (int l = 0; l < k.rows(); ++l) kb.block(l, l * n, 1, n) = k.row(l);
+  return kb;
+}
+
+// The gradient with respect to K of a function of the block-row gain, from d/d(BlockRows).
+Eigen::MatrixXd FromBlockRows(const GapPool& pool, const Eigen::MatrixXd& grad_kb) {
+  if (!pool.per_node) return grad_kb.cwiseProduct(pool.own_mask);
+  const int n = pool.num_states;
+  Eigen::MatrixXd g(pool.num_nodes, n);
+  for (int l = 0; l < pool.num_nodes; ++l) g.row(l) = grad_kb.block(l, l * n, 1, n);
+  return g;
+}
+
+}  // namespace
+
+GainPerturbation PerturbationAt(const GapPool& pool, const Eigen::MatrixXd& k,
+                                const Eigen::MatrixXd& b_k, const Eigen::VectorXd& q) {
+  if (k.rows() != pool.num_nodes) {
+    throw InputError("gap statistics: a gain of " + std::to_string(k.rows()) + " rows for a pool of " +
+                     std::to_string(pool.num_nodes) + " control nodes");
+  }
+  GainPerturbation p;
+  const Eigen::MatrixXd h = b_k.transpose() * q.asDiagonal() * b_k;  // e'Qe = y'Hy
+  const Eigen::MatrixXd kb = BlockRows(pool, k);
+  const double a2 = pool.amplitude * pool.amplitude;
+  p.cov_y = a2 * kb * pool.covariance * kb.transpose();
+  p.y = pool.amplitude * kb * pool.gaps;
+  const int f = pool.factors;
+  const Eigen::MatrixXd hy = h * p.y;
+  // q = w' G_s w with w ~ N(0, I), G_s = Y_s'HY_s: E[q | s] = tr G_s, E[q^2 | s] = 2 |G_s|^2 +
+  // (tr G_s)^2, so m4 = E q^2 - (tr WQ)^2 with tr WQ = tr(cov_y H) exact.
+  double second = 0.0;
+  Eigen::MatrixXd g(f, f);
+  for (int s = 0; s < pool.samples(); ++s) {
+    g.noalias() = p.y.middleCols(s * f, f).transpose() * hy.middleCols(s * f, f);
+    second += pool.weight[s] * (2.0 * g.squaredNorm() + g.trace() * g.trace());
+  }
+  const double tr_wq = (p.cov_y * h).trace();
+  p.stats.mean = Eigen::VectorXd::Zero(b_k.rows());
+  p.stats.w = b_k * p.cov_y * b_k.transpose();
+  p.stats.m3 = Eigen::VectorXd::Zero(b_k.rows());
+  p.stats.m4 = second - tr_wq * tr_wq;
+  return p;
+}
+
+Eigen::MatrixXd PerturbationGradient(const GapPool& pool, const Eigen::MatrixXd& k,
+                                     const GainPerturbation& p, const Eigen::MatrixXd& gamma,
+                                     double beta, const Eigen::MatrixXd& b_k, const Eigen::VectorXd& q) {
+  const Eigen::MatrixXd h = b_k.transpose() * q.asDiagonal() * b_k;
+  const double tr_wq = (p.cov_y * h).trace();
+  const double a2 = pool.amplitude * pool.amplitude;
+  const int f = pool.factors;
+  // Through cov_y = a^2 Kb C Kb' (Gamma; m4's -(tr WQ)^2 adds -2 beta tr(WQ) H to it) and
+  // through each sample's Y_s = a Kb D_s: d/dY_s of beta w_s (2 |Y'HY|^2 + (tr Y'HY)^2).
+  const Eigen::MatrixXd kb = BlockRows(pool, k);
+  Eigen::MatrixXd grad_kb = 2.0 * a2 * (gamma - 2.0 * beta * tr_wq * h) * kb * pool.covariance;
+  if (beta != 0.0 && pool.samples() > 0) {
+    const Eigen::MatrixXd hy = h * p.y;
+    Eigen::MatrixXd y_bar(p.y.rows(), p.y.cols());
+    Eigen::MatrixXd g(f, f);
+    for (int s = 0; s < pool.samples(); ++s) {
+      const auto hys = hy.middleCols(s * f, f);
+      g.noalias() = p.y.middleCols(s * f, f).transpose() * hys;
+      y_bar.middleCols(s * f, f) = beta * pool.weight[s] * (8.0 * hys * g + 4.0 * g.trace() * hys);
+    }
+    grad_kb.noalias() += pool.amplitude * y_bar * pool.gaps.transpose();
+  }
+  return FromBlockRows(pool, grad_kb);
+}
+
+RiskOrigin OriginOfRisk(const GapPool& pool, const Eigen::MatrixXd& k, const Eigen::MatrixXd& b_k,
+                        const Eigen::VectorXd& q, int early_steps) {
+  RiskOrigin o;
+  const GainPerturbation p = PerturbationAt(pool, k, b_k, q);
+  const Eigen::MatrixXd h = b_k.transpose() * q.asDiagonal() * b_k;
+  const Eigen::MatrixXd hy = h * p.y;
+  const int f = pool.factors;
+  double early = 0.0, all = 0.0;
+  Eigen::MatrixXd g(f, f);
+  for (int s = 0; s < pool.samples(); ++s) {
+    g.noalias() = p.y.middleCols(s * f, f).transpose() * hy.middleCols(s * f, f);
+    const double second = pool.weight[s] * (2.0 * g.squaredNorm() + g.trace() * g.trace());
+    all += second;
+    if (pool.step[s] < early_steps) early += second;
+  }
+  o.m4_share_early = all > 0.0 ? early / all : 0.0;
+  const double tr_wq = (p.cov_y * h).trace();
+  for (int state = 0; state < kWadcStatesPerGenerator; ++state) {
+    Eigen::MatrixXd k_state = Eigen::MatrixXd::Zero(k.rows(), k.cols());
+    for (int j = state; j < k.cols(); j += kWadcStatesPerGenerator) k_state.col(j) = k.col(j);
+    const double alone = (PerturbationAt(pool, k_state, b_k, q).cov_y * h).trace();
+    o.w_share_by_state(state) = tr_wq > 0.0 ? alone / tr_wq : 0.0;
+  }
+  return o;
+}
+
+namespace {
+
+// The pool with the fourth-moment samples `chosen`, weighted `weight`.
+GapPool WithSamples(const GapPool& pool, const std::vector<int>& chosen, std::vector<double> weight) {
+  GapPool out = pool;
+  out.gaps.resize(pool.gaps.rows(), static_cast<Eigen::Index>(chosen.size()) * pool.factors);
+  out.group.clear();
+  out.step.clear();
+  for (std::size_t i = 0; i < chosen.size(); ++i) {
+    out.gaps.middleCols(static_cast<Eigen::Index>(i) * pool.factors, pool.factors) = pool.sample(chosen[i]);
+    out.group.push_back(pool.group[chosen[i]]);
+    out.step.push_back(pool.step[chosen[i]]);
+  }
+  out.weight = std::move(weight);
+  return out;
+}
+
+}  // namespace
+
+GapPool WithoutGroup(const GapPool& pool, int g) {
+  const long steps = pool.raw_samples - pool.group_steps[g];
+  const double scale = static_cast<double>(pool.raw_samples) / static_cast<double>(steps);
+  std::vector<int> chosen;
+  std::vector<double> weight;
+  for (int s = 0; s < pool.samples(); ++s) {
+    if (pool.group[s] == g) continue;
+    chosen.push_back(s);
+    weight.push_back(pool.weight[s] * scale);
+  }
+  GapPool out = WithSamples(pool, chosen, weight);
+  out.covariance = (pool.covariance * static_cast<double>(pool.raw_samples) - pool.group_covariance[g]) /
+                   static_cast<double>(steps);
+  out.group_covariance.erase(out.group_covariance.begin() + g);
+  out.group_steps.erase(out.group_steps.begin() + g);
+  for (int& group : out.group) group -= group > g ? 1 : 0;
+  out.raw_samples = steps;
+  return out;
+}
+
+GapPool Subsample(const GapPool& pool, int samples, std::uint64_t seed) {
+  if (samples <= 0 || samples >= pool.samples()) return pool;
+  std::mt19937_64 rng(seed);
+  std::discrete_distribution<int> pick(pool.weight.begin(), pool.weight.end());
+  double total = 0.0;
+  for (double w : pool.weight) total += w;
+  std::vector<int> chosen(samples);
+  for (int& s : chosen) s = pick(rng);
+  return WithSamples(pool, chosen, std::vector<double>(samples, total / samples));
+}
+
+}  // namespace wadc
