@@ -6,7 +6,7 @@
 # reference gain, rebuilt at the design until its own Rc (the pool `wadc evaluate` builds for
 # it by default) meets c. The multiplier lambda is searched (KKT point), not bounded by Lambda.
 # c = 0.6 Rc(VSC), the paper's ratio (0.5 against 0.84): Rc of the risk-neutral twin is
-# 1.228e-6 (+- 4 %) by `wadc evaluate scenarios/cases/ieee68.yaml --gain ../gains/vsc.csv`.
+# 1.228e-6 (+- 5 %) by `wadc evaluate scenarios/cases/ieee68.yaml --gain ../gains/vsc.csv`.
 design: vsc-risk
 case: ../cases/ieee68.yaml
 vscs: true
