@@ -5,6 +5,8 @@ add_library(wadc_commands STATIC
   launch_training.cpp
   plots.cpp
   process_group.cpp
+  reproduce_command.cpp
+  reproduce_outputs.cpp
   shared_memory.cpp
   simulate_command.cpp
   train_commands.cpp
@@ -12,7 +14,8 @@ add_library(wadc_commands STATIC
 target_include_directories(wadc_commands PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(wadc_commands PUBLIC wadc_process wadc_trainer wadc_core CLI11::CLI11
   nlohmann_json::nlohmann_json spdlog::spdlog)
-target_compile_definitions(wadc_commands PRIVATE WADC_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
+target_compile_definitions(wadc_commands PRIVATE WADC_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools"
+  WADC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(wadc main.cpp)
 target_link_libraries(wadc PRIVATE wadc_commands)

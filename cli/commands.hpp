@@ -14,5 +14,6 @@ void AddTrainCommand(CLI::App& app);
 void AddEvaluateCommand(CLI::App& app);
 void AddLaunchCommand(CLI::App& app);
 void AddShmCleanCommand(CLI::App& app);
+void AddReproduceCommand(CLI::App& app);
 
 }  // namespace wadc::cli

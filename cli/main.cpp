@@ -14,5 +14,6 @@ int main(int argc, char** argv) {
   wadc::cli::AddEvaluateCommand(app);
   wadc::cli::AddLaunchCommand(app);
   wadc::cli::AddShmCleanCommand(app);
+  wadc::cli::AddReproduceCommand(app);
   return wadc::process::RunApp(app, argc, argv);
 }

@@ -41,7 +41,7 @@ void RunSimulate(const std::string& scenario_path, const std::string& out_dir, b
                             {"completed", traj.failure.empty()},
                             {"failure", traj.failure},
                             {"wall_time_s", wall},
-                            {"measures", process::MetricsJson(Measure(traj, s.grid.frequency_hz),
+                            {"measures", process::MetricsJson(Measure(traj, s.grid),
                                                      InterAreaModesSeen(traj, LastDisturbanceEnd(s)))},
                             {"trajectory", "trajectory.csv"}};
   std::ofstream(std::filesystem::path(out_dir) / "summary.json") << summary.dump(2) << '\n';

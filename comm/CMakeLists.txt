@@ -8,5 +8,5 @@ add_library(wadc_comm STATIC
 )
 target_include_directories(wadc_comm PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(wadc_comm PUBLIC wadc_core wadc_idl fastrtps fastcdr
-  nlohmann_json::nlohmann_json spdlog::spdlog)
+  nlohmann_json::nlohmann_json spdlog::spdlog tinyxml2)
 target_compile_definitions(wadc_comm PRIVATE WADC_QOS_DIR="${PROJECT_SOURCE_DIR}/scenarios/qos")

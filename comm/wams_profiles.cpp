@@ -4,6 +4,8 @@
 #include <fastrtps/xmlparser/XMLParser.h>
 #include <fastrtps/xmlparser/XMLTree.h>
 
+#include <tinyxml2.h>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -183,6 +185,45 @@ Scenario LoadRunScenario(const std::string& path) {
   Scenario s = LoadScenario(path);
   ResolveChannelProfiles(&s);
   return s;
+}
+
+void WriteFixedDelayProfiles(const std::string& base, const Case& c,
+                             const std::vector<double>& delays_s, const std::string& out) {
+  if (delays_s.size() != c.generators.size()) {
+    throw InputError(out + ": expected one delay per SG of " + c.source_file);
+  }
+  tinyxml2::XMLDocument doc;
+  if (doc.LoadFile(base.c_str()) != tinyxml2::XML_SUCCESS) throw InputError(base + ": not XML");
+  tinyxml2::XMLElement* profiles = doc.RootElement() ? doc.RootElement()->FirstChildElement("profiles") : nullptr;
+  tinyxml2::XMLElement* writer = profiles ? profiles->FirstChildElement("data_writer") : nullptr;
+  while (writer && std::string(writer->Attribute("profile_name") ? writer->Attribute("profile_name") : "") != kWamsProfile) {
+    writer = writer->NextSiblingElement("data_writer");
+  }
+  if (!writer) throw InputError(base + ": no data_writer profile '" + std::string(kWamsProfile) + "'");
+  for (std::size_t i = 0; i < delays_s.size(); ++i) {
+    auto* link = writer->DeepClone(&doc)->ToElement();
+    link->SetAttribute("profile_name", (std::string(kWamsProfile) + "/" + c.generators[i].id).c_str());
+    tinyxml2::XMLElement* duration = link->FirstChildElement("qos")
+                                         ? link->FirstChildElement("qos")->FirstChildElement("latencyBudget")
+                                         : nullptr;
+    duration = duration ? duration->FirstChildElement("duration") : nullptr;
+    if (!duration || !duration->FirstChildElement("sec") || !duration->FirstChildElement("nanosec")) {
+      throw InputError(base + ": profile '" + std::string(kWamsProfile) + "' has no latencyBudget duration");
+    }
+    const double whole = std::floor(delays_s[i]);
+    duration->FirstChildElement("sec")->SetText(static_cast<long>(whole));
+    duration->FirstChildElement("nanosec")->SetText(std::lround((delays_s[i] - whole) * 1e9));
+    for (auto* p = link->FirstChildElement("propertiesPolicy")
+                       ? link->FirstChildElement("propertiesPolicy")->FirstChildElement("properties")->FirstChildElement("property")
+                       : nullptr;
+         p; p = p->NextSiblingElement("property")) {
+      if (std::string(p->FirstChildElement("name")->GetText()) == "wadc.channel.delay") {
+        p->FirstChildElement("value")->SetText("fixed");
+      }
+    }
+    profiles->InsertEndChild(link);
+  }
+  if (doc.SaveFile(out.c_str()) != tinyxml2::XML_SUCCESS) throw InputError(out + ": cannot write");
 }
 
 }  // namespace wadc::comm

@@ -47,6 +47,12 @@ std::vector<std::string> RunProfileFiles(const Scenario& s);
 std::string ProfileFileOr(const std::string& file, const std::string& shipped);
 std::string LinkProfileFile(const Scenario& s);
 
+// A copy of the link profile file `base` with a data_writer profile "wams/pmu/<id>" per SG
+// of the case: the base's "wams/pmu" with the fixed delay delays_s[i] as its latency
+// budget. A test scenario's links over DDS, with the base's reliability and loss.
+void WriteFixedDelayProfiles(const std::string& base, const Case& c,
+                             const std::vector<double>& delays_s, const std::string& out);
+
 // LoadScenario plus the channel's profiles: what every process and `wadc simulate` read.
 Scenario LoadRunScenario(const std::string& path);
 

@@ -3,13 +3,16 @@
 #   models/    the network and machine models, the nonlinear plant, disturbances
 #   analysis/  power flow, linearization, small-signal and mode estimation, Riccati and
 #              Lyapunov equations, the simulation routine
-#   control/   the WAMS channel, the structured gain and its closed-loop rollouts
+#   control/   the WAMS channel, the structured gain and its closed-loop rollouts, the delay
+#              compensator baseline
 #   learning/  the costs, the risk's statistics, SGDmax and the converged designs
+#   experiments/  the paper's Section V: test sets, runs of a design over them, measures
 add_library(wadc_core
   io/case.cpp
   io/scenario.cpp
   io/yaml_node.cpp
   io/matrix_io.cpp
+  io/atomic_file.cpp
   models/network.cpp
   models/reduced_network.cpp
   models/machine_model.cpp
@@ -25,6 +28,7 @@ add_library(wadc_core
   analysis/lyapunov.cpp
   analysis/simulation.cpp
   control/wams_channel.cpp
+  control/delay_compensator.cpp
   control/structured_gain.cpp
   control/rollout.cpp
   learning/lqr_cost.cpp
@@ -33,7 +37,10 @@ add_library(wadc_core
   learning/gap_statistics.cpp
   learning/exact_design.cpp
   learning/design_optimizer.cpp
+  experiments/test_sets.cpp
+  experiments/scenario_runs.cpp
+  experiments/sweep.cpp
 )
 target_include_directories(wadc_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(wadc_core PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json
+target_link_libraries(wadc_core PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json fmt::fmt
   SUNDIALS::arkode SUNDIALS::nvecserial)

@@ -307,7 +307,7 @@ class GridServer::Impl {
         {"wall_per_step_ms", steps > 0 ? 1e3 * wall_s_ / steps : 0.0},
         {"pace", {{"every_steps", kProgressSteps}, {"wall_s", wall_s_at_progress_}}},
         {"fail_safe", s_.launch.fail_safe == LaunchOptions::FailSafe::kZero ? "zero" : "hold_last"},
-        {"measures", process::MetricsJson(Measure(traj_, s_.grid.frequency_hz),
+        {"measures", process::MetricsJson(Measure(traj_, s_.grid),
                                       InterAreaModesSeen(traj_, LastDisturbanceEnd(s_)))},
         {"deadline_misses", misses},
         {"command_liveliness_changes", liveliness_},

@@ -14,6 +14,8 @@ nlohmann::json MetricsJson(const TrajectoryMetrics& m, const std::vector<SeenMod
           {"input_cost", m.input_cost},
           {"msfd_hz2", m.msfd_hz2},
           {"max_frequency_deviation_hz", m.max_frequency_deviation_hz},
+          {"msfd_coi_hz2", m.msfd_coi_hz2},
+          {"max_coi_deviation_hz", m.max_coi_deviation_hz},
           {"inter_area_modes_seen", seen}};
 }
 

@@ -12,6 +12,7 @@ add_executable(wadc_core_tests
   learning_test.cpp
   mode_estimate_test.cpp
   design_test.cpp
+  experiments_test.cpp
 )
 target_link_libraries(wadc_core_tests PRIVATE wadc_core GTest::gtest_main)
 target_compile_definitions(wadc_core_tests PRIVATE
@@ -112,3 +113,14 @@ add_test(NAME tools.delay_margin
           ${CMAKE_CURRENT_BINARY_DIR}/design_table_checks)
 set_tests_properties(tools.delay_margin PROPERTIES PASS_REGULAR_EXPRESSION "design table checks passed"
   TIMEOUT 600)
+
+# Section V: `wadc reproduce` end to end on 2 scenarios per set (outputs, resume, a test
+# scenario rerun by `wadc simulate`), and the report's figures and claim verdicts.
+add_test(NAME reproduce.small
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reproduce_checks.py $<TARGET_FILE:wadc>
+          ${CMAKE_CURRENT_BINARY_DIR}/reproduce_small)
+set_tests_properties(reproduce.small PROPERTIES PASS_REGULAR_EXPRESSION "reproduce checks passed"
+  TIMEOUT 600)
+add_test(NAME tools.section5_report
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/section5_report_test.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(tools.section5_report PROPERTIES TIMEOUT 120)

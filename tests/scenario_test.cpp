@@ -21,9 +21,7 @@ using ::testing::HasSubstr;
 
 // A temp file private to the running test (ctest runs tests in parallel processes).
 std::string Temp(const std::string& name, const std::string& text) {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  return test::WriteTemp(std::string(info->test_suite_name()) + "." + info->name() + "." + name,
-                         text);
+  return test::TempForThisTest(name, text);
 }
 
 // A scenario on the IEEE 68-bus case with `body` after the case line.

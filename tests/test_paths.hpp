@@ -1,6 +1,8 @@
 // Where the tests find the project's files, and a scratch file helper.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -20,6 +22,12 @@ inline std::string WriteTemp(const std::string& name, const std::string& text) {
   const auto path = dir / name;
   std::ofstream(path) << text;
   return path.string();
+}
+
+// WriteTemp under a name private to the running gtest (ctest runs tests in parallel).
+inline std::string TempForThisTest(const std::string& name, const std::string& text) {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  return WriteTemp(std::string(info->test_suite_name()) + "." + info->name() + "." + name, text);
 }
 
 inline std::string ReadFile(const std::string& path) {

@@ -7,6 +7,7 @@
 #include "core/error.hpp"
 #include "core/io/matrix_io.hpp"
 #include "core/control/structured_gain.hpp"
+#include "core/control/delay_compensator.hpp"
 #include "core/control/wams_channel.hpp"
 
 namespace wadc {
@@ -49,6 +50,7 @@ bool AdvancePlant(Plant& plant, const Eigen::VectorXd& u, Trajectory* traj) {
     traj->inputs.push_back(u);
     traj->steps.push_back(plant.outputs());
     traj->failure = e.what();
+    traj->lost_synchronism = true;
     return false;
   } catch (const SolverError& e) {
     traj->failure = e.what();
@@ -75,27 +77,52 @@ Trajectory Simulate(const Scenario& s) {
   }
   WamsChannel channel(ControlNodes(s.grid, true), s.has_channel ? s.channel : IdealChannel(ng),
                       ng);
+  std::unique_ptr<DelayCompensator> compensator;
+  if (s.has_delay_compensator) {
+    // The compensator's model is the design model at the scenario's operating point.
+    const LinearModel design =
+        LinearizeCase(s.grid, ModelOrder::kFourth, ExciterChoice::kPaper, s.step_s).linear;
+    compensator = std::make_unique<DelayCompensator>(
+        design.a, design.b, k, EstimatedDelaySteps(s.channel, s.delay_compensator));
+  }
   for (int t = 0; t < steps; ++t) {
     channel.Publish(plant->outputs().wadc_state);
-    if (!AdvancePlant(*plant, StructuredControl(k, channel), &traj)) break;
+    const Eigen::VectorXd u = compensator ? compensator->Control(channel) : StructuredControl(k, channel);
+    if (compensator) compensator->Applied(u);
+    if (!AdvancePlant(*plant, u, &traj)) break;
   }
   return traj;
 }
 
-TrajectoryMetrics Measure(const Trajectory& traj, double nominal_hz) {
+double CoiFrequencyDeviationHz(const PlantOutputs& step, const Case& grid) {
+  double h_omega = 0.0, h = 0.0;
+  for (std::size_t i = 0; i < grid.generators.size(); ++i) {
+    const double hi = grid.generators[i].h_s;
+    h_omega += hi * step.wadc_state(kWadcStatesPerGenerator * static_cast<int>(i) + 1);
+    h += hi;
+  }
+  return h_omega / h / (2.0 * M_PI);
+}
+
+TrajectoryMetrics Measure(const Trajectory& traj, const Case& grid) {
   TrajectoryMetrics m;
   const std::size_t steps = traj.inputs.size();
   if (steps == 0) return m;
   for (std::size_t t = 0; t < steps; ++t) {
     m.state_cost += traj.steps[t].wadc_state.squaredNorm();
     m.input_cost += traj.inputs[t].squaredNorm();
-    const Eigen::ArrayXd df = traj.steps[t].bus_frequency_hz.array() - nominal_hz;
+    const Eigen::ArrayXd df = traj.steps[t].bus_frequency_hz.array() - grid.frequency_hz;
     m.msfd_hz2 += df.square().mean();
     m.max_frequency_deviation_hz = std::max(m.max_frequency_deviation_hz, df.abs().maxCoeff());
+    const double coi = CoiFrequencyDeviationHz(traj.steps[t], grid);
+    m.msfd_coi_hz2 += coi * coi;
+    m.max_coi_deviation_hz = std::max(m.max_coi_deviation_hz, std::abs(coi));
   }
-  m.state_cost /= static_cast<double>(steps);
-  m.input_cost /= static_cast<double>(steps);
-  m.msfd_hz2 /= static_cast<double>(steps);
+  const double n = static_cast<double>(steps);
+  m.state_cost /= n;
+  m.input_cost /= n;
+  m.msfd_hz2 /= n;
+  m.msfd_coi_hz2 /= n;
   return m;
 }
 

@@ -17,6 +17,7 @@ struct Trajectory {
   std::vector<PlantOutputs> steps;  // t = 0, dt, 2 dt, ...
   std::vector<Eigen::VectorXd> inputs;  // u applied on [t_k, t_k+1)
   std::string failure;                  // empty when the run reached the horizon
+  bool lost_synchronism = false;        // the failure: a generator slipped a pole
 };
 
 // K with a row per control input (SGs, then VSCs): the scenario's gain, zero rows added.
@@ -42,9 +43,16 @@ struct TrajectoryMetrics {
   double input_cost = 0.0;   // 1/T sum_t u_t' u_t
   double msfd_hz2 = 0.0;     // mean square frequency deviation of the generator buses
   double max_frequency_deviation_hz = 0.0;
+  // The system frequency: the centre of inertia sum H_i omega_i / sum H_i of the rotor
+  // speeds. MSFD as the paper's Section V-D defines it, 1/T sum_t (f_t - f_ref)^2.
+  double msfd_coi_hz2 = 0.0;
+  double max_coi_deviation_hz = 0.0;
   double r0() const { return state_cost + input_cost; }
 };
-TrajectoryMetrics Measure(const Trajectory& traj, double nominal_hz);
+TrajectoryMetrics Measure(const Trajectory& traj, const Case& grid);
+
+// f_coi - f_ref (Hz) of one step: the inertia-weighted mean of the SGs' speed deviations.
+double CoiFrequencyDeviationHz(const PlantOutputs& step, const Case& grid);
 
 // The inter-area modes (0.1-1 Hz) that the generator-bus frequencies of a run show from
 // `from_s` on (after its last disturbance): Prony analysis on 0.05 s samples, the most

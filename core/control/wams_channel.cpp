@@ -44,8 +44,10 @@ bool PacketLost(const ChannelModel& channel, int node, int generator, long t) {
   const double p = channel.loss_probability[generator];
   if (p <= 0.0) return false;
   std::uint64_t h = SplitMix64(channel.seed);
-  h = SplitMix64(h ^ static_cast<std::uint64_t>(node));
-  h = SplitMix64(h ^ static_cast<std::uint64_t>(generator));
+  if (!channel.slot_losses) {
+    h = SplitMix64(h ^ static_cast<std::uint64_t>(node));
+    h = SplitMix64(h ^ static_cast<std::uint64_t>(generator));
+  }
   h = SplitMix64(h ^ static_cast<std::uint64_t>(t));
   const double u = static_cast<double>(h >> 11) * 0x1.0p-53;  // uniform in [0, 1)
   return u < p;

@@ -26,6 +26,9 @@ struct ChannelModel {
   std::vector<int> delay_steps;          // h_i per SG
   std::vector<double> loss_probability;  // p_i per SG
   std::uint64_t seed = 0;                // of the delays and the losses
+  // The paper's slot model (Section V-D): one draw per step for every link and node, the
+  // whole measurement held; otherwise each link and node draws apart.
+  bool slot_losses = false;
 
   int max_delay_steps() const;
 };
@@ -41,8 +44,9 @@ ChannelModel SampleChannel(int num_generators, double max_delay_s, double step_s
 ChannelModel IdealChannel(int num_generators);
 
 // Whether the packet of SG `generator` sent at step `t` is lost on its way to control node
-// `node`: a pure function of (seed, node, generator, t), so that any process can reproduce
-// the draws of any link without sharing a random-number stream.
+// `node`: a pure function of (seed, node, generator, t) (of (seed, t) with slot losses), so
+// that any process can reproduce the draws of any link without sharing a random-number
+// stream.
 bool PacketLost(const ChannelModel& channel, int node, int generator, long t);
 
 // The WAMS as one control node receives it. PMU samples arrive in any order; at step t the

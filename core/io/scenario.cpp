@@ -1,5 +1,6 @@
 #include "core/io/scenario.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -7,6 +8,7 @@
 
 #include "core/error.hpp"
 #include "core/control/structured_gain.hpp"
+#include "core/models/network.hpp"
 
 namespace wadc {
 namespace {
@@ -163,7 +165,7 @@ void ParseChannel(const YamlNode& n, Scenario* s) {
     s->channel_qos_file = PathBeside(s->file, n.String("qos"));
     return;
   }
-  n.ExpectOnly({"max_delay_s", "delays_s", "loss", "seed"});
+  n.ExpectOnly({"max_delay_s", "delays_s", "loss", "loss_model", "seed"});
   const int ng = static_cast<int>(s->grid.generators.size());
   const double loss = n.NonNegativeNumber("loss", 0.0);
   if (loss >= 1.0) n.Fail("loss", "expected a probability in [0, 1)");
@@ -189,6 +191,62 @@ void ParseChannel(const YamlNode& n, Scenario* s) {
     }
     s->channel = SampleChannel(links, s->step_s, static_cast<std::uint64_t>(seed));
   }
+  const std::string loss_model = n.String("loss_model", "link");
+  if (loss_model != "link" && loss_model != "slot") n.Fail("loss_model", "expected link or slot");
+  s->channel.slot_losses = loss_model == "slot";
+}
+
+// operating_point: {vsc_power_percent: [...], branches_out: [{from, to, circuit}, ...]}: the
+// VSCs' scheduled powers and the lines in service before the power flow.
+void ParseOperatingPoint(const YamlNode& op, Scenario* s) {
+  op.ExpectOnly({"vsc_power_percent", "branches_out"});
+  if (!op.Has("vsc_power_percent") && !op.Has("branches_out")) {
+    op.Fail("expected vsc_power_percent or branches_out");
+  }
+  if (op.Has("vsc_power_percent")) {
+    const auto pct = op.Sequence("vsc_power_percent");
+    if (pct.size() != s->grid.vscs.size()) {
+      op.Fail("vsc_power_percent", "expected one value per VSC (" +
+                                       std::to_string(s->grid.vscs.size()) + ")");
+    }
+    for (std::size_t v = 0; v < pct.size(); ++v) {
+      s->vsc_power_percent.push_back(pct[v].Number());
+      Vsc& vsc = s->grid.vscs[v];
+      vsc.p0 *= 1.0 + s->vsc_power_percent.back() / 100.0;
+      if (std::hypot(vsc.p0, vsc.q0) > vsc.rating) {
+        pct[v].Fail("VSC " + vsc.id + " would inject " + std::to_string(vsc.p0) +
+                    " pu, beyond its rating " + std::to_string(vsc.rating) + " pu");
+      }
+    }
+  }
+  if (!op.Has("branches_out")) return;
+  std::vector<int> out = BranchesOf(s->grid, op, "branches_out");
+  std::sort(out.begin(), out.end());
+  if (std::adjacent_find(out.begin(), out.end()) != out.end()) {
+    op.Fail("branches_out", "a branch is listed twice");
+  }
+  if (!Connected(s->grid, {out, {}})) {
+    op.Fail("branches_out", "the outage splits the grid into islands; expected it connected");
+  }
+  for (auto k = out.rbegin(); k != out.rend(); ++k) {
+    s->branches_out.push_back(s->grid.branches[*k]);
+    s->grid.branches.erase(s->grid.branches.begin() + *k);
+  }
+  std::reverse(s->branches_out.begin(), s->branches_out.end());
+}
+
+// delay_compensator: {max_relative_error: 0.15, seed: 3}: the DC baseline's delay estimates.
+void ParseDelayCompensator(const YamlNode& n, Scenario* s) {
+  n.ExpectOnly({"max_relative_error", "seed"});
+  if (!s->has_channel || !s->channel_qos_file.empty()) {
+    n.Fail("expected a channel with max_delay_s or delays_s to compensate");
+  }
+  const double e = n.NonNegativeNumber("max_relative_error", 0.0);
+  if (e >= 1.0) n.Fail("max_relative_error", "expected a relative error in [0, 1)");
+  const int seed = n.Integer("seed", static_cast<int>(s->seed));
+  if (seed < 0) n.Fail("seed", "expected a non-negative integer");
+  s->has_delay_compensator = true;
+  s->delay_compensator = {e, static_cast<std::uint64_t>(seed)};
 }
 
 // launch: {mode, fail_safe, command_deadline_s, startup_timeout_s, domain, participant, topics,
@@ -254,7 +312,7 @@ void ParseTrain(const YamlNode& n, Scenario* s) {
 Scenario LoadScenario(const std::string& path) {
   const YamlNode root = YamlNode::LoadFile(path);
   root.ExpectOnly({"case", "plant", "horizon_s", "step_s", "seed", "gain", "channel",
-                   "operating_point", "disturbances", "launch", "train"});
+                   "operating_point", "disturbances", "delay_compensator", "launch", "train"});
   Scenario s;
   s.file = path;
   s.case_file = PathBeside(path, root.String("case"));
@@ -294,24 +352,7 @@ Scenario LoadScenario(const std::string& path) {
   } catch (const InputError& e) {
     root["case"].Fail(e.what());
   }
-  if (root.Has("operating_point")) {
-    const YamlNode op = root["operating_point"];
-    op.ExpectOnly({"vsc_power_percent"});
-    const auto pct = op.Sequence("vsc_power_percent");
-    if (pct.size() != s.grid.vscs.size()) {
-      op.Fail("vsc_power_percent", "expected one value per VSC (" +
-                                       std::to_string(s.grid.vscs.size()) + ")");
-    }
-    for (std::size_t v = 0; v < pct.size(); ++v) {
-      s.vsc_power_percent.push_back(pct[v].Number());
-      Vsc& vsc = s.grid.vscs[v];
-      vsc.p0 *= 1.0 + s.vsc_power_percent.back() / 100.0;
-      if (std::hypot(vsc.p0, vsc.q0) > vsc.rating) {
-        pct[v].Fail("VSC " + vsc.id + " would inject " + std::to_string(vsc.p0) +
-                    " pu, beyond its rating " + std::to_string(vsc.rating) + " pu");
-      }
-    }
-  }
+  if (root.Has("operating_point")) ParseOperatingPoint(root["operating_point"], &s);
   const int ng = static_cast<int>(s.grid.generators.size());
   if (root.Has("gain")) {
     s.gain_file = PathBeside(path, root.String("gain"));
@@ -324,6 +365,7 @@ Scenario LoadScenario(const std::string& path) {
     s.gain = Eigen::MatrixXd::Zero(0, kWadcStatesPerGenerator * ng);
   }
   if (root.Has("channel")) ParseChannel(root["channel"], &s);
+  if (root.Has("delay_compensator")) ParseDelayCompensator(root["delay_compensator"], &s);
   s.launch.area_agents = static_cast<int>(s.grid.areas.size());
   s.launch.vsc_agents = static_cast<int>(s.grid.vscs.size());
   if (root.Has("launch")) ParseLaunch(root["launch"], &s);

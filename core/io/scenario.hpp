@@ -12,6 +12,7 @@
 #include "core/models/disturbance.hpp"
 #include "core/models/machine_model.hpp"
 #include "core/analysis/power_flow.hpp"
+#include "core/control/delay_compensator.hpp"
 #include "core/control/wams_channel.hpp"
 #include "core/io/yaml_node.hpp"
 
@@ -61,10 +62,15 @@ struct Scenario {
   // channel: {qos: FILE}: the links are a Fast DDS profile file, read by comm/ (core has no
   // DDS); until then `channel` is empty and Simulate refuses to run.
   std::string channel_qos_file;
+  // delay_compensator: the DC baseline of Section V (core/control/delay_compensator.hpp)
+  // instead of the plain structured feedback.
+  bool has_delay_compensator = false;
+  DelayCompensatorSpec delay_compensator;
   LaunchOptions launch;
   bool has_train = false;
   LaunchTraining train;
   std::vector<double> vsc_power_percent;    // operating-point change of each VSC's p0
+  std::vector<Branch> branches_out;         // operating-point outages, gone from `grid`
   Case grid;                                // the case with the operating point applied
   PowerFlowResult power_flow;
   DisturbanceSchedule disturbances;

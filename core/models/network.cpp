@@ -31,7 +31,10 @@ Eigen::MatrixXcd BusAdmittance(const Case& c, const NetworkChanges& changes) {
   return y;
 }
 
-std::vector<int> IslandedBuses(const Case& c, const NetworkChanges& changes) {
+namespace {
+
+// Which buses a path of in-service branches joins to any of `from` (bus indices).
+std::vector<bool> Reached(const Case& c, const NetworkChanges& changes, std::vector<int> from) {
   const int n = static_cast<int>(c.buses.size());
   std::vector<std::vector<int>> neighbours(n);
   for (int k = 0; k < static_cast<int>(c.branches.size()); ++k) {
@@ -44,27 +47,37 @@ std::vector<int> IslandedBuses(const Case& c, const NetworkChanges& changes) {
     neighbours[t].push_back(f);
   }
   std::vector<bool> reached(n, false);
-  std::vector<int> frontier;
-  for (const Generator& g : c.generators) {
-    const int b = c.BusIndex(g.bus);
-    if (!reached[b]) frontier.push_back(b);
-    reached[b] = true;
-  }
-  while (!frontier.empty()) {
-    const int b = frontier.back();
-    frontier.pop_back();
+  for (int b : from) reached[b] = true;
+  while (!from.empty()) {
+    const int b = from.back();
+    from.pop_back();
     for (int m : neighbours[b]) {
       if (!reached[m]) {
         reached[m] = true;
-        frontier.push_back(m);
+        from.push_back(m);
       }
     }
   }
+  return reached;
+}
+
+}  // namespace
+
+std::vector<int> IslandedBuses(const Case& c, const NetworkChanges& changes) {
+  std::vector<int> generator_buses;
+  for (const Generator& g : c.generators) generator_buses.push_back(c.BusIndex(g.bus));
+  const std::vector<bool> reached = Reached(c, changes, generator_buses);
   std::vector<int> islanded;
-  for (int i = 0; i < n; ++i) {
+  for (std::size_t i = 0; i < reached.size(); ++i) {
     if (!reached[i]) islanded.push_back(c.buses[i].id);
   }
   return islanded;
+}
+
+bool Connected(const Case& c, const NetworkChanges& changes) {
+  if (c.buses.empty()) return true;
+  const std::vector<bool> reached = Reached(c, changes, {0});
+  return std::all_of(reached.begin(), reached.end(), [](bool r) { return r; });
 }
 
 Eigen::VectorXcd PowerInjection(const Eigen::MatrixXcd& y, const Eigen::VectorXcd& v) {

@@ -22,6 +22,8 @@ Eigen::MatrixXcd BusAdmittance(const Case& c, const NetworkChanges& changes = {}
 // Buses (ids) without a path of in-service branches to any generator: an outage that
 // islands them leaves the network equations without a solution there.
 std::vector<int> IslandedBuses(const Case& c, const NetworkChanges& changes);
+// Whether every bus is joined to every other by in-service branches (one island).
+bool Connected(const Case& c, const NetworkChanges& changes);
 
 // S = diag(V) conj(Y V): the complex power injected into the network at every node.
 Eigen::VectorXcd PowerInjection(const Eigen::MatrixXcd& y, const Eigen::VectorXcd& v);

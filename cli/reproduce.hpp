@@ -1,0 +1,48 @@
+// `wadc reproduce`: the paper's Section V end to end into one run folder (docs/reproduce.md).
+// The stages (cli/reproduce_command.cpp) write CSVs; tools/section5_report.py draws the
+// figures and the claim table from them.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/experiments/scenario_runs.hpp"
+#include "core/experiments/test_sets.hpp"
+
+namespace wadc::cli::reproduce {
+
+struct Profile {
+  std::string name;            // quick | paper
+  int scenarios_per_set = 10;
+  int dds_worst_per_design = 1;          // worst scenarios at 0.10 s run over DDS ...
+  std::vector<std::string> dds_designs;  // ... for these designs
+};
+Profile ProfileNamed(const std::string& name);
+
+struct Settings {
+  Profile profile;
+  std::string out, case_file, gains_dir;
+  std::uint64_t seed = 1;
+  int threads = 0;
+  int domain = 0;
+  bool dds = true, report = true;
+};
+
+// A results CSV read back: one map of column to text per row.
+using Rows = std::vector<std::map<std::string, std::string>>;
+Rows ReadRows(const std::string& csv);
+
+// The designs by the names the results use (SG, ..., DC-15, VSC-OP, VSC-Risk-PL).
+std::map<std::string, DesignUnderTest> LoadDesigns(const Settings& s);
+
+// Stages after the sweeps, each writing its files under s.out (cli/reproduce_outputs.cpp).
+void WriteTraces(const Settings& s, const std::map<std::string, DesignUnderTest>& designs);
+void WriteModes(const Settings& s, const std::map<std::string, DesignUnderTest>& designs);
+void WriteCurvesAndRisk(const Settings& s, const std::map<std::string, DesignUnderTest>& designs);
+void RunOverDds(const Settings& s, const std::map<std::string, DesignUnderTest>& designs);
+
+// "delay-0.10", the folder of a set under s.out/sets.
+std::string SetDir(const Settings& s, const std::string& set);
+
+}  // namespace wadc::cli::reproduce

@@ -1,0 +1,278 @@
+// wadc reproduce [--profile quick|paper] --out DIR: the test sets, the sweeps of every design
+// over them, and the outputs of Section V (cli/reproduce_outputs.cpp), then the report.
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+
+#include "cli/commands.hpp"
+#include "cli/reproduce.hpp"
+#include "core/control/structured_gain.hpp"
+#include "core/error.hpp"
+#include "core/experiments/sweep.hpp"
+#include "core/io/atomic_file.hpp"
+#include "core/learning/training.hpp"
+#include "core/seeding.hpp"
+#include "process/run_app.hpp"
+
+namespace wadc::cli::reproduce {
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+Profile ProfileNamed(const std::string& name) {
+  if (name == "quick") return {"quick", 10, 1, {"VSC-Risk"}};
+  if (name == "paper") return {"paper", 100, 5, {"SG", "SG-Risk", "VSC", "VSC-Risk"}};
+  throw InputError("--profile: expected quick or paper, got '" + name + "'");
+}
+
+std::string SetDir(const Settings& s, const std::string& set) {
+  return (fs::path(s.out) / "sets" / set).string();
+}
+
+Rows ReadRows(const std::string& csv) {
+  std::ifstream in(csv);
+  if (!in) throw InputError(csv + ": cannot read");
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  for (std::istringstream h(line); std::getline(h, line, ',');) header.push_back(line);
+  Rows rows;
+  while (std::getline(in, line)) {
+    std::map<std::string, std::string> row;
+    std::istringstream fields(line);
+    for (const std::string& column : header) {
+      std::string value;
+      std::getline(fields, value, ',');
+      row[column] = value;
+    }
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+namespace {
+
+// The sets of Section V: delays at three bounds; operating points and losses at 0.10 s.
+std::vector<TestSetSpec> SetSpecs(const Settings& s) {
+  std::vector<TestSetSpec> specs;
+  const auto add = [&](TestSetSpec spec) {
+    spec.count = s.profile.scenarios_per_set;
+    spec.seed = DeriveSeed(s.seed, specs.size());
+    specs.push_back(spec);
+  };
+  for (double h : {0.02, 0.06, 0.10}) add({fmt::format("delay-{:.2f}", h), TestSetSpec::Kind::kDelay, h});
+  for (double pct : {1.0, 5.0, 10.0}) {
+    TestSetSpec spec{fmt::format("op-{:g}", pct), TestSetSpec::Kind::kOperatingPoint, 0.10};
+    spec.vsc_perturbation_percent = pct;
+    add(spec);
+  }
+  for (const bool slot : {false, true}) {
+    for (double p : {0.025, 0.05, 0.075, 0.10}) {
+      TestSetSpec spec{fmt::format("pl-{}{:g}", slot ? "slot-" : "", 100 * p),
+                       TestSetSpec::Kind::kPacketLoss, 0.10};
+      spec.loss_probability = p;
+      spec.slot_losses = slot;
+      add(spec);
+    }
+  }
+  return specs;
+}
+
+struct Study {
+  std::string name;
+  std::vector<std::pair<std::string, double>> sets;  // set and its level
+  std::vector<std::pair<std::string, double>> designs;  // design and, for tolerance, its level
+};
+
+std::vector<Study> Studies() {
+  const double nan = std::nan("");
+  return {
+      {"delay", {{"delay-0.02", 0.02}, {"delay-0.06", 0.06}, {"delay-0.10", 0.10}},
+       {{"no-WADC", nan}, {"SG", nan}, {"SG-Risk", nan}, {"VSC", nan}, {"VSC-Risk", nan},
+        {"DC-15", nan}, {"DC-30", nan}}},
+      {"tolerance", {{"delay-0.10", nan}},
+       {{"VSC-Risk-c0.4", 0.4}, {"VSC-Risk", 0.6}, {"VSC-Risk-c0.8", 0.8}}},
+      {"operating_point", {{"op-1", 1.0}, {"op-5", 5.0}, {"op-10", 10.0}},
+       {{"VSC-OP", nan}, {"VSC-Risk-OP", nan}}},
+      {"packet_loss", {{"pl-2.5", 0.025}, {"pl-5", 0.05}, {"pl-7.5", 0.075}, {"pl-10", 0.10}},
+       {{"VSC-PL", nan}, {"VSC-Risk-PL", nan}}},
+      {"packet_loss_slot",
+       {{"pl-slot-2.5", 0.025}, {"pl-slot-5", 0.05}, {"pl-slot-7.5", 0.075}, {"pl-slot-10", 0.10}},
+       {{"VSC-PL", nan}, {"VSC-Risk-PL", nan}}},
+  };
+}
+
+nlohmann::json WriteSets(const Settings& s) {
+  const Case grid = LoadCase(s.case_file);
+  nlohmann::json sets = nlohmann::json::object();
+  for (const TestSetSpec& spec : SetSpecs(s)) {
+    const std::string dir = SetDir(s, spec.name);
+    const fs::path summary = fs::path(dir) / "set.json";
+    if (!fs::exists(summary)) WriteTestSet(GenerateTestSet(grid, spec), s.case_file, dir);
+    sets[spec.name] = nlohmann::json::parse(std::ifstream(summary));
+  }
+  return sets;
+}
+
+std::vector<SweepJob> JobsOf(const Settings& s, const Study& study,
+                             const std::vector<std::string>& design_order) {
+  std::vector<SweepJob> jobs;
+  for (const auto& [set, set_level] : study.sets) {
+    const Rows index = ReadRows((fs::path(SetDir(s, set)) / "index.csv").string());
+    for (const auto& row : index) {
+      if (!row.at("excluded").empty()) continue;
+      for (const auto& [design, design_level] : study.designs) {
+        const int d = static_cast<int>(std::find(design_order.begin(), design_order.end(), design) -
+                                       design_order.begin());
+        jobs.push_back({study.name, set, std::isnan(design_level) ? set_level : design_level,
+                        row.at("scenario"), (fs::path(SetDir(s, set)) / row.at("file")).string(), d});
+      }
+    }
+  }
+  return jobs;
+}
+
+// "delay: 120/210 runs (0 resumed), 35 s, about 26 s left", every 10 s and at the end.
+std::function<void(int, int, int)> ProgressOf(const std::string& study) {
+  const auto start = Clock::now();
+  auto last = std::make_shared<Clock::time_point>(start);
+  return [=](int done, int total, int resumed) {
+    const auto now = Clock::now();
+    if (done < total && now - *last < std::chrono::seconds(10)) return;
+    *last = now;
+    const double elapsed = std::chrono::duration<double>(now - start).count();
+    const double rate = (done - resumed) / std::max(elapsed, 1e-9);
+    spdlog::info("{}: {}/{} runs ({} resumed), {:.0f} s, about {:.0f} s left", study, done, total,
+                 resumed, elapsed, rate > 0 ? (total - done) / rate : 0.0);
+  };
+}
+
+nlohmann::json RunStudies(const Settings& s, const std::map<std::string, DesignUnderTest>& designs) {
+  std::vector<std::string> order;
+  std::vector<DesignUnderTest> list;
+  for (const auto& [name, design] : designs) {
+    order.push_back(name);
+    list.push_back(design);
+  }
+  fs::create_directories(fs::path(s.out) / "results");
+  nlohmann::json timing = nlohmann::json::object();
+  for (const Study& study : Studies()) {
+    std::string missing;
+    for (const auto& [design, level] : study.designs) {
+      if (!designs.count(design)) missing += (missing.empty() ? "" : ", ") + design;
+    }
+    if (!missing.empty()) {
+      spdlog::warn("{}: not run, no gain of {}", study.name, missing);
+      timing[study.name] = {{"not_run", "no gain of " + missing}};
+      continue;
+    }
+    const auto start = Clock::now();
+    const std::vector<SweepJob> jobs = JobsOf(s, study, order);
+    spdlog::info("{}: {} runs of {} designs on the 6th-order plant", study.name, jobs.size(),
+                 study.designs.size());
+    SweepOptions options;
+    options.r = kShippedInputWeight;
+    options.threads = s.threads;
+    options.progress = ProgressOf(study.name);
+    const int ran = RunSweep(jobs, list, options,
+                             (fs::path(s.out) / "results" / (study.name + ".csv")).string());
+    const double wall = std::chrono::duration<double>(Clock::now() - start).count();
+    timing[study.name] = {{"runs", jobs.size()}, {"ran_now", ran}, {"wall_s", wall},
+                          {"runs_per_s", ran > 0 ? ran / wall : 0.0}};
+  }
+  return timing;
+}
+
+int RunReport(const Settings& s) {
+  const std::string tool = std::string(WADC_TOOLS_DIR) + "/section5_report.py";
+  const std::string command = "/usr/bin/python3 '" + tool + "' '" + s.out + "'";
+  spdlog::info("report: {}", command);
+  return std::system(command.c_str());
+}
+
+template <typename Stage>
+double Timed(const char* name, Stage stage) {
+  const auto start = Clock::now();
+  spdlog::info("stage {} ...", name);
+  stage();
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+void Run(const Settings& s) {
+  const auto start = Clock::now();
+  fs::create_directories(s.out);
+  nlohmann::json manifest = {{"profile", s.profile.name},
+                             {"scenarios_per_set", s.profile.scenarios_per_set},
+                             {"seed", s.seed},
+                             {"case", s.case_file},
+                             {"gains", s.gains_dir},
+                             {"threads", s.threads > 0 ? s.threads : static_cast<int>(std::thread::hardware_concurrency())},
+                             {"plant", "6th-order, the paper's exciters, 20 s, step 0.01 s"},
+                             {"disturbance", "one-step impulse N(0, 1 pu^2) on every SG's exciter reference"},
+                             {"packet_loss_models", {{"packet_loss", "per link and step (the project's)"},
+                                                     {"packet_loss_slot", "one draw per step for all links (the paper's)"}}},
+                             {"input_weight_r", kShippedInputWeight}};
+  nlohmann::json stages = nlohmann::json::object();
+  stages["sets"] = Timed("sets", [&] { manifest["sets"] = WriteSets(s); });
+  const std::map<std::string, DesignUnderTest> designs = LoadDesigns(s);
+  nlohmann::json gains = nlohmann::json::object();
+  for (const auto& [name, d] : designs) {
+    gains[name] = {{"gain", d.gain_file.empty() ? "none (no WADC)" : d.gain_file},
+                   {"delay_compensator_max_error", d.compensator ? d.compensator->max_relative_error : 0.0}};
+  }
+  manifest["designs"] = gains;
+  stages["sweeps"] = Timed("sweeps", [&] { manifest["sweeps"] = RunStudies(s, designs); });
+  stages["traces"] = Timed("traces", [&] { WriteTraces(s, designs); });
+  stages["modes"] = Timed("modes", [&] { WriteModes(s, designs); });
+  stages["curves"] = Timed("curves and risk", [&] { WriteCurvesAndRisk(s, designs); });
+  if (s.dds) stages["dds"] = Timed("dds", [&] { RunOverDds(s, designs); });
+  manifest["stage_wall_s"] = stages;
+  WriteFileAtomically((fs::path(s.out) / "manifest.json").string(), manifest.dump(2) + "\n");
+  if (s.report && RunReport(s) != 0) {
+    throw SolverError("tools/section5_report.py failed on " + s.out + " (the CSVs are in place)");
+  }
+  manifest["wall_s"] = std::chrono::duration<double>(Clock::now() - start).count();
+  WriteFileAtomically((fs::path(s.out) / "manifest.json").string(), manifest.dump(2) + "\n");
+  fmt::print("reproduced Section V ({} profile) in {:.0f} s: {}/report.md\n", s.profile.name,
+             manifest["wall_s"].get<double>(), s.out);
+}
+
+}  // namespace
+}  // namespace wadc::cli::reproduce
+
+namespace wadc::cli {
+
+void AddReproduceCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand("reproduce", "the paper's Section V: test sets, sweeps, figures, report");
+  static std::string profile = "quick";
+  // The shipped case and gains wherever the command runs from.
+  static reproduce::Settings s{{}, "", std::string(WADC_SOURCE_DIR) + "/scenarios/cases/ieee68.yaml",
+                               std::string(WADC_SOURCE_DIR) + "/scenarios/gains"};
+  static bool no_dds = false, no_report = false;
+  static int scenarios = 0;
+  cmd->add_option("--profile", profile, "quick (10 scenarios per set) or paper (100)")->capture_default_str();
+  cmd->add_option("--out", s.out, "run folder (a second run resumes it)")->required();
+  cmd->add_option("--case", s.case_file, "case file")->capture_default_str();
+  cmd->add_option("--gains", s.gains_dir, "folder of the designs' gains and evaluations")->capture_default_str();
+  cmd->add_option("--scenarios", scenarios, "scenarios per set instead of the profile's")->check(CLI::PositiveNumber);
+  cmd->add_option("--seed", s.seed, "seed of the test sets")->capture_default_str();
+  cmd->add_option("--threads", s.threads, "threads of the sweeps (0: every core)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--domain", s.domain, "DDS domain of the distributed runs")->check(CLI::Range(0, 232));
+  cmd->add_flag("--no-dds", no_dds, "skip the runs over DDS");
+  cmd->add_flag("--no-report", no_report, "skip tools/section5_report.py");
+  cmd->callback([] {
+    s.profile = reproduce::ProfileNamed(profile);
+    if (scenarios > 0) s.profile.scenarios_per_set = scenarios;
+    s.dds = !no_dds;
+    s.report = !no_report;
+    reproduce::Run(s);
+  });
+}
+
+}  // namespace wadc::cli

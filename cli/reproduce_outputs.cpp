@@ -1,0 +1,345 @@
+// The outputs of `wadc reproduce` after its sweeps: the designs, the traces of the worst
+// scenarios (Figs. 4-7, 11, 13), Table III's modes, the training curves and each design's
+// risk (Fig. 3, Rc <= c), and the runs of the worst scenarios through the DDS processes.
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "cli/launch.hpp"
+#include "cli/reproduce.hpp"
+#include "comm/wams_profiles.hpp"
+#include "core/analysis/linear_model.hpp"
+#include "core/analysis/small_signal.hpp"
+#include "core/control/structured_gain.hpp"
+#include "core/error.hpp"
+#include "core/io/atomic_file.hpp"
+#include "core/learning/training.hpp"
+#include "core/seeding.hpp"
+
+namespace wadc::cli::reproduce {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+constexpr int kWatchedGenerator = 2;  // G3, at bus 3: the paper's figures
+
+std::string Number(double x) {
+  return std::isfinite(x) ? fmt::format("{:.10g}", x) : std::string();
+}
+double ToNumber(const std::string& text) {
+  return text.empty() ? std::numeric_limits<double>::quiet_NaN() : std::stod(text);
+}
+// A lost run is the worst there is: it ranks above any finite peak.
+double Severity(const std::map<std::string, std::string>& row) {
+  if (row.at("lost_synchronism") == "1") return std::numeric_limits<double>::infinity();
+  const double peak = ToNumber(row.at("peak_bus3_hz"));
+  return std::isnan(peak) ? std::numeric_limits<double>::infinity() : peak;
+}
+
+Rows StudyRows(const Settings& s, const std::string& study) {
+  return ReadRows((fs::path(s.out) / "results" / (study + ".csv")).string());
+}
+
+// The scenario of `set` whose worst run among `designs` is the worst.
+std::string WorstScenario(const Rows& rows, const std::string& set, const std::vector<std::string>& designs) {
+  std::map<std::string, double> worst;
+  for (const auto& row : rows) {
+    if (row.at("set") != set) continue;
+    if (std::find(designs.begin(), designs.end(), row.at("design")) == designs.end()) continue;
+    double& w = worst.emplace(row.at("scenario"), -1.0).first->second;
+    w = std::max(w, Severity(row));
+  }
+  if (worst.empty()) throw InputError("no runs of set " + set + " in the results");
+  return std::max_element(worst.begin(), worst.end(),
+                          [](const auto& a, const auto& b) { return a.second < b.second; })
+      ->first;
+}
+
+std::string ScenarioFile(const Settings& s, const std::string& set, const std::string& scenario) {
+  return (fs::path(SetDir(s, set)) / (scenario + ".yaml")).string();
+}
+
+// One curve of a trace figure: a design on a scenario, bus 3's f - f_ref.
+struct Curve {
+  std::string column, set, scenario, design;
+};
+
+void WriteTrace(const Settings& s, const std::map<std::string, DesignUnderTest>& designs,
+                const std::string& figure, const std::string& title, const std::vector<Curve>& curves) {
+  std::vector<Eigen::VectorXd> series;
+  Eigen::VectorXd time;
+  json described = json::object();
+  for (const Curve& c : curves) {
+    Trajectory traj;
+    const Scenario scenario = LoadScenario(ScenarioFile(s, c.set, c.scenario));
+    RunDesign(scenario, designs.at(c.design), kShippedInputWeight, kWatchedGenerator, &traj);
+    series.push_back(BusFrequencyDeviationHz(traj, kWatchedGenerator, scenario.grid.frequency_hz));
+    if (series.back().size() > time.size()) {
+      time.resize(series.back().size());
+      for (int t = 0; t < time.size(); ++t) time(t) = traj.steps[t].time_s;
+    }
+    described[c.column] = fmt::format("{} on {}/{}{}", c.design, c.set, c.scenario,
+                                      traj.lost_synchronism ? " (lost synchronism)" : "");
+  }
+  std::string csv = "time_s";
+  for (const Curve& c : curves) csv += "," + c.column;
+  csv += "\n";
+  for (int t = 0; t < time.size(); ++t) {
+    csv += Number(time(t));
+    for (const Eigen::VectorXd& f : series) csv += "," + (t < f.size() ? Number(f(t)) : std::string());
+    csv += "\n";
+  }
+  const fs::path dir = fs::path(s.out) / "traces";
+  fs::create_directories(dir);
+  WriteFileAtomically((dir / (figure + ".csv")).string(), csv);
+  const json meta = {{"title", title},
+                     {"set", curves.front().set},
+                     {"scenario", curves.front().scenario},
+                     {"signal", "bus-3 frequency deviation (Hz)"},
+                     {"curves", described}};
+  WriteFileAtomically((dir / (figure + ".json")).string(), meta.dump(2) + "\n");
+}
+
+// The same scenario for every design: the worst of the set among them.
+std::vector<Curve> Compared(const Rows& rows, const std::string& set, const std::vector<std::string>& designs) {
+  const std::string scenario = WorstScenario(rows, set, designs);
+  std::vector<Curve> curves;
+  for (const std::string& d : designs) curves.push_back({d, set, scenario, d});
+  return curves;
+}
+
+// An inter-area mode: one group of areas swings against another (the generators in the
+// mode's two phase groups lie in disjoint sets of areas), or, with no group against it, the
+// swinging generators span several areas. Modes within an area are local.
+bool InterArea(const Mode& mode, const Case& grid) {
+  const auto areas = [&grid](const std::vector<int>& group) {
+    std::set<int> out;
+    for (int g : group) out.insert(grid.AreaOfGenerator(g));
+    return out;
+  };
+  const std::set<int> a = areas(mode.group_a), b = areas(mode.group_b);
+  if (b.empty()) return a.size() >= 2;
+  return std::none_of(a.begin(), a.end(), [&b](int area) { return b.count(area) > 0; });
+}
+
+// Gain files of the designs, and each design's evaluation beside it.
+const std::map<std::string, std::string>& GainFiles() {
+  static const std::map<std::string, std::string> files = {
+      {"SG", "sg"},           {"SG-Risk", "sg-risk"},   {"VSC", "vsc"},
+      {"VSC-Risk", "vsc-risk"}, {"DC-15", "vsc"},       {"DC-30", "vsc"},
+      {"VSC-Risk-c0.4", "vsc-risk-c0.4"}, {"VSC-Risk-c0.8", "vsc-risk-c0.8"},
+      {"VSC-OP", "vsc"},      {"VSC-Risk-OP", "vsc-risk"}, {"VSC-PL", "vsc"},
+      {"VSC-Risk-PL", "vsc-risk-pl"}};
+  return files;
+}
+
+}  // namespace
+
+std::map<std::string, DesignUnderTest> LoadDesigns(const Settings& s) {
+  const Case grid = LoadCase(s.case_file);
+  const int ng = static_cast<int>(grid.generators.size()), nv = static_cast<int>(grid.vscs.size());
+  std::map<std::string, DesignUnderTest> designs;
+  designs["no-WADC"] = {"no-WADC", "", Eigen::MatrixXd(), std::nullopt};
+  for (const auto& [name, stem] : GainFiles()) {
+    const std::string file = (fs::path(s.gains_dir) / (stem + ".csv")).string();
+    if (!fs::exists(file)) {  // the studies that need it are not run (the report says so)
+      spdlog::warn("{}: the gain of design {} is missing (scripts/ship-designs.sh trains it)", file, name);
+      continue;
+    }
+    designs[name] = {name, file, LoadGain(file, ng, nv), std::nullopt};
+  }
+  // DC-15 and DC-30 wrap the risk-neutral VSC gain: the compensator restores the undelayed
+  // loop that gain was designed for; the estimation errors are drawn per link and scenario.
+  if (designs.count("DC-15")) designs["DC-15"].compensator = DelayCompensatorSpec{0.15, 15};
+  if (designs.count("DC-30")) designs["DC-30"].compensator = DelayCompensatorSpec{0.30, 30};
+  return designs;
+}
+
+void WriteTraces(const Settings& s, const std::map<std::string, DesignUnderTest>& designs) {
+  const Rows delay = StudyRows(s, "delay");
+  WriteTrace(s, designs, "fig4", "VSC-Risk vs the delay-compensated DC-15 and DC-30, the worst 0.10 s scenario",
+             Compared(delay, "delay-0.10", {"VSC-Risk", "DC-15", "DC-30"}));
+  std::vector<Curve> by_delay;
+  for (const char* set : {"delay-0.02", "delay-0.06", "delay-0.10"}) {
+    const std::string h = std::string(set).substr(6);
+    by_delay.push_back({"h_max=" + h, set, WorstScenario(delay, set, {"VSC-Risk"}), "VSC-Risk"});
+  }
+  WriteTrace(s, designs, "fig5", "VSC-Risk at three delay bounds, each its worst scenario", by_delay);
+  WriteTrace(s, designs, "fig6", "VSC vs VSC-Risk, the worst 0.10 s scenario",
+             Compared(delay, "delay-0.10", {"VSC", "VSC-Risk"}));
+  WriteTrace(s, designs, "fig7", "SG-Risk vs VSC-Risk, the worst 0.10 s scenario",
+             Compared(delay, "delay-0.10", {"SG-Risk", "VSC-Risk"}));
+  const auto ran = [&s](const std::string& study) {
+    return fs::exists(fs::path(s.out) / "results" / (study + ".csv"));
+  };
+  if (ran("operating_point")) {
+    WriteTrace(s, designs, "fig11", "VSC-OP vs VSC-Risk-OP at a 5 % operating-point perturbation with line outages",
+               Compared(StudyRows(s, "operating_point"), "op-5", {"VSC-OP", "VSC-Risk-OP"}));
+  }
+  if (ran("packet_loss")) {
+    WriteTrace(s, designs, "fig13", "VSC-PL vs VSC-Risk-PL at p = 5 % (losses per link and step)",
+               Compared(StudyRows(s, "packet_loss"), "pl-5", {"VSC-PL", "VSC-Risk-PL"}));
+  }
+}
+
+void WriteModes(const Settings& s, const std::map<std::string, DesignUnderTest>& designs) {
+  const LinearizedCase lc =
+      LinearizeCase(LoadCase(s.case_file), ModelOrder::kFourth, ExciterChoice::kPaper, 0.01);
+  std::string csv = "design,real,imag,freq_hz,damping,inter_area\n";
+  for (const std::string name : {"open-loop", "SG", "SG-Risk", "VSC", "VSC-Risk"}) {
+    Eigen::MatrixXd k = Eigen::MatrixXd::Zero(lc.linear.b.cols(), lc.linear.a.rows());
+    if (name != "open-loop") k.topRows(designs.at(name).gain.rows()) = designs.at(name).gain;
+    const Eigen::MatrixXd a = lc.linear.a - lc.linear.b * k;
+    for (const Mode& m : ModesInBand(AnalyzeDiscreteModes(a, lc.linear.dt_s, *lc.model), 0.1, 2.0)) {
+      csv += fmt::format("{},{},{},{},{},{:d}\n", name, Number(m.eigenvalue.real()),
+                         Number(m.eigenvalue.imag()), Number(m.freq_hz), Number(m.damping),
+                         InterArea(m, lc.grid));
+    }
+  }
+  WriteFileAtomically((fs::path(s.out) / "modes.csv").string(), csv);
+}
+
+void WriteCurvesAndRisk(const Settings& s, const std::map<std::string, DesignUnderTest>& designs) {
+  const fs::path curves = fs::path(s.out) / "curves";
+  fs::create_directories(curves);
+  for (const std::string name : {"SG", "SG-Risk", "VSC", "VSC-Risk"}) {
+    const fs::path from = fs::path(s.gains_dir) / (GainFiles().at(name) + ".curve.csv");
+    std::ifstream in(from);
+    if (!in) throw InputError(from.string() + ": the training curve of design " + name + " is missing");
+    WriteFileAtomically((curves / (name + ".curve.csv")).string(),
+                        std::string(std::istreambuf_iterator<char>(in), {}));
+  }
+  // The no-WADC cost on the training's terms: the design model, the training disturbance.
+  TrainingScenario t;
+  t.case_file = s.case_file;
+  t.r_weight = kShippedInputWeight;
+  const LinearizedCase lc = DesignModel(t);
+  const int ng = static_cast<int>(lc.grid.generators.size());
+  const TrainingObjective objective(lc.linear, ng, t, nullptr, nullptr);
+  const double r0 = objective.EvaluateExpected(Eigen::MatrixXd::Zero(lc.linear.b.cols(), 4 * ng)).cost.r0();
+  WriteFileAtomically((curves / "no-wadc.json").string(), json{{"R0", r0}}.dump(2) + "\n");
+  std::string rc = "design,R0,Rc,Rc_standard_error,c,lambda\n";
+  for (const std::string name : {"SG", "SG-Risk", "VSC", "VSC-Risk", "VSC-Risk-c0.4", "VSC-Risk-c0.8", "VSC-Risk-PL"}) {
+    const fs::path file = fs::path(s.gains_dir) / (GainFiles().at(name) + ".evaluation.json");
+    if (!fs::exists(file)) {
+      spdlog::warn("{}: no evaluation of {} (wadc evaluate ... --json writes it); left out of rc.csv", file.string(), name);
+      continue;
+    }
+    const json e = json::parse(std::ifstream(file));
+    rc += fmt::format("{},{},{},{},{},{}\n", name, Number(e.at("R0").get<double>()), Number(e.at("Rc").get<double>()),
+                      Number(e.at("Rc_standard_error").get<double>()), Number(e.at("c").get<double>()), Number(e.at("lambda").get<double>()));
+  }
+  WriteFileAtomically((fs::path(s.out) / "rc.csv").string(), rc);
+  (void)designs;
+}
+
+namespace {
+
+// The test scenario as a launch scenario: its links as DDS profiles with its fixed delays,
+// in lockstep over reliable links or in realtime over best-effort links emulated in the
+// transport (the shipped realtime-emulated-links.yaml's setting).
+std::string LaunchScenario(const Settings& s, const std::string& set, const std::string& scenario,
+                           const DesignUnderTest& design, bool realtime, const fs::path& dir) {
+  const Scenario test = LoadScenario(ScenarioFile(s, set, scenario));
+  std::vector<double> delays;
+  for (int h : test.channel.delay_steps) delays.push_back(h * test.step_s);
+  const std::string qos = std::string(WADC_SOURCE_DIR) + "/scenarios/qos/";
+  const std::string links = (dir / "links.xml").string();
+  comm::WriteFixedDelayProfiles(qos + (realtime ? "wams-h100ms-best-effort.xml" : "wams-h100ms.xml"),
+                                test.grid, delays, links);
+  std::string yaml = fmt::format(
+      "# {}/{} with {} over DDS ({}), written by wadc reproduce\n"
+      "case: {}\nplant: {{model: 6th, exciters: paper}}\nhorizon_s: {}\nstep_s: {}\nseed: {}\n"
+      "gain: {}\nchannel: {{qos: {}}}\n",
+      set, scenario, design.name, realtime ? "realtime, links emulated in the transport" : "lockstep",
+      fs::absolute(s.case_file).string(), test.horizon_s, test.step_s, test.seed,
+      fs::absolute(design.gain_file).string(), links);
+  yaml += realtime ? fmt::format("launch: {{mode: realtime, fail_safe: hold_last, command_deadline_s: 0.5, "
+                                 "domain: {}, participant: {}participant-emulated-links.xml}}\n",
+                                 s.domain, qos)
+                   : fmt::format("launch: {{mode: lockstep, domain: {}}}\n", s.domain);
+  yaml += "disturbances:\n  - {type: impulse, channel: exciter, generators: all, amplitude: 1.0, "
+          "random: true, start_s: 0}\n";
+  const std::string file = (dir / "scenario.yaml").string();
+  WriteFileAtomically(file, yaml);
+  return file;
+}
+
+// bus 3's peak |f - f_ref| in a run's trajectory.csv.
+double PeakBus3(const fs::path& csv) {
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  int column = 0, found = -1;
+  for (std::size_t p = 0, q; p <= line.size(); p = q + 1, ++column) {
+    q = line.find(',', p);
+    if (q == std::string::npos) q = line.size();
+    if (line.substr(p, q - p) == "f_bus3_hz") found = column;
+  }
+  double peak = 0.0;
+  while (found >= 0 && std::getline(in, line)) {
+    std::size_t p = 0;
+    for (int c = 0; c < found; ++c) p = line.find(',', p) + 1;
+    peak = std::max(peak, std::abs(std::stod(line.substr(p)) - 60.0));
+  }
+  return peak;
+}
+
+}  // namespace
+
+void RunOverDds(const Settings& s, const std::map<std::string, DesignUnderTest>& designs) {
+  const Rows delay = StudyRows(s, "delay");
+  std::string csv = "design,scenario,run,msfd_coi_hz2,peak_bus3_hz,seen_freq_hz,seen_damping,completed\n";
+  for (const std::string& name : s.profile.dds_designs) {
+    std::vector<std::pair<double, const std::map<std::string, std::string>*>> ranked;
+    for (const auto& row : delay) {
+      if (row.at("set") == "delay-0.10" && row.at("design") == name) ranked.push_back({Severity(row), &row});
+    }
+    std::sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    ranked.resize(std::min<std::size_t>(ranked.size(), s.profile.dds_worst_per_design));
+    for (const auto& [severity, row] : ranked) {
+      const std::string& scenario = row->at("scenario");
+      csv += fmt::format("{},{},in-process,{},{},{},{},{}\n", name, scenario, row->at("msfd_coi_hz2"),
+                         row->at("peak_bus3_hz"), row->at("seen_freq_hz"), row->at("seen_damping"),
+                         row->at("completed"));
+      for (const bool realtime : {false, true}) {
+        const fs::path dir = fs::path(s.out) / "dds" / fmt::format("{}-{}-{}", name, scenario, realtime ? "realtime" : "lockstep");
+        fs::create_directories(dir);
+        if (!fs::exists(dir / "run" / "summary.json")) {
+          spdlog::info("dds: {} on delay-0.10/{} in {} ...", name, scenario, realtime ? "realtime" : "lockstep");
+          // A process of its own per run: Fast DDS keeps the XML profiles a process loaded.
+          const std::string command = fmt::format(
+              "'{}' launch '{}' --out '{}' --no-plot > '{}' 2>&1", ProgramPath("wadc"),
+              LaunchScenario(s, "delay-0.10", scenario, designs.at(name), realtime, dir),
+              (dir / "run").string(), (dir / "launch.log").string());
+          const int code = std::system(command.c_str());
+          if (code != 0) spdlog::warn("dds: the run in {} ended with status {} (launch.log says why)", dir.string(), code);
+          if (!fs::exists(dir / "run" / "summary.json")) {
+            throw SolverError(fmt::format("dds: {} wrote no summary.json; see {}", command, (dir / "launch.log").string()));
+          }
+        }
+        const json summary = json::parse(std::ifstream(dir / "run" / "summary.json"));
+        const json& grid = summary.at("grid_sim");
+        const json& m = grid.at("measures");
+        const json& seen = m.at("inter_area_modes_seen");
+        csv += fmt::format("{},{},{},{},{},{},{},{:d}\n", name, scenario, realtime ? "realtime" : "lockstep",
+                           Number(m.at("msfd_coi_hz2").get<double>()), Number(PeakBus3(dir / "run" / "trajectory.csv")),
+                           seen.empty() ? "" : Number(seen[0].at("freq_hz").get<double>()),
+                           seen.empty() ? "" : Number(seen[0].at("damping").get<double>()),
+                           grid.at("failure").get<std::string>().empty());
+      }
+    }
+  }
+  WriteFileAtomically((fs::path(s.out) / "dds.csv").string(), csv);
+}
+
+}  // namespace wadc::cli::reproduce

@@ -1,0 +1,103 @@
+#include "core/experiments/sweep.hpp"
+
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "core/io/atomic_file.hpp"
+#include "core/io/scenario.hpp"
+#include "core/learning/sgdmax.hpp"
+
+namespace wadc {
+
+const char* const kSweepColumns =
+    "study,set,level,scenario,design,completed,lost_synchronism,reached_s,state_cost,input_cost,"
+    "objective,msfd_coi_hz2,msfd_bus3_hz2,peak_coi_hz,peak_bus3_hz,seen_freq_hz,seen_damping,wall_s";
+
+namespace {
+
+std::string Key(const std::string& set, const std::string& scenario, const std::string& design) {
+  return set + "/" + scenario + "/" + design;
+}
+
+std::string Row(const SweepJob& job, const std::string& design, const RunMeasures& m) {
+  const auto number = [](double x) { return std::isfinite(x) ? fmt::format("{:.10g}", x) : std::string(); };
+  return fmt::format("{},{},{},{},{},{:d},{:d},{},{},{},{},{},{},{},{},{},{},{:.3f}\n", job.study,
+                     job.set, job.level, job.scenario, design, m.completed, m.lost_synchronism,
+                     number(m.reached_s), number(m.state_cost), number(m.input_cost),
+                     number(m.objective()), number(m.msfd_coi_hz2), number(m.msfd_bus_hz2),
+                     number(m.peak_coi_hz), number(m.peak_bus_hz), number(m.seen_freq_hz),
+                     number(m.seen_damping), m.wall_s);
+}
+
+int Fields(const std::string& line) {
+  return static_cast<int>(std::count(line.begin(), line.end(), ',')) + 1;
+}
+
+// The rows a killed run already wrote, by key; a line cut short by the kill is dropped.
+std::map<std::string, std::string> Resumed(const std::string& partial) {
+  std::map<std::string, std::string> rows;
+  std::ifstream in(partial);
+  std::string line;
+  const int columns = Fields(kSweepColumns);
+  while (std::getline(in, line)) {
+    if (in.eof() || Fields(line) != columns) continue;  // no newline: torn by a kill
+    std::istringstream fields(line);
+    std::string study, set, level, scenario, design;
+    std::getline(fields, study, ',');
+    std::getline(fields, set, ',');
+    std::getline(fields, level, ',');
+    std::getline(fields, scenario, ',');
+    std::getline(fields, design, ',');
+    rows[Key(set, scenario, design)] = line + "\n";
+  }
+  return rows;
+}
+
+}  // namespace
+
+int RunSweep(const std::vector<SweepJob>& jobs, const std::vector<DesignUnderTest>& designs,
+             const SweepOptions& options, const std::string& csv) {
+  if (std::filesystem::exists(csv)) return 0;  // finished before
+  const std::string partial = csv + ".partial";
+  std::map<std::string, std::string> rows = Resumed(partial);
+  const int resumed = static_cast<int>(rows.size());
+  {  // rewrite the partial file without a torn line, then append to it
+    std::string kept;
+    for (const auto& [key, row] : rows) kept += row;
+    WriteFileAtomically(partial, kept);
+  }
+  std::vector<int> todo;
+  for (int j = 0; j < static_cast<int>(jobs.size()); ++j) {
+    if (!rows.count(Key(jobs[j].set, jobs[j].scenario, designs.at(jobs[j].design).name))) todo.push_back(j);
+  }
+  std::ofstream append(partial, std::ios::app);
+  if (!append) throw InputError(partial + ": cannot append");
+  std::mutex mutex;
+  int done = resumed;
+  ParallelFor(static_cast<int>(todo.size()), options.threads, [&](int n) {
+    const SweepJob& job = jobs[todo[n]];
+    const DesignUnderTest& design = designs.at(job.design);
+    const RunMeasures m = RunDesign(LoadScenario(job.scenario_file), design, options.r,
+                                    options.watched_generator);
+    const std::string row = Row(job, design.name, m);
+    std::lock_guard<std::mutex> lock(mutex);
+    append << row << std::flush;
+    rows[Key(job.set, job.scenario, design.name)] = row;
+    ++done;
+    if (options.progress) options.progress(done, static_cast<int>(jobs.size()), resumed);
+  });
+  append.close();
+  std::string table = std::string(kSweepColumns) + "\n";
+  for (const SweepJob& job : jobs) table += rows.at(Key(job.set, job.scenario, designs.at(job.design).name));
+  WriteFileAtomically(csv, table);
+  std::filesystem::remove(partial);
+  return static_cast<int>(todo.size());
+}
+
+}  // namespace wadc

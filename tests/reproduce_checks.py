@@ -1,0 +1,70 @@
+#!/usr/bin/python3
+"""`wadc reproduce` end to end on a small profile (2 scenarios per set, no DDS): every
+output in place; a second run resumes and redoes nothing; a test scenario's file, rerun by
+`wadc simulate` with a design's gain, gives the costs the sweep recorded.
+
+usage: reproduce_checks.py WADC OUT_DIR
+"""
+import csv
+import json
+import pathlib
+import shutil
+import subprocess
+import sys
+
+
+def reproduce(wadc, out):
+    subprocess.run([wadc, "reproduce", "--profile", "quick", "--scenarios", "2", "--no-dds",
+                    "--out", str(out)], check=True)
+    return json.loads((out / "manifest.json").read_text())
+
+
+def rows(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def check_outputs(out):
+    for name in ["report.md", "claims.csv", "modes.csv", "rc.csv", "curves/no-wadc.json"]:
+        assert (out / name).is_file(), f"{name} missing"
+    for fig in [3, 4, 5, 6, 7, 8, 9, 11, 12]:  # 10, 13, 14 need the extra gains
+        assert (out / "figures" / f"fig{fig}.png").is_file(), f"fig{fig}.png missing"
+    delay = rows(out / "results" / "delay.csv")
+    designs = {r["design"] for r in delay}
+    assert designs == {"no-WADC", "SG", "SG-Risk", "VSC", "VSC-Risk", "DC-15", "DC-30"}, designs
+    assert len(delay) == 3 * 2 * 7, len(delay)
+    assert not list(out.rglob("*.tmp")) and not list(out.rglob("*.partial")), "half-written files left"
+
+
+def check_rerun(wadc, root, out):
+    """The sweep's row of VSC on delay-0.10/s000 equals `wadc simulate` of the set's file."""
+    row = next(r for r in rows(out / "results" / "delay.csv")
+               if r["set"] == "delay-0.10" and r["scenario"] == "s000" and r["design"] == "VSC")
+    scenario = out / "sets" / "delay-0.10" / "s000.yaml"
+    rerun = out / "rerun.yaml"
+    text = scenario.read_text().replace("case: ", f"case: {scenario.parent}/", 1)
+    rerun.write_text(text + f"gain: {root / 'scenarios' / 'gains' / 'vsc.csv'}\n")
+    subprocess.run([wadc, "simulate", str(rerun), "--out", str(out / "rerun"), "--no-plot"], check=True)
+    m = json.loads((out / "rerun" / "summary.json").read_text())["measures"]
+    for ours, theirs in [("state_cost", m["state_cost"]), ("msfd_coi_hz2", m["msfd_coi_hz2"])]:
+        recorded = float(row[ours])
+        assert abs(recorded - theirs) <= 1e-9 * abs(theirs), f"{ours}: sweep {recorded}, simulate {theirs}"
+
+
+def main():
+    wadc, out = sys.argv[1], pathlib.Path(sys.argv[2])
+    root = pathlib.Path(__file__).resolve().parents[1]
+    shutil.rmtree(out, ignore_errors=True)
+    first = reproduce(wadc, out)
+    check_outputs(out)
+    assert sum(s.get("ran_now", 0) for s in first["sweeps"].values()) > 0
+    second = reproduce(wadc, out)
+    redone = {k: s["ran_now"] for k, s in second["sweeps"].items() if s.get("ran_now")}
+    assert not redone, f"the second run redid {redone}"
+    check_rerun(wadc, root, out)
+    shutil.rmtree(out, ignore_errors=True)
+    print("reproduce checks passed")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,1280 @@
+#!/usr/bin/python3
+"""Section V of the paper (numerical tests) from the CSVs of a `wadc reproduce` run.
+
+Usage: tools/section5_report.py RUN_DIR
+
+Reads in RUN_DIR (every input may be absent; what depends on it then says "not run"):
+  manifest.json                   the run's settings, printed at the top of the report
+  results/<study>.csv             one row per (scenario, design) of the studies delay,
+                                  tolerance, operating_point, packet_loss, packet_loss_slot
+  traces/<fig>.csv + .json        bus-3 frequency deviation of Figs. 4-7, 11 and 13
+  modes.csv                       closed-loop modes in [0.1, 2] Hz per design (Table III)
+  curves/<design>.curve.csv       training curves of SG, SG-Risk, VSC, VSC-Risk (Fig. 3),
+  curves/no-wadc.json             and the no-WADC cost drawn as their baseline
+  rc.csv                          each design's R0, Rc +- its standard error, c and lambda
+  dds.csv                         scenarios rerun in-process, lockstep and realtime
+Writes, each file atomically (a temporary name in the same folder, then os.replace):
+  figures/figN.png, figures/figN.csv   Figs. 3-14 and the data of each as plotted
+  claims.csv                      id,claim,paper,project,holds,evidence: the paper's claims
+                                  judged on this run's numbers by the rule each one states
+  report.md                       settings, claims, figures, Table III, Rc, the DDS runs
+Every number in the outputs is computed from the inputs. Runs that lost synchronism are
+counted and shown (in the box plots' labels, the bands' legends, the claims), never dropped.
+A malformed input (missing column, a non-number) stops the tool with the file, column and
+line named, exit status 2.
+"""
+import argparse
+import csv
+import io
+import json
+import math
+import os
+import sys
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+STUDIES = ("delay", "tolerance", "operating_point", "packet_loss", "packet_loss_slot")
+TRAINED = ("SG", "SG-Risk", "VSC", "VSC-Risk")
+DESIGN_ORDER = ("no-WADC", "SG", "SG-Risk", "VSC", "VSC-Risk", "DC-15", "DC-30",
+                "VSC-Risk-c0.4", "VSC-Risk-c0.8", "VSC-OP", "VSC-Risk-OP", "VSC-PL",
+                "VSC-Risk-PL")
+DDS_RUNS = ("in-process", "lockstep", "realtime")
+LEVEL_AXIS = {"delay": "maximum delay h_max (s)", "tolerance": "c / Rc(VSC)",
+              "operating_point": "VSC injection perturbation (%)",
+              "packet_loss": "packet-loss probability p",
+              "packet_loss_slot": "packet-loss probability p"}
+# Which loss model each packet-loss study is (core/experiments/test_sets.hpp), for the
+# legend of Fig. 14.
+LOSS_MODEL = {"packet_loss": "link model: each link's packet lost per step",
+              "packet_loss_slot": "slot model (Sec. V-D): one draw per step"}
+METRIC_LABEL = {"objective": "LQR objective", "state_cost": "state cost",
+                "msfd_coi_hz2": "MSFD, COI frequency (Hz²)",
+                "peak_bus3_hz": "peak bus-3 deviation (Hz)"}
+
+# Relative differences below NOISE are 'equal within 1 %': no claim of "smaller" or
+# "larger" rests on them. SLIGHT bounds the paper's "slightly increased" mean.
+NOISE = 0.01
+SLIGHT = 0.05
+
+# Cell kinds: text, 0/1, an integer, a finite number, a number that may be nan/inf or
+# empty (-> nan).
+STR, BOOL, INT, NUM, VALUE = "text", "0/1", "integer", "number", "number or empty"
+RESULT_SCHEMA = {"study": STR, "set": STR, "level": NUM, "scenario": STR, "design": STR,
+                 "completed": BOOL, "lost_synchronism": BOOL, "reached_s": VALUE,
+                 "state_cost": VALUE, "input_cost": VALUE, "objective": VALUE,
+                 "msfd_coi_hz2": VALUE, "msfd_bus3_hz2": VALUE, "peak_coi_hz": VALUE,
+                 "peak_bus3_hz": VALUE, "seen_freq_hz": VALUE, "seen_damping": VALUE,
+                 "wall_s": VALUE}
+# A completed run has all of these; a run that lost synchronism may not.
+COMPLETED_NEEDS = ("state_cost", "input_cost", "objective", "msfd_coi_hz2",
+                   "msfd_bus3_hz2", "peak_coi_hz", "peak_bus3_hz")
+MODES_SCHEMA = {"design": STR, "real": NUM, "imag": NUM, "freq_hz": NUM, "damping": NUM,
+                "inter_area": BOOL}
+CURVE_SCHEMA = {"evaluation": INT, "refresh": INT, "lambda": VALUE, "L": VALUE, "R0": VALUE,
+                "state_cost": VALUE, "Rc": VALUE, "gradient_norm": VALUE, "seconds": VALUE}
+RC_SCHEMA = {"design": STR, "R0": VALUE, "Rc": VALUE, "Rc_standard_error": VALUE,
+             "c": VALUE, "lambda": VALUE}
+DDS_SCHEMA = {"design": STR, "scenario": STR, "run": STR, "msfd_coi_hz2": VALUE,
+              "peak_bus3_hz": VALUE, "seen_freq_hz": VALUE, "seen_damping": VALUE,
+              "completed": BOOL}
+
+
+class InputError(Exception):
+    """A malformed input file; the message names the file, column and line."""
+
+
+class NotRun(Exception):
+    """The inputs a figure or claim needs are absent; the message says which."""
+
+
+# ---------------------------------------------------------------------------------------
+# Reading
+# ---------------------------------------------------------------------------------------
+
+def parse_cell(text, kind, where):
+    if text is None:
+        raise InputError(f"{where}: missing value (the row is short)")
+    if kind == STR:
+        return text
+    if kind == BOOL:
+        if text not in ("0", "1"):
+            raise InputError(f"{where}: '{text}' is not 0 or 1")
+        return text == "1"
+    if text == "" and kind == VALUE:
+        return math.nan
+    try:
+        value = float(text)
+    except ValueError:
+        raise InputError(f"{where}: '{text}' is not a number") from None
+    if kind in (NUM, INT) and not math.isfinite(value):
+        raise InputError(f"{where}: '{text}' is not a finite number")
+    if kind == INT:
+        if not value.is_integer():
+            raise InputError(f"{where}: '{text}' is not an integer")
+        return int(value)
+    return value
+
+
+@dataclass
+class Table:
+    columns: list  # header order
+    rows: list     # dicts column -> parsed value, each with its file line in "_line"
+
+
+def read_csv(run, rel, schema, others=None):
+    """RUN/rel parsed by schema (column -> kind), or None when the file is absent.
+
+    `others`: the kind of the columns not in schema (None: they are ignored)."""
+    path = run / rel
+    if not path.exists():
+        return None
+    with open(path, newline="") as f:
+        reader = csv.reader(f)
+        header = [h.strip() for h in next(reader, [])]
+        if not header:
+            raise InputError(f"{rel}: empty file, no header row")
+        missing = [c for c in schema if c not in header]
+        if missing:
+            raise InputError(f"{rel}: missing column {', '.join(repr(c) for c in missing)} "
+                             f"(header: {','.join(header)})")
+        kinds = dict(schema)
+        if others is not None:
+            kinds.update({c: others for c in header if c not in schema})
+        index = {c: header.index(c) for c in kinds}
+        rows = []
+        for cells in reader:
+            if not any(c.strip() for c in cells):
+                continue
+            line = reader.line_num
+            row = {"_line": line}
+            for column, kind in kinds.items():
+                i = index[column]
+                text = cells[i].strip() if i < len(cells) else None
+                row[column] = parse_cell(text, kind, f"{rel}: line {line}, column '{column}'")
+            rows.append(row)
+    if not rows:
+        raise InputError(f"{rel}: a header and no data rows")
+    return Table([c for c in header if c in kinds], rows)
+
+
+def read_json(run, rel):
+    """RUN/rel's JSON object, or None when the file is absent."""
+    path = run / rel
+    if not path.exists():
+        return None
+    try:
+        value = json.loads(path.read_text())
+    except json.JSONDecodeError as e:
+        raise InputError(f"{rel}: not valid JSON ({e})") from None
+    if not isinstance(value, dict):
+        raise InputError(f"{rel}: not a JSON object")
+    return value
+
+
+def check_results(rel, table):
+    """A completed run has its costs and kept synchronism; a (set, level, scenario,
+    design) appears once."""
+    seen = {}
+    for row in table.rows:
+        if row["completed"] and row["lost_synchronism"]:
+            raise InputError(f"{rel}: line {row['_line']}: completed = 1 and "
+                             "lost_synchronism = 1")
+        if row["completed"]:
+            for column in COMPLETED_NEEDS:
+                if math.isnan(row[column]):
+                    raise InputError(f"{rel}: line {row['_line']}, column '{column}': "
+                                     "empty or nan in a completed run")
+        key = (row["set"], row["level"], row["scenario"], row["design"])
+        if key in seen:
+            raise InputError(f"{rel}: line {row['_line']}: scenario {row['scenario']} of "
+                             f"design {row['design']} already on line {seen[key]}")
+        seen[key] = row["_line"]
+
+
+def read_trace(run, fig):
+    """traces/<fig>.csv and its .json, or None when either is absent."""
+    meta = read_json(run, f"traces/{fig}.json")
+    if meta is None or not (run / f"traces/{fig}.csv").exists():
+        return None
+    curves = meta.get("curves", {})
+    if not isinstance(curves, dict):
+        raise InputError(f"traces/{fig}.json: 'curves' is not an object column -> description")
+    table = read_csv(run, f"traces/{fig}.csv", {"time_s": NUM}, others=VALUE)
+    for column in curves:
+        if column not in table.columns:
+            raise InputError(f"traces/{fig}.json: curve column '{column}' is not in "
+                             f"traces/{fig}.csv")
+    return table, meta
+
+
+def curve_file(run, design):
+    """curves/<design>.curve.csv, in the design's spelling or lower case."""
+    for name in (design, design.lower()):
+        rel = f"curves/{name}.curve.csv"
+        if (run / rel).exists():
+            return rel
+    return None
+
+
+def read_baseline(run):
+    """The no-WADC cost of curves/no-wadc.json, or None when absent."""
+    meta = read_json(run, "curves/no-wadc.json")
+    if meta is None:
+        return None
+    value = meta.get("R0")
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise InputError("curves/no-wadc.json: key 'R0' missing or not a number")
+    return float(value)
+
+
+@dataclass
+class Inputs:
+    manifest: dict
+    studies: dict   # study -> Study, present ones only
+    traces: dict    # fig -> (Table, meta), present ones only
+    modes: Table
+    curves: dict    # design -> Table, present ones only
+    baseline: float
+    rc: Table
+    dds: Table
+
+
+def load_inputs(run):
+    studies = {}
+    for name in STUDIES:
+        table = read_csv(run, f"results/{name}.csv", RESULT_SCHEMA)
+        if table is not None:
+            check_results(f"results/{name}.csv", table)
+            studies[name] = Study(name, table.rows)
+    traces = {fig: read_trace(run, fig) for fig in TRACE_FIGURES}
+    curves = {d: read_csv(run, curve_file(run, d), CURVE_SCHEMA)
+              for d in TRAINED if curve_file(run, d)}
+    return Inputs(manifest=read_json(run, "manifest.json"), studies=studies,
+                  traces={f: t for f, t in traces.items() if t is not None},
+                  modes=read_csv(run, "modes.csv", MODES_SCHEMA), curves=curves,
+                  baseline=read_baseline(run), rc=read_csv(run, "rc.csv", RC_SCHEMA),
+                  dds=read_csv(run, "dds.csv", DDS_SCHEMA))
+
+
+# ---------------------------------------------------------------------------------------
+# Statistics over the scenarios of a set
+# ---------------------------------------------------------------------------------------
+
+@dataclass
+class Stats:
+    """A metric over the runs of one (level, design). The statistics are over the
+    completed runs; lost-synchronism runs are counted, and make the worst case infinite
+    (losing synchronism is worse than any completed run)."""
+    values: np.ndarray
+    runs: int
+    lost: int
+    incomplete: int  # neither completed nor lost synchronism
+
+    def _of(self, f):
+        return float(f(self.values)) if self.values.size else math.nan
+
+    mean = property(lambda self: self._of(np.mean))
+    std = property(lambda self: self._of(np.std))  # population std over the set
+    min = property(lambda self: self._of(np.min))
+    max = property(lambda self: self._of(np.max))
+    q1 = property(lambda self: self._of(lambda v: np.percentile(v, 25)))
+    median = property(lambda self: self._of(np.median))
+    q3 = property(lambda self: self._of(lambda v: np.percentile(v, 75)))
+    completed = property(lambda self: int(self.values.size))
+
+    @property
+    def worst(self):
+        return math.inf if self.lost else self.max
+
+    @property
+    def range(self):
+        return math.inf if self.lost else self.max - self.min
+
+
+def ordered(designs):
+    """Designs in the paper's order, unknown ones after in their order of appearance."""
+    unique = list(dict.fromkeys(designs))
+    known = [d for d in DESIGN_ORDER if d in unique]
+    return known + [d for d in unique if d not in known]
+
+
+class Study:
+    def __init__(self, name, rows):
+        self.name = name
+        self.rows = rows
+        self.groups = {}
+        for row in rows:
+            self.groups.setdefault((row["level"], row["design"]), []).append(row)
+
+    def levels(self):
+        return sorted({level for level, _ in self.groups})
+
+    def designs(self, level=None):
+        return ordered(d for lv, d in self.groups if level is None or lv == level)
+
+    def stats(self, level, design, metric):
+        rows = self.groups.get((level, design))
+        if rows is None:
+            return None
+        done = [r[metric] for r in rows if r["completed"]]
+        lost = sum(r["lost_synchronism"] for r in rows)
+        incomplete = sum(not r["completed"] and not r["lost_synchronism"] for r in rows)
+        return Stats(np.array(done, dtype=float), len(rows), lost, incomplete)
+
+    def at(self, level, designs, metric):
+        """{design: Stats} at one level; NotRun naming the first design absent."""
+        out = {}
+        for design in designs:
+            out[design] = self.stats(level, design, metric)
+            if out[design] is None:
+                raise NotRun(f"{design} absent from results/{self.name}.csv at level "
+                             f"{fmt(level)}")
+        return out
+
+
+def study(inputs, name):
+    if name not in inputs.studies:
+        raise NotRun(f"results/{name}.csv absent")
+    return inputs.studies[name]
+
+
+# ---------------------------------------------------------------------------------------
+# Numbers in words
+# ---------------------------------------------------------------------------------------
+
+def fmt(x):
+    if isinstance(x, (bool, np.bool_)):
+        return "yes" if x else "no"
+    if isinstance(x, (int, np.integer)):
+        return str(x)
+    if math.isnan(x):
+        return "nan"
+    if math.isinf(x):
+        return "inf" if x > 0 else "-inf"
+    return f"{x:.4g}"
+
+
+def relative(a, b):
+    """(a - b) / |b|, with +-inf when only one of them is infinite or b is 0."""
+    if a == b:
+        return 0.0
+    if math.isnan(a) or math.isnan(b):
+        return math.nan
+    if math.isinf(a) or math.isinf(b) or b == 0:
+        return math.inf if a > b else -math.inf
+    return (a - b) / abs(b)
+
+
+def change(a, b):
+    """a against b: '+2.0 %', '-35.1 %', 'equal within 1 %' or 'not comparable'."""
+    r = relative(a, b)
+    if math.isnan(r):
+        return "not comparable"
+    if abs(r) < NOISE:
+        return "equal within 1 %"
+    if math.isinf(r):
+        return "+inf" if r > 0 else "-inf"
+    return f"{100 * r:+.1f} %"
+
+
+def lower(a, b):
+    """a is below b by at least NOISE (relative)."""
+    return relative(a, b) <= -NOISE
+
+
+def higher(a, b):
+    return relative(a, b) >= NOISE
+
+
+def versus(name, a, b):
+    return f"{name} {fmt(a)} vs {fmt(b)} ({change(a, b)})"
+
+
+# Appended to the rule of each claim that compares designs' statistics over a set.
+LOST_RULE = " A run that lost synchronism is worse than any completed one: of two " \
+    "designs, the one with fewer such runs is the better whatever the statistic."
+
+
+def below(a, b, stat):
+    """Stats a's `stat` clearly below b's: the lost-synchronism counts decide when they
+    differ, else the statistic over the completed runs, by at least NOISE."""
+    if a.lost != b.lost:
+        return a.lost < b.lost
+    return lower(getattr(a, stat), getattr(b, stat))
+
+
+def contrast(a, b, stat):
+    """a's `stat` against b's in words, naming the lost counts when they decide."""
+    x, y = getattr(a, stat), getattr(b, stat)
+    if a.lost != b.lost:
+        return f"{fmt(x)} vs {fmt(y)} (lost synchronism {a.lost}/{a.runs} vs " \
+               f"{b.lost}/{b.runs}, which decides)"
+    return f"{fmt(x)} vs {fmt(y)} ({change(x, y)})"
+
+
+def steps(series, stat):
+    """The change of `stat` between consecutive Stats of series, in words."""
+    return ", ".join(f"lost {a.lost} -> {b.lost}" if a.lost != b.lost
+                     else change(getattr(b, stat), getattr(a, stat))
+                     for a, b in zip(series, series[1:]))
+
+
+def rises(series, stat):
+    return all(below(a, b, stat) for a, b in zip(series, series[1:]))
+
+
+def falls(series, stat):
+    return all(below(b, a, stat) for a, b in zip(series, series[1:]))
+
+
+def lost_text(stats):
+    """Lost-synchronism counts of {label: Stats}, for the evidence."""
+    lost = [f"{k} {s.lost}/{s.runs}" for k, s in stats.items() if s.lost]
+    return "lost synchronism: " + (", ".join(lost) if lost else "none")
+
+
+def verdict(ok):
+    return "yes" if ok else "no"
+
+
+# ---------------------------------------------------------------------------------------
+# Writing
+# ---------------------------------------------------------------------------------------
+
+def umask():
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
+def write_atomic(path, data):
+    """Write to a temporary name in path's folder, then rename over path."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "wb") as f:
+            f.write(data.encode() if isinstance(data, str) else data)
+        os.chmod(tmp, 0o666 & ~umask())  # mkstemp's 0600 would survive the rename
+        os.replace(tmp, path)
+    except BaseException:
+        os.unlink(tmp)
+        raise
+
+
+def cell(value):
+    """A CSV cell: floats at full precision, so the CSV is the data as plotted."""
+    if isinstance(value, (float, np.floating)):
+        return repr(float(value))
+    return value
+
+
+def csv_text(header, rows):
+    out = io.StringIO()
+    writer = csv.writer(out, lineterminator="\n")
+    writer.writerow(header)
+    writer.writerows([cell(v) for v in row] for row in rows)
+    return out.getvalue()
+
+
+def save_figure(fig, figdir, name, header, rows):
+    """figures/<name>.png and figures/<name>.csv (the plotted data)."""
+    png = io.BytesIO()
+    fig.savefig(png, format="png", dpi=100)
+    plt.close(fig)
+    write_atomic(figdir / f"{name}.png", png.getvalue())
+    write_atomic(figdir / f"{name}.csv", csv_text(header, rows))
+
+
+def log_scale_if_wide(ax, values, axis="y"):
+    """Log scale when positive values span more than two decades (e.g. no-WADC's cost)."""
+    finite = np.asarray([v for v in values if math.isfinite(v)])
+    if finite.size and finite.min() > 0 and finite.max() / finite.min() > 100:
+        (ax.set_yscale if axis == "y" else ax.set_xscale)("log")
+
+
+# ---------------------------------------------------------------------------------------
+# Figures
+# ---------------------------------------------------------------------------------------
+
+@dataclass
+class Figure:
+    name: str
+    caption: str
+    note: str = ""      # markdown under the image (computed numbers)
+    not_run: str = ""   # why the figure was not drawn
+
+
+TRACE_FIGURES = {
+    "fig4": "Frequency deviation of VSC-Risk against the delay-compensator designs DC-15 "
+            "and DC-30 (h_max = 0.10 s).",
+    "fig5": "Frequency deviation of VSC-Risk for different maximum delays.",
+    "fig6": "Frequency deviation of VSC and VSC-Risk.",
+    "fig7": "Frequency deviation of SG-Risk and VSC-Risk.",
+    "fig11": "Frequency deviation of VSC-OP and VSC-Risk-OP on a perturbed operating point.",
+    "fig13": "Frequency deviation of VSC-PL and VSC-Risk-PL at a 5 % probability of "
+             "packet losses.",
+}
+
+
+def chart_top(inputs):
+    """The top of Fig. 3: thrice the no-WADC cost or the highest start of a curve. Higher
+    evaluations are L-BFGS line-search trials of unstable gains (R0 up to inf); drawn to
+    scale they would flatten the descent, so they run off the chart (and are counted)."""
+    tops = [t.rows[0]["R0"] for t in inputs.curves.values()] + [inputs.baseline or 0.0]
+    return 3 * max(v for v in tops if math.isfinite(v))
+
+
+def fig3(inputs, figdir):
+    caption = "LQR trajectories during training (log scale), the no-WADC cost as baseline."
+    if not inputs.curves:
+        raise NotRun("no curves/<design>.curve.csv")
+    top = chart_top(inputs)
+    fig, ax = plt.subplots(figsize=(7, 4))
+    rows, note, bottom = [], ["| design | evaluations | above the chart | pool refreshes | "
+                              "final λ | first R0 | final R0 | final R0 / no-WADC |",
+                              "|---|---|---|---|---|---|---|---|"], math.inf
+    for design, table in inputs.curves.items():
+        evaluation = [r["evaluation"] for r in table.rows]
+        series = {k: np.array([r[k] for r in table.rows]) for k in ("R0", "L")}
+        # The Lagrangian is what a risk design descends; drawn only where it is not R0.
+        drawn = ["R0"] + (["L"] if np.any(series["L"] != series["R0"]) else [])
+        color = None
+        for k in drawn:
+            # Off-chart values drawn just above the top (matplotlib's log scale overflows
+            # on 1e304), nan as a gap.
+            y = np.minimum(series[k], 10 * top)
+            line, = ax.plot(evaluation, y, "-" if k == "R0" else "--", color=color,
+                            linewidth=1 if k == "R0" else 0.8,
+                            label=f"{design}: {'R0' if k == 'R0' else 'L(K, λ)'}")
+            color = line.get_color()
+            rows += [(design, k, e, v) for e, v in zip(evaluation, series[k])]
+            positive = series[k][series[k] > 0]
+            bottom = min(bottom, positive.min() if positive.size else math.inf)
+        last = table.rows[-1]
+        ratio = last["R0"] / inputs.baseline if inputs.baseline else math.nan
+        note.append(f"| {design} | {len(table.rows)} | {int(np.sum(~(series['R0'] <= top)))} | "
+                    f"{last['refresh']} | {fmt(last['lambda'])} | {fmt(table.rows[0]['R0'])} | "
+                    f"{fmt(last['R0'])} | {fmt(ratio)} |")
+    if inputs.baseline is not None:
+        ax.axhline(inputs.baseline, color="k", linestyle=":", label="no-WADC")
+        rows.append(("no-WADC", "R0", "", inputs.baseline))
+        note.append(f"\nno-WADC cost (curves/no-wadc.json): {fmt(inputs.baseline)}. Above "
+                    f"the chart: evaluations with R0 above {fmt(top)} (or nan), line-search "
+                    "trials; they are in the figure's CSV.")
+    ax.set_yscale("log")
+    ax.set_ylim(bottom / 2 if math.isfinite(bottom) else top / 1e3, top)
+    ax.set_xlabel("objective evaluation")
+    ax.set_ylabel("cost")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    save_figure(fig, figdir, "fig3", ["design", "series", "evaluation", "value"], rows)
+    return Figure("fig3", caption, "\n".join(note))
+
+
+def trace_figure(name):
+    def draw(inputs, figdir):
+        if name not in inputs.traces:
+            raise NotRun(f"traces/{name}.csv or traces/{name}.json absent")
+        table, meta = inputs.traces[name]
+        curves = meta.get("curves", {})
+        time = np.array([r["time_s"] for r in table.rows])
+        fig, ax = plt.subplots(figsize=(7, 3.8))
+        note = [f"Set {meta.get('set', '?')}, scenario {meta.get('scenario', '?')}.", "",
+                "| curve | peak abs deviation (Hz) | at (s) | mean square over the trace (Hz²) |",
+                "|---|---|---|---|"]
+        for column in table.columns[1:]:
+            y = np.array([r[column] for r in table.rows])
+            label = curves.get(column, column)
+            ax.plot(time, y, label=label, linewidth=1)
+            peak = int(np.nanargmax(np.abs(y))) if np.isfinite(y).any() else None
+            note.append(f"| {label} | {fmt(abs(y[peak])) if peak is not None else 'nan'} | "
+                        f"{fmt(time[peak]) if peak is not None else 'nan'} | "
+                        f"{fmt(float(np.nanmean(y ** 2)))} |")
+        ax.set_title(f"{meta.get('title', name)}\nset {meta.get('set', '?')}, scenario "
+                     f"{meta.get('scenario', '?')}", fontsize=10)
+        ax.set_xlabel("time (s)")
+        ax.set_ylabel(meta.get("signal", "frequency deviation (Hz)"))
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=8)
+        fig.tight_layout()
+        rows = [[r[c] for c in table.columns] for r in table.rows]
+        save_figure(fig, figdir, name, table.columns, rows)
+        return Figure(name, TRACE_FIGURES[name], "\n".join(note))
+    return draw
+
+
+BOX_HEADER = ["panel", "level", "design", "runs", "completed", "lost_synchronism", "min",
+              "q1", "median", "q3", "max", "mean"]
+
+
+def box_panel(ax, panel, groups):
+    """Box plots of groups [(label, level, design, Stats)] on ax: box over the completed
+    runs, whiskers at min and max (the paper's), the mean as a marker, lost counts in the
+    labels. Returns the rows of the figure's CSV."""
+    stats, positions, rows = [], [], []
+    for i, (label, level, design, s) in enumerate(groups, start=1):
+        rows.append([panel, level, design, s.runs, s.completed, s.lost, s.min, s.q1,
+                     s.median, s.q3, s.max, s.mean])
+        if s.completed:
+            stats.append({"label": label, "whislo": s.min, "q1": s.q1, "med": s.median,
+                          "q3": s.q3, "whishi": s.max, "mean": s.mean, "fliers": []})
+            positions.append(i)
+    if stats:
+        ax.bxp(stats, positions=positions, showmeans=True, showfliers=False, widths=0.6)
+    ax.set_xticks(range(1, len(groups) + 1))
+    ax.set_xticklabels([f"{label}\nlost {s.lost}/{s.runs}" for label, _, _, s in groups],
+                       fontsize=7)
+    log_scale_if_wide(ax, [v for st in stats for v in (st["whislo"], st["whishi"])])
+    ax.grid(True, axis="y", which="both", alpha=0.3)
+    return rows
+
+
+def fig8(inputs, figdir):
+    caption = "LQR objective over the test scenarios at each maximum delay (box: quartiles " \
+              "and median of the completed runs, whiskers: min and max, triangle: mean)."
+    delay = study(inputs, "delay")
+    levels = delay.levels()
+    fig, axes = plt.subplots(len(levels), 1, figsize=(8, 3.2 * len(levels)), squeeze=False)
+    rows = []
+    for ax, level in zip(axes[:, 0], levels):
+        groups = [(d, level, d, delay.stats(level, d, "objective"))
+                  for d in delay.designs(level)]
+        rows += box_panel(ax, "objective", groups)
+        ax.set_title(f"h_max = {fmt(level)} s", fontsize=10)
+        ax.set_ylabel("objective")
+    fig.tight_layout()
+    save_figure(fig, figdir, "fig8", BOX_HEADER, rows)
+    return Figure("fig8", caption)
+
+
+def fig10(inputs, figdir):
+    caption = "(a) Objective and (b) state cost for different risk tolerances c."
+    tolerance = study(inputs, "tolerance")
+    fig, axes = plt.subplots(2, 1, figsize=(7, 7))
+    rows = []
+    for ax, metric in zip(axes, ("objective", "state_cost")):
+        groups = [(f"c = {fmt(lv)} Rc(VSC)\n{d}", lv, d, tolerance.stats(lv, d, metric))
+                  for lv in tolerance.levels() for d in tolerance.designs(lv)]
+        rows += box_panel(ax, metric, groups)
+        ax.set_ylabel(METRIC_LABEL[metric])
+    fig.tight_layout()
+    save_figure(fig, figdir, "fig10", BOX_HEADER, rows)
+    return Figure("fig10", caption)
+
+
+BAND_HEADER = ["study", "design", "level", "runs", "completed", "lost_synchronism", "mean",
+               "min", "max"]
+
+
+def band_lines(inputs, series, metric):
+    """[(study, design, label, style, [(level, Stats)])] of the series (study, design,
+    label, style) that have runs; NotRun when none has."""
+    lines = []
+    for study_name, design, label, style in series:
+        st = inputs.studies.get(study_name)
+        points = [(lv, st.stats(lv, design, metric)) for lv in st.levels()] if st else []
+        points = [(lv, s) for lv, s in points if s is not None]
+        if points:
+            lines.append((study_name, design, label, style, points))
+    if not lines:
+        files = dict.fromkeys(f"results/{s[0]}.csv" for s in series)
+        designs = dict.fromkeys(s[1] for s in series)
+        raise NotRun(f"no run of {', '.join(designs)} in {' or '.join(files)}")
+    return lines
+
+
+def band_figure(name, caption, series, metric, xlabel):
+    """Mean line and min-max band over the levels of each series."""
+    def draw(inputs, figdir):
+        lines = band_lines(inputs, series, metric)
+        fig, ax = plt.subplots(figsize=(7, 4))
+        rows, values = [], []
+        for study_name, design, label, style, points in lines:
+            x = [lv for lv, _ in points]
+            mean, lo, hi = ([getattr(s, k) for _, s in points] for k in ("mean", "min", "max"))
+            lost = sum(s.lost for _, s in points)
+            runs = sum(s.runs for _, s in points)
+            line, = ax.plot(x, mean, style, marker="o", label=f"{label} (lost {lost}/{runs})")
+            ax.fill_between(x, lo, hi, color=line.get_color(), alpha=0.2)
+            rows += [[study_name, design, lv, s.runs, s.completed, s.lost, s.mean, s.min, s.max]
+                     for lv, s in points]
+            values += lo + hi
+        log_scale_if_wide(ax, values)
+        ax.set_xlabel(xlabel)
+        ax.set_ylabel(METRIC_LABEL[metric])
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=8)
+        fig.tight_layout()
+        save_figure(fig, figdir, name, BAND_HEADER, rows)
+        return Figure(name, caption)
+    return draw
+
+
+FIGURES = [
+    ("fig3", fig3),
+    ("fig4", trace_figure("fig4")),
+    ("fig5", trace_figure("fig5")),
+    ("fig6", trace_figure("fig6")),
+    ("fig7", trace_figure("fig7")),
+    ("fig8", fig8),
+    ("fig9", band_figure(
+        "fig9", "State costs of VSC and VSC-Risk under varying maximum delays (line: mean, "
+        "band: min to max over the completed runs).",
+        [("delay", "VSC", "VSC", "-"), ("delay", "VSC-Risk", "VSC-Risk", "-")],
+        "state_cost", LEVEL_AXIS["delay"])),
+    ("fig10", fig10),
+    ("fig11", trace_figure("fig11")),
+    ("fig12", band_figure(
+        "fig12", "MSFD of VSC-OP and VSC-Risk-OP over RES perturbation levels (line: mean, "
+        "band: min to max).",
+        [("operating_point", "VSC-OP", "VSC-OP", "-"),
+         ("operating_point", "VSC-Risk-OP", "VSC-Risk-OP", "-")],
+        "msfd_coi_hz2", LEVEL_AXIS["operating_point"])),
+    ("fig13", trace_figure("fig13")),
+    ("fig14", band_figure(
+        "fig14", "MSFD of VSC-PL and VSC-Risk-PL under varying packet-loss probability "
+        "(line: mean, band: min to max); each line names its loss model.",
+        [(s, d, f"{d}, {LOSS_MODEL[s]}", "-" if s == "packet_loss" else "--")
+         for s in ("packet_loss", "packet_loss_slot") for d in ("VSC-PL", "VSC-Risk-PL")],
+        "msfd_coi_hz2", LEVEL_AXIS["packet_loss"])),
+]
+
+
+def make_figures(inputs, figdir):
+    """Every figure, or its not-run reason; a not-run figure's old files are removed so
+    that the folder holds only this run's figures."""
+    out = []
+    for name, draw in FIGURES:
+        try:
+            out.append(draw(inputs, figdir))
+        except NotRun as why:
+            for ext in ("png", "csv"):
+                (figdir / f"{name}.{ext}").unlink(missing_ok=True)
+            out.append(Figure(name, "", not_run=str(why)))
+    return out
+
+
+# ---------------------------------------------------------------------------------------
+# Claims
+# ---------------------------------------------------------------------------------------
+
+# (id, the claim and its rule, the paper's words, inputs -> (project, ok, evidence))
+CLAIMS = []
+
+
+def claim(cid, text, paper):
+    def register(fn):
+        CLAIMS.append((cid, text, paper, fn))
+        return fn
+    return register
+
+
+def highest_delay(inputs):
+    delay = study(inputs, "delay")
+    return delay, delay.levels()[-1]
+
+
+@claim("1", "VSC-Risk has the smallest frequency fluctuation against DC-15 and DC-30 at "
+       "the highest h_max. Rule: VSC-Risk's mean MSFD (COI) and its worst peak bus-3 "
+       "deviation over the set are each at least 1 % below both DCs'." + LOST_RULE,
+       "'VSC-Risk has the smallest frequency fluctuation' (Fig. 4, h_max = 0.10 s)")
+def smallest_fluctuation(inputs):
+    delay, h = highest_delay(inputs)
+    designs = ("VSC-Risk", "DC-15", "DC-30")
+    msfd = delay.at(h, designs, "msfd_coi_hz2")
+    peak = delay.at(h, designs, "peak_bus3_hz")
+    ok, evidence = True, [f"h_max = {fmt(h)} s"]
+    for dc in designs[1:]:
+        ok &= below(msfd["VSC-Risk"], msfd[dc], "mean")
+        ok &= below(peak["VSC-Risk"], peak[dc], "worst")
+        evidence.append(f"vs {dc}: mean MSFD {contrast(msfd['VSC-Risk'], msfd[dc], 'mean')}; "
+                        f"worst peak {contrast(peak['VSC-Risk'], peak[dc], 'worst')}")
+    project = "; ".join(f"{d}: mean MSFD {fmt(msfd[d].mean)} Hz², worst peak "
+                        f"{fmt(peak[d].worst)} Hz" for d in designs)
+    return project, ok, "; ".join(evidence + [lost_text(msfd)])
+
+
+@claim("2", "DC-30 is worse than DC-15 at the highest h_max. Rule: DC-30's worst peak "
+       "bus-3 deviation and mean MSFD (COI) are each at least 1 % above DC-15's." + LOST_RULE,
+       "'DC-30 ... increased the maximum frequency deviation and the time to reach "
+       "steady-state as compared to DC-15'")
+def dc_estimation_error(inputs):
+    delay, h = highest_delay(inputs)
+    designs = ("DC-15", "DC-30")
+    msfd = delay.at(h, designs, "msfd_coi_hz2")
+    peak = delay.at(h, designs, "peak_bus3_hz")
+    reached = delay.at(h, designs, "reached_s")
+    ok = below(peak["DC-15"], peak["DC-30"], "worst") and \
+        below(msfd["DC-15"], msfd["DC-30"], "mean")
+    settle = [f"{d} mean {fmt(float(np.nanmean(reached[d].values)))} s over "
+              f"{int(np.isfinite(reached[d].values).sum())} runs that reached it"
+              if np.isfinite(reached[d].values).any() else f"{d} never reached"
+              for d in designs]
+    evidence = [f"h_max = {fmt(h)} s",
+                "DC-30 vs DC-15 worst peak " + contrast(peak["DC-30"], peak["DC-15"], "worst"),
+                "mean MSFD " + contrast(msfd["DC-30"], msfd["DC-15"], "mean"),
+                "time to steady state (not in the rule): " + ", ".join(settle),
+                lost_text(msfd)]
+    project = "; ".join(f"{d}: worst peak {fmt(peak[d].worst)} Hz, mean MSFD "
+                        f"{fmt(msfd[d].mean)} Hz²" for d in designs)
+    return project, ok, "; ".join(evidence)
+
+
+PAIRS = (("SG-Risk", "SG"), ("VSC-Risk", "VSC"))
+
+
+@claim("3", "The risk constraint raises the mean objective slightly but cuts its variance "
+       "and maximum (SG-Risk vs SG, VSC-Risk vs VSC at each h_max). Rule: the risk "
+       "design's mean within ±5 % of its twin's (and no more lost-synchronism runs), its std "
+       "and max each at least 1 % below." + LOST_RULE,
+       "'slightly increased the objective values on average, yet significantly reduced "
+       "the variance and also the maximum' (Fig. 8)")
+def risk_cuts_variance(inputs):
+    delay = study(inputs, "delay")
+    cases, failed = [], []
+    for h in delay.levels():
+        for risk, twin in PAIRS:
+            s = delay.at(h, (risk, twin), "objective")
+            a, b = s[risk], s[twin]
+            ok = a.lost <= b.lost and abs(relative(a.mean, b.mean)) <= SLIGHT and \
+                below(a, b, "std") and below(a, b, "worst")
+            text = (f"h {fmt(h)} {risk}/{twin}: mean {change(a.mean, b.mean)}, std "
+                    f"{change(a.std, b.std)}, max {change(a.worst, b.worst)}, lost "
+                    f"{a.lost}/{a.runs} vs {b.lost}/{b.runs}")
+            cases.append(text + ("" if ok else " (fails)"))
+            if not ok:
+                failed.append(text)
+    project = f"{len(cases) - len(failed)}/{len(cases)} (pair, h_max) cases meet the rule"
+    return project, not failed, "; ".join(cases)
+
+
+@claim("4", "VSCs improve the objective: VSC beats SG and VSC-Risk beats SG-Risk at each "
+       "h_max. Rule: the VSC design's mean objective at least 1 % below the SG one's."
+       + LOST_RULE,
+       "'VSC and VSC-Risk respectively outperform SG and SG-Risk' (Fig. 8)")
+def vscs_improve(inputs):
+    delay = study(inputs, "delay")
+    cases, wins = [], 0
+    for h in delay.levels():
+        for vsc, sg in (("VSC", "SG"), ("VSC-Risk", "SG-Risk")):
+            s = delay.at(h, (vsc, sg), "objective")
+            wins += below(s[vsc], s[sg], "mean")
+            cases.append(f"h {fmt(h)}: {vsc}/{sg} mean {contrast(s[vsc], s[sg], 'mean')}")
+    return f"{wins}/{len(cases)} (pair, h_max) cases at least 1 % lower", \
+        wins == len(cases), "; ".join(cases)
+
+
+@claim("5", "Performance degrades with delay. Rule: VSC-Risk's mean objective rises by at "
+       "least 1 % from each h_max to the next." + LOST_RULE,
+       "'the WADC performance degrades gradually with increasing delays' (Fig. 5)")
+def degrades_with_delay(inputs):
+    delay = study(inputs, "delay")
+    levels = delay.levels()
+    if len(levels) < 2:
+        raise NotRun("results/delay.csv has one h_max only")
+    series = [delay.at(h, ("VSC-Risk",), "objective")["VSC-Risk"] for h in levels]
+    project = ", ".join(f"h {fmt(h)}: {fmt(s.mean)}" for h, s in zip(levels, series))
+    return project, rises(series, "mean"), \
+        f"mean objective of VSC-Risk, step to step: {steps(series, 'mean')}"
+
+
+def least_inter_area_damping(inputs):
+    """{design: least damping ratio over its modes marked inter-area}."""
+    if inputs.modes is None:
+        raise NotRun("modes.csv absent")
+    least = {}
+    for row in inputs.modes.rows:
+        if row["inter_area"]:
+            least[row["design"]] = min(least.get(row["design"], math.inf), row["damping"])
+    return least
+
+
+@claim("6", "Table III: the risk constraint and the VSCs improve damping. Rule: the least "
+       "damping ratio over the inter-area modes is at least 1 % (relative) higher for "
+       "SG-Risk than SG, VSC-Risk than VSC, VSC than SG and VSC-Risk than SG-Risk.",
+       "'incorporating the risk constraint enhances the damping performance ... integrating "
+       "VSCs improves damping performance' (Table III)")
+def damping_improves(inputs):
+    least = least_inter_area_damping(inputs)
+    missing = [d for d in TRAINED if d not in least]
+    if missing:
+        raise NotRun("no inter-area mode of " + ", ".join(missing) + " in modes.csv")
+    comparisons = (("SG-Risk", "SG"), ("VSC-Risk", "VSC"), ("VSC", "SG"), ("VSC-Risk", "SG-Risk"))
+    ok = all(higher(least[a], least[b]) for a, b in comparisons)
+    project = ", ".join(f"{d} {fmt(least[d])}" for d in TRAINED)
+    evidence = "; ".join(versus(f"{a}/{b}", least[a], least[b]) for a, b in comparisons)
+    return "least inter-area damping: " + project, ok, evidence
+
+
+@claim("7", "The risk designs meet the risk constraint and their twins do not. Rule: "
+       "Rc(X-Risk) <= c < Rc(X) for X = VSC and SG, c the risk design's (rc.csv, point "
+       "estimates; the margin in standard errors is given).",
+       "'VSC-Risk achieves Rc(K) = 0.48 when c = 0.5, while VSC results in a higher "
+       "Rc(K) = 0.84'")
+def risk_constraint_met(inputs):
+    if inputs.rc is None:
+        raise NotRun("rc.csv absent")
+    rc = {r["design"]: r for r in inputs.rc.rows}
+    ok, project, evidence = True, [], []
+    for risk, twin in (("VSC-Risk", "VSC"), ("SG-Risk", "SG")):
+        if risk not in rc or twin not in rc:
+            raise NotRun(f"{risk} or {twin} absent from rc.csv")
+        c = rc[risk]["c"]
+        if math.isnan(c):
+            raise NotRun(f"rc.csv: {risk} has no c")
+        a, b = rc[risk], rc[twin]
+        ok &= a["Rc"] <= c < b["Rc"]
+        project.append(f"Rc({risk}) = {fmt(a['Rc'])} {'<=' if a['Rc'] <= c else '>'} "
+                       f"c = {fmt(c)} {'<' if c < b['Rc'] else '>='} Rc({twin}) = {fmt(b['Rc'])}")
+        evidence.append(f"{risk}: c - Rc = {margin(c - a['Rc'], a['Rc_standard_error'])}; "
+                        f"{twin}: Rc - c = {margin(b['Rc'] - c, b['Rc_standard_error'])}")
+    return "; ".join(project), ok, "; ".join(evidence)
+
+
+def margin(difference, standard_error):
+    """A difference with its size in standard errors, flagged when inside one."""
+    if not standard_error > 0:
+        return fmt(difference)
+    z = difference / standard_error
+    return f"{fmt(difference)} ({z:+.1f} SE{', within noise' if abs(z) < 1 else ''})"
+
+
+@claim("8", "Fig. 9: the risk constraint mitigates the state cost at high delay. Rule: at "
+       "the highest h_max VSC-Risk's mean state cost and its range (max - min) are each at "
+       "least 1 % below VSC's." + LOST_RULE,
+       "'incorporating the risk constraint mitigates state cost increases at high delays "
+       "and reduces variability' (Fig. 9)")
+def state_cost_at_high_delay(inputs):
+    delay, h = highest_delay(inputs)
+    s = delay.at(h, ("VSC-Risk", "VSC"), "state_cost")
+    a, b = s["VSC-Risk"], s["VSC"]
+    ok = below(a, b, "mean") and below(a, b, "range")
+    project = (f"h_max = {fmt(h)} s: VSC-Risk mean {fmt(a.mean)} range [{fmt(a.min)}, "
+               f"{fmt(a.max)}]; VSC mean {fmt(b.mean)} range [{fmt(b.min)}, {fmt(b.max)}]")
+    evidence = f"mean {contrast(a, b, 'mean')}; range {contrast(a, b, 'range')}"
+    return project, ok, evidence + "; " + lost_text(s)
+
+
+def tolerance_series(inputs, metric):
+    """[(c, design, Stats)] of the tolerance study in increasing c."""
+    tolerance = study(inputs, "tolerance")
+    series = [(lv, d, tolerance.stats(lv, d, metric))
+              for lv in tolerance.levels() for d in tolerance.designs(lv)]
+    if len(series) < 2:
+        raise NotRun("results/tolerance.csv has fewer than two tolerances")
+    return series
+
+
+def tolerance_text(series):
+    return "; ".join(f"c {fmt(lv)} ({d}): mean {fmt(s.mean)}, std {fmt(s.std)}, lost "
+                     f"{s.lost}/{s.runs}" for lv, d, s in series)
+
+
+def tolerance_trend(inputs, column, std_trend):
+    """Whether the mean of `column` rises with c and its std follows `std_trend`."""
+    series = tolerance_series(inputs, column)
+    stats = [s for *_, s in series]
+    evidence = f"with growing c, mean: {steps(stats, 'mean')}; std: {steps(stats, 'std')}"
+    return tolerance_text(series), rises(stats, "mean") and std_trend(stats, "std"), evidence
+
+
+@claim("9a", "Fig. 10(b): a smaller c gives a smaller state cost, in mean and variance. "
+       "Rule: the mean and the std of the state cost each rise by at least 1 % from each c "
+       "to the next larger." + LOST_RULE,
+       "'both the state cost and the variance decrease with the c value'")
+def tolerance_state_cost(inputs):
+    return tolerance_trend(inputs, "state_cost", rises)
+
+
+@claim("9b", "Fig. 10(a): a smaller c gives a smaller objective but a higher variance "
+       "(the paper's words; its next sentence says a smaller c may raise the LQR cost). "
+       "Rule: the mean objective rises and its std falls, each by at least 1 %, from each "
+       "c to the next larger." + LOST_RULE,
+       "'a smaller value of c ... leads to a smaller objective value but higher variance'")
+def tolerance_objective(inputs):
+    return tolerance_trend(inputs, "objective", falls)
+
+
+def risk_reduces_msfd(inputs, names, risk, twin):
+    """Whether `risk` has a lower mean and max MSFD than `twin` at every level of each
+    study in names (the present ones; NotRun if none)."""
+    present = [n for n in names if n in inputs.studies]
+    if not present:
+        raise NotRun(" and ".join(f"results/{n}.csv" for n in names) + " absent")
+    ok, project, evidence = True, [], []
+    for name in present:
+        st = inputs.studies[name]
+        for lv in st.levels():
+            s = st.at(lv, (risk, twin), "msfd_coi_hz2")
+            a, b = s[risk], s[twin]
+            ok &= below(a, b, "mean") and below(a, b, "worst")
+            project.append(f"{name} {fmt(lv)}: mean {fmt(a.mean)} vs {fmt(b.mean)}")
+            evidence.append(f"{name} {fmt(lv)}: mean {contrast(a, b, 'mean')}, max "
+                            f"{contrast(a, b, 'worst')}")
+    return "; ".join(project), ok, "; ".join(evidence)
+
+
+@claim("10", "VSC-Risk-OP reduces the MSFD against VSC-OP at every operating-point level. "
+       "Rule: its mean and max MSFD (COI) are each at least 1 % below VSC-OP's at each level."
+       + LOST_RULE,
+       "'VSC-Risk-OP consistently reduces the MSFD values across all scenarios' (Fig. 12)")
+def op_robustness(inputs):
+    return risk_reduces_msfd(inputs, ("operating_point",), "VSC-Risk-OP", "VSC-OP")
+
+
+@claim("11", "VSC-Risk-PL reduces the MSFD against VSC-PL at every p, in each loss model "
+       "run. Rule: its mean and max MSFD (COI) are each at least 1 % below VSC-PL's."
+       + LOST_RULE,
+       "'VSC-Risk-PL maintains a consistent reduction in the MSFD values ... across all p "
+       "values' (Fig. 14)")
+def pl_robustness(inputs):
+    return risk_reduces_msfd(inputs, ("packet_loss", "packet_loss_slot"), "VSC-Risk-PL",
+                             "VSC-PL")
+
+
+@claim("11b", "The MSFD grows with the loss probability. Rule: the mean MSFD (COI) of VSC-PL "
+       "and VSC-Risk-PL rises by at least 1 % from each p to the next, in each loss model."
+       + LOST_RULE,
+       "'As p increases, both VSC-PL and VSC-Risk-PL exhibit growing MSFD values'")
+def pl_growth(inputs):
+    present = [n for n in ("packet_loss", "packet_loss_slot") if n in inputs.studies]
+    if not present:
+        raise NotRun("results/packet_loss.csv and results/packet_loss_slot.csv absent")
+    ok, project, evidence = True, [], []
+    for name in present:
+        st = inputs.studies[name]
+        for design in ("VSC-PL", "VSC-Risk-PL"):
+            series = [st.at(lv, (design,), "msfd_coi_hz2")[design] for lv in st.levels()]
+            ok &= rises(series, "mean")
+            project.append(f"{name} {design}: " + ", ".join(fmt(s.mean) for s in series))
+            evidence.append(f"{name} {design}: {steps(series, 'mean')}")
+    return "; ".join(project), ok, "; ".join(evidence)
+
+
+@claim("12", "No WADC design lost synchronism. Rule: no run of any design but no-WADC (the "
+       "open-loop baseline, counted apart) has lost_synchronism = 1, in every study run.",
+       "(implicit: all test scenarios are reported as damped)")
+def synchronism_kept(inputs):
+    if not inputs.studies:
+        raise NotRun("no results/<study>.csv")
+    lost = runs = 0
+    baseline, evidence = [], []
+    for name, st in inputs.studies.items():
+        counts = {}
+        for row in st.rows:
+            n = counts.setdefault(row["design"], [0, 0, 0])
+            n[0] += row["lost_synchronism"]
+            n[1] += 1
+            n[2] += not row["completed"] and not row["lost_synchronism"]
+        for design in ordered(counts):
+            lost_d, runs_d, incomplete = counts[design]
+            if design == "no-WADC":
+                baseline.append(f"{name} {lost_d}/{runs_d}")
+            else:
+                lost += lost_d
+                runs += runs_d
+            if lost_d or incomplete:
+                evidence.append(f"{name} {design}: lost {lost_d}/{runs_d}"
+                                + (f", {incomplete} incomplete" if incomplete else ""))
+    project = f"{lost}/{runs} WADC runs lost synchronism" + \
+        (f"; no-WADC: {', '.join(baseline)}" if baseline else "")
+    return project, lost == 0, "; ".join(evidence) or "every run completed"
+
+
+@claim("13", "Training converges below the no-WADC cost. Rule: the final R0 of every "
+       "training curve is below the no-WADC cost.",
+       "'Convergence has been observed for all trajectories, outperforming the baseline' "
+       "(Fig. 3)")
+def training_beats_baseline(inputs):
+    if not inputs.curves or inputs.baseline is None:
+        raise NotRun("curves/<design>.curve.csv or curves/no-wadc.json absent")
+    final = {d: t.rows[-1]["R0"] for d, t in inputs.curves.items()}
+    ok = all(r0 < inputs.baseline for r0 in final.values())
+    project = ", ".join(f"{d} {fmt(r0)}" for d, r0 in final.items())
+    evidence = f"no-WADC {fmt(inputs.baseline)}; " + "; ".join(
+        versus(d, r0, inputs.baseline) for d, r0 in final.items())
+    return "final R0: " + project, ok, evidence
+
+
+CLAIM_HEADER = ["id", "claim", "paper", "project", "holds", "evidence"]
+
+
+def make_claims(inputs):
+    rows = []
+    for cid, text, paper, judge in CLAIMS:
+        try:
+            project, ok, evidence = judge(inputs)
+            rows.append([cid, text, paper, project, verdict(ok), evidence])
+        except NotRun as why:
+            rows.append([cid, text, paper, "", "not run", str(why)])
+    return rows
+
+
+# ---------------------------------------------------------------------------------------
+# The report
+# ---------------------------------------------------------------------------------------
+
+def md_cell(value):
+    return str(value).replace("|", "\\|").replace("\n", " ")
+
+
+def md_table(header, rows):
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    lines += ["| " + " | ".join(md_cell(v) for v in row) + " |" for row in rows]
+    return "\n".join(lines)
+
+
+def settings_section(inputs):
+    if inputs.manifest is None:
+        return "## Run settings\n\nmanifest.json absent."
+    rows = [[k, v if isinstance(v, str) else json.dumps(v)] for k, v in inputs.manifest.items()]
+    return "## Run settings (manifest.json)\n\n" + md_table(["setting", "value"], rows)
+
+
+def studies_section(inputs):
+    """Per study, level and design: counts and the statistics the claims use."""
+    parts = ["## Studies run"]
+    for name in STUDIES:
+        if name not in inputs.studies:
+            parts.append(f"### {name}\n\nnot run (results/{name}.csv absent)")
+            continue
+        st = inputs.studies[name]
+        rows = []
+        for lv in st.levels():
+            for d in st.designs(lv):
+                obj, sc = st.stats(lv, d, "objective"), st.stats(lv, d, "state_cost")
+                msfd, peak = st.stats(lv, d, "msfd_coi_hz2"), st.stats(lv, d, "peak_bus3_hz")
+                rows.append([fmt(lv), d, obj.runs, obj.completed, obj.lost, fmt(obj.mean),
+                             fmt(obj.std), fmt(obj.min), fmt(obj.max), fmt(sc.mean),
+                             fmt(msfd.mean), fmt(msfd.worst), fmt(peak.worst)])
+        wall = sum(r["wall_s"] for r in st.rows if math.isfinite(r["wall_s"]))
+        parts.append(f"### {name}\n\n{len(st.rows)} runs, {fmt(wall)} s of wall time. Level: "
+                     f"{LEVEL_AXIS[name]}. Statistics over the completed runs; a lost-"
+                     "synchronism run makes the worst case inf.\n\n" + md_table(
+                         ["level", "design", "runs", "completed", "lost", "objective mean",
+                          "std", "min", "max", "state cost mean", "MSFD mean",
+                          "MSFD worst", "peak bus 3 worst (Hz)"], rows))
+    return "\n\n".join(parts)
+
+
+def modes_section(inputs):
+    head = "## Table III: modes and damping ratios\n\n"
+    if inputs.modes is None:
+        return head + "not run (modes.csv absent)"
+    rows, shown = [], set()
+    designs = ordered(r["design"] for r in inputs.modes.rows)
+    for design in ["open-loop"] + [d for d in designs if d != "open-loop"]:
+        modes = sorted((r for r in inputs.modes.rows if r["design"] == design),
+                       key=lambda r: r["freq_hz"])
+        first = True
+        for r in modes:
+            key = (design, r["real"], abs(r["imag"]))
+            if key in shown:  # a conjugate of a listed mode
+                continue
+            shown.add(key)
+            star = " *" if r["inter_area"] else ""
+            rows.append([design if first else "", f"{r['real']:.3f} ± j{abs(r['imag']):.3f}{star}",
+                         f"{r['freq_hz']:.3f}", f"{r['damping']:.3f}"])
+            first = False
+    least = least_inter_area_damping(inputs)
+    summary = ", ".join(f"{d} {fmt(z)}" for d, z in least.items())
+    return head + md_table(["design", "eigenvalue", "mode (Hz)", "damping ratio"], rows) + \
+        f"\n\n\\* inter-area mode. Least inter-area damping ratio: {summary or 'none marked'}."
+
+
+def rc_section(inputs):
+    head = "## Risk: Rc against c (rc.csv)\n\n"
+    if inputs.rc is None:
+        return head + "not run (rc.csv absent)"
+    rows = [[r["design"], fmt(r["R0"]), fmt(r["Rc"]), fmt(r["Rc_standard_error"]), fmt(r["c"]),
+             "-" if math.isnan(r["c"]) else verdict(r["Rc"] <= r["c"]), fmt(r["lambda"])]
+            for r in inputs.rc.rows]
+    return head + md_table(["design", "R0", "Rc", "Rc SE", "c", "Rc <= c", "λ"], rows)
+
+
+def dds_section(inputs):
+    """The same scenarios in-process and through DDS, one row per (design, scenario,
+    quantity), with the largest relative difference from the in-process run."""
+    head = "## DDS runs against in-process (dds.csv)\n\n"
+    if inputs.dds is None:
+        return head + "not run (dds.csv absent)"
+    present = list(dict.fromkeys(r["run"] for r in inputs.dds.rows))
+    runs = [k for k in DDS_RUNS if k in present] + [k for k in present if k not in DDS_RUNS]
+    by_key = {(r["design"], r["scenario"], r["run"]): r for r in inputs.dds.rows}
+    pairs = list(dict.fromkeys((r["design"], r["scenario"]) for r in inputs.dds.rows))
+    rows = []
+    for design, scenario in pairs:
+        for q in ("msfd_coi_hz2", "peak_bus3_hz", "seen_freq_hz", "seen_damping", "completed"):
+            values = [by_key.get((design, scenario, k), {}).get(q) for k in runs]
+            base = by_key.get((design, scenario, "in-process"), {}).get(q)
+            diffs = [abs(relative(float(v), float(base))) for v in values
+                     if v is not None and base is not None]
+            worst = max((d for d in diffs if not math.isnan(d)), default=math.nan)
+            rows.append([design, scenario, q] + ["–" if v is None else fmt(v) for v in values]
+                        + [f"{100 * worst:.2f} %" if math.isfinite(worst) else fmt(worst)])
+    return head + md_table(["design", "scenario", "quantity"] + runs +
+                           ["largest difference from in-process"], rows)
+
+
+def figure_section(figure):
+    title = f"## {figure.name.replace('fig', 'Fig. ')}"
+    if figure.not_run:
+        return f"{title}\n\nnot run ({figure.not_run})"
+    body = [title, "", figure.caption, "", f"![{figure.name}](figures/{figure.name}.png)", "",
+            f"Data as plotted: [figures/{figure.name}.csv](figures/{figure.name}.csv)"]
+    if figure.note:
+        body += ["", figure.note]
+    return "\n".join(body)
+
+
+def report(run, inputs, figures, claims):
+    held = [c[4] for c in claims]
+    counts = ", ".join(f"{held.count(v)} {v}" for v in ("yes", "no", "not run"))
+    by_name = {f.name: f for f in figures}
+    parts = [f"# Section V reproduced: {run.resolve().name}",
+             "Written by tools/section5_report.py from this folder's CSVs; every number "
+             "below is computed from them.",
+             settings_section(inputs),
+             f"## Claims ({counts})\n\nholds: whether the run's numbers meet the claim's "
+             "rule. A relative difference below 1 % is 'equal within 1 %' and supports no "
+             "'smaller' or 'larger'.\n\n" + md_table(CLAIM_HEADER, claims),
+             figure_section(by_name["fig3"]), rc_section(inputs), modes_section(inputs)]
+    parts += [figure_section(by_name[f"fig{n}"]) for n in range(4, 15)]
+    parts += [studies_section(inputs), dds_section(inputs)]
+    return "\n\n".join(parts) + "\n"
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("run_dir", type=Path, help="the folder `wadc reproduce` wrote")
+    args = parser.parse_args(argv)
+    run = args.run_dir
+    if not run.is_dir():
+        print(f"section5_report.py: {run}: not a folder", file=sys.stderr)
+        return 2
+    try:
+        inputs = load_inputs(run)
+    except InputError as e:
+        print(f"section5_report.py: {run}/{e}", file=sys.stderr)
+        return 2
+    figures = make_figures(inputs, run / "figures")
+    claims = make_claims(inputs)
+    write_atomic(run / "claims.csv", csv_text(CLAIM_HEADER, claims))
+    write_atomic(run / "report.md", report(run, inputs, figures, claims))
+    drawn = sum(not f.not_run for f in figures)
+    held = [c[4] for c in claims]
+    print(f"{run}: {drawn}/{len(figures)} figures, claims: {held.count('yes')} hold, "
+          f"{held.count('no')} do not, {held.count('not run')} not run; report.md written")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
