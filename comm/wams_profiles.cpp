@@ -213,12 +213,14 @@ void WriteFixedDelayProfiles(const std::string& base, const Case& c,
     const double whole = std::floor(delays_s[i]);
     duration->FirstChildElement("sec")->SetText(static_cast<long>(whole));
     duration->FirstChildElement("nanosec")->SetText(std::lround((delays_s[i] - whole) * 1e9));
-    for (auto* p = link->FirstChildElement("propertiesPolicy")
-                       ? link->FirstChildElement("propertiesPolicy")->FirstChildElement("properties")->FirstChildElement("property")
-                       : nullptr;
-         p; p = p->NextSiblingElement("property")) {
-      if (std::string(p->FirstChildElement("name")->GetText()) == "wadc.channel.delay") {
-        p->FirstChildElement("value")->SetText("fixed");
+    tinyxml2::XMLElement* properties = link->FirstChildElement("propertiesPolicy");
+    properties = properties ? properties->FirstChildElement("properties") : nullptr;
+    for (auto* p = properties ? properties->FirstChildElement("property") : nullptr; p;
+         p = p->NextSiblingElement("property")) {
+      const tinyxml2::XMLElement* name = p->FirstChildElement("name");
+      tinyxml2::XMLElement* value = p->FirstChildElement("value");
+      if (name && value && name->GetText() && std::string(name->GetText()) == "wadc.channel.delay") {
+        value->SetText("fixed");
       }
     }
     profiles->InsertEndChild(link);

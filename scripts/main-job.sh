@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
-# The default experiment on the IEEE 68-bus case, results in runs/main/:
-#  - the open-loop modes (modes.txt, modes.json);
-#  - scenarios/launch/default.yaml as a distributed run: grid_sim, 5 area agents and
-#    3 VSC agents over Fast DDS in lockstep, the shipped VSC-Risk gain, WAMS delays up to
-#    0.1 s (launch/: trajectory.csv, summary.json, frequency.png, every process's log);
-#  - the same scenario in one process (simulate/), which gives the same trajectory.
+# The main job: the paper's Section V reproduced by `wadc reproduce --profile quick` into
+# runs/main/ (report.md with the figures and the claim table; docs/reproduce.md): test sets
+# of 10 scenarios each, every shipped design on the 6th-order plant, the delay-compensated
+# baselines, Table III, and VSC-Risk's worst scenario as DDS processes (grid_sim, five area
+# agents, three VSC agents) in lockstep and in realtime with the WAMS links emulated in the
+# transport. Also the open-loop modes (modes.txt).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
@@ -13,7 +13,5 @@ out=runs/main
 mkdir -p "$out"
 wadc=build/bin/wadc
 $wadc modes scenarios/cases/ieee68.yaml | tee "$out/modes.txt"
-$wadc modes scenarios/cases/ieee68.yaml --json > "$out/modes.json"
-$wadc launch scenarios/launch/default.yaml --out "$out/launch"
-$wadc simulate scenarios/launch/default.yaml --out "$out/simulate"
-echo "results in $out/"
+$wadc reproduce --profile quick --out "$out"
+echo "results in $out/ (start with $out/report.md)"

@@ -121,6 +121,11 @@ add_test(NAME reproduce.small
           ${CMAKE_CURRENT_BINARY_DIR}/reproduce_small)
 set_tests_properties(reproduce.small PROPERTIES PASS_REGULAR_EXPRESSION "reproduce checks passed"
   TIMEOUT 600)
+add_test(NAME reproduce.over_dds
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reproduce_checks.py $<TARGET_FILE:wadc>
+          ${CMAKE_CURRENT_BINARY_DIR}/reproduce_over_dds 57)
+set_tests_properties(reproduce.over_dds PROPERTIES PASS_REGULAR_EXPRESSION "reproduce checks passed"
+  RESOURCE_LOCK dds TIMEOUT 600)
 add_test(NAME tools.section5_report
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/section5_report_test.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(tools.section5_report PROPERTIES TIMEOUT 120)

@@ -2,8 +2,10 @@
 """`wadc reproduce` end to end on a small profile (2 scenarios per set, no DDS): every
 output in place; a second run resumes and redoes nothing; a test scenario's file, rerun by
 `wadc simulate` with a design's gain, gives the costs the sweep recorded.
+With a DDS domain (1 scenario per set): the worst scenario's run over DDS in lockstep equals
+the in-process run, and the realtime run with the links emulated completes.
 
-usage: reproduce_checks.py WADC OUT_DIR
+usage: reproduce_checks.py WADC OUT_DIR [DOMAIN]
 """
 import csv
 import json
@@ -12,11 +14,25 @@ import shutil
 import subprocess
 import sys
 
+import dds_test_support
 
-def reproduce(wadc, out):
-    subprocess.run([wadc, "reproduce", "--profile", "quick", "--scenarios", "2", "--no-dds",
-                    "--out", str(out)], check=True)
+
+def reproduce(wadc, out, *options):
+    subprocess.run([wadc, "reproduce", "--profile", "quick", "--out", str(out), *options], check=True)
     return json.loads((out / "manifest.json").read_text())
+
+
+def check_dds(wadc, out, domain):
+    before = dds_test_support.shm_files()
+    reproduce(wadc, out, "--scenarios", "1", "--domain", domain, "--no-report")
+    runs = {r["run"]: r for r in rows(out / "dds.csv")}
+    assert set(runs) == {"in-process", "lockstep", "realtime"}, runs
+    for column in ["msfd_coi_hz2", "peak_bus3_hz"]:
+        ours, theirs = float(runs["in-process"][column]), float(runs["lockstep"][column])
+        assert abs(ours - theirs) <= 1e-9 * abs(ours), f"{column}: in-process {ours}, lockstep {theirs}"
+    assert runs["realtime"]["completed"] == "1", runs["realtime"]
+    left = dds_test_support.shm_files() - before
+    assert not left, f"shared memory left: {sorted(left)}"
 
 
 def rows(path):
@@ -55,10 +71,15 @@ def main():
     wadc, out = sys.argv[1], pathlib.Path(sys.argv[2])
     root = pathlib.Path(__file__).resolve().parents[1]
     shutil.rmtree(out, ignore_errors=True)
-    first = reproduce(wadc, out)
+    if len(sys.argv) > 3:
+        check_dds(wadc, out, sys.argv[3])
+        shutil.rmtree(out, ignore_errors=True)
+        print("reproduce checks passed")
+        return
+    first = reproduce(wadc, out, "--scenarios", "2", "--no-dds")
     check_outputs(out)
     assert sum(s.get("ran_now", 0) for s in first["sweeps"].values()) > 0
-    second = reproduce(wadc, out)
+    second = reproduce(wadc, out, "--scenarios", "2", "--no-dds")
     redone = {k: s["ran_now"] for k, s in second["sweeps"].items() if s.get("ran_now")}
     assert not redone, f"the second run redid {redone}"
     check_rerun(wadc, root, out)
