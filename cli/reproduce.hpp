@@ -15,6 +15,7 @@ namespace wadc::cli::reproduce {
 struct Profile {
   std::string name;            // quick | paper
   int scenarios_per_set = 10;
+  bool retrain = false;        // train every design first instead of the shipped gains
   int dds_worst_per_design = 1;          // worst scenarios at 0.10 s run over DDS ...
   std::vector<std::string> dds_designs;  // ... for these designs
 };
@@ -35,6 +36,11 @@ Rows ReadRows(const std::string& csv);
 
 // The designs by the names the results use (SG, ..., DC-15, VSC-OP, VSC-Risk-PL).
 std::map<std::string, DesignUnderTest> LoadDesigns(const Settings& s);
+
+// Trains every design from its training scenario into s.out/gains/ (gain, curve,
+// evaluation), as scripts/ship-designs.sh and ship-extra-designs.sh ship them; a design
+// already trained there is kept. Returns the folder.
+std::string RetrainDesigns(const Settings& s);
 
 // Stages after the sweeps, each writing its files under s.out (cli/reproduce_outputs.cpp).
 void WriteTraces(const Settings& s, const std::map<std::string, DesignUnderTest>& designs);

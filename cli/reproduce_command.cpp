@@ -26,8 +26,8 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 Profile ProfileNamed(const std::string& name) {
-  if (name == "quick") return {"quick", 10, 1, {"VSC-Risk"}};
-  if (name == "paper") return {"paper", 100, 5, {"SG", "SG-Risk", "VSC", "VSC-Risk"}};
+  if (name == "quick") return {"quick", 10, false, 1, {"VSC-Risk"}};
+  if (name == "paper") return {"paper", 100, true, 5, {"SG", "SG-Risk", "VSC", "VSC-Risk"}};
   throw InputError("--profile: expected quick or paper, got '" + name + "'");
 }
 
@@ -204,9 +204,11 @@ double Timed(const char* name, Stage stage) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-void Run(const Settings& s) {
+void Run(Settings s) {
   const auto start = Clock::now();
   fs::create_directories(s.out);
+  double retrain_s = 0.0;
+  if (s.profile.retrain) retrain_s = Timed("designs", [&] { s.gains_dir = RetrainDesigns(s); });
   nlohmann::json manifest = {{"profile", s.profile.name},
                              {"scenarios_per_set", s.profile.scenarios_per_set},
                              {"seed", s.seed},
@@ -219,6 +221,7 @@ void Run(const Settings& s) {
                                                      {"packet_loss_slot", "one draw per step for all links (the paper's)"}}},
                              {"input_weight_r", kShippedInputWeight}};
   nlohmann::json stages = nlohmann::json::object();
+  if (s.profile.retrain) stages["designs"] = retrain_s;
   stages["sets"] = Timed("sets", [&] { manifest["sets"] = WriteSets(s); });
   const std::map<std::string, DesignUnderTest> designs = LoadDesigns(s);
   nlohmann::json gains = nlohmann::json::object();
@@ -254,7 +257,7 @@ void AddReproduceCommand(CLI::App& app) {
   // The shipped case and gains wherever the command runs from.
   static reproduce::Settings s{{}, "", std::string(WADC_SOURCE_DIR) + "/scenarios/cases/ieee68.yaml",
                                std::string(WADC_SOURCE_DIR) + "/scenarios/gains"};
-  static bool no_dds = false, no_report = false;
+  static bool no_dds = false, no_report = false, retrain = false, no_retrain = false;
   static int scenarios = 0;
   cmd->add_option("--profile", profile, "quick (10 scenarios per set) or paper (100)")->capture_default_str();
   cmd->add_option("--out", s.out, "run folder (a second run resumes it)")->required();
@@ -264,11 +267,15 @@ void AddReproduceCommand(CLI::App& app) {
   cmd->add_option("--seed", s.seed, "seed of the test sets")->capture_default_str();
   cmd->add_option("--threads", s.threads, "threads of the sweeps (0: every core)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--domain", s.domain, "DDS domain of the distributed runs")->check(CLI::Range(0, 232));
+  cmd->add_flag("--retrain", retrain, "train every design first (the paper profile's default)");
+  cmd->add_flag("--no-retrain", no_retrain, "use --gains, not retrained designs");
   cmd->add_flag("--no-dds", no_dds, "skip the runs over DDS");
   cmd->add_flag("--no-report", no_report, "skip tools/section5_report.py");
   cmd->callback([] {
     s.profile = reproduce::ProfileNamed(profile);
     if (scenarios > 0) s.profile.scenarios_per_set = scenarios;
+    if (retrain && no_retrain) throw InputError("--retrain and --no-retrain: expected one of them");
+    if (retrain || no_retrain) s.profile.retrain = retrain;
     s.dds = !no_dds;
     s.report = !no_report;
     reproduce::Run(s);

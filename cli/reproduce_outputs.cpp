@@ -11,6 +11,7 @@
 #include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <chrono>
 #include <set>
 
 #include "cli/launch.hpp"
@@ -164,6 +165,78 @@ std::map<std::string, DesignUnderTest> LoadDesigns(const Settings& s) {
   return designs;
 }
 
+namespace {
+
+// Each design's training scenario (under scenarios/train/) and the one whose c and losses
+// judge it: a neutral design at its risk twin's c, so that L and lambda are the pair's.
+struct Training {
+  std::string stem, scenario, judged_by;
+};
+const std::vector<Training>& Trainings() {
+  static const std::vector<Training> t = {
+      {"sg", "sg.yaml", "sg-risk.yaml"},
+      {"sg-risk", "sg-risk.yaml", "sg-risk.yaml"},
+      {"vsc", "vsc.yaml", "vsc-risk.yaml"},
+      {"vsc-risk", "vsc-risk.yaml", "vsc-risk.yaml"},
+      {"vsc-risk-c0.4", "extra/vsc-risk-c0.4.yaml", "extra/vsc-risk-c0.4.yaml"},
+      {"vsc-risk-c0.8", "extra/vsc-risk-c0.8.yaml", "extra/vsc-risk-c0.8.yaml"},
+      {"vsc-risk-pl", "extra/vsc-risk-pl.yaml", "extra/vsc-risk-pl.yaml"}};
+  return t;
+}
+
+// Runs `command` with its output to `out` and its log to `log`.
+void RunOrThrow(const std::string& command, const fs::path& out, const fs::path& log) {
+  const std::string line = command + " > '" + out.string() + "' " +
+                           (out == log ? std::string("2>&1") : "2> '" + log.string() + "'");
+  if (std::system(line.c_str()) != 0) {
+    throw SolverError("`" + command + "` failed; " + log.string() + " says why");
+  }
+}
+
+void CopyFile(const fs::path& from, const fs::path& to) {
+  std::ifstream in(from);
+  if (!in) throw InputError(from.string() + ": cannot read");
+  WriteFileAtomically(to.string(), std::string(std::istreambuf_iterator<char>(in), {}));
+}
+
+}  // namespace
+
+std::string RetrainDesigns(const Settings& s) {
+  const fs::path gains = fs::path(s.out) / "gains", runs = fs::path(s.out) / "designs";
+  fs::create_directories(gains);
+  fs::create_directories(runs);
+  const std::string train = std::string(WADC_SOURCE_DIR) + "/scenarios/train/";
+  const std::string wadc = ProgramPath("wadc");
+  const auto start = std::chrono::steady_clock::now();
+  int trained = 0;
+  for (std::size_t n = 0; n < Trainings().size(); ++n) {
+    const Training& t = Trainings()[n];
+    const fs::path run = runs / t.stem;
+    if (!fs::exists(run / "K.csv")) {
+      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      spdlog::info("designs: training {} ({}/{}){}", t.stem, n + 1, Trainings().size(),
+                   trained > 0 ? fmt::format(", about {:.0f} s left", elapsed / trained * (Trainings().size() - n)) : "");
+      fs::remove_all(run);  // a training killed before its K starts again
+      RunOrThrow(fmt::format("'{}' train '{}' --out '{}'", wadc, train + t.scenario, run.string()),
+                 runs / (t.stem + ".log"), runs / (t.stem + ".log"));
+      ++trained;
+    }
+    CopyFile(run / "K.csv", gains / (t.stem + ".csv"));
+    CopyFile(run / "curve.csv", gains / (t.stem + ".curve.csv"));
+    const fs::path evaluation = gains / (t.stem + ".evaluation.json");
+    if (!fs::exists(evaluation)) {
+      const TrainingScenario judge = LoadTrainingScenario(train + t.judged_by);
+      const fs::path partial = evaluation.string() + ".tmp";
+      RunOrThrow(fmt::format("'{}' evaluate '{}' --gain '{}' --c {} --loss {} --json", wadc,
+                             judge.case_file, (gains / (t.stem + ".csv")).string(), judge.tolerance_c,
+                             judge.statistics_loss),
+                 partial, runs / (t.stem + ".evaluation.log"));
+      fs::rename(partial, evaluation);
+    }
+  }
+  return gains.string();
+}
+
 void WriteTraces(const Settings& s, const std::map<std::string, DesignUnderTest>& designs) {
   const Rows delay = StudyRows(s, "delay");
   WriteTrace(s, designs, "fig4", "VSC-Risk vs the delay-compensated DC-15 and DC-30, the worst 0.10 s scenario",
@@ -299,6 +372,9 @@ double PeakBus3(const fs::path& csv) {
 void RunOverDds(const Settings& s, const std::map<std::string, DesignUnderTest>& designs) {
   const Rows delay = StudyRows(s, "delay");
   std::string csv = "design,scenario,run,msfd_coi_hz2,peak_bus3_hz,seen_freq_hz,seen_damping,completed\n";
+  const int total = 2 * s.profile.dds_worst_per_design * static_cast<int>(s.profile.dds_designs.size());
+  int done = 0;
+  const auto start = std::chrono::steady_clock::now();
   for (const std::string& name : s.profile.dds_designs) {
     std::vector<std::pair<double, const std::map<std::string, std::string>*>> ranked;
     for (const auto& row : delay) {
@@ -315,7 +391,10 @@ void RunOverDds(const Settings& s, const std::map<std::string, DesignUnderTest>&
         const fs::path dir = fs::path(s.out) / "dds" / fmt::format("{}-{}-{}", name, scenario, realtime ? "realtime" : "lockstep");
         fs::create_directories(dir);
         if (!fs::exists(dir / "run" / "summary.json")) {
-          spdlog::info("dds: {} on delay-0.10/{} in {} ...", name, scenario, realtime ? "realtime" : "lockstep");
+          const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+          spdlog::info("dds: {} on delay-0.10/{} in {} (run {} of {}{})", name, scenario,
+                       realtime ? "realtime" : "lockstep", done + 1, total,
+                       done > 0 ? fmt::format(", about {:.0f} s left", elapsed / done * (total - done)) : "");
           // A process of its own per run: Fast DDS keeps the XML profiles a process loaded.
           const std::string command = fmt::format(
               "'{}' launch '{}' --out '{}' --no-plot > '{}' 2>&1", ProgramPath("wadc"),
@@ -327,6 +406,7 @@ void RunOverDds(const Settings& s, const std::map<std::string, DesignUnderTest>&
             throw SolverError(fmt::format("dds: {} wrote no summary.json; see {}", command, (dir / "launch.log").string()));
           }
         }
+        ++done;
         const json summary = json::parse(std::ifstream(dir / "run" / "summary.json"));
         const json& grid = summary.at("grid_sim");
         const json& m = grid.at("measures");
