@@ -118,18 +118,17 @@ std::vector<Curve> Compared(const Rows& rows, const std::string& set, const std:
   return curves;
 }
 
-// An inter-area mode: one group of areas swings against another (the generators in the
-// mode's two phase groups lie in disjoint sets of areas), or, with no group against it, the
-// swinging generators span several areas. Modes within an area are local.
+// An inter-area mode: in the inter-area band (0.1-1 Hz, where InterAreaModesSeen looks for
+// them too) with its swinging generators in two areas or more. Above 1 Hz the modes of this
+// case are between machines (even of neighbouring areas), local in the usual sense.
 bool InterArea(const Mode& mode, const Case& grid) {
-  const auto areas = [&grid](const std::vector<int>& group) {
-    std::set<int> out;
-    for (int g : group) out.insert(grid.AreaOfGenerator(g));
-    return out;
-  };
-  const std::set<int> a = areas(mode.group_a), b = areas(mode.group_b);
-  if (b.empty()) return a.size() >= 2;
-  return std::none_of(a.begin(), a.end(), [&b](int area) { return b.count(area) > 0; });
+  constexpr double kInterAreaMaxHz = 1.0;
+  if (mode.freq_hz > kInterAreaMaxHz) return false;
+  std::set<int> areas;
+  for (const std::vector<int>* group : {&mode.group_a, &mode.group_b}) {
+    for (int g : *group) areas.insert(grid.AreaOfGenerator(g));
+  }
+  return areas.size() >= 2;
 }
 
 // Gain files of the designs, and each design's evaluation beside it.
