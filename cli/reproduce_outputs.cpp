@@ -325,7 +325,7 @@ std::string LaunchScenario(const Settings& s, const std::string& set, const std:
   std::vector<double> delays;
   for (int h : test.channel.delay_steps) delays.push_back(h * test.step_s);
   const std::string qos = std::string(WADC_SOURCE_DIR) + "/scenarios/qos/";
-  const std::string links = (dir / "links.xml").string();
+  const std::string links = fs::absolute(dir / "links.xml").string();  // the scenario names it from its own folder
   comm::WriteFixedDelayProfiles(qos + (realtime ? "wams-h100ms-best-effort.xml" : "wams-h100ms.xml"),
                                 test.grid, delays, links);
   std::string yaml = fmt::format(

@@ -43,7 +43,7 @@ def rows(path):
 def check_outputs(out):
     for name in ["report.md", "claims.csv", "modes.csv", "rc.csv", "curves/no-wadc.json"]:
         assert (out / name).is_file(), f"{name} missing"
-    for fig in [3, 4, 5, 6, 7, 8, 9, 11, 12]:  # 10, 13, 14 need the extra gains
+    for fig in range(3, 15):
         assert (out / "figures" / f"fig{fig}.png").is_file(), f"fig{fig}.png missing"
     delay = rows(out / "results" / "delay.csv")
     designs = {r["design"] for r in delay}
