@@ -372,7 +372,7 @@ void RunOverDds(const Settings& s, const std::map<std::string, DesignUnderTest>&
   const Rows delay = StudyRows(s, "delay");
   std::string csv = "design,scenario,run,msfd_coi_hz2,peak_bus3_hz,seen_freq_hz,seen_damping,completed\n";
   const int total = 2 * s.profile.dds_worst_per_design * static_cast<int>(s.profile.dds_designs.size());
-  int done = 0;
+  int done = 0, ran = 0;  // ran: this time, not found done before (the pace of the estimate)
   const auto start = std::chrono::steady_clock::now();
   for (const std::string& name : s.profile.dds_designs) {
     std::vector<std::pair<double, const std::map<std::string, std::string>*>> ranked;
@@ -393,13 +393,14 @@ void RunOverDds(const Settings& s, const std::map<std::string, DesignUnderTest>&
           const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
           spdlog::info("dds: {} on delay-0.10/{} in {} (run {} of {}{})", name, scenario,
                        realtime ? "realtime" : "lockstep", done + 1, total,
-                       done > 0 ? fmt::format(", about {:.0f} s left", elapsed / done * (total - done)) : "");
+                       ran > 0 ? fmt::format(", about {:.0f} s left", elapsed / ran * (total - done)) : "");
           // A process of its own per run: Fast DDS keeps the XML profiles a process loaded.
           const std::string command = fmt::format(
               "'{}' launch '{}' --out '{}' --no-plot > '{}' 2>&1", ProgramPath("wadc"),
               LaunchScenario(s, "delay-0.10", scenario, designs.at(name), realtime, dir),
               (dir / "run").string(), (dir / "launch.log").string());
           const int code = std::system(command.c_str());
+          ++ran;
           if (code != 0) spdlog::warn("dds: the run in {} ended with status {} (launch.log says why)", dir.string(), code);
           if (!fs::exists(dir / "run" / "summary.json")) {
             throw SolverError(fmt::format("dds: {} wrote no summary.json; see {}", command, (dir / "launch.log").string()));

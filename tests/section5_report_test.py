@@ -2,7 +2,9 @@
 """Tests of tools/section5_report.py on a synthetic run folder built here with numpy.
 
 The synthetic run follows the paper: every claim holds on it except where a test rewrites
-the CSVs to break one. The tool runs as a subprocess (/usr/bin/python3), as a user runs it.
+the CSVs to break one. The tool runs as a subprocess (/usr/bin/python3), as a user runs it,
+with --design-table pointing at a synthetic design table (the delay margins) beside the
+runs; the gains are small CSVs in the run folder that its manifest.json names.
 
 Usage: section5_report_test.py [REPO_ROOT] [unittest options]
 (REPO_ROOT defaults to the parent of this file's folder.)
@@ -52,9 +54,10 @@ def rewrite_rows(path, edit):
     write_csv(path, list(rows[0]), [list(r.values()) for r in rows])
 
 
-def result_row(study, level, scenario, design, objective, state, lost=False):
+def result_row(study, level, scenario, design, objective, state, lost=False, set_name=None):
     msfd = 1e-4 * objective
-    return [study, f"{study}-{level}", level, scenario, design, int(not lost), int(lost),
+    return [study, set_name or f"{study}-{level}", level, scenario, design, int(not lost),
+            int(lost),
             "" if lost else 8.0 * objective, state, objective - state, objective, msfd,
             1.2 * msfd, 10 * msfd ** 0.5, 12 * msfd ** 0.5, 0.6, 0.1, 0.5]
 
@@ -87,7 +90,9 @@ def tolerance_rows(rng):
         for k in range(SCENARIOS):
             objective = c * (1 + 0.05 / c ** 2 * z[k])  # std 0.05 / c
             state = 0.1 * c * (1 + c / 5 * w[k])
-            rows.append(result_row("tolerance", c, k, design, objective, state))
+            # Every c on the scenarios of the delay set at 0.1 s, as `wadc reproduce` runs it.
+            rows.append(result_row("tolerance", c, k, design, objective, state,
+                                   set_name="delay-0.1"))
     return rows
 
 
@@ -146,7 +151,10 @@ def write_modes_curves_rc(run):
     (run / "curves/no-wadc.json").write_text(json.dumps({"R0": 9.0e6}))
     write_csv(run / "rc.csv", ["design", "R0", "Rc", "Rc_standard_error", "c", "lambda"], [
         ["SG", 0.2320, 1.24e-6, 6e-8, "", 0], ["SG-Risk", 0.2322, 7.2e-7, 4e-8, 7.46e-7, 862],
-        ["VSC", 0.2320, 1.23e-6, 6e-8, "", 0], ["VSC-Risk", 0.2321, 7.3e-7, 4e-8, 7.37e-7, 733]])
+        ["VSC", 0.2320, 1.23e-6, 6e-8, "", 0], ["VSC-Risk", 0.2321, 7.3e-7, 4e-8, 7.37e-7, 733],
+        ["VSC-Risk-c0.4", 0.2326, 4.9e-7, 3e-8, 4.9e-7, 900],
+        ["VSC-Risk-c0.8", 0.2320, 9.5e-7, 5e-8, 9.8e-7, 500],
+        ["VSC-Risk-PL", 0.2322, 7.2e-7, 4e-8, 7.47e-7, 700]])
 
 
 def write_dds(run):
@@ -157,42 +165,181 @@ def write_dds(run):
                                 "seen_freq_hz", "seen_damping", "completed"], rows)
 
 
+# The gain file of each design (docs/reproduce.md), in the run folder's gains/.
+GAIN_FILES = {"SG": "sg", "SG-Risk": "sg-risk", "VSC": "vsc", "VSC-Risk": "vsc-risk",
+              "DC-15": "vsc", "DC-30": "vsc", "VSC-Risk-c0.4": "vsc-risk-c0.4",
+              "VSC-Risk-c0.8": "vsc-risk-c0.8", "VSC-OP": "vsc", "VSC-Risk-OP": "vsc-risk",
+              "VSC-PL": "vsc", "VSC-Risk-PL": "vsc-risk-pl"}
+# Delay margins of the synthetic design table (s): linear, 6th-order envelope.
+MARGINS = {"SG": (0.20, 0.22), "SG-Risk": (0.19, 0.21), "VSC": (0.20, 0.22),
+           "VSC-Risk": (0.19, 0.21)}
+OP_LOST_SCENARIO = 3  # the scenario of op level 10 with three lines out
+
+
+def write_gains(run, rng):
+    """16 x 64 SG gains, 19 x 64 VSC gains (3 VSC rows); the risk designs 10 % apart."""
+    vsc = rng.standard_normal((19, 64)) * 0.05
+    vsc[16:] *= 0.1
+    gains = {"vsc": vsc, "sg": vsc[:16] * 1.001}
+    for name, scale in (("vsc-risk", 0.9), ("vsc-risk-c0.4", 0.85), ("vsc-risk-c0.8", 0.95),
+                        ("vsc-risk-pl", 0.9)):
+        gains[name] = vsc * scale
+    gains["sg-risk"] = gains["vsc-risk"][:16]
+    for name, k in gains.items():
+        (run / "gains").mkdir(parents=True, exist_ok=True)
+        np.savetxt(run / f"gains/{name}.csv", k, delimiter=",")
+
+
+def write_design_table(path):
+    designs = [{"design": d, "gain": f"gains/{GAIN_FILES[d]}.csv", "delay_margin": {
+        "linear": {"h_max_s": lin, "status": "ok"},
+        "plant_envelope": {"h_max_s": env, "status": "ok"}}} for d, (lin, env) in MARGINS.items()]
+    path.write_text(json.dumps({"designs": [{"design": "no WADC", "delay_margin": {
+        "linear": {"h_max_s": None, "status": "unstable"}}}] + designs}))
+
+
+def write_sets(run):
+    """sets/<set>/index.csv of every set of the results: a seed per scenario (no set shares
+    one), and for the operating-point sets the lines out (three in OP_LOST_SCENARIO of
+    level 10, one elsewhere)."""
+    names = sorted({r["set"] for f in (run / "results").glob("*.csv") for r in read_rows(f)})
+    for i, name in enumerate(names):
+        rows = []
+        for k in range(SCENARIOS):
+            out = ""
+            if name.startswith("operating_point"):
+                out = "1-2-1;3-4-1;5-6-1" if (name, k) == ("operating_point-10",
+                                                           OP_LOST_SCENARIO) else "1-2-1"
+            rows.append([k, f"s{k:03d}.yaml", 1000 * i + k, out, ""])
+        write_csv(run / f"sets/{name}/index.csv",
+                  ["scenario", "file", "seed", "branches_out", "excluded"], rows)
+
+
 def make_run(run):
     rng = np.random.default_rng(5)
     (run / "manifest.json").parent.mkdir(parents=True, exist_ok=True)
-    (run / "manifest.json").write_text(json.dumps({"profile": "quick",
+    designs = {d: {"gain": f"gains/{g}.csv"} for d, g in GAIN_FILES.items()}
+    designs["no-WADC"] = {"gain": "none (no WADC)"}
+    (run / "manifest.json").write_text(json.dumps({"profile": "quick", "designs": designs,
                                                    "scenarios_per_set": SCENARIOS}))
     write_results(run, rng)
     write_traces(run)
     write_modes_curves_rc(run)
     write_dds(run)
+    write_gains(run, rng)
+    write_sets(run)
 
 
-def run_tool(run):
-    return subprocess.run([PYTHON, str(ROOT / "tools/section5_report.py"), str(run)],
-                          capture_output=True, text=True, timeout=120)
+def command(run, table=None):
+    return [PYTHON, str(ROOT / "tools/section5_report.py"), str(run), "--design-table",
+            str(table or run.parent / "design-table.json")]
+
+
+def run_tool(run, table=None):
+    return subprocess.run(command(run, table), capture_output=True, text=True, timeout=120)
+
+
+def run_tools(*jobs):
+    """Several (run, table) at once, each to its end; their CompletedProcess-like results."""
+    procs = [subprocess.Popen(command(run, table), stdout=subprocess.PIPE,
+                              stderr=subprocess.PIPE, text=True) for run, table in jobs]
+    out = []
+    for proc in procs:
+        stdout, stderr = proc.communicate(timeout=120)
+        out.append(subprocess.CompletedProcess(proc.args, proc.returncode, stdout, stderr))
+    return out
+
+
+def r0_spread(run, designs=("SG", "SG-Risk", "VSC", "VSC-Risk")):
+    """max/min - 1 of the designs' R0 in rc.csv, as the tool writes it ('0.0862 %')."""
+    r0 = [float(r["R0"]) for r in read_rows(run / "rc.csv") if r["design"] in designs]
+    return f"{100 * (max(r0) / min(r0) - 1):.3g} %"
+
+
+def break_for_reasons(run):
+    """SG's objectives those of VSC (claim 4 fails); VSC-Risk's mean objective at 0.1 s that
+    at 0.06 s (claim 5 fails); VSC-Risk-OP's MSFD 1.5 times VSC-OP's at half its input cost
+    (claim 10 fails); VSC-OP loses synchronism in the scenario with three lines out
+    (claim 12 fails)."""
+    rows = read_rows(run / "results/delay.csv")
+    vsc = {(r["level"], r["scenario"]): r for r in rows if r["design"] == "VSC"}
+    for r in rows:
+        if r["design"] == "SG":
+            for column in ("state_cost", "input_cost", "objective"):
+                r[column] = vsc[(r["level"], r["scenario"])][column]
+        if r["design"] == "VSC-Risk" and r["level"] == "0.1":
+            for column in ("state_cost", "input_cost", "objective"):
+                r[column] = str(float(r[column]) * 1.3 / 1.5)
+    write_csv(run / "results/delay.csv", list(rows[0]), [list(r.values()) for r in rows])
+
+    def op(r):
+        if r["design"] == "VSC-Risk-OP":
+            r["msfd_coi_hz2"] = str(1.5 * float(r["msfd_coi_hz2"]))
+            r["input_cost"] = str(0.5 * float(r["input_cost"]))
+        if (r["design"], r["level"], r["scenario"]) == ("VSC-OP", "10", str(OP_LOST_SCENARIO)):
+            r["completed"], r["lost_synchronism"] = "0", "1"
+        return r
+    rewrite_rows(run / "results/operating_point.csv", op)
 
 
 def claims(run):
     return {r["id"]: r for r in read_rows(run / "claims.csv")}
 
 
+def break_verdicts(run):
+    """DC-15 best at 0.10 s; Rc(VSC-Risk) above its c; one VSC run lost synchronism;
+    VSC-Risk's inter-area damping 0.5 % above VSC's; no packet-loss study."""
+    def dc15_best(r):
+        if r["design"] == "DC-15" and float(r["level"]) == 0.1:
+            r["msfd_coi_hz2"] = str(float(r["msfd_coi_hz2"]) / 10)
+            r["peak_bus3_hz"] = str(float(r["peak_bus3_hz"]) / 10)
+        if (r["design"], r["level"], r["scenario"]) == ("VSC", "0.02", "0"):
+            r["completed"], r["lost_synchronism"] = "0", "1"
+        return r
+    rewrite_rows(run / "results/delay.csv", dc15_best)
+    rewrite_rows(run / "rc.csv", lambda r: dict(r, Rc=str(2 * float(r["c"])))
+                 if r["design"] == "VSC-Risk" else r)
+    rewrite_rows(run / "modes.csv", lambda r: dict(r, damping="0.0905")
+                 if (r["design"], r["inter_area"]) == ("VSC-Risk", "1") else r)
+    for name in ("packet_loss", "packet_loss_slot"):
+        (run / f"results/{name}.csv").unlink()
+
+
+def break_reasons_changed(run):
+    """As break_for_reasons, and SG's R0 in rc.csv 8 % higher."""
+    break_for_reasons(run)
+    rewrite_rows(run / "rc.csv", lambda r: dict(r, R0="0.25") if r["design"] == "SG" else r)
+
+
 class Section5Report(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
+        """The synthetic run and its rewritten copies, the tool run on all at once (the
+        figures take most of its time)."""
         cls.tmp = tempfile.TemporaryDirectory(prefix="section5_report_test.")
         cls.base = Path(cls.tmp.name) / "base"
         make_run(cls.base)
-        cls.result = run_tool(cls.base)
+        write_design_table(Path(cls.tmp.name) / "design-table.json")
+        cls.absent_table = Path(cls.tmp.name) / "no-such-design-table.json"
+        cls.runs = {"base": cls.base}
+        for name, edit in (("broken", break_verdicts), ("reasons", break_for_reasons),
+                           ("reasons_changed", break_reasons_changed)):
+            cls.runs[name] = cls.copy(name)
+            edit(cls.runs[name])
+        tables = {"reasons_changed": cls.absent_table}
+        cls.results = dict(zip(cls.runs, run_tools(
+            *[(run, tables.get(name)) for name, run in cls.runs.items()])))
+        cls.result = cls.results["base"]
 
     @classmethod
     def tearDownClass(cls):
         cls.tmp.cleanup()
 
-    def copy(self, name):
+    @classmethod
+    def copy(cls, name):
         """A fresh copy of the synthetic inputs (without the tool's outputs)."""
-        run = Path(self.tmp.name) / name
-        shutil.copytree(self.base, run, ignore=shutil.ignore_patterns(
+        run = Path(cls.tmp.name) / name
+        shutil.copytree(cls.base, run, ignore=shutil.ignore_patterns(
             "figures", "claims.csv", "report.md"))
         return run
 
@@ -218,24 +365,7 @@ class Section5Report(unittest.TestCase):
         self.assertIn("no-WADC: delay 2/", claims(self.base)["12"]["project"])
 
     def test_verdicts_follow_rewritten_data(self):
-        run = self.copy("broken")
-        # DC-15 best at 0.10 s; Rc(VSC-Risk) above its c; one VSC run lost synchronism;
-        # VSC-Risk's inter-area damping 0.5 % above VSC's; no packet-loss study.
-        def dc15_best(r):
-            if r["design"] == "DC-15" and float(r["level"]) == 0.1:
-                r["msfd_coi_hz2"] = str(float(r["msfd_coi_hz2"]) / 10)
-                r["peak_bus3_hz"] = str(float(r["peak_bus3_hz"]) / 10)
-            if (r["design"], r["level"], r["scenario"]) == ("VSC", "0.02", "0"):
-                r["completed"], r["lost_synchronism"] = "0", "1"
-            return r
-        rewrite_rows(run / "results/delay.csv", dc15_best)
-        rewrite_rows(run / "rc.csv", lambda r: dict(r, Rc=str(2 * float(r["c"])))
-                     if r["design"] == "VSC-Risk" else r)
-        rewrite_rows(run / "modes.csv", lambda r: dict(r, damping="0.0905")
-                     if (r["design"], r["inter_area"]) == ("VSC-Risk", "1") else r)
-        for name in ("packet_loss", "packet_loss_slot"):
-            (run / f"results/{name}.csv").unlink()
-        result = run_tool(run)
+        run, result = self.runs["broken"], self.results["broken"]  # see break_verdicts
         self.assertEqual(result.returncode, 0, result.stderr)
         verdicts = {k: r["holds"] for k, r in claims(run).items()}
         self.assertEqual(verdicts["1"], "no")
@@ -246,6 +376,15 @@ class Section5Report(unittest.TestCase):
         self.assertIn("h 0.02: VSC/SG mean", claims(run)["4"]["evidence"])
         self.assertIn("(lost synchronism 1/8 vs 0/8, which decides)", claims(run)["4"]["evidence"])
         self.assertEqual(verdicts["11"], "not run")
+        self.assertEqual(claims(run)["11"]["reason"], "")  # not run: no reason
+        # The lost run is in a delay set: diagnostic 6 (operating-point changes) is consulted
+        # by claims 12 and 4 (the lost count decides there) and does not explain them.
+        for cid in ("12", "4"):
+            why = claims(run)[cid]["reason"]
+            self.assertTrue(why.startswith("none of the diagnostics explains it: "), why)
+            self.assertIn("(6) lost synchronism comes with the operating-point changes: WADC "
+                          "lost runs: delay delay-0.02: VSC 1/8", why)
+            self.assertIn("-> not met", why)
         self.assertEqual(verdicts["6"], "no")
         self.assertIn("VSC-Risk/VSC 0.0905 vs 0.09 (equal within 1 %)",
                       claims(run)["6"]["evidence"])
@@ -254,6 +393,85 @@ class Section5Report(unittest.TestCase):
         self.assertIn("## Fig. 14\n\nnot run (no run of VSC-PL, VSC-Risk-PL in "
                       "results/packet_loss.csv or results/packet_loss_slot.csv)",
                       (run / "report.md").read_text())
+
+    def test_holding_claims_have_no_reason(self):
+        for cid, row in claims(self.base).items():
+            self.assertEqual((row["holds"], row["reason"]), ("yes", ""), cid)
+        report = (self.base / "report.md").read_text()
+        self.assertIn("| id | claim | paper | project | holds | evidence | reason |", report)
+        section = report.split("## Why this model differs from the paper")[1].split("\n## ")[0]
+        self.assertIn(f"R0 spread over SG, SG-Risk, VSC, VSC-Risk (rc.csv, max/min - 1) "
+                      f"{r0_spread(self.base)}", section)
+        self.assertIn("smallest delay margin 0.19 s (SG-Risk, linear; design-table.json)",
+                      section)
+        self.assertNotIn("not computed", section)
+        self.assertNotIn("in the reason of 1", section)  # nothing fails, nothing cites
+
+    def test_reasons_quote_their_numbers_and_follow_the_data(self):
+        # Two copies broken alike (break_for_reasons); the second with SG's R0 in rc.csv
+        # 8 % higher and no design table.
+        first, second = self.runs["reasons"], self.runs["reasons_changed"]
+        absent = self.absent_table
+        for name in ("reasons", "reasons_changed"):
+            self.assertEqual(self.results[name].returncode, 0, self.results[name].stderr)
+        one, two = claims(first), claims(second)
+        for cid in ("4", "5", "10", "12"):
+            self.assertEqual((one[cid]["holds"], two[cid]["holds"]), ("no", "no"), cid)
+        # Claim 4: VSC and SG equal within 1 %, the R0 spread of rc.csv explains it.
+        self.assertIn("equal within 1 %", one["4"]["evidence"])
+        self.assertTrue(one["4"]["reason"].startswith(
+            "(1a) the designs hardly differ on their own design model: R0 spread over SG, "
+            f"SG-Risk, VSC, VSC-Risk (rc.csv, max/min - 1) {r0_spread(first)}"),
+            one["4"]["reason"])
+        self.assertIn("Rule: R0 spread < 1 %", one["4"]["reason"])
+        self.assertIn("-> met", one["4"]["reason"])
+        self.assertIn("SG 0.1 %", one["4"]["reason"])  # gains' distance from VSC's
+        # ... and with SG's R0 8 % higher it no longer does.
+        self.assertEqual(r0_spread(second), "7.76 %")
+        self.assertNotEqual(one["4"]["reason"], two["4"]["reason"])
+        self.assertTrue(two["4"]["reason"].startswith("none of the diagnostics explains it: "
+                                                      "(1a)"), two["4"]["reason"])
+        self.assertIn("(rc.csv, max/min - 1) 7.76 %", two["4"]["reason"])
+        self.assertIn("-> not met", two["4"]["reason"])
+        # Claim 5: the delay margins of the design table, then its absence named.
+        self.assertIn("smallest delay margin 0.19 s (SG-Risk, linear; design-table.json) = "
+                      "1.9 x the largest h_max 0.1 s", one["5"]["reason"])
+        self.assertIn("disturbance seeds shared by delay-0.02 and delay-0.1: 0 of 8",
+                      one["5"]["reason"])
+        self.assertIn(f"(3) the test delays are well inside the designs' delay margins: not "
+                      f"computed, {absent} absent", two["5"]["reason"])
+        # Claim 10: the risk design's costs and Rc's reduction against VSC-OP's.
+        rc = {r["design"]: float(r["Rc"]) for r in read_rows(first / "rc.csv")}
+        reduction = f"{100 * (rc['VSC-Risk'] / rc['VSC'] - 1):+.3g} %"
+        self.assertIn("(5b) the risk design trades frequency deviation", one["10"]["reason"])
+        self.assertIn(f"Rc(VSC-Risk)/Rc(VSC) - 1 = {reduction} (rc.csv)", one["10"]["reason"])
+        self.assertIn("operating_point 1: MSFD mean +20 %", one["10"]["reason"])
+        # Claim 12: the lost run is the one with three lines out.
+        self.assertIn("(6) lost synchronism comes with the operating-point changes: WADC lost "
+                      "runs: operating_point operating_point-10: VSC-OP 1/8", one["12"]["reason"])
+        self.assertIn("lost mean 3 over 1 runs, completed mean 1.043 over 47 runs; lost/runs "
+                      "by lines out: 1 out 0/46, 3 out 1/2", one["12"]["reason"])
+        self.assertIn("-> met", one["12"]["reason"])
+        # The report gathers the diagnostics and names the claims citing them.
+        section = (first / "report.md").read_text().split(
+            "## Why this model differs from the paper\n")[1].split("\n## ")[0]
+        self.assertIn("- **(1a) the designs hardly differ on their own design model** — may "
+                      "explain claims 3, 4, 6, 8; in the reason of 3, 4. Rule: R0 spread < 1 %",
+                      section)
+        self.assertIn("in the reason of 10, 12. Rule: every WADC run that lost synchronism",
+                      section)
+        self.assertIn("Of the 5 claims that do not hold, ", section)
+
+    def test_malformed_gain_exits_2_naming_file_column_and_line(self):
+        run = self.copy("bad_gain")
+        lines = (run / "gains/vsc.csv").read_text().splitlines()
+        lines[1] = "0.1,abc," + lines[1].split(",", 2)[2]
+        (run / "gains/vsc.csv").write_text("\n".join(lines) + "\n")
+        result = run_tool(run)
+        self.assertEqual(result.returncode, 2)
+        self.assertIn(f"{run / 'gains/vsc.csv'}: line 2, column 2: 'abc' is not a number",
+                      result.stderr)
+        self.assertFalse((run / "report.md").exists())
 
     def test_missing_column_exits_2_naming_file_and_column(self):
         run = self.copy("missing_column")

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Section V of the paper (numerical tests) from the CSVs of a `wadc reproduce` run.
 
-Usage: tools/section5_report.py RUN_DIR
+Usage: tools/section5_report.py RUN_DIR [--design-table FILE]
 
 Reads in RUN_DIR (every input may be absent; what depends on it then says "not run"):
   manifest.json                   the run's settings, printed at the top of the report
@@ -13,15 +13,30 @@ Reads in RUN_DIR (every input may be absent; what depends on it then says "not r
   curves/no-wadc.json             and the no-WADC cost drawn as their baseline
   rc.csv                          each design's R0, Rc +- its standard error, c and lambda
   dds.csv                         scenarios rerun in-process, lockstep and realtime
+  sets/<set>/index.csv            each scenario's draws: its disturbance seed, the lines out
+                                  (branches_out, ';'-separated)
+and outside RUN_DIR, for the diagnostics of the claims that do not hold:
+  the gain files manifest.json names ("designs" -> <design> -> "gain"): comma-separated
+      numbers, no header, one row per control input (a relative path is taken from RUN_DIR,
+      then from the repository root)
+  scenarios/gains/design-table.json of the repository this file is in (the repository root
+      is Path(__file__).resolve().parents[1]): the designs' delay margins; --design-table
+      FILE reads another (the tests' synthetic one)
 Writes, each file atomically (a temporary name in the same folder, then os.replace):
   figures/figN.png, figures/figN.csv   Figs. 3-14 and the data of each as plotted
-  claims.csv                      id,claim,paper,project,holds,evidence: the paper's claims
-                                  judged on this run's numbers by the rule each one states
-  report.md                       settings, claims, figures, Table III, Rc, the DDS runs
+  claims.csv                      id,claim,paper,project,holds,evidence,reason: the paper's
+                                  claims judged on this run's numbers by the rule each one
+                                  states; reason, for a claim that does not hold, the
+                                  diagnostics that explain it (empty when it holds or was
+                                  not run)
+  report.md                       settings, claims, why this model differs from the paper
+                                  (the diagnostics, each a computed number and its rule),
+                                  figures, Table III, Rc, the DDS runs
 Every number in the outputs is computed from the inputs. Runs that lost synchronism are
 counted and shown (in the box plots' labels, the bands' legends, the claims), never dropped.
-A malformed input (missing column, a non-number) stops the tool with the file, column and
-line named, exit status 2.
+A malformed input (missing column, a non-number, in a gain file or the design table too)
+stops the tool with the file, column and line named, exit status 2. An absent input is no
+error: a diagnostic that needs it says which file is missing.
 """
 import argparse
 import csv
@@ -40,6 +55,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+ROOT = Path(__file__).resolve().parents[1]  # the repository this tool is in
+DESIGN_TABLE = ROOT / "scenarios/gains/design-table.json"
 STUDIES = ("delay", "tolerance", "operating_point", "packet_loss", "packet_loss_slot")
 TRAINED = ("SG", "SG-Risk", "VSC", "VSC-Risk")
 DESIGN_ORDER = ("no-WADC", "SG", "SG-Risk", "VSC", "VSC-Risk", "DC-15", "DC-30",
@@ -87,7 +104,12 @@ DDS_SCHEMA = {"design": STR, "scenario": STR, "run": STR, "msfd_coi_hz2": VALUE,
 
 
 class InputError(Exception):
-    """A malformed input file; the message names the file, column and line."""
+    """A malformed input file; the message names the file, column and line (a file of
+    the run folder by its path in the folder, any other by its full path: external)."""
+
+    def __init__(self, message, external=False):
+        super().__init__(message)
+        self.external = external
 
 
 class NotRun(Exception):
@@ -234,6 +256,113 @@ def read_baseline(run):
     return float(value)
 
 
+def read_gain(path):
+    """A gain file: comma-separated finite numbers, no header, rows of equal length."""
+    rows = []
+    with open(path, newline="") as f:
+        reader = csv.reader(f)
+        for cells in reader:
+            if not any(c.strip() for c in cells):
+                continue
+            values = []
+            for column, text in enumerate(cells, start=1):
+                where = f"{path}: line {reader.line_num}, column {column}"
+                try:
+                    value = float(text)
+                except ValueError:
+                    raise InputError(f"{where}: '{text.strip()}' is not a number",
+                                     external=True) from None
+                if not math.isfinite(value):
+                    raise InputError(f"{where}: '{text.strip()}' is not a finite number",
+                                     external=True)
+                values.append(value)
+            if rows and len(values) != len(rows[0]):
+                raise InputError(f"{path}: line {reader.line_num}: {len(values)} columns, "
+                                 f"the first row has {len(rows[0])}", external=True)
+            rows.append(values)
+    if not rows:
+        raise InputError(f"{path}: empty gain file", external=True)
+    return np.array(rows)
+
+
+def gain_path(text, run):
+    """A gain file named in manifest.json or the design table: absolute, or relative to
+    the run folder, then to the repository root. None when no such file."""
+    path = Path(text)
+    for candidate in ([path] if path.is_absolute() else [run / path, ROOT / path]):
+        if candidate.is_file():
+            return candidate
+    return None
+
+
+def read_gains(run, manifest):
+    """{design: gain array, or why it is absent} of manifest.json's "designs"."""
+    designs = (manifest or {}).get("designs", {})
+    if not isinstance(designs, dict):
+        raise InputError("manifest.json: 'designs' is not an object design -> settings")
+    gains, by_path = {}, {}
+    for design, settings in designs.items():
+        text = settings.get("gain") if isinstance(settings, dict) else None
+        if not isinstance(text, str):
+            raise InputError(f"manifest.json: designs.{design}: key 'gain' missing or not "
+                             "a text")
+        if text.startswith("none"):  # no-WADC
+            continue
+        path = gain_path(text, run)
+        if path is None:
+            gains[design] = f"{text} (the gain of {design} in manifest.json) absent"
+            continue
+        if path not in by_path:
+            by_path[path] = read_gain(path)
+        gains[design] = by_path[path]
+    return gains
+
+
+def read_design_table(path, run):
+    """(the design table's JSON, {design: its gain array or why absent}), or (None, {})
+    when the file is absent. The table lists per design its delay margins."""
+    if not path.is_file():
+        return None, {}
+    try:
+        table = json.loads(path.read_text())
+    except json.JSONDecodeError as e:
+        raise InputError(f"{path}: not valid JSON ({e})", external=True) from None
+    designs = table.get("designs") if isinstance(table, dict) else None
+    if not isinstance(designs, list) or not all(isinstance(d, dict) for d in designs):
+        raise InputError(f"{path}: key 'designs' missing or not a list of objects",
+                         external=True)
+    gains = {}
+    for i, entry in enumerate(designs):
+        name = entry.get("design")
+        if not isinstance(name, str):
+            raise InputError(f"{path}: designs[{i}]: key 'design' missing or not a text",
+                             external=True)
+        margins = entry.get("delay_margin")
+        if not isinstance(margins, dict):
+            raise InputError(f"{path}: designs[{i}] ({name}): key 'delay_margin' missing or "
+                             "not an object", external=True)
+        for kind, m in margins.items():
+            if isinstance(m, dict) and "h_max_s" in m:
+                h = m["h_max_s"]
+                if h is not None and (isinstance(h, bool) or not isinstance(h, (int, float))):
+                    raise InputError(f"{path}: designs[{i}] ({name}): delay_margin.{kind}."
+                                     f"h_max_s: {h!r} is not a number or null", external=True)
+        if name in TRAINED and isinstance(entry.get("gain"), str):
+            gpath = gain_path(entry["gain"], run)
+            gains[name] = read_gain(gpath) if gpath else f"{entry['gain']} absent"
+    return table, gains
+
+
+def read_sets(run):
+    """{set: Table of sets/<set>/index.csv} of the sets present."""
+    folder = run / "sets"
+    if not folder.is_dir():
+        return {}
+    return {d.name: read_csv(run, f"sets/{d.name}/index.csv",
+                             {"scenario": STR, "branches_out": STR}, others=STR)
+            for d in sorted(folder.iterdir()) if (d / "index.csv").is_file()}
+
+
 @dataclass
 class Inputs:
     manifest: dict
@@ -244,9 +373,14 @@ class Inputs:
     baseline: float
     rc: Table
     dds: Table
+    gains: dict = None         # design -> gain array, or why absent (manifest.json)
+    table: dict = None         # the design table, None when absent
+    table_path: Path = None
+    table_gains: dict = None   # design -> the gain the design table describes, or why absent
+    sets: dict = None          # set -> Table of sets/<set>/index.csv
 
 
-def load_inputs(run):
+def load_inputs(run, design_table=DESIGN_TABLE):
     studies = {}
     for name in STUDIES:
         table = read_csv(run, f"results/{name}.csv", RESULT_SCHEMA)
@@ -256,11 +390,15 @@ def load_inputs(run):
     traces = {fig: read_trace(run, fig) for fig in TRACE_FIGURES}
     curves = {d: read_csv(run, curve_file(run, d), CURVE_SCHEMA)
               for d in TRAINED if curve_file(run, d)}
-    return Inputs(manifest=read_json(run, "manifest.json"), studies=studies,
+    manifest = read_json(run, "manifest.json")
+    table, table_gains = read_design_table(design_table, run)
+    return Inputs(manifest=manifest, studies=studies,
                   traces={f: t for f, t in traces.items() if t is not None},
                   modes=read_csv(run, "modes.csv", MODES_SCHEMA), curves=curves,
                   baseline=read_baseline(run), rc=read_csv(run, "rc.csv", RC_SCHEMA),
-                  dds=read_csv(run, "dds.csv", DDS_SCHEMA))
+                  dds=read_csv(run, "dds.csv", DDS_SCHEMA), gains=read_gains(run, manifest),
+                  table=table, table_path=design_table, table_gains=table_gains,
+                  sets=read_sets(run))
 
 
 # ---------------------------------------------------------------------------------------
@@ -1104,17 +1242,619 @@ def training_beats_baseline(inputs):
     return "final R0: " + project, ok, evidence
 
 
-CLAIM_HEADER = ["id", "claim", "paper", "project", "holds", "evidence"]
+# ---------------------------------------------------------------------------------------
+# Why this model differs from the paper: diagnostics, each a computed number and a rule
+# ---------------------------------------------------------------------------------------
+
+# Thresholds of the diagnostics' rules.
+SPREAD_RATIO = 5     # scenario std / largest difference of the designs' means
+CORRELATION = 0.9    # of two designs' values across the same scenarios
+MARGIN_RATIO = 1.5   # smallest delay margin / largest h_max tested
+
+EQUAL = "equal within 1 %"  # change()'s words for a difference below NOISE
+DECIDES = "which decides"   # contrast()'s words when lost-synchronism counts decide
 
 
-def make_claims(inputs):
+@dataclass
+class Diagnostic:
+    key: str
+    title: str
+    rule: str          # when its numbers explain a claim that does not hold
+    text: str = ""     # the numbers
+    met: bool = None   # the rule holds on this run; None: not computed
+    missing: str = ""  # why not computed (the file absent)
+
+    def sentence(self):
+        if self.met is None:
+            return f"({self.key}) {self.title}: not computed, {self.missing}"
+        return f"({self.key}) {self.title}: {self.text}. Rule: {self.rule} -> " + \
+            ("met" if self.met else "not met")
+
+
+# (key, title, rule, inputs -> (text, met))
+DIAGNOSTICS = []
+
+
+def diagnostic(key, title, rule):
+    def register(fn):
+        DIAGNOSTICS.append((key, title, rule, fn))
+        return fn
+    return register
+
+
+def pct(x, sign=False):
+    if not math.isfinite(x):
+        return fmt(x)
+    return f"{100 * x:+.3g} %" if sign else f"{100 * x:.3g} %"
+
+
+def gain(inputs, design):
+    """The gain array of a design (manifest.json), NotRun saying why when absent."""
+    value = (inputs.gains or {}).get(design)
+    if value is None:
+        raise NotRun(f"manifest.json names no gain file of {design}" if inputs.manifest
+                     else "manifest.json absent (it names the gain files)")
+    if isinstance(value, str):
+        raise NotRun(value)
+    return value
+
+
+def frobenius_distance(k, reference):
+    """||K - K_ref||_F / ||K_ref||_F over the rows both have; nan if the columns differ."""
+    n = min(k.shape[0], reference.shape[0])
+    if k.shape[1] != reference.shape[1] or not np.linalg.norm(reference[:n]) > 0:
+        return math.nan
+    return float(np.linalg.norm(k[:n] - reference[:n]) / np.linalg.norm(reference[:n]))
+
+
+def rc_rows(inputs, designs):
+    if inputs.rc is None:
+        raise NotRun("rc.csv absent")
+    rc = {r["design"]: r for r in inputs.rc.rows}
+    absent = [d for d in designs if d not in rc]
+    if absent:
+        raise NotRun(f"{', '.join(absent)} absent from rc.csv")
+    return rc
+
+
+def designs_alike(inputs, designs, reference):
+    """R0 spread (rc.csv) of designs, their gains' distance from reference's, and the share
+    of the rows beyond the shortest gain's (the VSC inputs) in each longer gain's norm."""
+    rc = rc_rows(inputs, designs)
+    r0 = [rc[d]["R0"] for d in designs]
+    spread = max(r0) / min(r0) - 1 if min(r0) > 0 else math.nan
+    rcs = ", ".join(fmt(rc[d]["Rc"]) for d in designs)
+    parts = [f"R0 spread over {', '.join(designs)} (rc.csv, max/min - 1) {pct(spread)} "
+             f"(R0 {', '.join(fmt(v) for v in r0)}; Rc {rcs})"]
+    try:
+        gains = {d: gain(inputs, d) for d in designs}
+        n = min(k.shape[0] for k in gains.values())
+        distance = ", ".join(f"{d} {pct(frobenius_distance(gains[d], gains[reference]))}"
+                             for d in designs if d != reference)
+        parts.append(f"gains' relative Frobenius distance from {reference}'s (first {n} rows): "
+                     + distance)
+        longer = [d for d in designs if gains[d].shape[0] > n]
+        if longer:
+            share = ", ".join(f"{d} {pct(np.linalg.norm(gains[d][n:]) / np.linalg.norm(gains[d]))}"
+                              for d in longer)
+            parts.append(f"share of rows {n + 1}-{max(gains[d].shape[0] for d in longer)} "
+                         f"(the VSC inputs) in the gain's Frobenius norm: {share}")
+    except NotRun as why:
+        parts.append(f"gains not compared: {why}")
+    return "; ".join(parts), spread < NOISE
+
+
+ALIKE_RULE = "R0 spread < 1 %: on their own design model the designs' costs are equal " \
+    "within the 1 % the claims ask, so no test set separates them by 1 %"
+
+
+@diagnostic("1a", "the designs hardly differ on their own design model", ALIKE_RULE)
+def table_ii_alike(inputs):
+    return designs_alike(inputs, TRAINED, "VSC")
+
+
+@diagnostic("1b", "the risk tolerances' designs hardly differ on their own design model",
+            ALIKE_RULE)
+def tolerances_alike(inputs):
+    return designs_alike(inputs, ("VSC-Risk-c0.4", "VSC-Risk", "VSC-Risk-c0.8"), "VSC-Risk")
+
+
+def completed(rows, metric):
+    """{(set, scenario): value} of the completed rows."""
+    return {(r["set"], r["scenario"]): r[metric] for r in rows if r["completed"]}
+
+
+def correlation(x, y):
+    """Pearson correlation across the scenarios both completed, and their count."""
+    keys = sorted(set(x) & set(y))
+    if len(keys) < 3:
+        return math.nan, len(keys)
+    a, b = np.array([x[k] for k in keys]), np.array([y[k] for k in keys])
+    if not (a.std() > 0 and b.std() > 0):
+        return math.nan, len(keys)
+    return float(np.corrcoef(a, b)[0, 1]), len(keys)
+
+
+def spread_vs_difference(groups, pair, metric):
+    """groups [(label, {design: rows})]: per group the least across-scenario std of the
+    designs' `metric` against the largest difference of their means, and the correlation
+    of pair's values across the scenarios."""
+    ok, parts = True, []
+    for label, by_design in groups:
+        values = {d: completed(rows, metric) for d, rows in by_design.items()}
+        arrays = {d: np.array(list(v.values())) for d, v in values.items()}
+        if any(not a.size for a in arrays.values()):
+            empty = [d for d, a in arrays.items() if not a.size]
+            parts.append(f"{label}: no completed run of {', '.join(empty)}")
+            ok = False
+            continue
+        mean = {d: float(a.mean()) for d, a in arrays.items()}
+        std = {d: float(a.std()) for d, a in arrays.items()}
+        least = min(std, key=std.get)
+        hi, lo = max(mean, key=mean.get), min(mean, key=mean.get)
+        difference = mean[hi] - mean[lo]
+        ratio = std[least] / difference if difference > 0 else math.inf
+        r, n = correlation(values[pair[0]], values[pair[1]])
+        ok &= ratio > SPREAD_RATIO and r > CORRELATION
+        parts.append(f"{label}: least std {fmt(std[least])} ({least}) / largest mean "
+                     f"difference {fmt(difference)} ({hi} - {lo}) = {fmt(ratio)}; "
+                     f"correlation {pair[0]}/{pair[1]} "
+                     f"{'nan' if math.isnan(r) else f'{r:.5f}'} over {n} scenarios")
+    return "; ".join(parts), ok
+
+
+SPREAD_RULE = f"ratio > {SPREAD_RATIO} and correlation > {CORRELATION} at each level: the " \
+    "designs' difference is within the scenarios' spread, and the scenario (its " \
+    "disturbance), not the design, decides each run's value"
+
+
+def delay_groups(inputs, designs, levels=None):
+    delay = study(inputs, "delay")
+    levels = delay.levels() if levels is None else levels(delay)
+    groups = []
+    for h in levels:
+        delay.at(h, designs, "objective")  # NotRun naming an absent design
+        groups.append((f"h_max {fmt(h)} s", {d: delay.groups[(h, d)] for d in designs}))
+    return groups
+
+
+@diagnostic("2a", "the disturbance, not the design, decides each scenario's objective",
+            SPREAD_RULE)
+def objective_spread(inputs):
+    return spread_vs_difference(delay_groups(inputs, TRAINED), ("VSC", "VSC-Risk"),
+                                "objective")
+
+
+@diagnostic("2b", "the disturbance, not the design, decides each scenario's state cost at "
+            "the highest h_max", SPREAD_RULE)
+def state_cost_spread(inputs):
+    return spread_vs_difference(delay_groups(inputs, ("VSC", "VSC-Risk"),
+                                             lambda st: st.levels()[-1:]),
+                                ("VSC", "VSC-Risk"), "state_cost")
+
+
+def tolerance_groups(inputs):
+    tolerance = study(inputs, "tolerance")
+    designs = tolerance.designs()
+    if len(designs) < 2:
+        raise NotRun("results/tolerance.csv has fewer than two designs")
+    by_design = {d: [r for r in tolerance.rows if r["design"] == d] for d in designs}
+    order = sorted(designs, key=lambda d: by_design[d][0]["level"])
+    return [("over c", by_design)], (order[0], order[-1])
+
+
+@diagnostic("2c", "the disturbance, not the risk tolerance, decides each scenario's "
+            "objective", SPREAD_RULE)
+def tolerance_objective_spread(inputs):
+    groups, pair = tolerance_groups(inputs)
+    return spread_vs_difference(groups, pair, "objective")
+
+
+@diagnostic("2d", "the disturbance, not the risk tolerance, decides each scenario's state "
+            "cost", SPREAD_RULE)
+def tolerance_state_spread(inputs):
+    groups, pair = tolerance_groups(inputs)
+    return spread_vs_difference(groups, pair, "state_cost")
+
+
+def shared_seeds(inputs, set_a, set_b):
+    """'k of n' disturbance seeds (sets/<set>/index.csv) two sets share, or why unknown."""
+    tables = [(inputs.sets or {}).get(s) for s in (set_a, set_b)]
+    for name, table in zip((set_a, set_b), tables):
+        if table is None:
+            return f"not compared, sets/{name}/index.csv absent"
+        if "seed" not in table.columns:
+            return f"not compared, sets/{name}/index.csv has no column 'seed'"
+    a, b = ({r["seed"] for r in t.rows if r["seed"]} for t in tables)
+    return f"{len(a & b)} of {min(len(a), len(b))}"
+
+
+def pooled_std(a, b):
+    return math.sqrt((a.std ** 2 + b.std ** 2) / 2)
+
+
+def level_set(st, level):
+    return next((r["set"] for r in st.rows if r["level"] == level), "?")
+
+
+def table_margins(inputs, designs):
+    """{design: (smallest delay margin in s, its kind)} of the design table."""
+    if inputs.table is None:
+        raise NotRun(f"{inputs.table_path} absent")
+    out = {}
+    for entry in inputs.table["designs"]:
+        if entry["design"] not in designs:
+            continue
+        found = []
+        for kind, m in entry["delay_margin"].items():
+            if not isinstance(m, dict) or "h_max_s" not in m:
+                continue
+            if m["h_max_s"] is not None:
+                found.append((float(m["h_max_s"]), kind))
+            elif m.get("status") == "unstable":
+                found.append((0.0, kind))
+        if found:
+            out[entry["design"]] = min(found)
+    absent = [d for d in designs if d not in out]
+    if absent:
+        raise NotRun(f"no delay margin of {', '.join(absent)} in {inputs.table_path}")
+    return out
+
+
+def table_gains_text(inputs, designs):
+    """Whether the design table describes the run's gains (it is of the shipped ones)."""
+    notes = []
+    for d in designs:
+        theirs = (inputs.table_gains or {}).get(d)
+        try:
+            ours = gain(inputs, d)
+        except NotRun:
+            continue
+        if theirs is None or isinstance(theirs, str):
+            notes.append(f"{d}: the table's gain {theirs or 'not named'}")
+        else:
+            distance = frobenius_distance(ours, theirs) if ours.shape == theirs.shape \
+                else math.nan
+            if not distance == 0:
+                notes.append(f"{d}: the run's gain differs from the table's by {pct(distance)}")
+    return "the design table's gains are the run's" if not notes else \
+        "the margins may be of other gains (" + "; ".join(notes) + ")"
+
+
+@diagnostic("3", "the test delays are well inside the designs' delay margins",
+            f"smallest margin >= {MARGIN_RATIO} x the largest h_max, and the change of the "
+            "mean from the smallest to the largest h_max < one across-scenario std: the "
+            "delays hardly move the loop, and what each set's own disturbances give decides "
+            "the set's mean")
+def delay_margins(inputs):
+    delay, h = highest_delay(inputs)
+    designs = [d for d in TRAINED if d in delay.designs()]
+    if not designs:
+        raise NotRun(f"none of {', '.join(TRAINED)} in results/delay.csv")
+    margins = table_margins(inputs, designs)
+    least = min(margins, key=margins.get)
+    value, kind = margins[least]
+    ratio = value / h if h > 0 else math.inf
+    parts = [f"smallest delay margin {fmt(value)} s ({least}, {kind}; "
+             f"{inputs.table_path.name}) = {fmt(ratio)} x the largest h_max {fmt(h)} s; "
+             + table_gains_text(inputs, designs)]
+    levels = delay.levels()
+    ok = ratio >= MARGIN_RATIO
+    if len(levels) > 1:
+        lo, hi = (delay.at(lv, ("VSC-Risk",), "objective")["VSC-Risk"]
+                  for lv in (levels[0], levels[-1]))
+        spread = pooled_std(lo, hi)
+        moved = abs(hi.mean - lo.mean) / spread if spread > 0 else math.inf
+        ok &= moved < 1
+        parts.append(f"VSC-Risk's mean objective {fmt(lo.mean)} at h_max {fmt(levels[0])} s "
+                     f"-> {fmt(hi.mean)} at {fmt(levels[-1])} s "
+                     f"({pct(relative(hi.mean, lo.mean), sign=True)}) = {fmt(moved)} x the "
+                     f"across-scenario std {fmt(spread)} (pooled, {lo.completed} and "
+                     f"{hi.completed} runs); disturbance seeds shared by "
+                     f"{level_set(delay, levels[0])} and {level_set(delay, levels[-1])}: "
+                     + shared_seeds(inputs, level_set(delay, levels[0]),
+                                    level_set(delay, levels[-1])))
+    return "; ".join(parts), ok
+
+
+@diagnostic("4", "the delay compensator nearly restores the undelayed loop",
+            "|DC - VSC| < |VSC-Risk - VSC| in mean MSFD for DC-15 and DC-30: the compensated "
+            "loops stay nearer the gain they wrap than the risk design is, so VSC-Risk "
+            "against the DCs is in effect VSC-Risk against VSC")
+def compensator(inputs):
+    delay, h = highest_delay(inputs)
+    s = delay.at(h, ("VSC", "VSC-Risk", "DC-15", "DC-30"), "msfd_coi_hz2")
+    m = {d: st.mean for d, st in s.items()}
+    risk = relative(m["VSC-Risk"], m["VSC"])
+    dc = {d: relative(m[d], m["VSC"]) for d in ("DC-15", "DC-30")}
+    gap = abs(m["DC-15"] - m["VSC"])
+    ratio = abs(m["DC-30"] - m["DC-15"]) / gap if gap > 0 else math.inf
+    lost = [f"{d} {st.lost}/{st.runs}" for d, st in s.items() if st.lost]
+    text = (f"mean MSFD at h_max {fmt(h)} s against VSC (the gain the DCs wrap): DC-15 "
+            f"{pct(dc['DC-15'], True)}, DC-30 {pct(dc['DC-30'], True)}, VSC-Risk "
+            f"{pct(risk, True)}; against VSC-Risk: DC-15 "
+            f"{pct(relative(m['DC-15'], m['VSC-Risk']), True)}, DC-30 "
+            f"{pct(relative(m['DC-30'], m['VSC-Risk']), True)}; |DC-30 - DC-15| / "
+            f"|DC-15 - VSC| = {fmt(ratio)} (the estimation error 15 % -> 30 % against what "
+            "separates DC-15 from VSC)")
+    if lost:
+        text += "; lost synchronism: " + ", ".join(lost)
+    return text, all(abs(v) < abs(risk) for v in dc.values())
+
+
+# The gain each test design uses is the trained design rc.csv lists (docs/reproduce.md).
+RC_DESIGN = {"VSC-OP": "VSC", "VSC-Risk-OP": "VSC-Risk", "VSC-PL": "VSC"}
+
+
+def risk_trade(inputs, names, risk, twin, levels=None):
+    """At the levels where risk's MSFD is not below twin's (the lost counts equal), the
+    change of its state and input costs, and its Rc against its twin's (rc.csv)."""
+    present = [n for n in names if n in inputs.studies]
+    if not present:
+        raise NotRun(" and ".join(f"results/{n}.csv" for n in names) + " absent")
+    a_rc, b_rc = RC_DESIGN.get(risk, risk), RC_DESIGN.get(twin, twin)
+    rc = rc_rows(inputs, (a_rc, b_rc))
+    rc_change = relative(rc[a_rc]["Rc"], rc[b_rc]["Rc"])
+    worse, ok = [], rc_change <= -NOISE
+    for name in present:
+        st = inputs.studies[name]
+        for lv in (st.levels() if levels is None else levels(st)):
+            s = {m: st.at(lv, (risk, twin), m)
+                 for m in ("msfd_coi_hz2", "state_cost", "input_cost")}
+            a, b = s["msfd_coi_hz2"][risk], s["msfd_coi_hz2"][twin]
+            if a.lost != b.lost or (below(a, b, "mean") and below(a, b, "worst")):
+                continue
+            cost = {m: relative(s[m][risk].mean, s[m][twin].mean)
+                    for m in ("state_cost", "input_cost")}
+            ok &= cost["input_cost"] <= -NOISE
+            worse.append(f"{name} {fmt(lv)}: MSFD mean {pct(relative(a.mean, b.mean), True)}, "
+                         f"max {pct(relative(a.worst, b.worst), True)}, state cost "
+                         f"{pct(cost['state_cost'], True)}, input cost "
+                         f"{pct(cost['input_cost'], True)}")
+    rc_text = f"Rc({a_rc})/Rc({b_rc}) - 1 = {pct(rc_change, True)} (rc.csv)"
+    if not worse:
+        return f"{risk}'s MSFD is below {twin}'s wherever the lost counts are equal; " \
+            + rc_text, False
+    return f"{risk} against {twin} where its MSFD is not below: " + "; ".join(worse) + \
+        "; " + rc_text, ok
+
+
+RISK_RULE = "where the risk design's MSFD is not below its twin's, its input cost is >= 1 % " \
+    "below and its Rc >= 1 % below its twin's: the constraint bought less risk (and input " \
+    "effort), and the frequency deviation is what it gave up"
+
+
+@diagnostic("5a", "the risk design trades frequency deviation for the risk it was "
+            "constrained on (VSC-Risk, highest h_max)", RISK_RULE)
+def risk_trade_delay(inputs):
+    return risk_trade(inputs, ("delay",), "VSC-Risk", "VSC", lambda st: st.levels()[-1:])
+
+
+@diagnostic("5b", "the risk design trades frequency deviation for the risk it was "
+            "constrained on (VSC-Risk-OP)", RISK_RULE)
+def risk_trade_op(inputs):
+    return risk_trade(inputs, ("operating_point",), "VSC-Risk-OP", "VSC-OP")
+
+
+@diagnostic("5c", "the risk design trades frequency deviation for the risk it was "
+            "constrained on (VSC-Risk-PL)", RISK_RULE)
+def risk_trade_pl(inputs):
+    return risk_trade(inputs, ("packet_loss", "packet_loss_slot"), "VSC-Risk-PL", "VSC-PL")
+
+
+def outages(text):
+    return len([b for b in text.split(";") if b.strip()])
+
+
+@diagnostic("6", "lost synchronism comes with the operating-point changes",
+            "every WADC run that lost synchronism is in an operating-point set, and the lost "
+            "runs have more line outages on average than the completed ones")
+def lost_with_op(inputs):
+    if not inputs.studies:
+        raise NotRun("no results/<study>.csv")
+    counts, baseline, lost_rows = {}, {}, []
+    for name, st in inputs.studies.items():
+        for row in st.rows:
+            if row["design"] == "no-WADC":
+                n = baseline.setdefault(name, [0, 0])
+            else:
+                n = counts.setdefault((name, row["set"], row["design"]), [0, 0])
+                if row["lost_synchronism"]:
+                    lost_rows.append((name, row))
+            n[0] += row["lost_synchronism"]
+            n[1] += 1
+    by_set = {}
+    for (name, set_, design), n in counts.items():
+        if n[0]:
+            by_set.setdefault((name, set_), []).append(f"{design} {n[0]}/{n[1]}")
+    listed = [f"{name} {set_}: {', '.join(v)}" for (name, set_), v in by_set.items()]
+    parts = ["WADC lost runs: " + ("; ".join(listed) or "none")]
+    if baseline:
+        parts.append("no-WADC (not in the rule): " + ", ".join(
+            f"{name} {n[0]}/{n[1]}" for name, n in baseline.items()))
+    outside = [name for name, _ in lost_rows if name != "operating_point"]
+    op = inputs.studies.get("operating_point")
+    more = False
+    if op is not None:
+        lost_out, done_out, index = [], [], {}
+        for row in op.rows:
+            if row["design"] == "no-WADC":
+                continue
+            if row["set"] not in index:
+                table = (inputs.sets or {}).get(row["set"])
+                if table is None:
+                    raise NotRun(f"sets/{row['set']}/index.csv absent")
+                index[row["set"]] = {r["scenario"]: outages(r["branches_out"])
+                                     for r in table.rows}
+            out = index[row["set"]].get(row["scenario"])
+            if out is None:
+                raise NotRun(f"scenario {row['scenario']} absent from "
+                             f"sets/{row['set']}/index.csv")
+            if row["lost_synchronism"]:
+                lost_out.append(out)
+            elif row["completed"]:
+                done_out.append(out)
+        lost_mean = float(np.mean(lost_out)) if lost_out else math.nan
+        done_mean = float(np.mean(done_out)) if done_out else math.nan
+        more = lost_mean > done_mean
+        by_count = ", ".join(f"{k} out {lost_out.count(k)}/{lost_out.count(k) + done_out.count(k)}"
+                             for k in sorted(set(lost_out) | set(done_out)))
+        parts.append("line outages (sets/<set>/index.csv, branches_out) of the operating-point "
+                     f"runs: lost mean {fmt(lost_mean)} over {len(lost_out)} runs, completed "
+                     f"mean {fmt(done_mean)} over {len(done_out)} runs; lost/runs by lines "
+                     f"out: {by_count}")
+    return "; ".join(parts), bool(lost_rows) and not outside and more
+
+
+@diagnostic("7", "each packet-loss set draws its own disturbances, and they move the mean MSFD "
+            "more than p does",
+            "every step of p where the mean MSFD does not rise by 1 % moves it by less than "
+            "one across-scenario std (|change| / pooled std < 1), with the lost counts equal")
+def loss_levels_vs_draws(inputs):
+    present = [n for n in ("packet_loss", "packet_loss_slot") if n in inputs.studies]
+    if not present:
+        raise NotRun("results/packet_loss.csv and results/packet_loss_slot.csv absent")
+    ok, failing, seeds = True, [], []
+    for name in present:
+        st = inputs.studies[name]
+        levels = st.levels()
+        for lo, hi in zip(levels, levels[1:]):
+            seeds.append(f"{level_set(st, lo)}/{level_set(st, hi)} "
+                         + shared_seeds(inputs, level_set(st, lo), level_set(st, hi)))
+        for design in ("VSC-PL", "VSC-Risk-PL"):
+            series = [st.at(lv, (design,), "msfd_coi_hz2")[design] for lv in levels]
+            for lv_a, lv_b, a, b in zip(levels, levels[1:], series, series[1:]):
+                if below(a, b, "mean"):
+                    continue
+                if a.lost != b.lost:
+                    ok = False
+                    failing.append(f"{name} {design} p {fmt(lv_a)} -> {fmt(lv_b)}: lost "
+                                   f"{a.lost} -> {b.lost}")
+                    continue
+                spread = pooled_std(a, b)
+                moved = abs(b.mean - a.mean) / spread if spread > 0 else math.inf
+                ok &= moved < 1
+                failing.append(f"{name} {design} p {fmt(lv_a)} -> {fmt(lv_b)}: "
+                               f"{pct(relative(b.mean, a.mean), True)}, {fmt(moved)} std")
+    if not failing:
+        return "the mean MSFD rises by 1 % at every step of p", False
+    return "steps that do not rise: " + "; ".join(failing) + \
+        "; disturbance seeds shared by consecutive sets: " + ", ".join(seeds), ok
+
+
+@diagnostic("8", "the worst peak is one scenario's first swing, the same for every design",
+            "the set's worst bus-3 peak differs by < 1 % across the WADC designs at the "
+            "highest h_max and is the same scenario's for each: that scenario's impulse sets "
+            "it, whatever the design")
+def peak_first_swing(inputs):
+    delay, h = highest_delay(inputs)
+    designs = [d for d in delay.designs(h) if d != "no-WADC"]
+    worst = {}
+    for d in designs:
+        stats = delay.stats(h, d, "peak_bus3_hz")
+        peaks = completed(delay.groups[(h, d)], "peak_bus3_hz")
+        if stats.lost or not peaks:
+            worst[d] = (math.inf, "a lost run")
+        else:
+            key = max(peaks, key=peaks.get)
+            worst[d] = (peaks[key], key[1])
+    values = [v for v, _ in worst.values()]
+    spread = max(values) / min(values) - 1 if min(values) > 0 else math.nan
+    scenarios = sorted({k for _, k in worst.values()})
+    per_scenario = {}
+    for d in designs:
+        for key, value in completed(delay.groups[(h, d)], "peak_bus3_hz").items():
+            per_scenario.setdefault(key, []).append(value)
+    others = [max(v) / min(v) - 1 for v in per_scenario.values() if len(v) > 1 and min(v) > 0]
+    text = (f"at h_max {fmt(h)} s the worst bus-3 peak of {', '.join(designs)}: "
+            + ", ".join(f"{d} {fmt(v)} Hz ({k})" for d, (v, k) in worst.items())
+            + f", spread (max/min - 1) {pct(spread)} (results/delay.csv); the largest spread of "
+            f"any one scenario's peak across the designs, for comparison: "
+            f"{pct(max(others)) if others else 'nan'}")
+    if "fig4" in inputs.traces:
+        table, meta = inputs.traces["fig4"]
+        time = np.array([r["time_s"] for r in table.rows])
+        at = []
+        for column in table.columns[1:]:
+            y = np.array([r[column] for r in table.rows])
+            if np.isfinite(y).any():
+                i = int(np.nanargmax(np.abs(y)))
+                at.append(f"{column} at t = {fmt(time[i])} s (sample {i} of {len(time)})")
+        text += f"; traces/fig4.csv ({meta.get('scenario', '?')}) peaks: " + ", ".join(at)
+    return text, spread < NOISE and len(scenarios) == 1
+
+
+# Claim id -> the diagnostics that may explain it when it does not hold, each with the
+# words its evidence must contain for it to apply (None: always). Any claim whose evidence
+# says the lost-synchronism counts decided also consults diagnostic 6.
+CITES = {
+    "1": [("4", None), ("5a", None), ("8", None), ("3", None)],
+    "2": [("8", None), ("4", None), ("3", None)],
+    "3": [("1a", EQUAL), ("2a", None)],
+    "4": [("1a", EQUAL), ("2a", None)],
+    "5": [("3", None)],
+    "6": [("1a", EQUAL)],
+    "8": [("1a", EQUAL), ("2b", None), ("5a", None)],
+    "9a": [("1b", EQUAL), ("2d", None)],
+    "9b": [("1b", EQUAL), ("2c", None)],
+    "10": [("5b", None), ("6", None)],
+    "11": [("5c", None)],
+    "11b": [("7", None)],
+    "12": [("6", None)],
+}
+
+
+def make_diagnostics(inputs):
+    """{key: Diagnostic} of every diagnostic, computed or with why not."""
+    out = {}
+    for key, title, rule, fn in DIAGNOSTICS:
+        try:
+            text, met = fn(inputs)
+            out[key] = Diagnostic(key, title, rule, text, bool(met))
+        except NotRun as why:
+            out[key] = Diagnostic(key, title, rule, missing=str(why))
+    return out
+
+
+def cites(cid, evidence):
+    listed = list(CITES.get(cid, []))
+    if DECIDES in evidence and all(key != "6" for key, _ in listed):
+        listed.append(("6", None))
+    return listed
+
+
+def reason(cid, evidence, diagnostics):
+    """Why a claim that does not hold fails here: the diagnostics whose rule is met (and
+    those not computed, naming the file absent), or all consulted when none is met."""
+    listed = cites(cid, evidence)
+    if not listed:
+        return f"no diagnostic of this tool addresses claim {cid}; the evidence gives its numbers"
+    used = [diagnostics[key] for key, words in listed if words is None or words in evidence]
+    skipped = [key for key, words in listed if not (words is None or words in evidence)]
+    met = [d for d in used if d.met]
+    absent = [d for d in used if d.met is None]
+    if met:
+        return "; ".join(d.sentence() for d in met + absent)
+    note = "; ".join(f"({key}) not consulted: the evidence has no '{words}'"
+                     for key, words in listed if key in skipped)
+    pieces = [d.sentence() for d in used] + ([note] if note else [])
+    head = "no diagnostic could be computed: " if len(absent) == len(used) and used else \
+        "none of the diagnostics explains it: "
+    return head + "; ".join(pieces)
+
+
+CLAIM_HEADER = ["id", "claim", "paper", "project", "holds", "evidence", "reason"]
+
+
+def make_claims(inputs, diagnostics):
     rows = []
     for cid, text, paper, judge in CLAIMS:
         try:
             project, ok, evidence = judge(inputs)
-            rows.append([cid, text, paper, project, verdict(ok), evidence])
+            why = "" if ok else reason(cid, evidence, diagnostics)
+            rows.append([cid, text, paper, project, verdict(ok), evidence, why])
         except NotRun as why:
-            rows.append([cid, text, paper, "", "not run", str(why)])
+            rows.append([cid, text, paper, "", "not run", str(why), ""])
     return rows
 
 
@@ -1224,6 +1964,35 @@ def dds_section(inputs):
                            ["largest difference from in-process"], rows)
 
 
+def diagnostics_section(diagnostics, claims):
+    """Every diagnostic with its rule, its numbers and the claims whose reason cites it."""
+    can = {}
+    for cid, listed in CITES.items():
+        for key, _ in listed:
+            can.setdefault(key, []).append(cid)
+    lines = ["## Why this model differs from the paper", "",
+             "Each diagnostic is computed from this folder's CSVs (and the gain files and "
+             "design table named) and judged by its one-line rule. The `reason` of a claim "
+             "that does not hold quotes the diagnostics it consults whose rule is met (all "
+             "it consults when none is)."]
+    failing = [row for row in claims if row[4] == "no"]
+    explained = [row[0] for row in failing if any(
+        f"({key}) {d.title}" in row[6] and d.met for key, d in diagnostics.items())]
+    if failing:
+        lines += ["", f"Of the {len(failing)} claims that do not hold, {len(explained)} have a "
+                  "diagnostic whose rule is met" + (f" ({', '.join(explained)})" if explained
+                                                     else "") + "."]
+    for key, d in diagnostics.items():
+        cited = [row[0] for row in claims if f"({key}) {d.title}" in row[6]]
+        state = "not computed" if d.met is None else "met" if d.met else "not met"
+        explains = can.get(key, [])
+        lines += ["", f"- **({key}) {d.title}** — may explain claim"
+                  f"{'s' if len(explains) > 1 else ''} {', '.join(explains) or '-'}; in the "
+                  f"reason of {', '.join(cited) or 'none'}. Rule: {d.rule}: **{state}**. "
+                  + (f"Not computed: {d.missing}." if d.met is None else f"{d.text}.")]
+    return "\n".join(lines)
+
+
 def figure_section(figure):
     title = f"## {figure.name.replace('fig', 'Fig. ')}"
     if figure.not_run:
@@ -1235,7 +2004,7 @@ def figure_section(figure):
     return "\n".join(body)
 
 
-def report(run, inputs, figures, claims):
+def report(run, inputs, figures, claims, diagnostics):
     held = [c[4] for c in claims]
     counts = ", ".join(f"{held.count(v)} {v}" for v in ("yes", "no", "not run"))
     by_name = {f.name: f for f in figures}
@@ -1245,7 +2014,10 @@ def report(run, inputs, figures, claims):
              settings_section(inputs),
              f"## Claims ({counts})\n\nholds: whether the run's numbers meet the claim's "
              "rule. A relative difference below 1 % is 'equal within 1 %' and supports no "
-             "'smaller' or 'larger'.\n\n" + md_table(CLAIM_HEADER, claims),
+             "'smaller' or 'larger'. reason: for a claim that does not hold, the "
+             "diagnostics of the next section that explain it.\n\n"
+             + md_table(CLAIM_HEADER, claims),
+             diagnostics_section(diagnostics, claims),
              figure_section(by_name["fig3"]), rc_section(inputs), modes_section(inputs)]
     parts += [figure_section(by_name[f"fig{n}"]) for n in range(4, 15)]
     parts += [studies_section(inputs), dds_section(inputs)]
@@ -1255,20 +2027,23 @@ def report(run, inputs, figures, claims):
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("run_dir", type=Path, help="the folder `wadc reproduce` wrote")
+    parser.add_argument("--design-table", type=Path, default=DESIGN_TABLE,
+                        help="the designs' delay margins (default: %(default)s)")
     args = parser.parse_args(argv)
     run = args.run_dir
     if not run.is_dir():
         print(f"section5_report.py: {run}: not a folder", file=sys.stderr)
         return 2
     try:
-        inputs = load_inputs(run)
+        inputs = load_inputs(run, args.design_table)
     except InputError as e:
-        print(f"section5_report.py: {run}/{e}", file=sys.stderr)
+        print(f"section5_report.py: {e if e.external else f'{run}/{e}'}", file=sys.stderr)
         return 2
     figures = make_figures(inputs, run / "figures")
-    claims = make_claims(inputs)
+    diagnostics = make_diagnostics(inputs)
+    claims = make_claims(inputs, diagnostics)
     write_atomic(run / "claims.csv", csv_text(CLAIM_HEADER, claims))
-    write_atomic(run / "report.md", report(run, inputs, figures, claims))
+    write_atomic(run / "report.md", report(run, inputs, figures, claims, diagnostics))
     drawn = sum(not f.not_run for f in figures)
     held = [c[4] for c in claims]
     print(f"{run}: {drawn}/{len(figures)} figures, claims: {held.count('yes')} hold, "
