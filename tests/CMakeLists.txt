@@ -124,3 +124,12 @@ set_tests_properties(reproduce.small PROPERTIES PASS_REGULAR_EXPRESSION "reprodu
 add_test(NAME tools.section5_report
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/section5_report_test.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(tools.section5_report PROPERTIES TIMEOUT 120)
+
+# Rc of the four shipped gains by its definition against the quadratic form `wadc evaluate`
+# prints: heavy (some 12 s and 2 threads per gain), so a binary of its own.
+add_executable(wadc_design_risk_tests shipped_design_risk_test.cpp)
+target_link_libraries(wadc_design_risk_tests PRIVATE wadc_core GTest::gtest_main)
+target_compile_definitions(wadc_design_risk_tests PRIVATE
+  WADC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(wadc_design_risk_tests DISCOVERY_TIMEOUT 60
+  PROPERTIES TIMEOUT 300 PROCESSORS 2)

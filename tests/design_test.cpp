@@ -4,13 +4,12 @@
 // perturbation the channel makes, and a constrained optimum is no better than the free one.
 #include <gtest/gtest.h>
 
-#include <random>
-
 #include "core/learning/design_optimizer.hpp"
 #include "core/control/rollout.hpp"
 #include "core/learning/sgdmax.hpp"
 #include "core/control/structured_gain.hpp"
 #include "core/learning/training.hpp"
+#include "tests/risk_by_definition.hpp"
 #include "tests/test_paths.hpp"
 
 namespace wadc {
@@ -110,51 +109,20 @@ TEST(GapStatistics, PoolCovarianceIsThePerturbationTheChannelMakes) {
   EXPECT_LE((at_k.stats.w - sampled.w).norm(), 0.2 * sampled.w.norm());
 }
 
-// Rc by its definition: x_{t+1} = A_K x_t + xi'_t with xi' drawn i.i.d. from the pool (a
-// step of a draw, w ~ N(0, a^2 I)), the conditional variance of x_{t+1}'Qx_{t+1} given
-// x_t estimated by inner draws at every step, averaged over the window and the starts (x0 of
-// the training disturbance plus the stationary perturbation-driven state, from a burn-in).
+// Rc by its definition (tests/risk_by_definition.hpp) on a pool that keeps every step: the
+// measure of the pool's draws, which the quadratic form's W and m4 then read exactly.
 TEST(ExactDesign, RiskByDefinitionEqualsTheQuadraticForm) {
   const Small& s = Case3();
-  const GapPool pool = s.Pool(s.k0, 0.0, 4, kSteps);  // every step kept: the pool's measure
+  const GapPool pool = s.Pool(s.k0, 0.0, 4, kSteps);
   const DesignProblem p = s.Problem(&pool);
-  const Eigen::MatrixXd b_k = s.lc.linear.b.leftCols(s.k0.rows());
-  const Eigen::MatrixXd a_k = s.lc.linear.a - b_k * s.k0;
-  std::mt19937_64 rng(21);
-  std::normal_distribution<double> normal;
-  std::discrete_distribution<int> pick(pool.weight.begin(), pool.weight.end());
-  const auto draw_xi = [&] {
-    const Eigen::MatrixXd d = pool.sample(pick(rng));
-    Eigen::VectorXd w(d.cols());
-    for (int i = 0; i < w.size(); ++i) w(i) = normal(rng);
-    return Eigen::VectorXd(-b_k * (pool.amplitude * s.k0.cwiseProduct(pool.own_mask) * d * w));
-  };
-  const int runs = 40, inner = 400;
-  double sum = 0.0;
-  for (int run = 0; run < runs; ++run) {
-    Eigen::VectorXd z = Eigen::VectorXd::Zero(a_k.rows());
-    for (int t = 0; t < 3000; ++t) z = a_k * z + draw_xi();
-    Eigen::VectorXd w0(s.ng);
-    for (int g = 0; g < s.ng; ++g) w0(g) = s.amplitude * normal(rng);
-    Eigen::VectorXd x = s.lc.linear.b.leftCols(s.ng) * w0 + z;
-    for (int t = 0; t + 1 < kSteps; ++t) {
-      const Eigen::VectorXd m = a_k * x;
-      double mean = 0.0, second = 0.0;
-      Eigen::VectorXd next;
-      for (int j = 0; j < inner; ++j) {
-        next = m + draw_xi();
-        const double cost = next.squaredNorm();
-        mean += cost / inner;
-        second += cost * cost / inner;
-      }
-      sum += (second - mean * mean) * inner / (inner - 1.0);
-      x = next;
-    }
-  }
-  const double by_definition = sum / (runs * static_cast<double>(kSteps));
+  test::DefinitionOptions o;
+  o.runs = 200;
+  o.inner = 32;
+  const Estimate by_definition = test::RiskByDefinition(p, s.k0, o);
   const double quadratic = ExactDesignCost(p, s.k0, 0.0, false, true).rc;
-  EXPECT_GT(by_definition, 0.0);
-  EXPECT_NEAR(quadratic, by_definition, 0.1 * by_definition);
+  EXPECT_LT(by_definition.standard_error, 0.04 * by_definition.mean);
+  EXPECT_NEAR(quadratic, by_definition.mean, 0.1 * by_definition.mean)
+      << "by definition " << by_definition.mean << " +- " << by_definition.standard_error;
 }
 
 // L-BFGS reaches a stationary point of R0; the risk-constrained optimum meets Rc <= c and its

@@ -37,6 +37,21 @@ RiskParts RiskAt(const DesignProblem& p, const Eigen::MatrixXd& k, const Eigen::
 
 }  // namespace
 
+Estimate RiskWithError(const DesignProblem& p, const GapPool& pool, const Eigen::MatrixXd& k) {
+  DesignProblem q = p;
+  q.gaps = &pool;
+  Estimate e{ExactDesignCost(q, k, 0.0, false, true).rc, 0.0};
+  std::vector<double> leave_one_out(pool.groups());
+  for (int g = 0; g < pool.groups(); ++g) {
+    const GapPool without = WithoutGroup(pool, g);
+    q.gaps = &without;
+    leave_one_out[g] = ExactDesignCost(q, k, 0.0, false, true).rc;
+  }
+  const Estimate j = MeanOf(leave_one_out);
+  e.standard_error = j.standard_error * (pool.groups() - 1.0);  // jackknife: sqrt((n-1)/n sum (.)^2)
+  return e;
+}
+
 double StationaryRisk(const Eigen::MatrixXd& a_k, const PerturbationStatistics& s,
                       const Eigen::VectorXd& q) {
   const Eigen::MatrixXd x = DiscreteLyapunov(a_k.transpose(), s.w);

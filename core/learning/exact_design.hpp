@@ -12,6 +12,7 @@
 #include <Eigen/Dense>
 
 #include "core/learning/gap_statistics.hpp"
+#include "core/mean_estimate.hpp"
 
 namespace wadc {
 
@@ -36,6 +37,10 @@ struct DesignCost {
 // L's value and, with `gradient`, its gradient (full matrix; mask it with the pattern).
 DesignCost ExactDesignCost(const DesignProblem& p, const Eigen::MatrixXd& k, double lambda,
                            bool gradient, bool window);
+
+// Rc over the window of gain k on `pool` (p's own pool ignored), with its jackknife standard
+// error over the pool's groups of channel draws: what `wadc evaluate` prints.
+Estimate RiskWithError(const DesignProblem& p, const GapPool& pool, const Eigen::MatrixXd& k);
 
 // 4 tr(QWQ X) + m4 - 4 tr((WQ)^2): the per-step risk the stationary perturbation adds.
 double StationaryRisk(const Eigen::MatrixXd& a_k, const PerturbationStatistics& s,

@@ -35,7 +35,9 @@ struct GapPool {
   // The fourth moment's samples, thinned by importance: sample s is the block of columns
   // [s f, (s + 1) f) of `gaps` (f factors, one per SG impulse), weighted by the inverse of its
   // probability of being kept (Horvitz-Thompson: the weights estimate the uniform measure
-  // over the draws' steps; their sum is near, not at, 1).
+  // over the draws' steps; their sum is 1 only in expectation, 0.42 to 0.49 for the shipped
+  // gains: the small late gaps, rarely kept, hold the mass but no m4, so the weighted
+  // samples estimate m4 and are no measure to draw xi' from).
   Eigen::MatrixXd gaps;
   int factors = 0;
   std::vector<double> weight;

@@ -146,6 +146,21 @@ std::vector<Disturbance> SampleDisturbances(const LinearModel& lin, int num_gene
   return out;
 }
 
+TrainingScenario EvaluationScenario(const std::string& case_file, const EvaluationSettings& e) {
+  TrainingScenario s;
+  s.case_file = case_file;
+  s.statistics_max_delay_s = e.max_delay_s;
+  s.statistics_loss = e.loss;
+  s.statistics_runs = e.draws;
+  s.statistics_kept_per_run = e.kept_per_draw;
+  s.r_weight = e.r;
+  s.risk_constrained = true;  // L = R0 + lambda (Rc - c) with the max-oracle's lambda
+  s.tolerance_c = e.c;
+  s.lambda_max = e.lambda_max;
+  s.sgdmax.seed = static_cast<std::uint64_t>(e.seed);
+  return s;
+}
+
 LinearizedCase DesignModel(const TrainingScenario& s) {
   return LinearizeCase(LoadCase(s.case_file), ModelOrder::kFourth, ExciterChoice::kPaper, s.step_s);
 }

@@ -65,6 +65,21 @@ TrainingScenario LoadTrainingScenario(const std::string& path);
 // full-information or structured, destabilizes the 6th-order test plant (docs/training-format.md).
 inline constexpr double kShippedInputWeight = 100.0;
 
+// What `wadc evaluate` judges a gain with; the defaults are the command's.
+struct EvaluationSettings {
+  double max_delay_s = 0.1;   // the statistics' channel: delays U[0, max], losses
+  double loss = 0.0;
+  int draws = TrainingScenario{}.statistics_runs;
+  int kept_per_draw = TrainingScenario{}.statistics_kept_per_run;
+  int seed = 1;               // of the channel draws
+  double r = kShippedInputWeight;  // R = r I of R0
+  double c = 0.5;             // c and Lambda of the Lagrangian
+  double lambda_max = 10.0;
+};
+// The training scenario `wadc evaluate` evaluates a gain in: the settings', the rest the
+// training defaults (the window, the training disturbance, Q).
+TrainingScenario EvaluationScenario(const std::string& case_file, const EvaluationSettings& e);
+
 // Salt of the statistics' random streams, apart from the training iterations' (seeding.hpp).
 inline constexpr std::uint64_t kStatisticsSalt = 0x57a7157c5ULL;
 
