@@ -183,8 +183,16 @@ nlohmann::json RunStudies(const Settings& s, const std::map<std::string, DesignU
     const int ran = RunSweep(jobs, list, options,
                              (fs::path(s.out) / "results" / (study.name + ".csv")).string());
     const double wall = std::chrono::duration<double>(Clock::now() - start).count();
-    timing[study.name] = {{"runs", jobs.size()}, {"ran_now", ran}, {"wall_s", wall},
-                          {"runs_per_s", ran > 0 ? ran / wall : 0.0}};
+    // The pace of the run that did the work, kept beside its table: a resumed run that
+    // finds the table done reports it, not its own zero.
+    const fs::path pace = fs::path(s.out) / "results" / (study.name + ".json");
+    if (ran > 0 || !fs::exists(pace)) {
+      const nlohmann::json measured = {{"runs", jobs.size()}, {"ran", ran}, {"wall_s", wall},
+                                       {"runs_per_s", ran > 0 ? ran / wall : 0.0}};
+      WriteFileAtomically(pace.string(), measured.dump(2) + "\n");
+    }
+    timing[study.name] = nlohmann::json::parse(std::ifstream(pace));
+    timing[study.name]["ran_now"] = ran;
   }
   return timing;
 }
