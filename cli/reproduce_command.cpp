@@ -212,9 +212,30 @@ double Timed(const char* name, Stage stage) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
+// What the folder's sets and results were made with: a resumed run must use the same, or it
+// would mix two experiments in one folder.
+void ClaimFolder(const Settings& s) {
+  const nlohmann::json made = {{"seed", s.seed},
+                               {"scenarios_per_set", s.profile.scenarios_per_set},
+                               {"case", fs::absolute(s.case_file).string()},
+                               {"retrain", s.profile.retrain},
+                               {"gains", s.profile.retrain ? "retrained" : fs::absolute(s.gains_dir).string()}};
+  const fs::path file = fs::path(s.out) / "settings.json";
+  if (fs::exists(file)) {
+    const nlohmann::json before = nlohmann::json::parse(std::ifstream(file));
+    if (before != made) {
+      throw InputError(s.out + ": made with " + before.dump() + ", not " + made.dump() +
+                       "; give another --out (or the same settings to resume)");
+    }
+    return;
+  }
+  WriteFileAtomically(file.string(), made.dump(2) + "\n");
+}
+
 void Run(Settings s) {
   const auto start = Clock::now();
   fs::create_directories(s.out);
+  ClaimFolder(s);
   double retrain_s = 0.0;
   if (s.profile.retrain) retrain_s = Timed("designs", [&] { s.gains_dir = RetrainDesigns(s); });
   nlohmann::json manifest = {{"profile", s.profile.name},

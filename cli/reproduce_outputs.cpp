@@ -157,6 +157,13 @@ std::map<std::string, DesignUnderTest> LoadDesigns(const Settings& s) {
     }
     designs[name] = {name, file, LoadGain(file, ng, nv), std::nullopt};
   }
+  // Table II's four designs are what every figure compares: without them nothing runs.
+  for (const char* name : {"SG", "SG-Risk", "VSC", "VSC-Risk"}) {
+    if (!designs.count(name)) {
+      throw InputError("--gains " + s.gains_dir + ": no gain of design " + name + " (expected " +
+                       (fs::path(s.gains_dir) / (GainFiles().at(name) + ".csv")).string() + ")");
+    }
+  }
   // DC-15 and DC-30 wrap the risk-neutral VSC gain: the compensator restores the undelayed
   // loop that gain was designed for; the estimation errors are drawn per link and scenario.
   if (designs.count("DC-15")) designs["DC-15"].compensator = DelayCompensatorSpec{0.15, 15};

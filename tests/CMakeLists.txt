@@ -126,6 +126,10 @@ add_test(NAME reproduce.over_dds
           ${CMAKE_CURRENT_BINARY_DIR}/reproduce_over_dds 57)
 set_tests_properties(reproduce.over_dds PROPERTIES PASS_REGULAR_EXPRESSION "reproduce checks passed"
   RESOURCE_LOCK dds TIMEOUT 600)
+add_test(NAME reproduce.rejects_a_gains_folder_without_the_designs
+  COMMAND wadc reproduce --gains ${CMAKE_CURRENT_SOURCE_DIR}/data --out ${CMAKE_CURRENT_BINARY_DIR}/reproduce_bad_gains)
+set_tests_properties(reproduce.rejects_a_gains_folder_without_the_designs PROPERTIES
+  PASS_REGULAR_EXPRESSION "--gains .*tests/data: no gain of design SG \\(expected .*tests/data/sg.csv\\)")
 add_test(NAME tools.section5_report
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/section5_report_test.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(tools.section5_report PROPERTIES TIMEOUT 120)

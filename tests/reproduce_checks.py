@@ -83,6 +83,10 @@ def main():
     redone = {k: s["ran_now"] for k, s in second["sweeps"].items() if s.get("ran_now")}
     assert not redone, f"the second run redid {redone}"
     check_rerun(wadc, root, out)
+    other = subprocess.run([wadc, "reproduce", "--scenarios", "3", "--no-dds", "--out", str(out)],
+                           capture_output=True, text=True)
+    said = other.stdout + other.stderr
+    assert other.returncode == 2 and "give another --out" in said, said
     shutil.rmtree(out, ignore_errors=True)
     print("reproduce checks passed")
 
