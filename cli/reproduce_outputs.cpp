@@ -377,7 +377,11 @@ double PeakBus3(const fs::path& csv) {
 
 void RunOverDds(const Settings& s, const std::map<std::string, DesignUnderTest>& designs) {
   const Rows delay = StudyRows(s, "delay");
-  std::string csv = "design,scenario,run,msfd_coi_hz2,peak_bus3_hz,seen_freq_hz,seen_damping,completed\n";
+  // What the network path adds in realtime: grid_sim's tick lateness and the age of the
+  // commands it applied (99th percentiles; lockstep has no clock to be late against).
+  std::string csv =
+      "design,scenario,run,msfd_coi_hz2,peak_bus3_hz,seen_freq_hz,seen_damping,completed,"
+      "tick_lateness_ms_p99,command_age_steps_p99\n";
   const int total = 2 * s.profile.dds_worst_per_design * static_cast<int>(s.profile.dds_designs.size());
   int done = 0, ran = 0;  // ran: this time, not found done before (the pace of the estimate)
   const auto start = std::chrono::steady_clock::now();
@@ -390,7 +394,7 @@ void RunOverDds(const Settings& s, const std::map<std::string, DesignUnderTest>&
     ranked.resize(std::min<std::size_t>(ranked.size(), s.profile.dds_worst_per_design));
     for (const auto& [severity, row] : ranked) {
       const std::string& scenario = row->at("scenario");
-      csv += fmt::format("{},{},in-process,{},{},{},{},{}\n", name, scenario, row->at("msfd_coi_hz2"),
+      csv += fmt::format("{},{},in-process,{},{},{},{},{},,\n", name, scenario, row->at("msfd_coi_hz2"),
                          row->at("peak_bus3_hz"), row->at("seen_freq_hz"), row->at("seen_damping"),
                          row->at("completed"));
       for (const bool realtime : {false, true}) {
@@ -418,11 +422,16 @@ void RunOverDds(const Settings& s, const std::map<std::string, DesignUnderTest>&
         const json& grid = summary.at("grid_sim");
         const json& m = grid.at("measures");
         const json& seen = m.at("inter_area_modes_seen");
-        csv += fmt::format("{},{},{},{},{},{},{},{:d}\n", name, scenario, realtime ? "realtime" : "lockstep",
+        const json& pace = grid.at("realtime");
+        const auto percentile = [&](const char* key) {
+          return realtime && pace.at(key).is_number() ? Number(pace.at(key).get<double>()) : std::string();
+        };
+        csv += fmt::format("{},{},{},{},{},{},{},{:d},{},{}\n", name, scenario, realtime ? "realtime" : "lockstep",
                            Number(m.at("msfd_coi_hz2").get<double>()), Number(PeakBus3(dir / "run" / "trajectory.csv")),
                            seen.empty() ? "" : Number(seen[0].at("freq_hz").get<double>()),
                            seen.empty() ? "" : Number(seen[0].at("damping").get<double>()),
-                           grid.at("failure").get<std::string>().empty());
+                           grid.at("failure").get<std::string>().empty(),
+                           percentile("tick_lateness_ms_p99"), percentile("command_age_steps_p99"));
       }
     }
   }

@@ -396,7 +396,7 @@ def load_inputs(run, design_table=DESIGN_TABLE):
                   traces={f: t for f, t in traces.items() if t is not None},
                   modes=read_csv(run, "modes.csv", MODES_SCHEMA), curves=curves,
                   baseline=read_baseline(run), rc=read_csv(run, "rc.csv", RC_SCHEMA),
-                  dds=read_csv(run, "dds.csv", DDS_SCHEMA), gains=read_gains(run, manifest),
+                  dds=read_csv(run, "dds.csv", DDS_SCHEMA, others=VALUE), gains=read_gains(run, manifest),
                   table=table, table_path=design_table, table_gains=table_gains,
                   sets=read_sets(run))
 
@@ -1950,9 +1950,11 @@ def dds_section(inputs):
     runs = [k for k in DDS_RUNS if k in present] + [k for k in present if k not in DDS_RUNS]
     by_key = {(r["design"], r["scenario"], r["run"]): r for r in inputs.dds.rows}
     pairs = list(dict.fromkeys((r["design"], r["scenario"]) for r in inputs.dds.rows))
+    # Beyond the schema: what the runs report of their pace (realtime's lateness, ...).
+    extra = [c for c in inputs.dds.rows[0] if c not in DDS_SCHEMA and c != "_line"] if pairs else []
     rows = []
     for design, scenario in pairs:
-        for q in ("msfd_coi_hz2", "peak_bus3_hz", "seen_freq_hz", "seen_damping", "completed"):
+        for q in ("msfd_coi_hz2", "peak_bus3_hz", "seen_freq_hz", "seen_damping", "completed", *extra):
             values = [by_key.get((design, scenario, k), {}).get(q) for k in runs]
             base = by_key.get((design, scenario, "in-process"), {}).get(q)
             diffs = [abs(relative(float(v), float(base))) for v in values
