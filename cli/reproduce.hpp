@@ -45,7 +45,7 @@ std::string RetrainDesigns(const Settings& s);
 // Stages after the sweeps, each writing its files under s.out (cli/reproduce_outputs.cpp).
 void WriteTraces(const Settings& s, const std::map<std::string, DesignUnderTest>& designs);
 void WriteModes(const Settings& s, const std::map<std::string, DesignUnderTest>& designs);
-void WriteCurvesAndRisk(const Settings& s, const std::map<std::string, DesignUnderTest>& designs);
+void WriteCurvesAndRisk(const Settings& s);
 void RunOverDds(const Settings& s, const std::map<std::string, DesignUnderTest>& designs);
 
 // "delay-0.10", the folder of a set under s.out/sets.

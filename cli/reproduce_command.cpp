@@ -262,7 +262,7 @@ void Run(Settings s) {
   stages["sweeps"] = Timed("sweeps", [&] { manifest["sweeps"] = RunStudies(s, designs); });
   stages["traces"] = Timed("traces", [&] { WriteTraces(s, designs); });
   stages["modes"] = Timed("modes", [&] { WriteModes(s, designs); });
-  stages["curves"] = Timed("curves and risk", [&] { WriteCurvesAndRisk(s, designs); });
+  stages["curves"] = Timed("curves and risk", [&] { WriteCurvesAndRisk(s); });
   if (s.dds) stages["dds"] = Timed("dds", [&] { RunOverDds(s, designs); });
   manifest["stage_wall_s"] = stages;
   WriteFileAtomically((fs::path(s.out) / "manifest.json").string(), manifest.dump(2) + "\n");

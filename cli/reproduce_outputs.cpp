@@ -22,6 +22,7 @@
 #include "core/control/structured_gain.hpp"
 #include "core/error.hpp"
 #include "core/io/atomic_file.hpp"
+#include "core/io/matrix_io.hpp"
 #include "core/learning/training.hpp"
 #include "core/seeding.hpp"
 
@@ -233,9 +234,9 @@ std::string RetrainDesigns(const Settings& s) {
     if (!fs::exists(evaluation)) {
       const TrainingScenario judge = LoadTrainingScenario(train + t.judged_by);
       const fs::path partial = evaluation.string() + ".tmp";
-      RunOrThrow(fmt::format("'{}' evaluate '{}' --gain '{}' --c {} --loss {} --json", wadc,
-                             judge.case_file, (gains / (t.stem + ".csv")).string(), judge.tolerance_c,
-                             judge.statistics_loss),
+      // By evaluate's defaults, as every shipped design is judged; the pair's c only sets L.
+      RunOrThrow(fmt::format("'{}' evaluate '{}' --gain '{}' --c {} --json", wadc, judge.case_file,
+                             (gains / (t.stem + ".csv")).string(), judge.tolerance_c),
                  partial, runs / (t.stem + ".evaluation.log"));
       fs::rename(partial, evaluation);
     }
@@ -287,15 +288,11 @@ void WriteModes(const Settings& s, const std::map<std::string, DesignUnderTest>&
   WriteFileAtomically((fs::path(s.out) / "modes.csv").string(), csv);
 }
 
-void WriteCurvesAndRisk(const Settings& s, const std::map<std::string, DesignUnderTest>& designs) {
+void WriteCurvesAndRisk(const Settings& s) {
   const fs::path curves = fs::path(s.out) / "curves";
   fs::create_directories(curves);
   for (const std::string name : {"SG", "SG-Risk", "VSC", "VSC-Risk"}) {
-    const fs::path from = fs::path(s.gains_dir) / (GainFiles().at(name) + ".curve.csv");
-    std::ifstream in(from);
-    if (!in) throw InputError(from.string() + ": the training curve of design " + name + " is missing");
-    WriteFileAtomically((curves / (name + ".curve.csv")).string(),
-                        std::string(std::istreambuf_iterator<char>(in), {}));
+    CopyFile(fs::path(s.gains_dir) / (GainFiles().at(name) + ".curve.csv"), curves / (name + ".curve.csv"));
   }
   // The no-WADC cost on the training's terms: the design model, the training disturbance.
   TrainingScenario t;
@@ -318,7 +315,6 @@ void WriteCurvesAndRisk(const Settings& s, const std::map<std::string, DesignUnd
                       Number(e.at("Rc_standard_error").get<double>()), Number(e.at("c").get<double>()), Number(e.at("lambda").get<double>()));
   }
   WriteFileAtomically((fs::path(s.out) / "rc.csv").string(), rc);
-  (void)designs;
 }
 
 namespace {
@@ -354,29 +350,15 @@ std::string LaunchScenario(const Settings& s, const std::string& set, const std:
 }
 
 // bus 3's peak |f - f_ref| in a run's trajectory.csv.
-double PeakBus3(const fs::path& csv) {
-  std::ifstream in(csv);
-  std::string line;
-  std::getline(in, line);
-  int column = 0, found = -1;
-  for (std::size_t p = 0, q; p <= line.size(); p = q + 1, ++column) {
-    q = line.find(',', p);
-    if (q == std::string::npos) q = line.size();
-    if (line.substr(p, q - p) == "f_bus3_hz") found = column;
-  }
-  double peak = 0.0;
-  while (found >= 0 && std::getline(in, line)) {
-    std::size_t p = 0;
-    for (int c = 0; c < found; ++c) p = line.find(',', p) + 1;
-    peak = std::max(peak, std::abs(std::stod(line.substr(p)) - 60.0));
-  }
-  return peak;
+double PeakBus3(const fs::path& csv, double nominal_hz) {
+  return (ReadCsvColumns(csv.string(), {"f_bus3_hz"}).array() - nominal_hz).abs().maxCoeff();
 }
 
 }  // namespace
 
 void RunOverDds(const Settings& s, const std::map<std::string, DesignUnderTest>& designs) {
   const Rows delay = StudyRows(s, "delay");
+  const double nominal_hz = LoadCase(s.case_file).frequency_hz;
   // What the network path adds in realtime: grid_sim's tick lateness and the age of the
   // commands it applied (99th percentiles; lockstep has no clock to be late against).
   std::string csv =
@@ -427,7 +409,7 @@ void RunOverDds(const Settings& s, const std::map<std::string, DesignUnderTest>&
           return realtime && pace.at(key).is_number() ? Number(pace.at(key).get<double>()) : std::string();
         };
         csv += fmt::format("{},{},{},{},{},{},{},{:d},{},{}\n", name, scenario, realtime ? "realtime" : "lockstep",
-                           Number(m.at("msfd_coi_hz2").get<double>()), Number(PeakBus3(dir / "run" / "trajectory.csv")),
+                           Number(m.at("msfd_coi_hz2").get<double>()), Number(PeakBus3(dir / "run" / "trajectory.csv", nominal_hz)),
                            seen.empty() ? "" : Number(seen[0].at("freq_hz").get<double>()),
                            seen.empty() ? "" : Number(seen[0].at("damping").get<double>()),
                            grid.at("failure").get<std::string>().empty(),

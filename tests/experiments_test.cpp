@@ -96,7 +96,7 @@ TEST(DelayCompensator, EstimatesStayWithinTheRelativeError) {
   bool any_off = false;
   for (std::size_t i = 0; i < estimate.size(); ++i) {
     const int h = channel.delay_steps[i];
-    EXPECT_LE(std::abs(estimate[i] - h), std::lround(0.15 * h) + 0.5) << "link " << i;
+    EXPECT_LE(std::abs(estimate[i] - h), 0.15 * h + 0.5) << "link " << i;  // rounded to steps
     any_off = any_off || estimate[i] != h;
   }
   EXPECT_TRUE(any_off);
@@ -259,7 +259,7 @@ TEST(Sweep, AKilledRunResumesWithoutRedoingFinishedRuns) {
   const std::string table = test::ReadFile(csv);
   EXPECT_THAT(table, HasSubstr("delay,set,0.1,s0,no-WADC,1,0,0.5,1,0,1,0,0,0,0,,,12345.000\n"));
   EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 7);  // header + 6 runs
-  EXPECT_EQ(table.find("VSC", table.find("s0,VSC") + 1) != std::string::npos, true);
+  EXPECT_THAT(table, HasSubstr("delay,set,0.1,s0,VSC,1,0,0.5,")) << "the torn run redone, to the end";
   EXPECT_EQ(RunSweep(jobs, designs, options, csv), 0) << "a finished table is not redone";
   std::filesystem::remove_all(dir);
 }

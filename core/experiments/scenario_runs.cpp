@@ -27,7 +27,7 @@ RunMeasures RunDesign(Scenario scenario, const DesignUnderTest& design, double r
     scenario.delay_compensator = *design.compensator;
     scenario.delay_compensator.seed = DeriveSeed(design.compensator->seed, scenario.seed);
   }
-  const Trajectory traj = Simulate(scenario);
+  Trajectory traj = Simulate(scenario);
   const TrajectoryMetrics m = Measure(traj, scenario.grid);
   RunMeasures out;
   out.completed = traj.failure.empty();
@@ -46,7 +46,7 @@ RunMeasures RunDesign(Scenario scenario, const DesignUnderTest& design, double r
   out.seen_freq_hz = seen.empty() ? std::numeric_limits<double>::quiet_NaN() : seen[0].freq_hz;
   out.seen_damping = seen.empty() ? std::numeric_limits<double>::quiet_NaN() : seen[0].damping;
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (trajectory) *trajectory = traj;
+  if (trajectory) *trajectory = std::move(traj);
   return out;
 }
 
