@@ -2,11 +2,20 @@
 //  - cost evaluations per second by rollout (a 20 s window, 2000 steps) and by the exact
 //    Lyapunov window cost (doubling);
 //  - one SGDmax iteration with ZOPG (M = 100, all cores) and with the exact gradient; a
-//    paper-faithful design is J = 15000 of them (targets: 15 min with ZOPG, 1 min exact).
+//    paper-faithful design is J = 15000 of them (targets: 15 min with ZOPG, 1 min exact);
+//  - one evaluation of the converged designs' L-BFGS (L and its exact gradient with the
+//    statistics following the gain) on the gap pools of VSC-Risk and VSC-Risk-PL (per link
+//    losses: one pool per control node).
 // Run: build/bench/wadc_learning_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only
 #include <benchmark/benchmark.h>
 
+#include <filesystem>
+#include <map>
+#include <memory>
+
 #include "core/control/structured_gain.hpp"
+#include "core/io/matrix_io.hpp"
+#include "core/learning/exact_design.hpp"
 #include "core/learning/training.hpp"
 
 namespace wadc {
@@ -65,6 +74,36 @@ BENCHMARK(BM_SgdmaxIterationZopg)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_SgdmaxIterationExact(benchmark::State& state) { Iterate(state, true); }
 BENCHMARK(BM_SgdmaxIterationExact)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// A shipped risk design's scenario with its pool built at the shipped gain.
+struct RiskDesign68 {
+  explicit RiskDesign68(const std::string& design)
+      : s(LoadTrainingScenario(std::string(WADC_SOURCE_DIR) + "/scenarios/train/" + design + ".yaml")),
+        lc(DesignModel(s)),
+        k(ReadMatrixCsv(std::string(WADC_SOURCE_DIR) + "/scenarios/gains/" +
+                        std::filesystem::path(design).filename().string() + ".csv")),
+        pool(ScenarioGapPool(s, lc, k)) {}
+  TrainingScenario s;
+  LinearizedCase lc;
+  Eigen::MatrixXd k;
+  GapPool pool;
+};
+
+void EvaluateDesign(benchmark::State& state, const std::string& design) {
+  static std::map<std::string, std::unique_ptr<RiskDesign68>> cache;
+  auto& d = cache[design];
+  if (!d) d = std::make_unique<RiskDesign68>(design);
+  const DesignProblem p =
+      ScenarioProblem(d->s, d->lc.linear, static_cast<int>(d->lc.grid.generators.size()), &d->pool);
+  for (auto _ : state) benchmark::DoNotOptimize(ExactDesignCost(p, d->k, 700.0, true, false).gradient);
+  state.counters["evaluations_per_s"] = benchmark::Counter(1, benchmark::Counter::kIsIterationInvariantRate);
+}
+
+void BM_DesignEvaluationVscRisk(benchmark::State& state) { EvaluateDesign(state, "vsc-risk"); }
+BENCHMARK(BM_DesignEvaluationVscRisk)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_DesignEvaluationVscRiskPl(benchmark::State& state) { EvaluateDesign(state, "extra/vsc-risk-pl"); }
+BENCHMARK(BM_DesignEvaluationVscRiskPl)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace wadc

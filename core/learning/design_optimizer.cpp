@@ -2,8 +2,11 @@
 
 #include <LBFGS.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
+#include <optional>
 #include <stdexcept>
 
 namespace wadc {
@@ -112,53 +115,91 @@ MinimizeResult MinimizeLagrangian(const DesignProblem& p, const Eigen::MatrixXd&
   return out;
 }
 
+namespace {
+
+// A multiplier tried and its minimizer.
+struct LambdaPoint {
+  double lambda = 0.0;
+  MinimizeResult result;
+};
+
+// The next multiplier: Rc(K_lambda) falls with lambda, about as a power of it near the
+// optimum, so the secant through the last two points in (log lambda, log Rc) aims at the
+// middle of the accepted band; it is kept inside the bracket (bisection in log lambda where it
+// leaves it) and grows or shrinks at most 10x a step while one side is unknown.
+double NextLambda(const std::vector<LambdaPoint>& tried, const LambdaPoint* lo, const LambdaPoint* hi,
+                  double target) {
+  const LambdaPoint& last = tried.back();
+  double slope = -1.0;  // Rc ~ 1/lambda until two multipliers say otherwise
+  if (tried.size() >= 2 && tried[tried.size() - 2].lambda > 0.0) {
+    const LambdaPoint& before = tried[tried.size() - 2];
+    slope = std::log(last.result.cost.rc / before.result.cost.rc) / std::log(last.lambda / before.lambda);
+  }
+  double next = last.lambda * std::exp(std::log(target / last.result.cost.rc) / slope);
+  if (!(slope < 0.0) || !std::isfinite(next)) next = last.lambda * (last.result.cost.rc > target ? 4.0 : 0.25);
+  const double lo_lambda = lo != nullptr ? lo->lambda : 0.0;
+  if (lo_lambda > 0.0 && hi != nullptr) {
+    if (!(next > lo_lambda && next < hi->lambda)) next = std::sqrt(lo_lambda * hi->lambda);
+  } else if (hi != nullptr) {
+    next = std::clamp(next, hi->lambda / 10.0, hi->lambda / 1.5);
+  } else {
+    next = std::clamp(next, last.lambda * 1.5, last.lambda * 10.0);
+  }
+  return next;
+}
+
+}  // namespace
+
 RiskDesign SolveRiskConstrained(const DesignProblem& p, const Eigen::MatrixXd& k0,
                                 const Eigen::MatrixXd& pattern, const RiskSearchOptions& r,
                                 const LbfgsOptions& o, long* iteration_count,
                                 const DesignProgress& progress) {
   RiskDesign out;
-  const auto solve = [&](const Eigen::MatrixXd& from, double lambda) {
-    MinimizeResult m = MinimizeLagrangian(p, from, pattern, lambda, o, iteration_count, progress);
-    out.lambda_rc.emplace_back(lambda, m.cost.rc);
-    return m;
+  std::vector<LambdaPoint> tried;
+  // Each solve starts from the minimizer of the nearest multiplier tried (in log lambda).
+  const auto solve = [&](double lambda) {
+    const Eigen::MatrixXd* from = &k0;
+    double distance = std::numeric_limits<double>::infinity();
+    for (const LambdaPoint& t : tried) {
+      const double d = t.lambda > 0.0 ? std::abs(std::log(t.lambda / lambda)) : 1e300;
+      if (d <= distance) {
+        distance = d;
+        from = &t.result.k;
+      }
+    }
+    tried.push_back({lambda, MinimizeLagrangian(p, *from, pattern, lambda, o, iteration_count, progress)});
+    out.lambda_rc.emplace_back(lambda, tried.back().result.cost.rc);
   };
-  // From the caller's lambda (a previous pool's multiplier), else from the free optimum.
-  double lo = 0.0, hi = r.lambda_start;
-  MinimizeResult at_hi;
-  if (hi <= 0.0) {
-    at_hi = solve(k0, 0.0);
-    if (at_hi.cost.rc <= r.c) {
-      out.result = at_hi;
+  const auto meets = [&](const LambdaPoint& t) { return t.result.cost.rc <= r.c; };
+  const double target = (1.0 - 0.5 * r.relative_tolerance) * r.c;
+  double lambda = r.lambda_start;
+  if (lambda <= 0.0) {  // from the free optimum: done if it meets c, else where lambda Rc is a small share of R0
+    solve(0.0);
+    if (meets(tried.back())) {
+      out.result = tried.back().result;
       return out;
     }
-    hi = at_hi.cost.r0 / at_hi.cost.rc;  // where lambda Rc weighs like R0
-  } else {
-    at_hi.k = k0;
+    lambda = kFirstRiskWeight * tried.back().result.cost.r0 / tried.back().result.cost.rc;
   }
-  // Bracket: lambda x4 until Rc <= c.
+  std::optional<std::size_t> lo, hi;  // the largest lambda that fails c, the smallest that meets it
   for (int step = 0; step < r.max_lambda_steps; ++step) {
-    at_hi = solve(at_hi.k, hi);
-    if (at_hi.cost.rc <= r.c) break;
-    lo = hi;
-    hi *= 4.0;
-  }
-  // Bisection in log lambda (down x4 while nothing below is known) to (1 - tol) c < Rc <= c.
-  for (int step = 0; step < r.max_lambda_steps && at_hi.cost.rc < (1.0 - r.relative_tolerance) * r.c; ++step) {
-    const double mid = lo > 0.0 ? std::sqrt(lo * hi) : hi / 4.0;
-    MinimizeResult at_mid = solve(at_hi.k, mid);
-    // A solve that stopped where it started (its gradient already within the tolerance) says
-    // nothing about a smaller lambda: the multiplier is the last one that moved the design.
-    if (at_mid.cost.rc <= r.c && at_mid.iterations <= 1) break;
-    if (at_mid.cost.rc <= r.c) {
-      hi = mid;
-      at_hi = at_mid;
-    } else {
-      lo = mid;
+    solve(lambda);
+    const std::size_t at = tried.size() - 1;
+    const LambdaPoint& t = tried[at];
+    if (meets(t)) {
+      if (!hi || t.lambda < tried[*hi].lambda) hi = at;
+      // Within the band, or a solve that stopped where it started (its gradient already
+      // within the tolerance: a smaller lambda would not move the design either).
+      if (t.result.cost.rc > (1.0 - r.relative_tolerance) * r.c || t.result.iterations <= 1) break;
+    } else if (t.lambda > 0.0 && (!lo || t.lambda > tried[*lo].lambda)) {
+      lo = at;
     }
-    if (lo > 0.0 && hi / lo < 1.0 + 1e-3) break;
+    if (lo && hi && tried[*hi].lambda / tried[*lo].lambda < 1.0 + 1e-3) break;
+    lambda = NextLambda(tried, lo ? &tried[*lo] : nullptr, hi ? &tried[*hi] : nullptr, target);
   }
-  out.lambda = hi;
-  out.result = at_hi;
+  const LambdaPoint& chosen = hi ? tried[*hi] : tried.back();
+  out.lambda = chosen.lambda;
+  out.result = chosen.result;
   return out;
 }
 

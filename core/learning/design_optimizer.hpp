@@ -48,6 +48,10 @@ MinimizeResult MinimizeLagrangian(const DesignProblem& p, const Eigen::MatrixXd&
                                   const LbfgsOptions& o, long* iteration_count,
                                   const DesignProgress& progress);
 
+// The first multiplier from the free optimum: lambda Rc = this share of R0 (the shipped risk
+// designs end at 0.1 % to 1.5 %; the secant search goes from there).
+constexpr double kFirstRiskWeight = 4e-3;
+
 struct RiskSearchOptions {
   double c = 0.0;                 // the tolerance
   double relative_tolerance = 0.05;  // Rc within c (1 - tol, 1]
@@ -61,8 +65,8 @@ struct RiskDesign {
   std::vector<std::pair<double, double>> lambda_rc;  // each lambda tried and Rc(K_lambda)
 };
 
-// The smallest lambda (to the tolerance) whose minimizer meets Rc <= c; lambda = 0 when the
-// unconstrained minimizer already does (searched from `lambda_start` when given).
+// A lambda (to the tolerance) whose minimizer meets (1 - tol) c < Rc <= c; lambda = 0 when
+// the unconstrained minimizer already meets c (searched from `lambda_start` when given).
 RiskDesign SolveRiskConstrained(const DesignProblem& p, const Eigen::MatrixXd& k0,
                                 const Eigen::MatrixXd& pattern, const RiskSearchOptions& r,
                                 const LbfgsOptions& o, long* iteration_count,

@@ -25,7 +25,7 @@ struct RiskParts {
 RiskParts RiskAt(const DesignProblem& p, const Eigen::MatrixXd& k, const Eigen::MatrixXd& a_k,
                  const Eigen::MatrixXd& b_k) {
   RiskParts r;
-  r.perturbation = PerturbationAt(*p.gaps, k, b_k, p.q);
+  r.perturbation = PerturbationAt(*p.gaps, k, b_k, p.q, p.threads);
   const Eigen::MatrixXd& w = r.perturbation.stats.w;
   r.x = DiscreteLyapunov(a_k.transpose(), w);
   r.qwq = p.q.asDiagonal() * w * p.q.asDiagonal();
@@ -105,7 +105,7 @@ DesignCost ExactDesignCost(const DesignProblem& p, const Eigen::MatrixXd& k, dou
   const Eigen::MatrixXd& cov = risk.perturbation.cov_y;
   const Eigen::MatrixXd gamma =
       b_k.transpose() * d_w * b_k - (t - 1.0) * 8.0 * risk.h * cov * risk.h;
-  rc_grad += PerturbationGradient(*p.gaps, k, risk.perturbation, gamma, t - 1.0, b_k, p.q);
+  rc_grad += PerturbationGradient(*p.gaps, k, risk.perturbation, gamma, t - 1.0, b_k, p.q, p.threads);
   c.gradient += lambda * rc_grad / t;
   return c;
 }

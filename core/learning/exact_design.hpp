@@ -24,6 +24,7 @@ struct DesignProblem {
   Eigen::MatrixXd sigma0;     // E[x0 x0']
   int steps = 2000;           // T
   const GapPool* gaps = nullptr;  // null: no risk
+  int threads = 0;            // for the pool's samples (0: all cores; the same bits on any)
 };
 
 struct DesignCost {

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <random>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "core/error.hpp"
 #include "core/models/machine_model.hpp"
@@ -75,6 +77,9 @@ double ThinningThreshold(const std::vector<double>& norms, double kept) {
 }  // namespace
 
 constexpr int kMaxJackknifeGroups = 16;
+// A draw's gaps at every step are kept in memory up to this size (16 MB for this grid without
+// losses; the per-node gaps of a lossy channel are 19 times that and are rolled out twice).
+constexpr double kGapReplayBytes = 64e6;
 
 GapPool BuildGapPool(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const Eigen::MatrixXd& k_ref,
                      const std::vector<ControlNode>& nodes, int num_generators,
@@ -102,10 +107,14 @@ GapPool BuildGapPool(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const E
         SampleChannel(num_generators, o.max_delay_s, o.step_s, o.loss, DeriveSeed(draw_seed, 1));
     std::vector<double> norms(o.steps);
     draw_covariance[c] = Eigen::MatrixXd::Zero(rows, rows);
+    // The draw's gaps are kept for the thinning when they fit the budget, else rolled out again.
+    const bool replay = static_cast<double>(rows) * num_generators * o.steps * sizeof(double) > kGapReplayBytes;
+    Eigen::MatrixXd every_step(rows, replay ? 0 : static_cast<Eigen::Index>(num_generators) * o.steps);
     RolloutGaps(a, b, k_ref, nodes, num_generators, model, pool.per_node, o.steps,
                 [&](int t, const Eigen::MatrixXd& d) {
                   norms[t] = d.squaredNorm() * d.squaredNorm();
                   draw_covariance[c].noalias() += d * d.transpose();
+                  if (!replay) every_step.middleCols(static_cast<Eigen::Index>(t) * num_generators, num_generators) = d;
                 });
     const double tau = ThinningThreshold(norms, o.kept_per_draw);
     std::mt19937_64 rng(DeriveSeed(draw_seed, 2));
@@ -115,13 +124,19 @@ GapPool BuildGapPool(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const E
       keep_probability[t] = tau > 0.0 ? std::min(1.0, norms[t] / tau) : 1.0;
       if (uniform(rng) >= keep_probability[t]) keep_probability[t] = 0.0;
     }
-    RolloutGaps(a, b, k_ref, nodes, num_generators, model, pool.per_node, o.steps,
-                [&](int t, const Eigen::MatrixXd& d) {
-                  if (keep_probability[t] <= 0.0) return;
-                  kept[c].push_back(d);
-                  keep_probabilities[c].push_back(keep_probability[t]);
-                  kept_steps[c].push_back(t);
-                });
+    const auto keep = [&](int t, const Eigen::Ref<const Eigen::MatrixXd>& d) {
+      if (keep_probability[t] <= 0.0) return;
+      kept[c].emplace_back(d);
+      keep_probabilities[c].push_back(keep_probability[t]);
+      kept_steps[c].push_back(t);
+    };
+    if (replay) {
+      RolloutGaps(a, b, k_ref, nodes, num_generators, model, pool.per_node, o.steps, keep);
+    } else {
+      for (int t = 0; t < o.steps; ++t) {
+        keep(t, every_step.middleCols(static_cast<Eigen::Index>(t) * num_generators, num_generators));
+      }
+    }
   });
   const int groups = std::min(o.channel_draws, kMaxJackknifeGroups);
   pool.group_covariance.assign(groups, Eigen::MatrixXd::Zero(rows, rows));
@@ -149,48 +164,119 @@ GapPool BuildGapPool(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const E
 
 namespace {
 
-// Row l of K in block l: the per-node gain that meets the stacked gaps of every node.
-Eigen::MatrixXd BlockRows(const GapPool& pool, const Eigen::MatrixXd& k) {
-  if (!pool.per_node) return k.cwiseProduct(pool.own_mask);
-  const int n = pool.num_states;
-  Eigen::MatrixXd kb = Eigen::MatrixXd::Zero(k.rows(), k.rows() * n);
-  for (int l = 0; l < k.rows(); ++l) kb.block(l, l * n, 1, n) = k.row(l);
-  return kb;
+// The fourth moment's samples are taken in fixed chunks, each chunk's sums kept apart and
+// added in order: the result is the same bits on any number of threads, and a chunk's
+// products (inputs x chunk columns) stay small enough to be reused, not mapped afresh.
+constexpr int kSamplesPerChunk = 32;
+
+int Chunks(const GapPool& pool) { return (pool.samples() + kSamplesPerChunk - 1) / kSamplesPerChunk; }
+
+// Threads pay for themselves only on a pool of this grid's size (a thread's start costs about
+// as much as 1e5 multiply-adds): a small pool is summed on the calling thread.
+int ThreadsFor(const GapPool& pool, const Eigen::MatrixXd& k, int threads) {
+  const double work = static_cast<double>(pool.gaps.size()) * static_cast<double>(k.rows());
+  return work < 1e7 ? 1 : threads;
 }
 
-// The gradient with respect to K of a function of the block-row gain, from d/d(BlockRows).
-Eigen::MatrixXd FromBlockRows(const GapPool& pool, const Eigen::MatrixXd& grad_kb) {
-  if (!pool.per_node) return grad_kb.cwiseProduct(pool.own_mask);
+// The columns of chunk c's samples in `gaps`.
+std::pair<Eigen::Index, Eigen::Index> ChunkColumns(const GapPool& pool, int c) {
+  const int first = c * kSamplesPerChunk, count = std::min(kSamplesPerChunk, pool.samples() - first);
+  return {static_cast<Eigen::Index>(first) * pool.factors, static_cast<Eigen::Index>(count) * pool.factors};
+}
+
+// Kb D for the columns of D given, Kb the gain that meets the pool's gaps: K with each node's
+// own SG masked, or, with the gaps stacked per node, row l of K against node l's block only
+// (the block-diagonal product done block by block, not through the zeros).
+Eigen::MatrixXd BlockRowsTimes(const GapPool& pool, const Eigen::MatrixXd& k, const Eigen::MatrixXd& masked,
+                               Eigen::Index first_col, Eigen::Index cols) {
+  if (!pool.per_node) return masked * pool.gaps.middleCols(first_col, cols);
+  const int n = pool.num_states;
+  Eigen::MatrixXd y(k.rows(), cols);
+  for (int l = 0; l < k.rows(); ++l) {
+    y.row(l).noalias() = k.row(l) * pool.gaps.block(static_cast<Eigen::Index>(l) * n, first_col, n, cols);
+  }
+  return y;
+}
+
+// d/dK of tr(Ybar' Kb D) over the columns given: Ybar D' where Kb has free entries.
+Eigen::MatrixXd BlockRowsGradient(const GapPool& pool, const Eigen::MatrixXd& y_bar, Eigen::Index first_col,
+                                  Eigen::Index cols) {
+  if (!pool.per_node) return (y_bar * pool.gaps.middleCols(first_col, cols).transpose()).cwiseProduct(pool.own_mask);
   const int n = pool.num_states;
   Eigen::MatrixXd g(pool.num_nodes, n);
-  for (int l = 0; l < pool.num_nodes; ++l) g.row(l) = grad_kb.block(l, l * n, 1, n);
+  for (int l = 0; l < pool.num_nodes; ++l) {
+    g.row(l).noalias() =
+        y_bar.row(l) * pool.gaps.block(static_cast<Eigen::Index>(l) * n, first_col, n, cols).transpose();
+  }
   return g;
+}
+
+// Kb C, (inputs x rows of C), C the pool's covariance of the stacked gaps.
+Eigen::MatrixXd BlockRowsTimesCovariance(const GapPool& pool, const Eigen::MatrixXd& k,
+                                         const Eigen::MatrixXd& masked) {
+  if (!pool.per_node) return masked * pool.covariance;
+  const int n = pool.num_states;
+  Eigen::MatrixXd kc(k.rows(), pool.covariance.cols());
+  for (int l = 0; l < k.rows(); ++l) {
+    kc.row(l).noalias() = k.row(l) * pool.covariance.middleRows(static_cast<Eigen::Index>(l) * n, n);
+  }
+  return kc;
+}
+
+// (Kb C) Kb' from Kb C.
+Eigen::MatrixXd TimesBlockRowsTransposed(const GapPool& pool, const Eigen::MatrixXd& kc, const Eigen::MatrixXd& k,
+                                         const Eigen::MatrixXd& masked) {
+  if (!pool.per_node) return kc * masked.transpose();
+  const int n = pool.num_states;
+  Eigen::MatrixXd out(k.rows(), k.rows());
+  for (int m = 0; m < k.rows(); ++m) {
+    out.col(m).noalias() = kc.middleCols(static_cast<Eigen::Index>(m) * n, n) * k.row(m).transpose();
+  }
+  return out;
+}
+
+// The block of (Kb C)-shaped `z` (inputs x rows) that K's own entries meet.
+Eigen::MatrixXd FromBlockRows(const GapPool& pool, const Eigen::MatrixXd& z) {
+  if (!pool.per_node) return z.cwiseProduct(pool.own_mask);
+  const int n = pool.num_states;
+  Eigen::MatrixXd g(pool.num_nodes, n);
+  for (int l = 0; l < pool.num_nodes; ++l) g.row(l) = z.block(l, static_cast<Eigen::Index>(l) * n, 1, n);
+  return g;
+}
+
+Eigen::MatrixXd Masked(const GapPool& pool, const Eigen::MatrixXd& k) {
+  return pool.per_node ? k : k.cwiseProduct(pool.own_mask);
 }
 
 }  // namespace
 
 GainPerturbation PerturbationAt(const GapPool& pool, const Eigen::MatrixXd& k,
-                                const Eigen::MatrixXd& b_k, const Eigen::VectorXd& q) {
+                                const Eigen::MatrixXd& b_k, const Eigen::VectorXd& q, int threads) {
   if (k.rows() != pool.num_nodes) {
     throw InputError("gap statistics: a gain of " + std::to_string(k.rows()) + " rows for a pool of " +
                      std::to_string(pool.num_nodes) + " control nodes");
   }
   GainPerturbation p;
   const Eigen::MatrixXd h = b_k.transpose() * q.asDiagonal() * b_k;  // e'Qe = y'Hy
-  const Eigen::MatrixXd kb = BlockRows(pool, k);
+  const Eigen::MatrixXd masked = Masked(pool, k);
   const double a2 = pool.amplitude * pool.amplitude;
-  p.cov_y = a2 * kb * pool.covariance * kb.transpose();
-  p.y = pool.amplitude * kb * pool.gaps;
+  p.cov_y = a2 * TimesBlockRowsTransposed(pool, BlockRowsTimesCovariance(pool, k, masked), k, masked);
   const int f = pool.factors;
-  const Eigen::MatrixXd hy = h * p.y;
-  // q = w' G_s w with w ~ N(0, I), G_s = Y_s'HY_s: E[q | s] = tr G_s, E[q^2 | s] = 2 |G_s|^2 +
-  // (tr G_s)^2, so m4 = E q^2 - (tr WQ)^2 with tr WQ = tr(cov_y H) exact.
+  // q = w' G_s w with w ~ N(0, I), G_s = Y_s'HY_s, Y_s = a Kb D_s: E[q | s] = tr G_s,
+  // E[q^2 | s] = 2 |G_s|^2 + (tr G_s)^2, so m4 = E q^2 - (tr WQ)^2 with tr WQ = tr(cov_y H) exact.
+  std::vector<double> chunk_second(Chunks(pool), 0.0);
+  ParallelFor(Chunks(pool), ThreadsFor(pool, k, threads), [&](int c) {
+    const auto [first, cols] = ChunkColumns(pool, c);
+    const Eigen::MatrixXd y = pool.amplitude * BlockRowsTimes(pool, k, masked, first, cols);
+    const Eigen::MatrixXd hy = h * y;
+    Eigen::MatrixXd g(f, f);
+    for (Eigen::Index j = 0; j < cols; j += f) {
+      g.noalias() = y.middleCols(j, f).transpose() * hy.middleCols(j, f);
+      chunk_second[c] += pool.weight[(first + j) / f] * (2.0 * g.squaredNorm() + g.trace() * g.trace());
+    }
+  });
   double second = 0.0;
-  Eigen::MatrixXd g(f, f);
-  for (int s = 0; s < pool.samples(); ++s) {
-    g.noalias() = p.y.middleCols(s * f, f).transpose() * hy.middleCols(s * f, f);
-    second += pool.weight[s] * (2.0 * g.squaredNorm() + g.trace() * g.trace());
-  }
+  for (double v : chunk_second) second += v;
   const double tr_wq = (p.cov_y * h).trace();
   p.stats.mean = Eigen::VectorXd::Zero(b_k.rows());
   p.stats.w = b_k * p.cov_y * b_k.transpose();
@@ -201,27 +287,33 @@ GainPerturbation PerturbationAt(const GapPool& pool, const Eigen::MatrixXd& k,
 
 Eigen::MatrixXd PerturbationGradient(const GapPool& pool, const Eigen::MatrixXd& k,
                                      const GainPerturbation& p, const Eigen::MatrixXd& gamma,
-                                     double beta, const Eigen::MatrixXd& b_k, const Eigen::VectorXd& q) {
+                                     double beta, const Eigen::MatrixXd& b_k, const Eigen::VectorXd& q,
+                                     int threads) {
   const Eigen::MatrixXd h = b_k.transpose() * q.asDiagonal() * b_k;
   const double tr_wq = (p.cov_y * h).trace();
   const double a2 = pool.amplitude * pool.amplitude;
   const int f = pool.factors;
+  const Eigen::MatrixXd masked = Masked(pool, k);
   // Through cov_y = a^2 Kb C Kb' (Gamma; m4's -(tr WQ)^2 adds -2 beta tr(WQ) H to it) and
   // through each sample's Y_s = a Kb D_s: d/dY_s of beta w_s (2 |Y'HY|^2 + (tr Y'HY)^2).
-  const Eigen::MatrixXd kb = BlockRows(pool, k);
-  Eigen::MatrixXd grad_kb = 2.0 * a2 * (gamma - 2.0 * beta * tr_wq * h) * kb * pool.covariance;
-  if (beta != 0.0 && pool.samples() > 0) {
-    const Eigen::MatrixXd hy = h * p.y;
-    Eigen::MatrixXd y_bar(p.y.rows(), p.y.cols());
-    Eigen::MatrixXd g(f, f);
-    for (int s = 0; s < pool.samples(); ++s) {
-      const auto hys = hy.middleCols(s * f, f);
-      g.noalias() = p.y.middleCols(s * f, f).transpose() * hys;
-      y_bar.middleCols(s * f, f) = beta * pool.weight[s] * (8.0 * hys * g + 4.0 * g.trace() * hys);
+  Eigen::MatrixXd grad =
+      FromBlockRows(pool, 2.0 * a2 * (gamma - 2.0 * beta * tr_wq * h) * BlockRowsTimesCovariance(pool, k, masked));
+  if (beta == 0.0 || pool.samples() == 0) return grad;
+  std::vector<Eigen::MatrixXd> chunk_grad(Chunks(pool));
+  ParallelFor(Chunks(pool), ThreadsFor(pool, k, threads), [&](int c) {
+    const auto [first, cols] = ChunkColumns(pool, c);
+    const Eigen::MatrixXd y = pool.amplitude * BlockRowsTimes(pool, k, masked, first, cols);
+    const Eigen::MatrixXd hy = h * y;
+    Eigen::MatrixXd y_bar(y.rows(), cols), g(f, f);
+    for (Eigen::Index j = 0; j < cols; j += f) {
+      const auto hys = hy.middleCols(j, f);
+      g.noalias() = y.middleCols(j, f).transpose() * hys;
+      y_bar.middleCols(j, f) = beta * pool.weight[(first + j) / f] * (8.0 * hys * g + 4.0 * g.trace() * hys);
     }
-    grad_kb.noalias() += pool.amplitude * y_bar * pool.gaps.transpose();
-  }
-  return FromBlockRows(pool, grad_kb);
+    chunk_grad[c] = pool.amplitude * BlockRowsGradient(pool, y_bar, first, cols);
+  });
+  for (const Eigen::MatrixXd& g : chunk_grad) grad += g;
+  return grad;
 }
 
 RiskOrigin OriginOfRisk(const GapPool& pool, const Eigen::MatrixXd& k, const Eigen::MatrixXd& b_k,
@@ -229,15 +321,21 @@ RiskOrigin OriginOfRisk(const GapPool& pool, const Eigen::MatrixXd& k, const Eig
   RiskOrigin o;
   const GainPerturbation p = PerturbationAt(pool, k, b_k, q);
   const Eigen::MatrixXd h = b_k.transpose() * q.asDiagonal() * b_k;
-  const Eigen::MatrixXd hy = h * p.y;
+  const Eigen::MatrixXd masked = Masked(pool, k);
   const int f = pool.factors;
   double early = 0.0, all = 0.0;
   Eigen::MatrixXd g(f, f);
-  for (int s = 0; s < pool.samples(); ++s) {
-    g.noalias() = p.y.middleCols(s * f, f).transpose() * hy.middleCols(s * f, f);
-    const double second = pool.weight[s] * (2.0 * g.squaredNorm() + g.trace() * g.trace());
-    all += second;
-    if (pool.step[s] < early_steps) early += second;
+  for (int c = 0; c < Chunks(pool); ++c) {
+    const auto [first, cols] = ChunkColumns(pool, c);
+    const Eigen::MatrixXd y = pool.amplitude * BlockRowsTimes(pool, k, masked, first, cols);
+    const Eigen::MatrixXd hy = h * y;
+    for (Eigen::Index j = 0; j < cols; j += f) {
+      const int s = static_cast<int>((first + j) / f);
+      g.noalias() = y.middleCols(j, f).transpose() * hy.middleCols(j, f);
+      const double second = pool.weight[s] * (2.0 * g.squaredNorm() + g.trace() * g.trace());
+      all += second;
+      if (pool.step[s] < early_steps) early += second;
+    }
   }
   o.m4_share_early = all > 0.0 ? early / all : 0.0;
   const double tr_wq = (p.cov_y * h).trace();

@@ -77,19 +77,20 @@ GapPool BuildGapPool(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const E
 struct GainPerturbation {
   Eigen::MatrixXd cov_y;       // E[y y'] (inputs x inputs); W = B cov_y B'
   PerturbationStatistics stats;  // mean 0, W, M3 = 0, m4
-  Eigen::MatrixXd y;           // a K~ D of every sample side by side (inputs x f samples)
 };
 
-// `b_k` are the columns of B the gain drives; `q` the diagonal of Q.
+// `b_k` are the columns of B the gain drives; `q` the diagonal of Q. The fourth moment's
+// samples on `threads` threads (0: all cores; the same bits on any number).
 GainPerturbation PerturbationAt(const GapPool& pool, const Eigen::MatrixXd& k,
-                                const Eigen::MatrixXd& b_k, const Eigen::VectorXd& q);
+                                const Eigen::MatrixXd& b_k, const Eigen::VectorXd& q, int threads = 1);
 
 // The gradient with respect to K (full matrix; the caller masks the pattern) of
 //   f = tr(Gamma cov_y) + beta m4,
 // given Gamma = df/d cov_y (symmetric) and beta = df/dm4.
 Eigen::MatrixXd PerturbationGradient(const GapPool& pool, const Eigen::MatrixXd& k,
                                      const GainPerturbation& p, const Eigen::MatrixXd& gamma,
-                                     double beta, const Eigen::MatrixXd& b_k, const Eigen::VectorXd& q);
+                                     double beta, const Eigen::MatrixXd& b_k, const Eigen::VectorXd& q,
+                                     int threads = 1);
 
 // Where the risk of gain k comes from: the share of E[(e'Qe)^2] (m4's raw moment) that the
 // window's first `early_steps` steps carry, and the share of tr(WQ) that the gaps of each of
