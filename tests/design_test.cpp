@@ -109,6 +109,24 @@ TEST(GapStatistics, PoolCovarianceIsThePerturbationTheChannelMakes) {
   EXPECT_LE((at_k.stats.w - sampled.w).norm(), 0.2 * sampled.w.norm());
 }
 
+// Without losses the pool's rollouts run through a delay line per SG instead of every node's
+// channel; a loss too small ever to happen sends the same draws through the channels (one
+// gap per node): the same perturbation, to round-off, on every draw's every step.
+TEST(GapStatistics, LosslessDelayLineIsTheChannel) {
+  const Small& s = Case3();
+  const GapPool line = s.Pool(s.k0, 0.0, 8, 30);
+  const GapPool channels = s.Pool(s.k0, 1e-300, 8, 30);
+  ASSERT_FALSE(line.per_node);
+  ASSERT_TRUE(channels.per_node);
+  const Eigen::VectorXd q = Eigen::VectorXd::Ones(s.lc.linear.a.rows());
+  for (const Eigen::MatrixXd& k : {s.k0, Eigen::MatrixXd(1.7 * s.k0)}) {
+    const Eigen::MatrixXd by_line = PerturbationAt(line, k, s.lc.linear.b, q).cov_y;
+    const Eigen::MatrixXd by_channels = PerturbationAt(channels, k, s.lc.linear.b, q).cov_y;
+    EXPECT_LE((by_line - by_channels).norm(), 1e-10 * by_channels.norm());
+    EXPECT_GT(by_channels.norm(), 0.0);
+  }
+}
+
 // Rc by its definition (tests/risk_by_definition.hpp) on a pool that keeps every step: the
 // measure of the pool's draws, which the quadratic form's W and m4 then read exactly.
 TEST(ExactDesign, RiskByDefinitionEqualsTheQuadraticForm) {

@@ -23,6 +23,7 @@ namespace {
 class ProgressBar {
  public:
   void operator()(const IterationRecord& r, long total) {
+    if (total <= 0) return Unbounded(r);
     total_seconds_ += r.seconds;
     ++done_;
     const bool tty = isatty(fileno(stderr));
@@ -41,6 +42,12 @@ class ProgressBar {
   }
 
  private:
+  // No end known (the converged design's L-BFGS): every record, with the time so far.
+  static void Unbounded(const IterationRecord& r) {
+    std::fprintf(stderr, "evaluation %ld L %.7g R0 %.7g Rc %.4g lambda %g |G| %.3g %s\n", r.iteration,
+                 r.at_k.lagrangian.value, r.at_k.cost.r0(), r.at_k.risk, r.at_k.lagrangian.lambda,
+                 r.gradient_norm, Duration(r.seconds).c_str());
+  }
   static std::string Duration(double s) {
     const long t = static_cast<long>(s);
     return fmt::format("{}:{:02}:{:02}", t / 3600, (t / 60) % 60, t % 60);

@@ -14,13 +14,53 @@
 namespace wadc {
 namespace {
 
-// Which node's held state stands for "the WAMS" of SG i when every node holds the same: any
-// node that does not own SG i.
-int ObserverOf(const std::vector<ControlNode>& nodes, int generator) {
-  for (int l = 0; l < static_cast<int>(nodes.size()); ++l) {
-    if (nodes[l].generator != generator) return l;
+// 0 where node l reads its own SG (its states arrive undelayed), 1 elsewhere.
+Eigen::MatrixXd OwnMask(const std::vector<ControlNode>& nodes, int num_states) {
+  Eigen::MatrixXd mask = Eigen::MatrixXd::Ones(static_cast<Eigen::Index>(nodes.size()), num_states);
+  for (std::size_t l = 0; l < nodes.size(); ++l) {
+    if (nodes[l].generator >= 0) {
+      mask.block(static_cast<Eigen::Index>(l), kWadcStatesPerGenerator * nodes[l].generator, 1,
+                 kWadcStatesPerGenerator).setZero();
+    }
   }
-  throw InputError("gap statistics: every control node owns SG " + std::to_string(generator));
+  return mask;
+}
+
+// Without losses the channel is a delay line per SG: every node holds x_i(t - d_i) of a
+// remote SG i (the operating point before its first sample arrives) and its own SG's current
+// state, so the held states need no per-node channel: X~ by blocks from a ring of past
+// states, D = X~ - X, and u_l = -K_l x~(l) = -K_l X~ + (K_l o own_l) D. The result is the
+// channel's (tests/design_test.cpp builds both) at a small part of its cost.
+class DelayLine {
+ public:
+  DelayLine(const ChannelModel& model, const Eigen::MatrixXd& x0)
+      : delay_(model.delay_steps), past_(model.max_delay_steps() + 1, x0) {}
+
+  // Stores X_t and returns X~_t.
+  const Eigen::MatrixXd& Publish(long t, const Eigen::MatrixXd& x) {
+    const int depth = static_cast<int>(past_.size());
+    past_[t % depth] = x;
+    held_.setZero(x.rows(), x.cols());
+    for (int i = 0; i < static_cast<int>(delay_.size()); ++i) {
+      const long sent = t - delay_[i];
+      if (sent < 0) continue;
+      held_.middleRows(kWadcStatesPerGenerator * i, kWadcStatesPerGenerator) =
+          past_[sent % depth].middleRows(kWadcStatesPerGenerator * i, kWadcStatesPerGenerator);
+    }
+    return held_;
+  }
+
+ private:
+  std::vector<int> delay_;
+  std::vector<Eigen::MatrixXd> past_;
+  Eigen::MatrixXd held_;
+};
+
+void CheckBounded(const Eigen::MatrixXd& x, int t) {
+  if (!(x.cwiseAbs().maxCoeff() <= kDivergenceBound)) {
+    throw SolverError("gap statistics: the reference gain diverges through a sampled channel "
+                      "(delays up to the bound; step " + std::to_string(t) + ")");
+  }
 }
 
 // Runs the 16 unit-impulse rollouts of one channel draw in lockstep and hands `visit` the gap
@@ -32,31 +72,31 @@ void RolloutGaps(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const Eigen
   const int n = static_cast<int>(a.rows());
   const int nodes_n = static_cast<int>(nodes.size());
   const Eigen::MatrixXd b_k = b.leftCols(k.rows());
-  std::vector<WamsChannel> channels(num_generators, WamsChannel(nodes, model, num_generators));
   Eigen::MatrixXd x = b.leftCols(num_generators);  // x0 of impulse g: column g of B_V
-  Eigen::MatrixXd d(per_node ? nodes_n * n : n, num_generators);
+  if (!per_node) {
+    DelayLine line(model, Eigen::MatrixXd::Zero(n, num_generators));
+    const Eigen::MatrixXd k_own = k - k.cwiseProduct(OwnMask(nodes, n));
+    for (int t = 0; t < steps; ++t) {
+      const Eigen::MatrixXd& held = line.Publish(t, x);
+      const Eigen::MatrixXd d = held - x;
+      visit(t, d);
+      x = a * x + b_k * (k_own * d - k * held);
+      CheckBounded(x, t);
+    }
+    return;
+  }
+  std::vector<WamsChannel> channels(num_generators, WamsChannel(nodes, model, num_generators));
+  Eigen::MatrixXd d(nodes_n * n, num_generators);
   for (int t = 0; t < steps; ++t) {
     for (int g = 0; g < num_generators; ++g) {
       channels[g].Publish(x.col(g));
-      if (per_node) {
-        for (int l = 0; l < nodes_n; ++l) d.block(l * n, g, n, 1) = channels[g].Received(l) - x.col(g);
-      } else {
-        for (int i = 0; i < num_generators; ++i) {
-          const int s = kWadcStatesPerGenerator * i;
-          d.block(s, g, kWadcStatesPerGenerator, 1) =
-              channels[g].Received(ObserverOf(nodes, i)).segment(s, kWadcStatesPerGenerator) -
-              x.block(s, g, kWadcStatesPerGenerator, 1);
-        }
-      }
+      for (int l = 0; l < nodes_n; ++l) d.block(l * n, g, n, 1) = channels[g].Received(l) - x.col(g);
     }
     visit(t, d);
     Eigen::MatrixXd u(k.rows(), num_generators);
     for (int g = 0; g < num_generators; ++g) u.col(g) = StructuredControl(k, channels[g]);
     x = a * x + b_k * u;
-    if (!(x.cwiseAbs().maxCoeff() <= kDivergenceBound)) {
-      throw SolverError("gap statistics: the reference gain diverges through a sampled channel "
-                        "(delays up to the bound; step " + std::to_string(t) + ")");
-    }
+    CheckBounded(x, t);
   }
 }
 
@@ -90,12 +130,7 @@ GapPool BuildGapPool(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const E
   pool.per_node = o.loss > 0.0;
   pool.amplitude = o.amplitude;
   pool.factors = num_generators;
-  pool.own_mask = Eigen::MatrixXd::Ones(pool.num_nodes, pool.num_states);
-  for (int l = 0; l < pool.num_nodes; ++l) {
-    if (nodes[l].generator >= 0) {
-      pool.own_mask.block(l, kWadcStatesPerGenerator * nodes[l].generator, 1, kWadcStatesPerGenerator).setZero();
-    }
-  }
+  pool.own_mask = OwnMask(nodes, pool.num_states);
   const int rows = pool.per_node ? pool.num_nodes * pool.num_states : pool.num_states;
   std::vector<std::vector<Eigen::MatrixXd>> kept(o.channel_draws);
   std::vector<std::vector<double>> keep_probabilities(o.channel_draws);

@@ -555,14 +555,15 @@ TrainingOutcome TrainExact(const TrainingScenario& s, const LinearizedCase& lc,
     curve << it.iteration << ',' << refresh << ',' << it.lambda << ',' << it.cost.r0 + it.lambda * it.cost.rc
           << ',' << it.cost.r0 << ',' << it.cost.state_cost << ',' << it.cost.rc << ','
           << it.gradient_norm << ',' << it.seconds << '\n';
-    if (progress && it.iteration % 50 == 0) {
+    if (progress && it.iteration % 50 == 0) {  // a line per 50 evaluations: their count is not known ahead
       IterationRecord rec;
       rec.iteration = it.iteration;
+      rec.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       rec.at_k.cost = {it.cost.state_cost, it.cost.input_cost, 0.0, false};
       rec.at_k.risk = it.cost.rc;
       rec.at_k.lagrangian = {it.cost.r0 + it.lambda * it.cost.rc, it.lambda};
       rec.gradient_norm = it.gradient_norm;
-      progress(rec, s.lbfgs.max_iterations);
+      progress(rec, 0);
     }
   };
   RiskSearchOptions search;

@@ -163,6 +163,8 @@ void SaveStatistics(const std::string& dir, const PerturbationStatistics& s);
 PerturbationStatistics LoadStatistics(const std::string& dir);
 
 // Progress of a run, once per iteration.
+// total: the iterations planned, or 0 when unknown (L-BFGS: a record per 50 evaluations, its
+// seconds the time since the training began).
 using ProgressFn = std::function<void(const IterationRecord&, long total)>;
 
 struct TrainingOutcome {
