@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Trains the shipped designs (L-BFGS, converged; minutes each) into runs/designs/ and ships
+# Trains the shipped designs (L-BFGS, converged; 5 s to 2 min each) into runs/designs/ and ships
 # them: scenarios/gains/<design>.csv with its .json metadata, its curve (<design>.curve.csv)
 # and pool rebuilds (<design>.refreshes.csv), its own statistics of xi' (statistics/<design>/)
 # and its evaluation by `wadc evaluate`'s defaults (<design>.evaluation.json); then, when

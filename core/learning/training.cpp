@@ -665,7 +665,7 @@ TrainingOutcome Train(const TrainingScenario& s, const std::string& run_dir, boo
     if (!k_ref.isZero()) gaps = std::make_unique<GapPool>(ScenarioGapPool(s, lc, k_ref));
   }
   if (s.exact_design) {
-    if (resume) throw InputError(s.file + ": optimizer: lbfgs keeps no checkpoints (a design takes minutes); train it again");
+    if (resume) throw InputError(s.file + ": optimizer: lbfgs keeps no checkpoints (a design takes a minute or two); train it again");
     if (!gaps) throw InputError(s.file + ": optimizer: lbfgs needs the statistics to follow the gain (no --statistics)");
     return TrainExact(s, lc, pattern, dir, out.k, std::move(*gaps), progress, t0);
   }
