@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <set>
 #include <string>
 
@@ -261,6 +262,39 @@ TEST(Sweep, AKilledRunResumesWithoutRedoingFinishedRuns) {
   EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 7);  // header + 6 runs
   EXPECT_THAT(table, HasSubstr("delay,set,0.1,s0,VSC,1,0,0.5,")) << "the torn run redone, to the end";
   EXPECT_EQ(RunSweep(jobs, designs, options, csv), 0) << "a finished table is not redone";
+  std::filesystem::remove_all(dir);
+}
+
+// The order in which runs finish (scenario workers answer as they go) changes no row and not
+// the table's order: only wall_s, a measured time, may differ.
+TEST(Sweep, RunsFinishedInAnyOrderGiveTheTableOfInProcessRuns) {
+  const auto dir = std::filesystem::temp_directory_path() / "wadc_tests" / "Sweep.order";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string file = (dir / "s0.yaml").string();
+  std::ofstream(file) << "case: " << test::Ieee68() << "\nplant: {model: linear}\nhorizon_s: 0.3\nseed: 7\n"
+                      << "disturbances:\n  - {type: impulse, channel: exciter, generators: all, amplitude: 1.0, "
+                      << "random: true}\n";
+  const std::vector<DesignUnderTest> designs = {
+      {"no-WADC", "", Eigen::MatrixXd(), std::nullopt},
+      {"VSC", "vsc.csv", LoadGain(test::SourcePath("scenarios/gains/vsc.csv"), 16, 3), std::nullopt}};
+  const std::vector<SweepJob> jobs = {{"delay", "set", 0.1, "s0", file, 0}, {"delay", "set", 0.1, "s0", file, 1}};
+  SweepOptions options;
+  const auto without_wall = [](std::string table) {
+    return std::regex_replace(table, std::regex(",[0-9.]+\n"), "\n");
+  };
+  RunSweep(jobs, designs, options, (dir / "in_order.csv").string());
+  std::vector<int> order;
+  options.runs = [&](const std::vector<SweepRun>& runs, double r, int watched, const RunDone& done) {
+    for (int n = static_cast<int>(runs.size()) - 1; n >= 0; --n) {
+      order.push_back(n);
+      done(n, RunDesign(LoadScenario(runs[n].scenario_file), *runs[n].design, r, watched));
+    }
+  };
+  EXPECT_EQ(RunSweep(jobs, designs, options, (dir / "reversed.csv").string()), 2);
+  EXPECT_EQ(order, (std::vector<int>{1, 0}));
+  EXPECT_EQ(without_wall(test::ReadFile((dir / "reversed.csv").string())),
+            without_wall(test::ReadFile((dir / "in_order.csv").string())));
   std::filesystem::remove_all(dir);
 }
 

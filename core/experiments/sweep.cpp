@@ -61,6 +61,17 @@ std::map<std::string, std::string> Resumed(const std::string& partial) {
 
 }  // namespace
 
+RunsFn InProcessRuns(int threads) {
+  return [threads](const std::vector<SweepRun>& runs, double r, int watched_generator, const RunDone& done) {
+    std::mutex mutex;
+    ParallelFor(static_cast<int>(runs.size()), threads, [&](int n) {
+      const RunMeasures m = RunDesign(LoadScenario(runs[n].scenario_file), *runs[n].design, r, watched_generator);
+      std::lock_guard<std::mutex> lock(mutex);
+      done(n, m);
+    });
+  };
+}
+
 int RunSweep(const std::vector<SweepJob>& jobs, const std::vector<DesignUnderTest>& designs,
              const SweepOptions& options, const std::string& csv) {
   if (std::filesystem::exists(csv)) return 0;  // finished before
@@ -73,22 +84,23 @@ int RunSweep(const std::vector<SweepJob>& jobs, const std::vector<DesignUnderTes
     WriteFileAtomically(partial, kept);
   }
   std::vector<int> todo;
+  std::vector<SweepRun> runs;
   for (int j = 0; j < static_cast<int>(jobs.size()); ++j) {
-    if (!rows.count(Key(jobs[j].set, jobs[j].scenario, designs.at(jobs[j].design).name))) todo.push_back(j);
+    const SweepJob& job = jobs[j];
+    const DesignUnderTest& design = designs.at(job.design);
+    if (rows.count(Key(job.set, job.scenario, design.name))) continue;
+    todo.push_back(j);
+    runs.push_back({job.set + "/" + job.scenario + " " + design.name, job.scenario_file, &design});
   }
   std::ofstream append(partial, std::ios::app);
   if (!append) throw InputError(partial + ": cannot append");
-  std::mutex mutex;
   int done = resumed;
-  ParallelFor(static_cast<int>(todo.size()), options.threads, [&](int n) {
+  const RunsFn run_all = options.runs ? options.runs : InProcessRuns(options.threads);
+  run_all(runs, options.r, options.watched_generator, [&](int n, const RunMeasures& m) {
     const SweepJob& job = jobs[todo[n]];
-    const DesignUnderTest& design = designs.at(job.design);
-    const RunMeasures m = RunDesign(LoadScenario(job.scenario_file), design, options.r,
-                                    options.watched_generator);
-    const std::string row = Row(job, design.name, m);
-    std::lock_guard<std::mutex> lock(mutex);
+    const std::string row = Row(job, runs[n].design->name, m);
     append << row << std::flush;
-    rows[Key(job.set, job.scenario, design.name)] = row;
+    rows[Key(job.set, job.scenario, runs[n].design->name)] = row;
     ++done;
     if (options.progress) options.progress(done, static_cast<int>(jobs.size()), resumed);
   });
