@@ -25,5 +25,9 @@ using RequestWriter = Writer<msg::RolloutRequest, msg::RolloutRequestPubSubType>
 using RequestReader = Reader<msg::RolloutRequest, msg::RolloutRequestPubSubType>;
 using ResultWriter = Writer<msg::RolloutResult, msg::RolloutResultPubSubType>;
 using ResultReader = Reader<msg::RolloutResult, msg::RolloutResultPubSubType>;
+using RunRequestWriter = Writer<msg::ScenarioRunRequest, msg::ScenarioRunRequestPubSubType>;
+using RunRequestReader = Reader<msg::ScenarioRunRequest, msg::ScenarioRunRequestPubSubType>;
+using RunResultWriter = Writer<msg::ScenarioRunResult, msg::ScenarioRunResultPubSubType>;
+using RunResultReader = Reader<msg::ScenarioRunResult, msg::ScenarioRunResultPubSubType>;
 
 }  // namespace wadc::comm

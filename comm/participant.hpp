@@ -34,6 +34,8 @@ inline constexpr const char* kStatus = "wadc/sim/status";
 inline constexpr const char* kTrainSetup = "wadc/train/setup";
 inline constexpr const char* kTrainRequest = "wadc/train/request";
 inline constexpr const char* kTrainResult = "wadc/train/result";
+inline constexpr const char* kRunRequest = "wadc/experiment/run_request";
+inline constexpr const char* kRunResult = "wadc/experiment/run_result";
 }  // namespace topic
 
 // Loads a Fast DDS XML profile file into this process (once per file). Throws InputError

@@ -162,5 +162,27 @@
       <qos><data_sharing><kind>OFF</kind></data_sharing><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>4096</depth></historyQos></topic>
     </data_reader>
+    <!-- a sweep <-> scenario workers: one run of a design on a test scenario and its
+         measures, none lost. The sweep keeps a few requests per worker under way, so the
+         history holds far fewer than its depth; volatile: a worker that joins gets only
+         what is addressed to it from then on. -->
+    <data_writer profile_name="wadc/experiment/run_request">
+      <qos><data_sharing><kind>OFF</kind></data_sharing><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos></topic>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>10000000</nanosec></heartbeatPeriod></times>
+    </data_writer>
+    <data_reader profile_name="wadc/experiment/run_request">
+      <qos><data_sharing><kind>OFF</kind></data_sharing><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos></topic>
+    </data_reader>
+    <data_writer profile_name="wadc/experiment/run_result">
+      <qos><data_sharing><kind>OFF</kind></data_sharing><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos></topic>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>10000000</nanosec></heartbeatPeriod></times>
+    </data_writer>
+    <data_reader profile_name="wadc/experiment/run_result">
+      <qos><data_sharing><kind>OFF</kind></data_sharing><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos></topic>
+    </data_reader>
   </profiles>
 </dds>
