@@ -10,9 +10,10 @@ add_library(wadc_commands STATIC
   shared_memory.cpp
   simulate_command.cpp
   train_commands.cpp
+  worker_processes.cpp
 )
 target_include_directories(wadc_commands PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(wadc_commands PUBLIC wadc_process wadc_trainer wadc_core CLI11::CLI11
+target_link_libraries(wadc_commands PUBLIC wadc_process wadc_trainer wadc_scenario_worker wadc_core CLI11::CLI11
   nlohmann_json::nlohmann_json spdlog::spdlog)
 target_compile_definitions(wadc_commands PRIVATE WADC_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools"
   WADC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

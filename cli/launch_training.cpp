@@ -19,6 +19,7 @@
 
 #include "cli/launch.hpp"
 #include "cli/process_group.hpp"
+#include "cli/worker_processes.hpp"
 #include "comm/stop_signal.hpp"
 #include "core/error.hpp"
 #include "core/seeding.hpp"
@@ -87,12 +88,11 @@ int RunTrainer(const Scenario& s, int domain, const fs::path& dir,
     dds.insert(dds.end(), {"--participant", fs::absolute(s.launch.participant_file).string()});
   }
   const std::string trainer = ProgramPath("trainer");
-  for (int w = 1; w <= s.train.workers; ++w) {
-    std::vector<std::string> argv = {trainer, "worker", s.train.scenario_file, "--name",
-                                     fmt::format("worker-{}", w)};
+  StartWorkers(group, s.train.workers, [&](const std::string& name) {
+    std::vector<std::string> argv = {trainer, "worker", s.train.scenario_file, "--name", name};
     argv.insert(argv.end(), dds.begin(), dds.end());
-    group.Start(fmt::format("worker-{}", w), argv, (dir / "logs" / fmt::format("worker-{}.log", w)).string());
-  }
+    return argv;
+  }, (dir / "logs").string());
   std::vector<std::string> argv = {trainer, s.train.scenario_file, "--out", dir.string(),
                                    "--workers", std::to_string(s.train.workers), "--statistics",
                                    statistics.string()};
@@ -114,13 +114,7 @@ int RunTrainer(const Scenario& s, int domain, const fs::path& dir,
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(200));
   }
-  // The workers end when the trainer finishes; those that do not are stopped.
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
-  while (group.running() > 0 && std::chrono::steady_clock::now() < deadline) {
-    group.Reap();
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
-  group.StopAll(3.0);
+  EndWorkers(group, 10.0);  // they end when the trainer finishes
   return comm::StopRequested() ? 130 : code;
 }
 
