@@ -27,6 +27,10 @@ struct Settings {
   std::uint64_t seed = 1;
   int threads = 0;
   int domain = 0;
+  // --workers N: the sweeps' runs on N scenario workers over DDS (and on any that join the
+  // domain), the SGDmax trainings' rollouts on N rollout workers; 0: in this process.
+  int workers = 0;
+  std::string participant{};  // the workers' and the sweep's participant profile; empty: loopback
   bool dds = true, report = true;
 };
 

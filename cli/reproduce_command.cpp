@@ -7,11 +7,15 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
 
 #include "cli/commands.hpp"
+#include "cli/launch.hpp"
+#include "cli/shared_memory.hpp"
+#include "cli/worker_processes.hpp"
 #include "cli/reproduce.hpp"
 #include "core/control/structured_gain.hpp"
 #include "core/error.hpp"
@@ -20,6 +24,7 @@
 #include "core/learning/training.hpp"
 #include "core/seeding.hpp"
 #include "process/run_app.hpp"
+#include "scenario_worker/scenario_run_service.hpp"
 
 namespace wadc::cli::reproduce {
 namespace fs = std::filesystem;
@@ -153,7 +158,52 @@ std::function<void(int, int, int)> ProgressOf(const std::string& study) {
   };
 }
 
+// Where the sweeps' runs go: this process, or (--workers N) the N scenario workers it starts
+// here and any other that joins the domain, for every study; the workers end with it.
+class SweepRuns {
+ public:
+  explicit SweepRuns(const Settings& s) : workers_(s.workers), domain_(s.domain), out_(s.out) {
+    if (workers_ == 0) return;
+    const std::string program = ProgramPath("scenario_worker");
+    const fs::path dir = fs::path(s.out) / "workers";
+    StartWorkers(group_, workers_, [&](const std::string& name) {
+      std::vector<std::string> argv = {program, "--name", name, "--domain", std::to_string(s.domain),
+                                       "--run-dir", (dir / name).string()};
+      if (!s.participant.empty()) argv.insert(argv.end(), {"--participant", fs::absolute(s.participant).string()});
+      return argv;
+    }, dir.string());
+    scenario_worker::ScenarioServiceOptions options;
+    options.domain_id = s.domain;
+    options.profile_files = scenario_worker::ScenarioServiceProfileFiles(s.participant);
+    options.workers = workers_;
+    client_ = std::make_unique<scenario_worker::SweepOverDds>(options);
+  }
+  ~SweepRuns() {
+    client_.reset();  // the workers see the sweep leave and end
+    if (workers_ == 0) return;
+    EndWorkers(group_, 10.0);
+    bool killed = false;
+    for (const ProcessGroup::Exit& e : group_.exits()) {
+      if (e.code != 0) spdlog::warn("sweep: {} ended with {} (its log: {}/workers/{}.log)", e.name, e.code, out_, e.name);
+      killed = killed || e.signaled;
+    }
+    try {
+      if (killed) RemoveStaleSharedMemory(domain_);  // what a killed worker's participant left
+    } catch (const std::exception& e) {  // a destructor, maybe unwinding: say it, throw nothing
+      spdlog::warn("sweep: shared memory of domain {} not cleaned: {}", domain_, e.what());
+    }
+  }
+  RunsFn runs() const { return client_ ? client_->Runs() : RunsFn{}; }
+
+ private:
+  int workers_, domain_;
+  std::string out_;
+  ProcessGroup group_;
+  std::unique_ptr<scenario_worker::SweepOverDds> client_;
+};
+
 nlohmann::json RunStudies(const Settings& s, const std::map<std::string, DesignUnderTest>& designs) {
+  const SweepRuns where(s);
   std::vector<std::string> order;
   std::vector<DesignUnderTest> list;
   for (const auto& [name, design] : designs) {
@@ -179,6 +229,7 @@ nlohmann::json RunStudies(const Settings& s, const std::map<std::string, DesignU
     SweepOptions options;
     options.r = kShippedInputWeight;
     options.threads = s.threads;
+    options.runs = where.runs();
     options.progress = ProgressOf(study.name);
     const int ran = RunSweep(jobs, list, options,
                              (fs::path(s.out) / "results" / (study.name + ".csv")).string());
@@ -244,6 +295,7 @@ void Run(Settings s) {
                              {"case", s.case_file},
                              {"gains", s.gains_dir},
                              {"threads", s.threads > 0 ? s.threads : static_cast<int>(std::thread::hardware_concurrency())},
+                             {"workers", s.workers},
                              {"plant", "6th-order, the paper's exciters, 20 s, step 0.01 s"},
                              {"disturbance", "one-step impulse N(0, 1 pu^2) on every SG's exciter reference"},
                              {"packet_loss_models", {{"packet_loss", "per link and step (the project's)"},
@@ -295,7 +347,14 @@ void AddReproduceCommand(CLI::App& app) {
   cmd->add_option("--scenarios", scenarios, "scenarios per set instead of the profile's")->check(CLI::PositiveNumber);
   cmd->add_option("--seed", s.seed, "seed of the test sets")->capture_default_str();
   cmd->add_option("--threads", s.threads, "threads of the sweeps (0: every core)")->check(CLI::NonNegativeNumber);
-  cmd->add_option("--domain", s.domain, "DDS domain of the distributed runs")->check(CLI::Range(0, 232));
+  cmd->add_option("--domain", s.domain, "DDS domain of the distributed runs and the workers")->check(CLI::Range(0, 232));
+  cmd->add_option("--workers", s.workers,
+                  "run the sweeps on this many scenario_worker processes over DDS (and the SGDmax "
+                  "trainings' rollouts on as many trainer workers); 0: in this process")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--participant", s.participant,
+                  "Fast DDS participant profile of the sweep and its workers (default: loopback)")
+      ->check(CLI::ExistingFile);
   cmd->add_flag("--retrain", retrain, "train every design first (the paper profile's default)");
   cmd->add_flag("--no-retrain", no_retrain, "use --gains, not retrained designs");
   cmd->add_flag("--no-dds", no_dds, "skip the runs over DDS");

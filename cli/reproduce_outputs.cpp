@@ -15,6 +15,7 @@
 #include <set>
 
 #include "cli/launch.hpp"
+#include "cli/worker_processes.hpp"
 #include "cli/reproduce.hpp"
 #include "comm/wams_profiles.hpp"
 #include "core/analysis/linear_model.hpp"
@@ -200,6 +201,30 @@ void RunOrThrow(const std::string& command, const fs::path& out, const fs::path&
   }
 }
 
+// `wadc train SCENARIO --out RUN`. An SGDmax training's rollouts go to --workers rollout
+// workers started here (`wadc train --workers N` waits for them); an L-BFGS design has no
+// rollouts to spread: its gradient is exact, computed in the one process.
+void TrainDesign(const Settings& s, const std::string& scenario, const fs::path& run, const fs::path& log) {
+  const std::string command = fmt::format("'{}' train '{}' --out '{}'", ProgramPath("wadc"), scenario, run.string());
+  if (s.workers == 0 || LoadTrainingScenario(scenario).exact_design) {
+    RunOrThrow(command, log, log);
+    return;
+  }
+  std::vector<std::string> dds = {"--domain", std::to_string(s.domain)};
+  if (!s.participant.empty()) dds.insert(dds.end(), {"--participant", fs::absolute(s.participant).string()});
+  ProcessGroup group;
+  const std::string trainer = ProgramPath("trainer");
+  StartWorkers(group, s.workers, [&](const std::string& name) {
+    std::vector<std::string> argv = {trainer, "worker", scenario, "--name", name};
+    argv.insert(argv.end(), dds.begin(), dds.end());
+    return argv;
+  }, run.string() + "-workers");
+  std::string distributed = command + fmt::format(" --workers {}", s.workers);
+  for (const std::string& a : dds) distributed += " '" + a + "'";
+  RunOrThrow(distributed, log, log);
+  EndWorkers(group, 10.0);  // they end when the trainer finishes
+}
+
 void CopyFile(const fs::path& from, const fs::path& to) {
   std::ifstream in(from);
   if (!in) throw InputError(from.string() + ": cannot read");
@@ -224,8 +249,7 @@ std::string RetrainDesigns(const Settings& s) {
       spdlog::info("designs: training {} ({}/{}){}", t.stem, n + 1, Trainings().size(),
                    trained > 0 ? fmt::format(", about {:.0f} s left", elapsed / trained * (Trainings().size() - n)) : "");
       fs::remove_all(run);  // a training killed before its K starts again
-      RunOrThrow(fmt::format("'{}' train '{}' --out '{}'", wadc, train + t.scenario, run.string()),
-                 runs / (t.stem + ".log"), runs / (t.stem + ".log"));
+      TrainDesign(s, train + t.scenario, run, runs / (t.stem + ".log"));
       ++trained;
     }
     CopyFile(run / "K.csv", gains / (t.stem + ".csv"));
