@@ -126,6 +126,23 @@ add_test(NAME reproduce.over_dds
           ${CMAKE_CURRENT_BINARY_DIR}/reproduce_over_dds 57)
 set_tests_properties(reproduce.over_dds PROPERTIES PASS_REGULAR_EXPRESSION "reproduce checks passed"
   RESOURCE_LOCK dds TIMEOUT 600)
+# The sweeps on 2 scenario workers over DDS (wadc reproduce --workers 2) give the in-process
+# tables, also when one worker is killed in mid-sweep; the in-process run, a fixture, once.
+set(REPRODUCE_BASELINE ${CMAKE_CURRENT_BINARY_DIR}/reproduce_workers_baseline)
+add_test(NAME reproduce.workers_baseline
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reproduce_workers_checks.py $<TARGET_FILE:wadc>
+          ${REPRODUCE_BASELINE} baseline)
+set_tests_properties(reproduce.workers_baseline PROPERTIES FIXTURES_SETUP reproduce_baseline
+  PASS_REGULAR_EXPRESSION "reproduce workers checks passed" TIMEOUT 300)
+add_test(NAME reproduce.workers_equal_in_process
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reproduce_workers_checks.py $<TARGET_FILE:wadc>
+          ${REPRODUCE_BASELINE} ${CMAKE_CURRENT_BINARY_DIR}/reproduce_workers 58)
+add_test(NAME reproduce.worker_killed_mid_sweep
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reproduce_workers_checks.py $<TARGET_FILE:wadc>
+          ${REPRODUCE_BASELINE} ${CMAKE_CURRENT_BINARY_DIR}/reproduce_worker_killed 59 kill)
+set_tests_properties(reproduce.workers_equal_in_process reproduce.worker_killed_mid_sweep PROPERTIES
+  FIXTURES_REQUIRED reproduce_baseline PASS_REGULAR_EXPRESSION "reproduce workers checks passed"
+  RESOURCE_LOCK dds TIMEOUT 300)
 add_test(NAME reproduce.rejects_a_gains_folder_without_the_designs
   COMMAND wadc reproduce --gains ${CMAKE_CURRENT_SOURCE_DIR}/data --out ${CMAKE_CURRENT_BINARY_DIR}/reproduce_bad_gains)
 set_tests_properties(reproduce.rejects_a_gains_folder_without_the_designs PROPERTIES
