@@ -42,17 +42,19 @@ class ScenarioWorker {
     fs::create_directories(scratch_);
   }
 
+  // Stopped or failed while the sweep still counts on it, the worker says so: the sweep gives
+  // its runs to the others at once, rather than after a silence.
   void Run() {
-    Say(msg::kAgentReady, "");
-    AwaitSweep();
-    if (StopRequested()) return;
-    spdlog::info("{}: serving scenario runs", name_);
-    Serve();
-    // Stopped while the sweep still counts on it: the sweep gives this worker's requests to
-    // the others at once, rather than after a silence.
-    if (StopRequested() && !SweepGone()) {
-      Say(msg::kAgentDone, "stopped by a signal");
-      dds_.status.AwaitDelivery(comm::kLastStatusTimeout);
+    try {
+      Say(msg::kAgentReady, "");
+      AwaitSweep();
+      if (StopRequested()) return;
+      spdlog::info("{}: serving scenario runs", name_);
+      Serve();
+      if (StopRequested() && !SweepGone()) SayLast(msg::kAgentDone, "stopped by a signal");
+    } catch (const std::exception& e) {
+      SayLast(msg::kAgentFailed, e.what());
+      throw;
     }
   }
 
@@ -61,6 +63,11 @@ class ScenarioWorker {
     msg::AgentStatus st;
     st.agent(name_), st.role(msg::kRoleScenarioWorker), st.state(state), st.message(message);
     dds_.status.Write(st);
+  }
+
+  void SayLast(msg::AgentState state, const std::string& message) {
+    Say(state, message);
+    dds_.status.AwaitDelivery(comm::kLastStatusTimeout);
   }
 
   // Until a sweep's request writer matches ours.

@@ -135,18 +135,18 @@ class SweepOverDds::Client {
   }
 
   // Workers that say they are ready join (once both topics have matched them); those that
-  // say they stopped leave, their runs back in the queue; a failed one stops the sweep.
-  // Others on the domain (a run's agents, a trainer's workers) are not the sweep's business,
-  // but are taken all the same, or the waiter would wake at once for every sample left.
+  // say they stopped or failed leave, their runs back in the queue for the others (a run's
+  // own error comes as its result, not as a worker's failure). Others on the domain (a run's
+  // agents, a trainer's workers) are not the sweep's business, but are taken all the same,
+  // or the waiter would wake at once for every sample left.
   void TakeStatuses(std::deque<int>& queue) {
     for (const msg::AgentStatus& st : statuses_.Take()) {
       if (st.role() != msg::kRoleScenarioWorker) continue;
       const bool ours = workers_.count(st.agent()) > 0;
-      if (st.state() == msg::kAgentFailed) {
-        throw comm::CommunicationError("sweep: scenario worker " + st.agent() + " failed: " + st.message());
-      }
       if (st.state() == msg::kAgentReady && !ours) joining_.insert(st.agent());
+      if (st.state() != msg::kAgentReady) joining_.erase(st.agent());
       if (st.state() == msg::kAgentDone && ours) Drop(st.agent(), "left", queue);
+      if (st.state() == msg::kAgentFailed && ours) Drop(st.agent(), "failed: " + st.message(), queue);
     }
     AdmitJoining();
   }
@@ -182,7 +182,7 @@ class SweepOverDds::Client {
   }
 
   // The worker's runs under way back to the front of the queue, in run order.
-  void Drop(const std::string& name, const char* how, std::deque<int>& queue) {
+  void Drop(const std::string& name, const std::string& how, std::deque<int>& queue) {
     workers_.erase(name);
     dropped_.insert(name);
     std::vector<int> back;
