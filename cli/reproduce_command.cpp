@@ -159,51 +159,60 @@ std::function<void(int, int, int)> ProgressOf(const std::string& study) {
 }
 
 // Where the sweeps' runs go: this process, or (--workers N) the N scenario workers it starts
-// here and any other that joins the domain, for every study; the workers end with it.
+// here and any other that joins the domain, for every study; they start with the first run
+// to do (a resumed folder whose tables are done needs none) and end with this object.
 class SweepRuns {
  public:
-  explicit SweepRuns(const Settings& s) : workers_(s.workers), domain_(s.domain), out_(s.out) {
-    if (workers_ == 0) return;
-    const std::string program = ProgramPath("scenario_worker");
-    const fs::path dir = fs::path(s.out) / "workers";
-    StartWorkers(group_, workers_, [&](const std::string& name) {
-      std::vector<std::string> argv = {program, "--name", name, "--domain", std::to_string(s.domain),
-                                       "--run-dir", (dir / name).string()};
-      if (!s.participant.empty()) argv.insert(argv.end(), {"--participant", fs::absolute(s.participant).string()});
-      return argv;
-    }, dir.string());
-    scenario_worker::ScenarioServiceOptions options;
-    options.domain_id = s.domain;
-    options.profile_files = scenario_worker::ScenarioServiceProfileFiles(s.participant);
-    options.workers = workers_;
-    client_ = std::make_unique<scenario_worker::SweepOverDds>(options);
-  }
+  explicit SweepRuns(const Settings& s) : s_(s) {}
   ~SweepRuns() {
+    if (!client_) return;
     client_.reset();  // the workers see the sweep leave and end
-    if (workers_ == 0) return;
     EndWorkers(group_, 10.0);
     bool killed = false;
     for (const ProcessGroup::Exit& e : group_.exits()) {
-      if (e.code != 0) spdlog::warn("sweep: {} ended with {} (its log: {}/workers/{}.log)", e.name, e.code, out_, e.name);
+      if (e.code != 0) spdlog::warn("sweep: {} ended with {} (its log: {}/workers/{}.log)", e.name, e.code, s_.out, e.name);
       killed = killed || e.signaled;
     }
     try {
-      if (killed) RemoveStaleSharedMemory(domain_);  // what a killed worker's participant left
+      if (killed) RemoveStaleSharedMemory(s_.domain);  // what a killed worker's participant left
     } catch (const std::exception& e) {  // a destructor, maybe unwinding: say it, throw nothing
-      spdlog::warn("sweep: shared memory of domain {} not cleaned: {}", domain_, e.what());
+      spdlog::warn("sweep: shared memory of domain {} not cleaned: {}", s_.domain, e.what());
     }
   }
-  RunsFn runs() const { return client_ ? client_->Runs() : RunsFn{}; }
+
+  RunsFn runs() {
+    if (s_.workers == 0) return {};
+    return [this](const std::vector<SweepRun>& runs, double r, int watched, const RunDone& done) {
+      if (runs.empty()) return;
+      if (!client_) Start();
+      client_->Runs()(runs, r, watched, done);
+    };
+  }
 
  private:
-  int workers_, domain_;
-  std::string out_;
+  void Start() {
+    const std::string program = ProgramPath("scenario_worker");
+    const fs::path dir = fs::path(s_.out) / "workers";
+    StartWorkers(group_, s_.workers, [&](const std::string& name) {
+      std::vector<std::string> argv = {program, "--name", name, "--domain", std::to_string(s_.domain),
+                                       "--run-dir", (dir / name).string()};
+      if (!s_.participant.empty()) argv.insert(argv.end(), {"--participant", fs::absolute(s_.participant).string()});
+      return argv;
+    }, dir.string());
+    scenario_worker::ScenarioServiceOptions options;
+    options.domain_id = s_.domain;
+    options.profile_files = scenario_worker::ScenarioServiceProfileFiles(s_.participant);
+    options.workers = s_.workers;
+    client_ = std::make_unique<scenario_worker::SweepOverDds>(options);
+  }
+
+  const Settings& s_;
   ProcessGroup group_;
   std::unique_ptr<scenario_worker::SweepOverDds> client_;
 };
 
 nlohmann::json RunStudies(const Settings& s, const std::map<std::string, DesignUnderTest>& designs) {
-  const SweepRuns where(s);
+  SweepRuns where(s);
   std::vector<std::string> order;
   std::vector<DesignUnderTest> list;
   for (const auto& [name, design] : designs) {
