@@ -25,6 +25,12 @@ add_executable(wadc_actuator_tests actuator_test.cpp)
 target_link_libraries(wadc_actuator_tests PRIVATE wadc_actuator GTest::gtest_main)
 gtest_discover_tests(wadc_actuator_tests DISCOVERY_TIMEOUT 60)
 
+# What a sweep and its scenario workers put on the wire: no DDS runs, only its types.
+add_executable(wadc_run_wire_tests run_wire_test.cpp)
+target_link_libraries(wadc_run_wire_tests PRIVATE wadc_scenario_worker GTest::gtest_main)
+target_compile_definitions(wadc_run_wire_tests PRIVATE WADC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(wadc_run_wire_tests DISCOVERY_TIMEOUT 60)
+
 # The wadc command end to end: JSON output, and a clear error for bad input.
 set(IEEE68 ${PROJECT_SOURCE_DIR}/scenarios/cases/ieee68.yaml)
 add_test(NAME cli.outputs
