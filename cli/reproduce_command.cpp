@@ -7,11 +7,15 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
 
 #include "cli/commands.hpp"
+#include "cli/launch.hpp"
+#include "cli/shared_memory.hpp"
+#include "cli/worker_processes.hpp"
 #include "cli/reproduce.hpp"
 #include "core/control/structured_gain.hpp"
 #include "core/error.hpp"
@@ -20,6 +24,7 @@
 #include "core/learning/training.hpp"
 #include "core/seeding.hpp"
 #include "process/run_app.hpp"
+#include "scenario_worker/scenario_run_service.hpp"
 
 namespace wadc::cli::reproduce {
 namespace fs = std::filesystem;
@@ -153,7 +158,61 @@ std::function<void(int, int, int)> ProgressOf(const std::string& study) {
   };
 }
 
+// Where the sweeps' runs go: this process, or (--workers N) the N scenario workers it starts
+// here and any other that joins the domain, for every study; they start with the first run
+// to do (a resumed folder whose tables are done needs none) and end with this object.
+class SweepRuns {
+ public:
+  explicit SweepRuns(const Settings& s) : s_(s) {}
+  ~SweepRuns() {
+    if (!client_) return;
+    client_.reset();  // the workers see the sweep leave and end
+    EndWorkers(group_, 10.0);
+    bool killed = false;
+    for (const ProcessGroup::Exit& e : group_.exits()) {
+      if (e.code != 0) spdlog::warn("sweep: {} ended with {} (its log: {}/workers/{}.log)", e.name, e.code, s_.out, e.name);
+      killed = killed || e.signaled;
+    }
+    try {
+      if (killed) RemoveStaleSharedMemory(s_.domain);  // what a killed worker's participant left
+    } catch (const std::exception& e) {  // a destructor, maybe unwinding: say it, throw nothing
+      spdlog::warn("sweep: shared memory of domain {} not cleaned: {}", s_.domain, e.what());
+    }
+  }
+
+  RunsFn runs() {
+    if (s_.workers == 0) return {};
+    return [this](const std::vector<SweepRun>& runs, double r, int watched, const RunDone& done) {
+      if (runs.empty()) return;
+      if (!client_) Start();
+      client_->Runs()(runs, r, watched, done);
+    };
+  }
+
+ private:
+  void Start() {
+    const std::string program = ProgramPath("scenario_worker");
+    const fs::path dir = fs::path(s_.out) / "workers";
+    StartWorkers(group_, s_.workers, [&](const std::string& name) {
+      std::vector<std::string> argv = {program, "--name", name, "--domain", std::to_string(s_.domain),
+                                       "--run-dir", (dir / name).string()};
+      if (!s_.participant.empty()) argv.insert(argv.end(), {"--participant", fs::absolute(s_.participant).string()});
+      return argv;
+    }, dir.string());
+    scenario_worker::ScenarioServiceOptions options;
+    options.domain_id = s_.domain;
+    options.profile_files = scenario_worker::ScenarioServiceProfileFiles(s_.participant);
+    options.workers = s_.workers;
+    client_ = std::make_unique<scenario_worker::SweepOverDds>(options);
+  }
+
+  const Settings& s_;
+  ProcessGroup group_;
+  std::unique_ptr<scenario_worker::SweepOverDds> client_;
+};
+
 nlohmann::json RunStudies(const Settings& s, const std::map<std::string, DesignUnderTest>& designs) {
+  SweepRuns where(s);
   std::vector<std::string> order;
   std::vector<DesignUnderTest> list;
   for (const auto& [name, design] : designs) {
@@ -179,6 +238,7 @@ nlohmann::json RunStudies(const Settings& s, const std::map<std::string, DesignU
     SweepOptions options;
     options.r = kShippedInputWeight;
     options.threads = s.threads;
+    options.runs = where.runs();
     options.progress = ProgressOf(study.name);
     const int ran = RunSweep(jobs, list, options,
                              (fs::path(s.out) / "results" / (study.name + ".csv")).string());
@@ -244,6 +304,7 @@ void Run(Settings s) {
                              {"case", s.case_file},
                              {"gains", s.gains_dir},
                              {"threads", s.threads > 0 ? s.threads : static_cast<int>(std::thread::hardware_concurrency())},
+                             {"workers", s.workers},
                              {"plant", "6th-order, the paper's exciters, 20 s, step 0.01 s"},
                              {"disturbance", "one-step impulse N(0, 1 pu^2) on every SG's exciter reference"},
                              {"packet_loss_models", {{"packet_loss", "per link and step (the project's)"},
@@ -295,7 +356,14 @@ void AddReproduceCommand(CLI::App& app) {
   cmd->add_option("--scenarios", scenarios, "scenarios per set instead of the profile's")->check(CLI::PositiveNumber);
   cmd->add_option("--seed", s.seed, "seed of the test sets")->capture_default_str();
   cmd->add_option("--threads", s.threads, "threads of the sweeps (0: every core)")->check(CLI::NonNegativeNumber);
-  cmd->add_option("--domain", s.domain, "DDS domain of the distributed runs")->check(CLI::Range(0, 232));
+  cmd->add_option("--domain", s.domain, "DDS domain of the distributed runs and the workers")->check(CLI::Range(0, 232));
+  cmd->add_option("--workers", s.workers,
+                  "run the sweeps on this many scenario_worker processes over DDS (and the SGDmax "
+                  "trainings' rollouts on as many trainer workers); 0: in this process")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--participant", s.participant,
+                  "Fast DDS participant profile of the sweep and its workers (default: loopback)")
+      ->check(CLI::ExistingFile);
   cmd->add_flag("--retrain", retrain, "train every design first (the paper profile's default)");
   cmd->add_flag("--no-retrain", no_retrain, "use --gains, not retrained designs");
   cmd->add_flag("--no-dds", no_dds, "skip the runs over DDS");
