@@ -152,7 +152,7 @@ def dare_references(wadc, out, a, b):
         subprocess.run([str(wadc), "lqr", str(CASE), "--r", str(R_WEIGHT), "--out", str(path)] + extra,
                        check=True, capture_output=True, text=True)
         r0 = window_r0(a, b, load_gain(path))
-        references[name] = {"gain": str(path), "R0": r0, "changeable_cost": changeable_cost(r0, b)}
+        references[name] = {"gain": shown(path), "R0": r0, "changeable_cost": changeable_cost(r0, b)}
     return references
 
 
@@ -230,7 +230,7 @@ def design_row(wadc, out, a, b, open_loop, dare, design):
     log(f"{name}: delay margin linear {margins['linear']['text']}, 6th-order plant "
         f"{margins['plant_envelope']['text']} (decay test {margins['plant_decay']['text']})")
     return {"design": name,
-            "gain": str(gain_path.relative_to(ROOT)) if gain_file else str(gain_path),
+            "gain": shown(gain_path),
             **cost_columns(ev, a, b, load_gain(gain_path), name, dare[reference]),
             **risk_columns(ev, risk_design),
             **mode_columns(wadc, gain_path, open_loop),
@@ -296,6 +296,12 @@ def notes(dare, trace_sigma0):
         "5 s before (the first 5 s hold the kick itself, so a slowly growing oscillation passes "
         "the envelope test for a few steps past the onset of growth).",
     ]
+
+
+def shown(path):
+    """A path as the table prints it: from the repository's root when inside it."""
+    path = pathlib.Path(path).resolve()
+    return str(path.relative_to(ROOT)) if path.is_relative_to(ROOT) else str(path)
 
 
 def main():
