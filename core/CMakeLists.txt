@@ -31,6 +31,7 @@ add_library(wadc_core
   control/delay_compensator.cpp
   control/structured_gain.cpp
   control/rollout.cpp
+  control/rollout_kernel.cpp
   learning/lqr_cost.cpp
   learning/sgdmax.cpp
   learning/training.cpp
@@ -41,6 +42,9 @@ add_library(wadc_core
   experiments/scenario_runs.cpp
   experiments/sweep.cpp
 )
+# The batched rollouts' kernel gives the same bits on every instruction set it is built for
+# only without a * b + c fused into one rounding where the target has FMA (the baseline has not).
+set_source_files_properties(control/rollout_kernel.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 target_include_directories(wadc_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(wadc_core PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json fmt::fmt
   SUNDIALS::arkode SUNDIALS::nvecserial)
