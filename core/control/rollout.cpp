@@ -1,23 +1,33 @@
 #include "core/control/rollout.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "core/error.hpp"
+#include "core/learning/sgdmax.hpp"
 
 namespace wadc {
+namespace {
 
-RiskForm MakeRiskForm(const PerturbationStatistics& s) {
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(s.w);
+// F with F F' = s for a symmetric positive semidefinite s, thin: the eigenvectors of the
+// eigenvalues above round-off, scaled by their square roots.
+Eigen::MatrixXd ThinFactor(const Eigen::MatrixXd& s) {
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(s);
   const double floor = 1e-12 * std::max(eig.eigenvalues().maxCoeff(), 1e-300);
   std::vector<int> keep;
   for (int k = 0; k < eig.eigenvalues().size(); ++k) {
     if (eig.eigenvalues()(k) > floor) keep.push_back(k);
   }
-  RiskForm r;
-  r.f = eig.eigenvectors()(Eigen::all, keep) *
-        eig.eigenvalues()(keep).cwiseSqrt().asDiagonal();
-  r.m3 = s.m3;
-  return r;
+  return eig.eigenvectors()(Eigen::all, keep) * eig.eigenvalues()(keep).cwiseSqrt().asDiagonal();
+}
+
+}  // namespace
+
+RiskForm MakeRiskForm(const PerturbationStatistics& s) { return {ThinFactor(s.w), s.m3}; }
+
+RiskForm InputRiskForm(const Eigen::MatrixXd& b_k, const Eigen::MatrixXd& cov_y) {
+  return {b_k * ThinFactor(cov_y), Eigen::VectorXd::Zero(b_k.rows())};
 }
 
 namespace {
@@ -86,6 +96,83 @@ WindowCost Rollout(const WindowSpec& spec, const Eigen::MatrixXd& k, const Distu
     x.swap(next);
   }
   return acc.Finish();
+}
+
+namespace {
+
+namespace rk = rollout_kernel;
+
+// A copy of m in the top left corner of a rows x cols Buffer of zeros (column-major).
+rk::Buffer Padded(const Eigen::MatrixXd& m, int rows, int cols) {
+  rk::Buffer out(static_cast<std::size_t>(rows) * cols);
+  Eigen::Map<Eigen::MatrixXd>(out.data(), rows, cols).topLeftCorner(m.rows(), m.cols()) = m;
+  return out;
+}
+
+// What the kernel reads of the model: Q and R, padded.
+struct PaddedModel {
+  PaddedModel(const WindowSpec& spec, int inputs)
+      : n8(rk::Padded(static_cast<int>(spec.a->rows()))), m8(rk::Padded(inputs)),
+        q(Padded(spec.weights.q, n8, 1)), r(Padded(spec.weights.r.head(inputs), m8, 1)),
+        model{q.data(), r.data(), static_cast<int>(spec.a->rows()), n8, m8, spec.steps,
+              kDivergenceBound} {}
+  int n8, m8;
+  rk::Buffer q, r;
+  rk::Model model;
+};
+
+// What it reads of a sample: A - B K, [-K; F'Q], Q M3 (where M3 is not zero) and x0.
+struct PaddedLoop {
+  PaddedLoop(const WindowSpec& spec, const LoopSample& s, const rk::Model& m)
+      : r(s.risk != nullptr ? static_cast<int>(s.risk->f.cols()) : 0),
+        linear(s.risk != nullptr && (s.risk->m3.array() != 0.0).any()),
+        a_k(Padded(*spec.a - spec.b->leftCols(s.k->rows()) * *s.k, m.n8, m.n8)),
+        g(Padded(InputAndRiskRows(*s.k, s.risk, spec.weights.q, m.m8), m.m8 + rk::Padded(r), m.n8)),
+        qm3(Padded(linear ? Eigen::VectorXd(spec.weights.q.cwiseProduct(s.risk->m3))
+                          : Eigen::VectorXd(), m.n8, 1)),
+        x0(Padded(s.d->x0, m.n8, 1)),
+        loop{a_k.data(), g.data(), rk::Padded(r), linear ? qm3.data() : nullptr, x0.data(),
+             s.d->noise.data(), static_cast<int>(s.d->noise.cols())} {}
+  // [-K; F'Q], the rows of F'Q from row m8 on.
+  static Eigen::MatrixXd InputAndRiskRows(const Eigen::MatrixXd& k, const RiskForm* risk,
+                               const Eigen::VectorXd& q, int m8) {
+    const Eigen::Index r = risk != nullptr ? risk->f.cols() : 0;
+    Eigen::MatrixXd g = Eigen::MatrixXd::Zero(m8 + r, k.cols());
+    g.topRows(k.rows()) = -k;
+    if (r > 0) g.bottomRows(r) = risk->f.transpose() * q.asDiagonal();
+    return g;
+  }
+  int r;
+  bool linear;
+  rk::Buffer a_k, g, qm3, x0;
+  rk::Loop loop;
+};
+
+WindowCost CostOf(const rk::Sums& s, int steps) {
+  if (s.diverged) return {kInfiniteCost, kInfiniteCost, kInfiniteCost, true};
+  const double t = static_cast<double>(steps);
+  return {s.state / t, s.input / t, s.risk / t, false};
+}
+
+}  // namespace
+
+std::vector<WindowCost> RolloutBatch(const WindowSpec& spec, const std::vector<LoopSample>& samples,
+                                     int threads, rollout_kernel::Isa isa) {
+  if (samples.empty()) return {};
+  const int inputs = static_cast<int>(samples.front().k->rows());
+  for (const LoopSample& s : samples) {
+    if (s.k->rows() != inputs || s.k->cols() != spec.a->rows()) {
+      throw InputError("RolloutBatch: every gain must be " + std::to_string(inputs) + " x " +
+                       std::to_string(spec.a->rows()));
+    }
+  }
+  const PaddedModel model(spec, inputs);
+  std::vector<WindowCost> out(samples.size());
+  ParallelFor(static_cast<int>(samples.size()), threads, [&](int i) {
+    const PaddedLoop loop(spec, samples[i], model.model);
+    out[i] = CostOf(rk::RollLoop(isa, model.model, loop.loop), spec.steps);
+  });
+  return out;
 }
 
 WindowCost RolloutThroughChannel(const WindowSpec& spec, const Eigen::MatrixXd& k,

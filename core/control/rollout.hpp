@@ -4,9 +4,11 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <vector>
 
 #include "core/analysis/linear_model.hpp"
 #include "core/learning/lqr_cost.hpp"
+#include "core/control/rollout_kernel.hpp"
 #include "core/control/wams_channel.hpp"
 
 namespace wadc {
@@ -25,6 +27,9 @@ struct RiskForm {
   Eigen::VectorXd m3;
 };
 RiskForm MakeRiskForm(const PerturbationStatistics& s);
+// The form of W = B_K cov_y B_K' (M3 = 0), the perturbation of eq. 7 with E[y y'] = cov_y:
+// F = B_K cov_y^(1/2), from the inputs' small covariance rather than W's.
+RiskForm InputRiskForm(const Eigen::MatrixXd& b_k, const Eigen::MatrixXd& cov_y);
 
 struct WindowSpec {
   const Eigen::MatrixXd* a = nullptr;  // the discrete model
@@ -36,6 +41,23 @@ struct WindowSpec {
 
 // u = -K x: the closed loop the design sees.
 WindowCost Rollout(const WindowSpec& spec, const Eigen::MatrixXd& k, const Disturbance& d);
+
+// One closed loop of a batch: u = -K x from the disturbance d, with its risk form (null: none).
+struct LoopSample {
+  const Eigen::MatrixXd* k = nullptr;
+  const RiskForm* risk = nullptr;
+  const Disturbance* d = nullptr;
+};
+
+// The costs of many closed loops on spec's model (spec.risk unused: each sample has its own),
+// each Rollout's to round-off, by the kernel of core/control/rollout_kernel.hpp (x_{t+1} =
+// A_K x_t in the CPU's widest vectors, u_t and the risk's F'Q x_t a matrix product over
+// steps), on `threads` threads (0: all cores). A sample's costs are the same bits whatever the
+// other samples, its place among them, the threads and the instruction set. The gains must
+// have the same number of rows.
+std::vector<WindowCost> RolloutBatch(const WindowSpec& spec, const std::vector<LoopSample>& samples,
+                                     int threads,
+                                     rollout_kernel::Isa isa = rollout_kernel::BestIsa());
 
 // u = -K x~ through `channel` (which must be fresh); `perturbation` (if not null) receives
 // what the channel adds to the dynamics, B (u(x~) - u(x)) = -B beta_t of eq. (7), one
