@@ -269,33 +269,58 @@ Evaluation TrainingObjective::EvaluateExpected(const Eigen::MatrixXd& k) const {
   return e;
 }
 
+bool TrainingObjective::RiskFollowsGain() const {
+  return gaps_ != nullptr && scenario_.risk_constrained;
+}
+
+TrainingObjective::GainRisk TrainingObjective::RiskOfGain(const Eigen::MatrixXd& k) const {
+  GainRisk r;
+  if (!RiskFollowsGain()) return r;
+  // With the gap pool the risk term's W is K's own: its factor and stationary part per gain.
+  const Eigen::MatrixXd b_k = lin_.b.leftCols(k.rows());
+  const GainPerturbation p = PerturbationAt(iteration_gaps_, k, b_k, spec_.weights.q);
+  try {
+    r.stationary = StationaryRisk(lin_.a - b_k * k, p.stats, spec_.weights.q);
+  } catch (const SolverError&) {  // an unstable loop: the perturbation's risk is unbounded
+    r.unbounded = true;
+    return r;
+  }
+  // W = B_K cov_y B_K': its factor from cov_y (inputs x inputs) rather than from W itself.
+  r.form = rollouts_ == Rollouts::kKernel ? InputRiskForm(b_k, p.cov_y) : MakeRiskForm(p.stats);
+  return r;
+}
+
+std::vector<WindowCost> TrainingObjective::RollOut(const Eigen::MatrixXd& k,
+                                                   const RiskForm* form) const {
+  if (rollouts_ == Rollouts::kKernel) {
+    std::vector<LoopSample> samples;
+    for (const Disturbance& d : disturbances_) samples.push_back({&k, form, &d});
+    return RolloutBatch(spec_, samples, 1);
+  }
+  WindowSpec spec = spec_;
+  spec.risk = form;
+  std::vector<WindowCost> costs;
+  for (const Disturbance& d : disturbances_) {
+    costs.push_back(Rollout(spec, k, d));
+    if (costs.back().diverged) break;
+  }
+  return costs;
+}
+
 Evaluation TrainingObjective::Evaluate(const Eigen::MatrixXd& k) const {
   if (scenario_.exact_evaluator) return EvaluateExpected(k);
-  // With the gap pool the risk term's W is K's own: its factor and stationary part per gain.
-  WindowSpec spec = spec_;
-  RiskForm form;
-  double stationary = 0.0;
-  if (gaps_ != nullptr && scenario_.risk_constrained) {
-    const Eigen::MatrixXd b_k = lin_.b.leftCols(k.rows());
-    const GainPerturbation p = PerturbationAt(iteration_gaps_, k, b_k, spec_.weights.q);
-    try {
-      stationary = StationaryRisk(lin_.a - b_k * k, p.stats, spec_.weights.q);
-    } catch (const SolverError&) {  // an unstable loop: the perturbation's risk is unbounded
-      return Complete({kInfiniteCost, kInfiniteCost, kInfiniteCost, true}, true);
-    }
-    form = MakeRiskForm(p.stats);
-    spec.risk = &form;
-  }
+  const GainRisk r = RiskOfGain(k);
+  if (r.unbounded) return Complete({kInfiniteCost, kInfiniteCost, kInfiniteCost, true}, true);
+  const RiskForm* form = RiskFollowsGain() ? &r.form : spec_.risk;
   WindowCost total;
   const double n = static_cast<double>(disturbances_.size());
-  for (const Disturbance& d : disturbances_) {
-    const WindowCost c = Rollout(spec, k, d);
-    if (c.diverged) return Complete(c, spec.risk != nullptr, stationary);
+  for (const WindowCost& c : RollOut(k, form)) {
+    if (c.diverged) return Complete(c, form != nullptr, r.stationary);
     total.state_cost += c.state_cost / n;
     total.input_cost += c.input_cost / n;
     total.risk_form += c.risk_form / n;
   }
-  return Complete(total, spec.risk != nullptr, stationary);
+  return Complete(total, form != nullptr, r.stationary);
 }
 
 bool TrainingObjective::Admissible(const Eigen::MatrixXd& k) const {

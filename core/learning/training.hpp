@@ -115,6 +115,11 @@ class TrainingObjective final : public Objective {
   bool Admissible(const Eigen::MatrixXd& k) const override;
   Eigen::MatrixXd ExactGradient(const Eigen::MatrixXd& k, double lambda) const override;
   const WindowSpec& spec() const { return spec_; }
+  // How Evaluate rolls the closed loops out: by RolloutBatch's kernel, or by Rollout, the
+  // matrix-vector recursion in Eigen with W's factor from W, as before the kernel: the
+  // reference the tests and the benchmark compare with (the same costs to round-off).
+  enum class Rollouts { kKernel, kEigen };
+  void set_rollouts(Rollouts r) { rollouts_ = r; }
   // E[x0 x0'] of the training disturbance: amplitude^2 B_V B_V'.
   const Eigen::MatrixXd& initial_covariance() const { return sigma0_; }
 
@@ -126,6 +131,19 @@ class TrainingObjective final : public Objective {
   const GapPool* gaps_;
   GapPool iteration_gaps_;  // ZOPG's common subsample of the pool for this iteration
   RiskForm risk_form_;
+  Rollouts rollouts_ = Rollouts::kKernel;
+  // A gain's risk term: on the gap pool its own form and the stationary part, `unbounded`
+  // where A - B K is unstable (the perturbation's risk has no bound).
+  struct GainRisk {
+    RiskForm form;
+    double stationary = 0.0;
+    bool unbounded = false;
+  };
+  bool RiskFollowsGain() const;
+  GainRisk RiskOfGain(const Eigen::MatrixXd& k) const;
+  // The window costs of u = -K x from each disturbance of the iteration (those after one
+  // that diverged may be missing), carrying `form` (null: no risk term).
+  std::vector<WindowCost> RollOut(const Eigen::MatrixXd& k, const RiskForm* form) const;
   // Adds Rc (when the cost carries the risk term) and the max-oracle's lambda and L;
   // `stationary` is the perturbation-driven part of a gap-pool risk.
   Evaluation Complete(const WindowCost& cost, bool with_risk, double stationary = 0.0) const;
