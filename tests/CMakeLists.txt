@@ -10,6 +10,7 @@ add_executable(wadc_core_tests
   scenario_test.cpp
   riccati_test.cpp
   learning_test.cpp
+  rollout_batch_test.cpp
   mode_estimate_test.cpp
   design_test.cpp
   experiments_test.cpp
