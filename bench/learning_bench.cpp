@@ -1,29 +1,20 @@
 // Benchmarks of the learning core on the IEEE 68-bus case (the VSC design, 19 x 64 gain):
 //  - cost evaluations per second by rollout (a 20 s window, 2000 steps) and by the exact
 //    Lyapunov window cost (doubling);
-//  - one SGDmax iteration with ZOPG (M = 100, all cores) and with the exact gradient; a
-//    paper-faithful design is J = 15000 of them (targets: 15 min with ZOPG, 1 min exact).
+//  - one SGDmax iteration with ZOPG (M = 100, all cores; the rollout kernel /1 against the
+//    rollouts before it /0; without and with the paper's per-gain risk) and with the exact gradient;
+//    a paper-faithful design is J = 15000 of them (targets: 15 min with ZOPG, 1 min exact).
 // Run: build/bench/wadc_learning_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only
 #include <benchmark/benchmark.h>
 
-#include "core/control/structured_gain.hpp"
 #include "core/learning/training.hpp"
+#include "tests/vsc68_case.hpp"
 
 namespace wadc {
 namespace {
 
-struct Vsc68 {
-  Case c = LoadCase(std::string(WADC_SOURCE_DIR) + "/scenarios/cases/ieee68.yaml");
-  LinearizedCase lc = LinearizeCase(c, ModelOrder::kFourth, ExciterChoice::kPaper, 0.01);
-  Eigen::MatrixXd pattern = CommunicationPattern(c, true);
-  Eigen::MatrixXd k = ReferenceLqrGain(c, lc.linear.a, lc.linear.b, Eigen::Vector4d::Ones(),
-                                       100.0, true, true);
-};
-
-const Vsc68& Case68() {
-  static const Vsc68 v;
-  return v;
-}
+using test::Case68;
+using test::Vsc68;
 
 TrainingScenario Scenario(bool exact) {
   TrainingScenario s;
@@ -51,19 +42,48 @@ void BM_EvaluateByLyapunov(benchmark::State& state) {
 }
 BENCHMARK(BM_EvaluateByLyapunov)->Unit(benchmark::kMillisecond);
 
-void Iterate(benchmark::State& state, bool exact) {
-  const Vsc68& v = Case68();
-  const TrainingScenario s = Scenario(exact);
-  TrainingObjective objective(v.lc.linear, 16, s, nullptr);
-  Eigen::MatrixXd k = v.k;
+void Run(benchmark::State& state, Objective& objective, Eigen::MatrixXd k,
+         const Eigen::MatrixXd& pattern, const SgdmaxOptions& o) {
   long j = 0;
-  for (auto _ : state) benchmark::DoNotOptimize(SgdmaxIteration(objective, k, v.pattern, s.sgdmax, j++));
+  for (auto _ : state) benchmark::DoNotOptimize(SgdmaxIteration(objective, k, pattern, o, j++));
 }
 
-void BM_SgdmaxIterationZopg(benchmark::State& state) { Iterate(state, false); }
-BENCHMARK(BM_SgdmaxIterationZopg)->Unit(benchmark::kMillisecond)->UseRealTime();
+// /0: the rollouts before the kernel (Eigen's recursion), /1: the kernel's; one run measures
+// both.
+TrainingObjective::Rollouts RolloutsOf(const benchmark::State& state) {
+  return state.range(0) == 0 ? TrainingObjective::Rollouts::kEigen
+                             : TrainingObjective::Rollouts::kKernel;
+}
 
-void BM_SgdmaxIterationExact(benchmark::State& state) { Iterate(state, true); }
+// ZOPG's iterations.
+void BM_SgdmaxIterationZopg(benchmark::State& state) {
+  const Vsc68& v = Case68();
+  const TrainingScenario s = Scenario(false);
+  TrainingObjective objective(v.lc.linear, 16, s, nullptr);
+  objective.set_rollouts(RolloutsOf(state));
+  Run(state, objective, v.k, v.pattern, s.sgdmax);
+}
+BENCHMARK(BM_SgdmaxIterationZopg)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The same for the paper's VSC-Risk training: each gain's risk term from its own statistics
+// on the gap pool (PerturbationAt and the stationary risk per gain besides the rollouts).
+void BM_SgdmaxIterationZopgRisk(benchmark::State& state) {
+  const TrainingScenario s =
+      LoadTrainingScenario(std::string(WADC_SOURCE_DIR) + "/scenarios/train/paper/vsc-risk.yaml");
+  static const LinearizedCase lc = DesignModel(s);
+  static const GapPool pool = ScenarioGapPool(s, lc, StatisticsReferenceGain(s, lc));
+  TrainingObjective objective(lc.linear, 16, s, nullptr, &pool);
+  objective.set_rollouts(RolloutsOf(state));
+  Run(state, objective, StatisticsReferenceGain(s, lc), CommunicationPattern(lc.grid, true), s.sgdmax);
+}
+BENCHMARK(BM_SgdmaxIterationZopgRisk)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_SgdmaxIterationExact(benchmark::State& state) {
+  const Vsc68& v = Case68();
+  const TrainingScenario s = Scenario(true);
+  TrainingObjective objective(v.lc.linear, 16, s, nullptr);
+  Run(state, objective, v.k, v.pattern, s.sgdmax);
+}
 BENCHMARK(BM_SgdmaxIterationExact)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
