@@ -63,7 +63,7 @@ void BM_SgdmaxIterationZopg(benchmark::State& state) {
   objective.set_rollouts(RolloutsOf(state));
   Run(state, objective, v.k, v.pattern, s.sgdmax);
 }
-BENCHMARK(BM_SgdmaxIterationZopg)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SgdmaxIterationZopg)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
 
 // The same for the paper's VSC-Risk training: each gain's risk term from its own statistics
 // on the gap pool (PerturbationAt and the stationary risk per gain besides the rollouts).
@@ -76,7 +76,7 @@ void BM_SgdmaxIterationZopgRisk(benchmark::State& state) {
   objective.set_rollouts(RolloutsOf(state));
   Run(state, objective, StatisticsReferenceGain(s, lc), CommunicationPattern(lc.grid, true), s.sgdmax);
 }
-BENCHMARK(BM_SgdmaxIterationZopgRisk)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SgdmaxIterationZopgRisk)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
 
 void BM_SgdmaxIterationExact(benchmark::State& state) {
   const Vsc68& v = Case68();
