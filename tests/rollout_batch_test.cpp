@@ -124,7 +124,8 @@ TEST(RolloutBatch, SameBitsWhateverTheBatch) {
   }
 }
 
-// States and inputs that are not whole packets (12 states, 3 inputs of the 3-machine case).
+// States and inputs that are not whole packets (12 states, 3 inputs of the 3-machine case),
+// and a window that is no whole number of chunks of steps.
 TEST(RolloutBatch, PaddingLeavesTheCostsAsTheyAre) {
   const Case c = LoadCase(test::Wscc9());
   const LinearizedCase lc = LinearizeCase(c, ModelOrder::kFourth, ExciterChoice::kPaper, 0.01);
@@ -137,6 +138,7 @@ TEST(RolloutBatch, PaddingLeavesTheCostsAsTheyAre) {
   const RiskForm form = MakeRiskForm(SkewedStatistics(12, objective.spec().weights.q));
   WindowSpec spec = objective.spec();
   spec.risk = &form;
+  spec.steps = 125 * rollout_kernel::kChunkSteps - 1;
   ExpectNear(RolloutBatch(spec, {{&k, &form, &d.front()}}, 1).front(), Rollout(spec, k, d.front()));
 }
 
