@@ -4,7 +4,6 @@
 #include <atomic>
 #include <chrono>
 #include <exception>
-#include <future>
 #include <mutex>
 #include <cmath>
 #include <random>
@@ -68,11 +67,12 @@ Eigen::MatrixXd ZeroOrderGradient(const Objective& objective, const Eigen::Matri
                                   const SgdmaxOptions& options, std::uint64_t iteration_seed,
                                   int* diverged_samples) {
   const int m = options.samples;
-  std::vector<Eigen::MatrixXd> directions(m), perturbed(m);
-  ParallelFor(m, options.threads, [&](int s) {  // each from its own seed: any split
+  std::vector<Eigen::MatrixXd> directions(m);
+  for (int s = 0; s < m; ++s) {
     directions[s] = SampleDirection(pattern, DeriveSeed(iteration_seed, static_cast<std::uint64_t>(s)));
-    perturbed[s] = k + options.radius * directions[s];
-  });
+  }
+  std::vector<Eigen::MatrixXd> perturbed(m);
+  for (int s = 0; s < m; ++s) perturbed[s] = k + options.radius * directions[s];
   const std::vector<Evaluation> evaluations = objective.EvaluateAll(perturbed, options.threads);
   const double n_k = static_cast<double>((pattern.array() != 0.0).count());
   const double baseline = options.baseline ? at_k.lagrangian.value : 0.0;
@@ -99,14 +99,9 @@ IterationRecord SgdmaxIteration(Objective& objective, Eigen::MatrixXd& k,
   rec.iteration = iteration;
   const std::uint64_t seed = IterationSeed(options.seed, iteration);
   objective.BeginIteration(seed, iteration);
-  // The curve's exact expectation feeds nothing of the step: beside the evaluations, unless
-  // the run is to take one thread.
-  std::future<Evaluation> expected =
-      std::async(options.threads == 1 ? std::launch::deferred : std::launch::async,
-                 [&objective, k_j = Eigen::MatrixXd(k)] { return objective.EvaluateExpected(k_j); });
   rec.at_k = objective.Evaluate(k);
+  rec.expected = objective.EvaluateExpected(k);
   if (!std::isfinite(rec.at_k.lagrangian.value)) {  // no baseline to measure against
-    rec.expected = expected.get();
     rec.step_rejected = true;
     rec.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return rec;
@@ -118,9 +113,7 @@ IterationRecord SgdmaxIteration(Objective& objective, Eigen::MatrixXd& k,
                               &rec.diverged_samples);
   rec.gradient_norm = g.norm();
   const Eigen::MatrixXd next = k - options.step * g.cwiseProduct(pattern);
-  const bool admissible = objective.Admissible(next);
-  rec.expected = expected.get();
-  if (admissible) {
+  if (objective.Admissible(next)) {
     k = next;
   } else {
     rec.step_rejected = true;  // a diverging gain never becomes the iterate

@@ -32,8 +32,7 @@ class Objective {
   virtual std::vector<Evaluation> EvaluateAll(const std::vector<Eigen::MatrixXd>& gains,
                                               int threads) const;
   // The exact expectation of the evaluation over the disturbance distribution (not only the
-  // drawn ones): what the training curve shows, free of the sampling noise. SgdmaxIteration
-  // runs it beside the other evaluations of the iteration.
+  // drawn ones): what the training curve shows, free of the sampling noise.
   virtual Evaluation EvaluateExpected(const Eigen::MatrixXd& k) const = 0;
   // Whether k may become the iterate: a finite cost (and, for the exact gradient, a stable
   // closed loop, where the Lyapunov equations have their solution).
