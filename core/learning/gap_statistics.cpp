@@ -219,16 +219,17 @@ std::pair<Eigen::Index, Eigen::Index> ChunkColumns(const GapPool& pool, int c) {
   return {static_cast<Eigen::Index>(first) * pool.factors, static_cast<Eigen::Index>(count) * pool.factors};
 }
 
-// Kb D for the columns of D given, Kb the gain that meets the pool's gaps: K with each node's
-// own SG masked, or, with the gaps stacked per node, row l of K against node l's block only
-// (the block-diagonal product done block by block, not through the zeros).
-Eigen::MatrixXd BlockRowsTimes(const GapPool& pool, const Eigen::MatrixXd& k, const Eigen::MatrixXd& masked,
-                               Eigen::Index first_col, Eigen::Index cols) {
-  if (!pool.per_node) return masked * pool.gaps.middleCols(first_col, cols);
+// Kb M for M with the pool's stacked rows (its gaps' columns or its covariance), Kb the gain
+// that meets the gaps: K with each node's own SG masked (`Masked`), or, with the gaps stacked
+// per node, row l of K against node l's block only (the block-diagonal product done block by
+// block, not through the zeros).
+Eigen::MatrixXd BlockRowsTimes(const GapPool& pool, const Eigen::MatrixXd& kb,
+                               const Eigen::Ref<const Eigen::MatrixXd>& m) {
+  if (!pool.per_node) return kb * m;
   const int n = pool.num_states;
-  Eigen::MatrixXd y(k.rows(), cols);
-  for (int l = 0; l < k.rows(); ++l) {
-    y.row(l).noalias() = k.row(l) * pool.gaps.block(static_cast<Eigen::Index>(l) * n, first_col, n, cols);
+  Eigen::MatrixXd y(kb.rows(), m.cols());
+  for (int l = 0; l < kb.rows(); ++l) {
+    y.row(l).noalias() = kb.row(l) * m.middleRows(static_cast<Eigen::Index>(l) * n, n);
   }
   return y;
 }
@@ -246,26 +247,13 @@ Eigen::MatrixXd BlockRowsGradient(const GapPool& pool, const Eigen::MatrixXd& y_
   return g;
 }
 
-// Kb C, (inputs x rows of C), C the pool's covariance of the stacked gaps.
-Eigen::MatrixXd BlockRowsTimesCovariance(const GapPool& pool, const Eigen::MatrixXd& k,
-                                         const Eigen::MatrixXd& masked) {
-  if (!pool.per_node) return masked * pool.covariance;
-  const int n = pool.num_states;
-  Eigen::MatrixXd kc(k.rows(), pool.covariance.cols());
-  for (int l = 0; l < k.rows(); ++l) {
-    kc.row(l).noalias() = k.row(l) * pool.covariance.middleRows(static_cast<Eigen::Index>(l) * n, n);
-  }
-  return kc;
-}
-
 // (Kb C) Kb' from Kb C.
-Eigen::MatrixXd TimesBlockRowsTransposed(const GapPool& pool, const Eigen::MatrixXd& kc, const Eigen::MatrixXd& k,
-                                         const Eigen::MatrixXd& masked) {
-  if (!pool.per_node) return kc * masked.transpose();
+Eigen::MatrixXd TimesBlockRowsTransposed(const GapPool& pool, const Eigen::MatrixXd& kc, const Eigen::MatrixXd& kb) {
+  if (!pool.per_node) return kc * kb.transpose();
   const int n = pool.num_states;
-  Eigen::MatrixXd out(k.rows(), k.rows());
-  for (int m = 0; m < k.rows(); ++m) {
-    out.col(m).noalias() = kc.middleCols(static_cast<Eigen::Index>(m) * n, n) * k.row(m).transpose();
+  Eigen::MatrixXd out(kb.rows(), kb.rows());
+  for (int m = 0; m < kb.rows(); ++m) {
+    out.col(m).noalias() = kc.middleCols(static_cast<Eigen::Index>(m) * n, n) * kb.row(m).transpose();
   }
   return out;
 }
@@ -295,14 +283,14 @@ GainPerturbation PerturbationAt(const GapPool& pool, const Eigen::MatrixXd& k,
   const Eigen::MatrixXd h = b_k.transpose() * q.asDiagonal() * b_k;  // e'Qe = y'Hy
   const Eigen::MatrixXd masked = Masked(pool, k);
   const double a2 = pool.amplitude * pool.amplitude;
-  p.cov_y = a2 * TimesBlockRowsTransposed(pool, BlockRowsTimesCovariance(pool, k, masked), k, masked);
+  p.cov_y = a2 * TimesBlockRowsTransposed(pool, BlockRowsTimes(pool, masked, pool.covariance), masked);
   const int f = pool.factors;
   // q = w' G_s w with w ~ N(0, I), G_s = Y_s'HY_s, Y_s = a Kb D_s: E[q | s] = tr G_s,
   // E[q^2 | s] = 2 |G_s|^2 + (tr G_s)^2, so m4 = E q^2 - (tr WQ)^2 with tr WQ = tr(cov_y H) exact.
   std::vector<double> chunk_second(Chunks(pool), 0.0);
   ParallelFor(Chunks(pool), ThreadsFor(pool, k, threads), [&](int c) {
     const auto [first, cols] = ChunkColumns(pool, c);
-    const Eigen::MatrixXd y = pool.amplitude * BlockRowsTimes(pool, k, masked, first, cols);
+    const Eigen::MatrixXd y = pool.amplitude * BlockRowsTimes(pool, masked, pool.gaps.middleCols(first, cols));
     const Eigen::MatrixXd hy = h * y;
     Eigen::MatrixXd g(f, f);
     for (Eigen::Index j = 0; j < cols; j += f) {
@@ -332,12 +320,12 @@ Eigen::MatrixXd PerturbationGradient(const GapPool& pool, const Eigen::MatrixXd&
   // Through cov_y = a^2 Kb C Kb' (Gamma; m4's -(tr WQ)^2 adds -2 beta tr(WQ) H to it) and
   // through each sample's Y_s = a Kb D_s: d/dY_s of beta w_s (2 |Y'HY|^2 + (tr Y'HY)^2).
   Eigen::MatrixXd grad =
-      FromBlockRows(pool, 2.0 * a2 * (gamma - 2.0 * beta * tr_wq * h) * BlockRowsTimesCovariance(pool, k, masked));
+      FromBlockRows(pool, 2.0 * a2 * (gamma - 2.0 * beta * tr_wq * h) * BlockRowsTimes(pool, masked, pool.covariance));
   if (beta == 0.0 || pool.samples() == 0) return grad;
   std::vector<Eigen::MatrixXd> chunk_grad(Chunks(pool));
   ParallelFor(Chunks(pool), ThreadsFor(pool, k, threads), [&](int c) {
     const auto [first, cols] = ChunkColumns(pool, c);
-    const Eigen::MatrixXd y = pool.amplitude * BlockRowsTimes(pool, k, masked, first, cols);
+    const Eigen::MatrixXd y = pool.amplitude * BlockRowsTimes(pool, masked, pool.gaps.middleCols(first, cols));
     const Eigen::MatrixXd hy = h * y;
     Eigen::MatrixXd y_bar(y.rows(), cols), g(f, f);
     for (Eigen::Index j = 0; j < cols; j += f) {
@@ -362,7 +350,7 @@ RiskOrigin OriginOfRisk(const GapPool& pool, const Eigen::MatrixXd& k, const Eig
   Eigen::MatrixXd g(f, f);
   for (int c = 0; c < Chunks(pool); ++c) {
     const auto [first, cols] = ChunkColumns(pool, c);
-    const Eigen::MatrixXd y = pool.amplitude * BlockRowsTimes(pool, k, masked, first, cols);
+    const Eigen::MatrixXd y = pool.amplitude * BlockRowsTimes(pool, masked, pool.gaps.middleCols(first, cols));
     const Eigen::MatrixXd hy = h * y;
     for (Eigen::Index j = 0; j < cols; j += f) {
       const int s = static_cast<int>((first + j) / f);
