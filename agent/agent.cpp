@@ -17,6 +17,8 @@
 #include "comm/link_emulation.hpp"
 #include "comm/stop_signal.hpp"
 #include "comm/wams_profiles.hpp"
+#include "core/error.hpp"
+#include "process/step_profile.hpp"
 
 namespace wadc::agent {
 namespace {
@@ -28,10 +30,14 @@ double SecondsSince(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
+// The loop's phases, for the step profile (process/step_profile.hpp).
+enum Phase { kWaiting, kTaking, kPublishingPmu, kComputing, kWritingCommands };
+
 }  // namespace
 
-// The agent's loop: PMUs forward measurements, actuators command each step the clock has
-// opened once their samples are complete; the status topic tells grid_sim when it is ready.
+// The agent's loop: PMUs forward measurements, actuators command each step the measurement
+// has opened once their samples are complete; the status topic tells grid_sim when it is
+// ready.
 class Agent::Impl {
  public:
   Impl(const Scenario& s, const process::AgentSpec& spec)
@@ -42,19 +48,20 @@ class Agent::Impl {
         clock_(participant_, topic::kClock, topic::kClock),
         policy_(participant_, topic::kPolicy, topic::kPolicy),
         status_(participant_, topic::kStatus, topic::kStatus),
+        measurement_(participant_, topic::kMeasurement, topic::kMeasurement),
         links_(spec.name, static_cast<int>(s.grid.generators.size()), s.launch.command_deadline_s),
-        latency_(static_cast<int>(s.grid.generators.size())) {
+        latency_(static_cast<int>(s.grid.generators.size())),
+        profile_({"waiting", "taking", "publishing PMU frames", "computing", "writing commands"}) {
     waiter_.Attach(clock_);
     waiter_.Attach(policy_);
+    waiter_.Attach(measurement_);
+    const auto frames = emulated_links_ ? PmuPublishers::Frames::kPerGenerator : PmuPublishers::Frames::kPerArea;
     if (!spec.pmu_generators.empty()) {
-      measurement_ = std::make_unique<comm::MeasurementReader>(participant_, topic::kMeasurement, topic::kMeasurement);
-      pmu_publishers_ = std::make_unique<PmuPublishers>(participant_, s, spec.pmu_generators);
-      waiter_.Attach(*measurement_);
+      pmu_publishers_ = std::make_unique<PmuPublishers>(participant_, s, spec.pmu_generators, frames);
     }
     if (!spec.control_nodes.empty()) {
-      pmu_reader_ = std::make_unique<comm::PmuReader>(participant_, topic::kPmu, comm::kWamsProfile);
-      command_ = std::make_unique<comm::CommandWriter>(participant_, topic::kCommand, topic::kCommand);
-      waiter_.Attach(*pmu_reader_);
+      OpenWamsReaders(frames);
+      command_ = std::make_unique<comm::CommandWriter>(participant_, topic::CommandOf(spec.name), topic::kCommand);
       MakeActuators();
     }
   }
@@ -64,6 +71,7 @@ class Agent::Impl {
     auto last_heard = Clock::now();
     const auto started = Clock::now();
     while (!finished_) {
+      profile_.Switch(kWaiting);
       const bool woke = waiter_.Wait(std::chrono::milliseconds(200));
       if (woke) last_heard = Clock::now();
       const long taken = participant_.traffic().taken;
@@ -95,6 +103,30 @@ class Agent::Impl {
   }
 
  private:
+  // The PMU frames of one area, as its actuators receive them.
+  struct WamsReader {
+    int area_id = 0;
+    std::unique_ptr<comm::PmuReader> reader;
+    int streams = 0;     // the PMU streams (writers) of the area it expects
+    std::string source;  // its name in the step profile
+  };
+
+  // A reader per area whose frames its actuators may use (the case's WAMS graph), each
+  // expecting that area's PMU streams.
+  void OpenWamsReaders(PmuPublishers::Frames frames) {
+    for (int area_id : process::WamsAreas(s_, spec_)) {
+      WamsReader& r = wams_.emplace_back();
+      r.area_id = area_id;
+      r.reader = std::make_unique<comm::PmuReader>(participant_, topic::PmuOfArea(area_id), comm::kWamsProfile);
+      r.source = "area-" + std::to_string(area_id) + " PMU";
+      for (int g = 0; g < static_cast<int>(s_.grid.generators.size()); ++g) {
+        r.streams += s_.grid.AreaOfGenerator(g) == area_id;
+      }
+      if (frames == PmuPublishers::Frames::kPerArea) r.streams = std::min(r.streams, 1);
+      waiter_.Attach(*r.reader);
+    }
+  }
+
   void MakeActuators() {
     const std::vector<ControlNode> nodes = ControlNodes(s_.grid, true);
     const int ng = static_cast<int>(s_.grid.generators.size());
@@ -106,19 +138,14 @@ class Agent::Impl {
 
   // One wake-up's work: what arrived, readiness, the commands it allows.
   void TakeAndCommand() {
+    profile_.Switch(kTaking);
     for (const msg::SimClock& c : clock_.Take()) OnClock(c);
-    for (const msg::Policy& p : policy_.Take()) {
-      for (Actuator& a : actuators_) {
-        if (a.index() == p.control_node()) a.SetGainRow(p.gain_row(), p.version());
-      }
+    for (const msg::Policy& p : policy_.Take()) OnPolicy(p);
+    for (const msg::PlantMeasurement& m : measurement_.Take()) OnMeasurement(m);
+    for (WamsReader& r : wams_) {
+      for (const msg::PmuFrame& f : r.reader->Take()) OnPmuFrame(r, f);
     }
-    if (measurement_) {
-      for (const msg::PlantMeasurement& m : measurement_->Take()) OnMeasurement(m);
-    }
-    if (pmu_reader_) {
-      for (const msg::PmuSample& p : pmu_reader_->Take()) OnPmuSample(p);
-      links_.Check(Clock::now());
-    }
+    if (!wams_.empty()) links_.Check(Clock::now());
     if (!announced_ && Ready()) {
       Announce(msg::kAgentReady, "");
       announced_ = true;
@@ -126,63 +153,108 @@ class Agent::Impl {
     if (announced_ && running_) CommandSteps();
   }
 
+  // The clock carries the run's phases; its steps come with the measurement.
   void OnClock(const msg::SimClock& c) {
-    if (c.phase() == msg::kRunRunning) {
-      // Joining a run under way (a restarted agent): the steps before the first measurement
-      // (or PMU sample) it receives are past for it.
-      if (!running_ && c.step() > 0) joining_ = true;
-      running_ = true;
-      if (c.step() > clock_step_) clock_seen_ = Clock::now();
-      clock_step_ = std::max<long>(clock_step_, c.step());
-    } else if (c.phase() == msg::kRunFinished || c.phase() == msg::kRunAborted) {
+    if (c.phase() == msg::kRunRunning) running_ = true;
+    if (c.phase() == msg::kRunFinished || c.phase() == msg::kRunAborted) {
       finished_ = true;
       reason_ = c.reason();
     }
   }
 
+  void OnPolicy(const msg::Policy& p) {
+    for (Actuator& a : actuators_) {
+      if (a.index() != p.control_node()) continue;
+      a.SetGainRow(p.gain_row(), p.version());
+      RequireWamsReaches(a);
+    }
+  }
+
+  // The measurement of step t opens step t: the lockstep barrier and, in realtime, the tick.
   void OnMeasurement(const msg::PlantMeasurement& m) {
-    JoinAt(m.step());
-    pmu_publishers_->Publish(m);
+    const long t = static_cast<long>(m.step());
+    running_ = true;
+    JoinIfFirst(t);
+    if (t > clock_step_) {
+      clock_step_ = t;
+      clock_seen_ = Clock::now();
+      profile_.BeginStep(t);
+    }
+    if (pmu_publishers_) {
+      profile_.Switch(kPublishingPmu);
+      pmu_publishers_->Publish(m);
+      profile_.Switch(kTaking);
+    }
     if (!emulated_links_) return;
     const Eigen::Map<const Eigen::VectorXd> x(m.wadc_state().data(), static_cast<Eigen::Index>(m.wadc_state().size()));
-    for (Actuator& a : actuators_) a.ReceiveOwn(static_cast<long>(m.step()), x);
+    for (Actuator& a : actuators_) a.ReceiveOwn(t, x);
   }
 
-  void OnPmuSample(const msg::PmuSample& p) {
-    if (!measurement_) JoinAt(p.step());
-    const Eigen::Map<const Eigen::Vector4d> x(p.state().data());
-    for (Actuator& a : actuators_) {
-      a.Receive(p.generator(), static_cast<long>(p.step()), x, p.quality() == msg::kSampleValid);
+  void OnPmuFrame(const WamsReader& r, const msg::PmuFrame& f) {
+    JoinIfFirst(static_cast<long>(f.step()));
+    profile_.Arrived(r.source, static_cast<long>(f.step()));
+    const double latency_ms = 1e3 * (WallSeconds() - f.wall_time_s());
+    for (std::size_t k = 0; k < f.generators().size(); ++k) {
+      const int g = f.generators()[k];
+      if (g < 0 || g >= static_cast<int>(s_.grid.generators.size()) || 4 * (k + 1) > f.state().size()) continue;
+      const Eigen::Map<const Eigen::Vector4d> x(f.state().data() + 4 * k);
+      const bool valid = k < f.quality().size() && f.quality()[k] == msg::kSampleValid;
+      for (Actuator& a : actuators_) a.Receive(g, static_cast<long>(f.step()), x, valid);
+      links_.MarkAlive(g, f.step());
+      latency_.Add(g, latency_ms);
     }
-    links_.MarkAlive(p.generator(), p.step());
-    latency_.Add(p.generator(), 1e3 * (WallSeconds() - p.wall_time_s()));
   }
 
-  // Each actuator's commands of the steps the clock opened (lockstep), or of the clock's
-  // newest step (realtime), onto the command topic.
+  // A gain row over DDS keeps to the WAMS graph: the agent receives no other area's frames.
+  void RequireWamsReaches(const Actuator& a) {
+    for (int g : a.used_links()) {
+      const int area_id = s_.grid.AreaOfGenerator(g);
+      const bool reached = std::any_of(wams_.begin(), wams_.end(), [&](const WamsReader& r) { return r.area_id == area_id; });
+      if (reached) continue;
+      Refuse("the policy row of " + a.channel().node().id + " uses " + s_.grid.generators[g].id +
+             " of area " + std::to_string(area_id) + ", whose PMU frames do not reach " + spec_.name +
+             " (the case's WAMS graph): a gain over DDS keeps to the communication pattern");
+    }
+  }
+
+  // Each actuator's commands of the steps the measurement opened (lockstep), or of the
+  // newest step (realtime), onto the agent's command topic: one frame for them all.
   void CommandSteps() {
+    profile_.Switch(kComputing);
     const bool realtime = s_.launch.mode == LaunchOptions::TimeMode::kRealtime;
     const bool force = SecondsSince(clock_seen_) > 0.5 * s_.step_s;
+    msg::CommandFrame frame;
     for (Actuator& a : actuators_) {
       const std::vector<agent::Command> commands =
           realtime ? a.CommandFreshest(clock_step_, force, s_.step_s, links_.down())
                    : a.CommandUpTo(clock_step_, s_.step_s, links_.down());
-      for (const agent::Command& c : commands) Write(a.index(), c);
+      for (const agent::Command& c : commands) {
+        if (frame.control_node().size() == kMaxCommandsPerFrame) Write(&frame);
+        frame.control_node().push_back(static_cast<int16_t>(a.index()));
+        frame.step().push_back(c.step);
+        frame.value().push_back(c.value);
+        frame.oldest_sample_age_s().push_back(c.oldest_sample_age_s);
+      }
     }
+    if (!frame.control_node().empty()) Write(&frame);
   }
 
-  void Write(int control_node, const agent::Command& c) {
-    msg::ActuatorCommand m;
-    m.control_node(static_cast<int16_t>(control_node));
-    m.step(c.step);
-    m.value(c.value);
-    m.oldest_sample_age_s(c.oldest_sample_age_s);
-    command_->Write(m);
+  void Write(msg::CommandFrame* frame) {
+    profile_.Switch(kWritingCommands);
+    command_->Write(*frame);
+    frame->control_node().clear();
+    frame->step().clear();
+    frame->value().clear();
+    frame->oldest_sample_age_s().clear();
+    profile_.Switch(kComputing);
   }
 
-  void JoinAt(long step) {
-    if (!joining_) return;
-    joining_ = false;
+  // The first step this agent hears of: past 0, it joins a run under way (a restarted
+  // agent), and the steps before are past for it.
+  void JoinIfFirst(long step) {
+    if (heard_a_step_) return;
+    heard_a_step_ = true;
+    if (step <= 0) return;
     for (Actuator& a : actuators_) a.StartAt(step);
     spdlog::warn("{}: joined the run at step {}", spec_.name, step);
   }
@@ -196,17 +268,15 @@ class Agent::Impl {
 
   // Policy rows for every actuator, and every endpoint grid_sim's step needs is matched.
   bool Ready() const {
-    const int actuator_processes = s_.launch.area_agents + s_.launch.vsc_agents;
     const bool policies = std::all_of(actuators_.begin(), actuators_.end(),
                                       [](const Actuator& a) { return a.has_policy(); });
-    const bool pmus = !pmu_publishers_ ||
-                      (measurement_->matched() >= 1 && pmu_publishers_->Matched(actuator_processes));
+    const bool pmus = !pmu_publishers_ || pmu_publishers_->Matched();
     // Both sides of every WAMS link: a writer that knows this reader before the reader knows
     // it sends samples the reader drops until discovery completes (seconds, not steps).
-    const int pmu_links = static_cast<int>(s_.grid.generators.size());
-    const bool links = !pmu_reader_ || pmu_reader_->matched() >= pmu_links;
+    const bool links = std::all_of(wams_.begin(), wams_.end(),
+                                   [](const WamsReader& r) { return r.reader->matched() >= r.streams; });
     const bool commands = !command_ || command_->matched() >= 1;
-    return policies && pmus && links && commands;
+    return policies && measurement_.matched() >= 1 && pmus && links && commands;
   }
 
   // What Ready() waits for, for the log.
@@ -214,8 +284,11 @@ class Agent::Impl {
     int policies = 0;
     for (const Actuator& a : actuators_) policies += a.has_policy();
     std::string out = "policies " + std::to_string(policies) + "/" + std::to_string(actuators_.size());
-    if (pmu_publishers_) out += ", measurement readers matched " + std::to_string(measurement_->matched());
-    if (pmu_reader_) out += ", PMU links matched " + std::to_string(pmu_reader_->matched());
+    out += ", measurement writer matched " + std::to_string(measurement_.matched());
+    if (pmu_publishers_) out += std::string(", PMU frames' readers ") + (pmu_publishers_->Matched() ? "matched" : "not all matched");
+    for (const WamsReader& r : wams_) {
+      out += ", " + r.source + " streams matched " + std::to_string(r.reader->matched()) + "/" + std::to_string(r.streams);
+    }
     if (command_) out += ", command writer matched " + std::to_string(command_->matched());
     return out;
   }
@@ -236,12 +309,22 @@ class Agent::Impl {
     throw comm::CommunicationError(spec_.name + ": " + message);
   }
 
-  // PMU instances (SG links) that went silent past their profile's deadline, in all.
+  // Fail for the input's sake: what came (a policy) is wrong, not the network.
+  [[noreturn]] void Refuse(const std::string& message) {
+    Announce(msg::kAgentFailed, message);
+    status_.AwaitDelivery(comm::kLastStatusTimeout);
+    throw InputError(spec_.name + ": " + message);
+  }
+
+  // PMU streams that went silent past their profile's deadline, in all.
   long PmuDeadlineMisses() const {
-    if (!pmu_reader_) return 0;
-    eprosima::fastdds::dds::RequestedDeadlineMissedStatus status;
-    pmu_reader_->get()->get_requested_deadline_missed_status(status);
-    return status.total_count;
+    long misses = 0;
+    for (const WamsReader& r : wams_) {
+      eprosima::fastdds::dds::RequestedDeadlineMissedStatus status;
+      r.reader->get()->get_requested_deadline_missed_status(status);
+      misses += status.total_count;
+    }
+    return misses;
   }
 
   void WriteReport(const std::string& run_dir) {
@@ -257,6 +340,8 @@ class Agent::Impl {
                                    {"links_received", latency_.PerLink(s_.grid, emulated_links_.get())},
                                    {"pmu_deadline_misses", PmuDeadlineMisses()},
                                    {"links_emulated_in_transport", emulated_links_ != nullptr},
+                                   {"wams_areas", process::WamsAreas(s_, spec_)},
+                                   {"step_profile", profile_.Json()},
                                    {"loop_wakeups", wakeups_},
                                    {"loop_wakeups_without_data", empty_wakeups_},
                                    {"messages_written", participant_.traffic().written},
@@ -265,6 +350,9 @@ class Agent::Impl {
     std::ofstream(run_dir + "/" + spec_.name + ".json") << report.dump(2) << "\n";
   }
 
+  // More commands than a frame holds (a lockstep catch-up) go in several frames.
+  static constexpr std::size_t kMaxCommandsPerFrame = 256;
+
   const Scenario& s_;
   process::AgentSpec spec_;
   std::shared_ptr<comm::LinkEmulation> emulated_links_;  // the WAMS links in the transport, or null
@@ -272,16 +360,17 @@ class Agent::Impl {
   comm::ClockReader clock_;
   comm::PolicyReader policy_;
   comm::StatusWriter status_;
-  std::unique_ptr<comm::MeasurementReader> measurement_;
+  comm::MeasurementReader measurement_;
   std::unique_ptr<PmuPublishers> pmu_publishers_;
-  std::unique_ptr<comm::PmuReader> pmu_reader_;
+  std::vector<WamsReader> wams_;
   std::unique_ptr<comm::CommandWriter> command_;
   std::vector<Actuator> actuators_;
   comm::DataWaiter waiter_;
   LinkHealth links_;
   LatencyLog latency_;
-  bool joining_ = false;
-  Clock::time_point clock_seen_;  // when the clock's newest step arrived
+  process::StepProfile profile_;
+  bool heard_a_step_ = false;
+  Clock::time_point clock_seen_;  // when the newest step's measurement arrived
   bool announced_ = false;
   long wakeups_ = 0;        // the loop's: what a step costs in context switches
   long empty_wakeups_ = 0;  // of those, with nothing to take

@@ -60,7 +60,8 @@ nlohmann::json LatencyLog::PerLink(const Case& c, const comm::LinkEmulation* tra
 nlohmann::json LatencyLog::Overall() const {
   std::vector<double> all;
   for (const std::vector<double>& l : ms_) all.insert(all.end(), l.begin(), l.end());
-  return {{"p50", Percentile(all, 0.5)}, {"p99", Percentile(all, 0.99)}, {"samples", all.size()}};
+  return {{"p50", Percentile(all, 0.5)}, {"p99", Percentile(all, 0.99)}, {"p999", Percentile(all, 0.999)},
+          {"samples", all.size()}};
 }
 
 }  // namespace wadc::agent

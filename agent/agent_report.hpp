@@ -25,7 +25,7 @@ class LatencyLog {
   void Add(int generator, double ms);
   // Per link received: samples, min, p50, p99, and what the transport's emulation did.
   nlohmann::json PerLink(const Case& c, const comm::LinkEmulation* transport) const;
-  // Over every link: p50, p99, samples.
+  // Over every link: p50, p99, p99.9, samples.
   nlohmann::json Overall() const;
 
  private:

@@ -6,6 +6,7 @@
 
 #include "comm/wams_profiles.hpp"
 #include "core/models/machine_model.hpp"
+#include "process/roles.hpp"
 
 namespace wadc::agent {
 
@@ -13,39 +14,57 @@ double WallSeconds() {
   return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
 }
 
-PmuPublishers::PmuPublishers(comm::Participant& participant, const Scenario& s, const std::vector<int>& generators)
-    : s_(s) {
+PmuPublishers::PmuPublishers(comm::Participant& participant, const Scenario& s,
+                             const std::vector<int>& generators, Frames frames) {
   const comm::WamsProfiles profiles = comm::ReadWamsProfiles(comm::LinkProfileFile(s), s.grid);
+  auto open = [&](int area_id, int16_t key, const std::string& profile) -> Stream& {
+    Stream& stream = streams_.emplace_back();
+    stream.writer = std::make_unique<comm::PmuWriter>(participant, comm::topic::PmuOfArea(area_id), profile);
+    stream.frame.stream(key);
+    stream.frame.area(static_cast<int16_t>(area_id));
+    stream.readers = process::WamsReaders(s, area_id);
+    return stream;
+  };
   for (int g : generators) {
-    generators_.push_back(g);
-    writers_.push_back(std::make_unique<comm::PmuWriter>(participant, comm::topic::kPmu, profiles.profile_names[g]));
+    const int area_id = s.grid.AreaOfGenerator(g);
+    if (frames == Frames::kPerGenerator) {
+      open(area_id, static_cast<int16_t>(g), profiles.profile_names[g]).frame.generators().push_back(static_cast<int16_t>(g));
+      continue;
+    }
+    const auto key = static_cast<int16_t>(-area_id);
+    auto same = std::find_if(streams_.begin(), streams_.end(), [key](const Stream& st) { return st.frame.stream() == key; });
+    Stream& stream = same != streams_.end() ? *same : open(area_id, key, comm::kWamsProfile);
+    stream.frame.generators().push_back(static_cast<int16_t>(g));
   }
 }
 
 void PmuPublishers::Publish(const msg::PlantMeasurement& m) {
   constexpr int kStates = kWadcStatesPerGenerator;
-  for (std::size_t k = 0; k < generators_.size(); ++k) {
-    const int g = generators_[k];
-    msg::PmuSample sample;
-    sample.generator(static_cast<int16_t>(g));
-    sample.area(static_cast<int16_t>(s_.grid.AreaOfGenerator(g)));
-    sample.step(m.step());
-    sample.source_time_s(m.time_s());
-    bool valid = true;
-    for (int q = 0; q < kStates; ++q) {
-      sample.state()[q] = m.wadc_state()[kStates * g + q];
-      valid = valid && std::isfinite(sample.state()[q]);
+  for (Stream& stream : streams_) {
+    msg::PmuFrame& f = stream.frame;
+    f.step(m.step());
+    f.source_time_s(m.time_s());
+    f.state().clear();
+    f.bus_frequency_hz().clear();
+    f.quality().clear();
+    for (int16_t g : f.generators()) {
+      bool valid = true;
+      for (int q = 0; q < kStates; ++q) {
+        const double x = m.wadc_state()[kStates * g + q];
+        f.state().push_back(x);
+        valid = valid && std::isfinite(x);
+      }
+      f.bus_frequency_hz().push_back(m.bus_frequency_hz()[g]);
+      f.quality().push_back(valid ? msg::kSampleValid : msg::kSampleInvalid);
     }
-    sample.bus_frequency_hz(m.bus_frequency_hz()[g]);
-    sample.quality(valid ? msg::kSampleValid : msg::kSampleInvalid);
-    sample.wall_time_s(WallSeconds());
-    writers_[k]->Write(sample);
+    f.wall_time_s(WallSeconds());
+    stream.writer->Write(f);
   }
 }
 
-bool PmuPublishers::Matched(int readers) const {
-  return std::all_of(writers_.begin(), writers_.end(),
-                     [readers](const auto& w) { return w->matched() >= readers; });
+bool PmuPublishers::Matched() const {
+  return std::all_of(streams_.begin(), streams_.end(),
+                     [](const Stream& st) { return st.writer->matched() >= st.readers; });
 }
 
 }  // namespace wadc::agent

@@ -1,10 +1,14 @@
 #!/usr/bin/python3
-"""Lockstep over DDS against the in-process run (issue 4's benchmark).
+"""Lockstep over DDS against the in-process run, and realtime latency.
 
 For scenarios/launch/equivalence.yaml (20 s, 2000 steps, 9 processes): the wall time of
 grid_sim's stepping loop and of `wadc simulate`'s whole run, medians of REPEATS runs, the
-per-step overhead (launch - simulate) / steps, DDS samples written and taken per second,
-and each process's peak memory. Variants of the shipped profiles (scenarios/qos/): as shipped
+per-step overhead (launch - simulate) / steps, the launch's time outside the steps (process
+start, discovery, ready handshake, stop), deliveries per step, DDS samples written and
+taken per second, each process's peak memory and where a step's time goes (the step
+profiles of grid_sim and of the agents, as the launch summary prints them). Then
+scenarios/launch/realtime.yaml, REPEATS runs: PMU-to-actuator latency p50/p99/p99.9 per
+agent and grid_sim's tick lateness p99. Variants of the shipped profiles (scenarios/qos/): as shipped
 (shared memory + UDP loopback, data sharing off), data sharing automatic (Fast DDS's default),
 UDP loopback only (participant-udp.xml), reliable heartbeats at 100 ms instead of 10 ms.
 Usage: bench/launch_bench.py WADC WORK_DIR [REPEATS]
@@ -67,7 +71,7 @@ def main():
     results = {"simulate_wall_s": sim_s, "variants": {}}
     for name, profiles in variant_profiles(work).items():
         scenario = scenario_with_profiles(work, name, profiles)
-        walls, written, taken, rss = [], [], [], None
+        walls, written, taken, outside, rss, summary = [], [], [], [], None, None
         for r in range(repeats):
             out = work / f"{name.replace(' ', '_')}{r}"
             subprocess.run([wadc, "launch", str(scenario), "--out", str(out), "--domain", "47", "--no-plot"],
@@ -76,18 +80,53 @@ def main():
             walls.append(summary["grid_sim"]["wall_s"])
             written.append(summary["messages_written_per_s"])
             taken.append(summary["messages_taken_per_s"])
+            outside.append(summary["outside_steps_s"])
             rss = summary["peak_rss_kib"]
             time.sleep(1)
         wall = statistics.median(walls)
         overhead_ms = 1e3 * (wall - sim_s) / 2000
         results["variants"][name] = {"wall_s": walls, "median_wall_s": wall, "overhead_ms_per_step": overhead_ms,
                                      "written_per_s": statistics.median(written),
-                                     "taken_per_s": statistics.median(taken), "peak_rss_kib": rss}
+                                     "taken_per_s": statistics.median(taken), "peak_rss_kib": rss,
+                                     "outside_steps_s": outside, "deliveries_per_step": summary["deliveries_per_step"],
+                                     "grid_sim_step_profile": summary["grid_sim"]["step_profile"],
+                                     "agents_step_profile": summary["agents_step_profile"]}
         print(f"{name}: lockstep {wall:.3f} s (median of {repeats}: {', '.join(f'{w:.2f}' for w in walls)}), "
               f"{overhead_ms:.3f} ms/step over in-process, {statistics.median(written):.0f} samples written/s, "
               f"{statistics.median(taken):.0f} taken/s")
+        print(f"    outside the steps: {statistics.median(outside):.2f} s (median); "
+              f"{summary['deliveries_per_step']:.1f} deliveries a step")
+        print(f"    grid_sim: {profile_line(summary['grid_sim']['step_profile'])}")
+        print(f"    agents (mean): {profile_line(summary['agents_step_profile'])}")
         print(f"    peak RSS KiB: {rss}")
+    results["realtime"] = realtime(wadc, work, repeats)
     (work / "launch_bench.json").write_text(json.dumps(results, indent=2) + "\n")
+
+
+def profile_line(profile):
+    phases = ", ".join(f"{phase} {ms:.3f}" for phase, ms in profile["ms_per_step"].items())
+    arrivals = ", ".join(f"{source} p50 {a['p50']:.3f}" for source, a in profile["arrival_ms"].items())
+    return f"{phases} ms a step" + (f"; inputs in after (ms): {arrivals}" if arrivals else "")
+
+
+def realtime(wadc, work, repeats):
+    """PMU-to-actuator latency per agent and tick lateness of REPEATS realtime runs."""
+    runs = []
+    for r in range(repeats):
+        out = work / f"realtime{r}"
+        subprocess.run([wadc, "launch", str(ROOT / "scenarios/launch/realtime.yaml"), "--out", str(out),
+                        "--domain", "47", "--no-plot"], check=True, capture_output=True)
+        grid = json.loads((out / "grid_sim.json").read_text())
+        agents = {p.stem: json.loads(p.read_text())["pmu_to_actuator_latency_ms"]
+                  for p in sorted(out.glob("*.json")) if p.stem.startswith(("area-", "vsc-"))}
+        run = {"tick_lateness_ms_p99": grid["realtime"]["tick_lateness_ms_p99"], "latency_ms": agents}
+        runs.append(run)
+        worst = max(agents.values(), key=lambda a: a["p99"])
+        print(f"realtime run {r}: tick lateness p99 {run['tick_lateness_ms_p99']:.3f} ms; PMU-to-actuator "
+              f"p50 {statistics.median(a['p50'] for a in agents.values()):.3f} ms (median over agents), "
+              f"p99 up to {worst['p99']:.3f}, p99.9 up to {max(a['p999'] for a in agents.values()):.3f} ms")
+        time.sleep(1)
+    return runs
 
 
 if __name__ == "__main__":

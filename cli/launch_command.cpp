@@ -21,10 +21,13 @@
 #include "comm/link_emulation.hpp"
 #include "comm/stop_signal.hpp"
 #include "comm/wams_profiles.hpp"
+#include "core/analysis/simulation.hpp"
+#include "core/control/structured_gain.hpp"
 #include "core/error.hpp"
 #include "process/roles.hpp"
 #include "process/run_app.hpp"
 #include "process/run_report.hpp"
+#include "process/step_profile.hpp"
 
 namespace wadc::cli {
 namespace {
@@ -107,6 +110,33 @@ std::string LinkLine(const nlohmann::json& links, const Case& c) {
   return fmt::format("{}", fmt::join(parts, ", "));
 }
 
+// The agents' step profiles (process/step_profile.hpp), each phase's time and each input's
+// arrival percentiles averaged over the agents that reported one.
+nlohmann::json MeanProfile(const std::vector<nlohmann::json>& reports) {
+  nlohmann::json mean = {{"steps", 0L}, {"ms_per_step", nlohmann::json::object()}, {"arrival_ms", nlohmann::json::object()}};
+  std::map<std::string, int> arrivals;
+  int n = 0;
+  for (const nlohmann::json& r : reports) {
+    if (!r.is_object() || !r.contains("step_profile")) continue;
+    const nlohmann::json& p = r["step_profile"];
+    ++n;
+    mean["steps"] = std::max(mean["steps"].get<long>(), p["steps"].get<long>());
+    for (const auto& [phase, ms] : p["ms_per_step"].items()) {
+      mean["ms_per_step"][phase] = mean["ms_per_step"].value(phase, 0.0) + ms.get<double>();
+    }
+    for (const auto& [source, a] : p["arrival_ms"].items()) {
+      nlohmann::json& sum = mean["arrival_ms"][source];
+      if (arrivals[source]++ == 0) sum = {{"p50", 0.0}, {"p99", 0.0}, {"max", 0.0}};
+      for (const char* q : {"p50", "p99", "max"}) sum[q] = sum[q].get<double>() + a[q].get<double>();
+    }
+  }
+  for (auto& [phase, ms] : mean["ms_per_step"].items()) ms = ms.get<double>() / std::max(n, 1);
+  for (auto& [source, a] : mean["arrival_ms"].items()) {
+    for (auto& [q, v] : a.items()) v = v.get<double>() / arrivals[source];
+  }
+  return mean;
+}
+
 }  // namespace
 
 std::string ProgramPath(const std::string& program) {
@@ -123,6 +153,7 @@ int RunLaunch(const LaunchRequest& r) {
   for (const std::string& f : comm::RunProfileFiles(s)) comm::LoadProfiles(f);
   comm::RequireTopicProfiles(comm::RunTopics(), comm::ProfileFileOr(s.launch.topics_file, "topics.xml"));
   comm::TransportLinks(s);
+  RequireWamsPattern(FullGain(s), s.grid, s.gain_file.empty() ? s.file : s.gain_file);
   const int domain = r.domain >= 0 ? r.domain : s.launch.domain_id;
   const fs::path out = r.out;
   fs::create_directories(out / "logs");
@@ -136,6 +167,7 @@ int RunLaunch(const LaunchRequest& r) {
     argv.insert(argv.begin() + 1, common.begin(), common.end());
     return argv;
   };
+  const auto launched = std::chrono::steady_clock::now();
   ProcessGroup group;
   const std::vector<process::AgentSpec> agents = process::AllAgents(s);
   for (const process::AgentSpec& a : agents) {
@@ -170,6 +202,7 @@ int RunLaunch(const LaunchRequest& r) {
   }
   group.StopAll(3.0);
   for (const ProcessGroup::Exit& e : group.exits()) codes[e.name] = e.code;
+  const double launch_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - launched).count();
   RemoveStaleSharedMemory(domain);
 
   std::vector<nlohmann::json> reports;
@@ -190,9 +223,14 @@ int RunLaunch(const LaunchRequest& r) {
     memory["grid_sim"] = grid.value("peak_rss_kib", 0L);
   }
   const double wall_s = grid.is_object() ? grid.value("wall_s", 0.0) : 0.0;
+  const long steps = grid.is_object() ? grid.value("steps", 0L) : 0L;
   nlohmann::json summary = {{"scenario", r.scenario}, {"domain", domain},
+                            {"launch_wall_s", launch_wall_s},
+                            {"outside_steps_s", launch_wall_s - wall_s},
                             {"messages_written", written},
                             {"messages_taken", taken},
+                            {"deliveries_per_step", steps > 0 ? static_cast<double>(taken) / steps : 0.0},
+                            {"agents_step_profile", MeanProfile(reports)},
                             {"messages_written_per_s", wall_s > 0 ? written / wall_s : 0.0},
                             {"messages_taken_per_s", wall_s > 0 ? taken / wall_s : 0.0},
                             {"peak_rss_kib", memory},
@@ -213,6 +251,12 @@ int RunLaunch(const LaunchRequest& r) {
                m["max_frequency_deviation_hz"].get<double>());
     fmt::print("        {}\n", process::ModeSeenLine(m));
     fmt::print("        links (delay s, loss %): {}\n", LinkLine(summary["links"], s.grid));
+    fmt::print("        {:.2f} s outside the steps (start, discovery, ready, stop); {:.1f} deliveries a step\n",
+               summary["outside_steps_s"].get<double>(), summary["deliveries_per_step"].get<double>());
+    if (grid.contains("step_profile")) {
+      fmt::print("        grid_sim: {}\n", process::ProfileLine(grid["step_profile"]));
+      fmt::print("        agents (mean): {}\n", process::ProfileLine(summary["agents_step_profile"]));
+    }
     if (!grid["failure"].get<std::string>().empty()) {
       fmt::print("        ended early: {}\n", grid["failure"].get<std::string>());
     }

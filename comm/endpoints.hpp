@@ -9,10 +9,10 @@ namespace wadc::comm {
 
 using MeasurementWriter = Writer<msg::PlantMeasurement, msg::PlantMeasurementPubSubType>;
 using MeasurementReader = Reader<msg::PlantMeasurement, msg::PlantMeasurementPubSubType>;
-using PmuWriter = Writer<msg::PmuSample, msg::PmuSamplePubSubType>;
-using PmuReader = Reader<msg::PmuSample, msg::PmuSamplePubSubType>;
-using CommandWriter = Writer<msg::ActuatorCommand, msg::ActuatorCommandPubSubType>;
-using CommandReader = Reader<msg::ActuatorCommand, msg::ActuatorCommandPubSubType>;
+using PmuWriter = Writer<msg::PmuFrame, msg::PmuFramePubSubType>;
+using PmuReader = Reader<msg::PmuFrame, msg::PmuFramePubSubType>;
+using CommandWriter = Writer<msg::CommandFrame, msg::CommandFramePubSubType>;
+using CommandReader = Reader<msg::CommandFrame, msg::CommandFramePubSubType>;
 using PolicyWriter = Writer<msg::Policy, msg::PolicyPubSubType>;
 using PolicyReader = Reader<msg::Policy, msg::PolicyPubSubType>;
 using ClockWriter = Writer<msg::SimClock, msg::SimClockPubSubType>;

@@ -100,7 +100,8 @@ int LinkEmulation::PmuGenerator(const std::uint8_t* m, std::uint32_t size) {
         }
         payload += 4;
       }
-      // Encapsulation (scheme, options), then PmuSample's first member: its key, an int16.
+      // Encapsulation (scheme, options), then PmuFrame's first member: its stream key, an
+      // int16, the SG's index (an area's frame, negative, is no SG's link: it passes).
       if (payload + 6 > end) return -1;
       const bool cdr_little = (m[payload + 1] & 0x01) != 0;
       const int g = static_cast<std::int16_t>(U16(m + payload + 4, cdr_little));

@@ -6,7 +6,7 @@
 // (the same seeded draws per SG as the lockstep channel: h_i in whole control steps).
 // Which datagrams are PMU samples: those whose DATA submessage comes from a writer the
 // process's PMU reader has matched (it listens to the reader's matches: Fast DDS 2.9 does
-// not implement get_matched_publications); the generator is the sample's key.
+// not implement get_matched_publications); the SG is the frame's stream key.
 // Everything else passes with no delay, through the same delivery thread (Fast DDS's
 // receivers expect one thread per input channel).
 #pragma once

@@ -24,6 +24,12 @@ namespace wadc::comm {
 
 namespace dds = eprosima::fastdds::dds;
 
+std::string topic::PmuOfArea(int area_id) { return std::string(kPmu) + "/area-" + std::to_string(area_id); }
+
+std::string topic::CommandOf(const std::string& agent) { return std::string(kCommand) + "/" + agent; }
+
+bool topic::IsPmu(const std::string& name) { return name.rfind(std::string(kPmu) + "/", 0) == 0; }
+
 void LoadProfiles(const std::string& xml_file) {
   static std::mutex mutex;
   static std::set<std::string> loaded;
@@ -151,7 +157,7 @@ dds::DataReader* Participant::CreateReader(dds::Topic* topic, const std::string&
   // Emulated links must see every sample in the transport (none by data sharing) and know
   // the PMU writers from the start.
   if (links_) qos.data_sharing().off();
-  const bool pmu = links_ && topic->get_name() == topic::kPmu;
+  const bool pmu = links_ && topic::IsPmu(topic->get_name());
   dds::DataReader* r = subscriber_->create_datareader(
       topic, qos, pmu ? links_.get() : nullptr,
       pmu ? dds::StatusMask::subscription_matched() : dds::StatusMask::none());

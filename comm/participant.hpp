@@ -23,11 +23,20 @@
 namespace wadc::comm {
 
 // The topics (docs/architecture.md); their QoS profiles carry the same names in
-// scenarios/qos/topics.xml.
+// scenarios/qos/topics.xml. The PMU frames and the commands have a topic per sender (an
+// area's WAMS stream, an agent's commands), so that a receiver subscribes to the senders it
+// needs and a permission can name who may write what; those topics take the QoS of the
+// profile named as their prefix (kCommand; the WAMS links' own profiles for kPmu).
 namespace topic {
 inline constexpr const char* kMeasurement = "wadc/plant/measurement";
 inline constexpr const char* kPmu = "wadc/wams/pmu";
 inline constexpr const char* kCommand = "wadc/control/command";
+// "wadc/wams/pmu/area-<id>": the PMU frames of the case's area <id>.
+std::string PmuOfArea(int area_id);
+// "wadc/control/command/<agent>": the commands of agent <agent> ("area-3", "vsc-V1").
+std::string CommandOf(const std::string& agent);
+// Whether `name` is one of the PMU topics.
+bool IsPmu(const std::string& name);
 inline constexpr const char* kPolicy = "wadc/control/policy";
 inline constexpr const char* kClock = "wadc/sim/clock";
 inline constexpr const char* kStatus = "wadc/sim/status";

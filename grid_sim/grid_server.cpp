@@ -18,6 +18,7 @@
 #include "core/analysis/simulation.hpp"
 #include "process/roles.hpp"
 #include "process/run_report.hpp"
+#include "process/step_profile.hpp"
 
 namespace wadc::grid_sim {
 namespace {
@@ -44,6 +45,15 @@ struct DeadlineMiss {
   int node;
 };
 
+// The stepping loop's phases, for the step profile (process/step_profile.hpp).
+enum Phase { kOther, kWritingMeasurement, kWaitingForCommands, kTakingCommands, kPlant };
+
+// One agent's commands, as grid_sim receives them (each agent writes a topic of its own).
+struct CommandSource {
+  std::string agent;
+  std::unique_ptr<CommandReader> reader;
+};
+
 }  // namespace
 
 class GridServer::Impl {
@@ -57,14 +67,21 @@ class GridServer::Impl {
         measurement_(participant_, topic::kMeasurement, topic::kMeasurement),
         clock_(participant_, topic::kClock, topic::kClock),
         policy_(participant_, topic::kPolicy, topic::kPolicy),
-        command_(participant_, topic::kCommand, topic::kCommand),
         status_(participant_, topic::kStatus, topic::kStatus),
         pending_(num_nodes_),
         present_(num_nodes_, true),
-        u_(Eigen::VectorXd::Zero(num_nodes_)) {
-    waiter_.Attach(command_);
+        u_(Eigen::VectorXd::Zero(num_nodes_)),
+        profile_({"other", "writing the measurement", "waiting for commands", "taking commands", "plant"}) {
+    RequireWamsPattern(k_, s.grid, s.gain_file.empty() ? s.file : s.gain_file);
     waiter_.Attach(status_);
-    for (const process::AgentSpec& a : process::AllAgents(s)) expected_agents_.insert(a.name);
+    for (const process::AgentSpec& a : process::AllAgents(s)) {
+      expected_agents_.insert(a.name);
+      if (a.control_nodes.empty()) continue;
+      CommandSource& c = commands_.emplace_back();
+      c.agent = a.name;
+      c.reader = std::make_unique<CommandReader>(participant_, topic::CommandOf(a.name), topic::kCommand);
+      waiter_.Attach(*c.reader);
+    }
   }
 
   void AwaitAgents() {
@@ -79,12 +96,14 @@ class GridServer::Impl {
     const int steps = NumSteps(s_);
     const auto started = WallClock::now();
     const bool realtime = s_.launch.mode == LaunchOptions::TimeMode::kRealtime;
+    Announce(msg::kRunRunning, 0, "");  // the steps themselves come with the measurement
     for (long t = 0; t < steps; ++t) {
       if (comm::StopRequested()) {
         traj_.failure = "stopped by a signal at step " + std::to_string(t);
         break;
       }
-      Announce(msg::kRunRunning, t, "");
+      profile_.BeginStep(t);
+      profile_.Switch(kWritingMeasurement);
       PublishMeasurement(t, plant->outputs());
       if (realtime) {
         CollectFreshest(t, started + std::chrono::duration_cast<WallClock::duration>(
@@ -92,8 +111,12 @@ class GridServer::Impl {
       } else {
         CollectCommands(t);
       }
+      profile_.Switch(kOther);
       WatchLiveliness(t);
-      if (!AdvancePlant(*plant, u_, &traj_)) break;
+      profile_.Switch(kPlant);
+      const bool advanced = AdvancePlant(*plant, u_, &traj_);
+      profile_.Switch(kOther);
+      if (!advanced) break;
       if ((t + 1) % kProgressSteps == 0) wall_s_at_progress_.push_back(SecondsSince(started));
       if ((t + 1) % kProgressSteps == 0 || t + 1 == steps) Progress(t + 1, steps);
     }
@@ -152,8 +175,9 @@ class GridServer::Impl {
       }
       const bool agents = std::includes(ready.begin(), ready.end(), expected_agents_.begin(),
                                         expected_agents_.end());
-      if (agents && measurement_.matched() >= s_.launch.area_agents &&
-          command_.matched() >= s_.launch.area_agents + s_.launch.vsc_agents) {
+      const bool commands = std::all_of(commands_.begin(), commands_.end(),
+                                        [](const CommandSource& c) { return c.reader->matched() >= 1; });
+      if (agents && measurement_.matched() >= static_cast<int>(expected_agents_.size()) && commands) {
         spdlog::info("grid_sim: {} agents ready after {:.2f} s", ready.size(), SecondsSince(started));
         return;
       }
@@ -182,6 +206,7 @@ class GridServer::Impl {
       if (complete) break;
       const double left_s = s_.launch.command_deadline_s - SecondsSince(started);
       if (left_s <= 0.0 || comm::StopRequested()) break;  // the run ends at this step
+      profile_.Switch(kWaitingForCommands);
       waiter_.Wait(std::chrono::microseconds(static_cast<long>(left_s * 1e6) + 1));
     }
     for (int l = 0; l < num_nodes_; ++l) {
@@ -206,7 +231,14 @@ class GridServer::Impl {
   // logged and reported with the step it was seen at.
   void WatchLiveliness(long t) {
     eprosima::fastdds::dds::LivelinessChangedStatus status;
-    command_.get()->get_liveliness_changed_status(status);
+    for (const CommandSource& c : commands_) {
+      eprosima::fastdds::dds::LivelinessChangedStatus of_agent;
+      c.reader->get()->get_liveliness_changed_status(of_agent);
+      status.alive_count += of_agent.alive_count;
+      status.not_alive_count += of_agent.not_alive_count;
+      status.alive_count_change += of_agent.alive_count_change;
+      status.not_alive_count_change += of_agent.not_alive_count_change;
+    }
     if (status.alive_count_change == 0 && status.not_alive_count_change == 0) return;
     // A writer whose participant's lease ran out is removed: alive drops without not_alive.
     if (status.not_alive_count_change > 0 || status.alive_count_change < 0) {
@@ -221,17 +253,17 @@ class GridServer::Impl {
   // the fail-safe.
   void CollectFreshest(long t, WallClock::time_point tick_end) {
     while (true) {
-      for (const msg::ActuatorCommand& c : command_.Take()) {
-        const int l = c.control_node();
-        if (!Valid(c) || c.step() < freshest_step_[l]) continue;
-        freshest_[l] = c.value();
-        freshest_step_[l] = static_cast<long>(c.step());
-      }
+      ForEachCommand([this](int l, long step, double value) {
+        if (step < freshest_step_[l]) return;
+        freshest_[l] = value;
+        freshest_step_[l] = step;
+      });
       const auto now = WallClock::now();
       if (now >= tick_end) {
         lateness_ms_.push_back(1e3 * std::chrono::duration<double>(now - tick_end).count());
         break;
       }
+      profile_.Switch(kWaitingForCommands);
       waiter_.Wait(std::chrono::duration_cast<std::chrono::microseconds>(tick_end - now));
     }
     const long deadline_steps = std::lround(s_.launch.command_deadline_s / s_.step_s);
@@ -246,25 +278,48 @@ class GridServer::Impl {
     }
   }
 
-  // A command of a control node of the case with a finite value; a NaN is logged and dropped.
-  bool Valid(const msg::ActuatorCommand& c) const {
-    if (c.control_node() < 0 || c.control_node() >= num_nodes_) return false;
-    if (std::isfinite(c.value())) return true;
-    spdlog::error("grid_sim: command of {} for step {} is not finite: dropped", node_id(c.control_node()), c.step());
+  // Every command that arrived, as (control node, step, value): those of a control node of
+  // the case with a finite value; any other is logged and dropped.
+  template <class Use>
+  void ForEachCommand(const Use& use) {
+    profile_.Switch(kTakingCommands);
+    for (const CommandSource& source : commands_) {
+      for (const msg::CommandFrame& f : source.reader->Take()) {
+        const std::size_t n = f.control_node().size();
+        if (f.step().size() != n || f.value().size() != n) {
+          spdlog::error("grid_sim: a command frame of {} has {} nodes, {} steps and {} values: dropped",
+                        source.agent, n, f.step().size(), f.value().size());
+          continue;
+        }
+        if (n > 0) profile_.Arrived(source.agent, static_cast<long>(f.step().back()));
+        for (std::size_t k = 0; k < n; ++k) {
+          if (Valid(source.agent, f.control_node()[k], f.step()[k], f.value()[k])) {
+            use(f.control_node()[k], static_cast<long>(f.step()[k]), f.value()[k]);
+          }
+        }
+      }
+    }
+  }
+
+  bool Valid(const std::string& agent, int l, long long step, double value) const {
+    if (l < 0 || l >= num_nodes_) {
+      spdlog::error("grid_sim: {} commanded control node {}, which the case does not have: dropped", agent, l);
+      return false;
+    }
+    if (std::isfinite(value)) return true;
+    spdlog::error("grid_sim: command of {} for step {} is not finite: dropped", node_id(l), step);
     return false;
   }
 
   void Drain(long t) {
-    for (const msg::ActuatorCommand& c : command_.Take()) {
-      const int l = c.control_node();
-      if (!Valid(c)) continue;
+    ForEachCommand([this, t](int l, long step, double value) {
       if (!present_[l]) {  // any command, even a late one: wait for this node again
-        spdlog::info("grid_sim: {} is back (command for step {} at step {})", node_id(l), c.step(), t);
+        spdlog::info("grid_sim: {} is back (command for step {} at step {})", node_id(l), step, t);
         present_[l] = true;
       }
-      if (c.step() < t) continue;  // late: that step is past
-      pending_[l][static_cast<long>(c.step())] = c.value();
-    }
+      if (step < t) return;  // late: that step is past
+      pending_[l][step] = value;
+    });
     for (const msg::AgentStatus& st : status_.Take()) {
       if (st.state() == msg::kAgentFailed) spdlog::error("grid_sim: {} failed: {}", st.agent(), st.message());
     }
@@ -315,6 +370,7 @@ class GridServer::Impl {
                       {"tick_lateness_ms_p99", Percentile(lateness_ms_, 0.99)},
                       {"command_age_steps_p50", Percentile(command_age_steps_, 0.5)},
                       {"command_age_steps_p99", Percentile(command_age_steps_, 0.99)}}},
+        {"step_profile", profile_.Json()},
         {"messages_written", participant_.traffic().written},
         {"messages_taken", participant_.traffic().taken},
         {"peak_rss_kib", comm::Participant::PeakRssKib()}};
@@ -334,7 +390,7 @@ class GridServer::Impl {
   MeasurementWriter measurement_;
   ClockWriter clock_;
   PolicyWriter policy_;
-  CommandReader command_;
+  std::vector<CommandSource> commands_;
   StatusReader status_;
   comm::DataWaiter waiter_;
   std::set<std::string> expected_agents_;
@@ -350,6 +406,7 @@ class GridServer::Impl {
   std::vector<double> command_age_steps_;
   double wall_s_ = 0.0;
   std::vector<double> wall_s_at_progress_;  // after steps 100, 200, ...: the run's pace
+  process::StepProfile profile_;
 };
 
 GridServer::GridServer(const Scenario& s, const std::string& run_dir)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "core/control/structured_gain.hpp"
 #include "core/error.hpp"
 
 namespace wadc::process {
@@ -42,6 +43,26 @@ std::vector<AgentSpec> AllAgents(const Scenario& s) {
   for (const Area& a : s.grid.areas) all.push_back(AreaAgentSpec(s, a.id));
   for (const Vsc& v : s.grid.vscs) all.push_back(VscAgentSpec(s, v.id));
   return all;
+}
+
+std::vector<int> WamsAreas(const Scenario& s, const AgentSpec& agent) {
+  const std::vector<ControlNode> nodes = ControlNodes(s.grid, true);
+  std::vector<int> areas;
+  for (const Area& a : s.grid.areas) {
+    const bool used = std::any_of(agent.control_nodes.begin(), agent.control_nodes.end(),
+                                  [&](int l) { return s.grid.AreasCommunicate(nodes[l].area, a.id); });
+    if (used) areas.push_back(a.id);
+  }
+  return areas;
+}
+
+int WamsReaders(const Scenario& s, int area_id) {
+  int readers = 0;
+  for (const AgentSpec& agent : AllAgents(s)) {
+    const std::vector<int> areas = WamsAreas(s, agent);
+    readers += std::count(areas.begin(), areas.end(), area_id) > 0;
+  }
+  return readers;
 }
 
 }  // namespace wadc::process

@@ -26,4 +26,10 @@ AgentSpec PmuPublisherSpec(const Scenario& s, const std::string& generator_id);
 // Every agent a full launch of the scenario starts, in a fixed order (areas, then VSCs).
 std::vector<AgentSpec> AllAgents(const Scenario& s);
 
+// The areas whose PMU frames an agent takes: those its control nodes' areas communicate
+// with in the case's WAMS graph (the paper's sparsity pattern), ascending.
+std::vector<int> WamsAreas(const Scenario& s, const AgentSpec& agent);
+// How many agents of a full launch take area `area_id`'s PMU frames.
+int WamsReaders(const Scenario& s, int area_id);
+
 }  // namespace wadc::process

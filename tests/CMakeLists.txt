@@ -52,7 +52,8 @@ add_test(NAME launch.equivalence
           ${CMAKE_CURRENT_BINARY_DIR}/launch_equivalence 41)
 set_tests_properties(launch.equivalence PROPERTIES PASS_REGULAR_EXPRESSION "launch checks passed"
   RESOURCE_LOCK dds TIMEOUT 900)
-foreach(bad IN ITEMS not_xml negative_delay unknown_link process_count emulated_lockstep topics_missing)
+foreach(bad IN ITEMS not_xml negative_delay unknown_link process_count emulated_lockstep topics_missing
+                outside_pattern)
   add_test(NAME launch.rejects_${bad}
     COMMAND wadc launch ${CMAKE_CURRENT_SOURCE_DIR}/data/launch_${bad}.yaml
             --out ${CMAKE_CURRENT_BINARY_DIR}/launch_${bad})
@@ -67,6 +68,8 @@ set_tests_properties(launch.rejects_emulated_lockstep PROPERTIES
   PASS_REGULAR_EXPRESSION "launch_emulated_lockstep.yaml: launch.mode: the participant profile emulates the links in the transport")
 set_tests_properties(launch.rejects_topics_missing PROPERTIES
   PASS_REGULAR_EXPRESSION "topics_no_command_writer.xml: no data_writer profile 'wadc/control/command'")
+set_tests_properties(launch.rejects_outside_pattern PROPERTIES
+  PASS_REGULAR_EXPRESSION "gain_outside_pattern.csv: the gain of G14.dV \\(row 14\\) uses G1 of area 1, which area 3 does not communicate with")
 set_tests_properties(launch.rejects_process_count PROPERTIES
   PASS_REGULAR_EXPRESSION "launch.processes.area_agents: expected 5 \\(one per area of the case\\), got 4")
 add_test(NAME launch.agent_fault

@@ -47,6 +47,24 @@ Eigen::MatrixXd CommunicationPattern(const Case& c, bool with_vscs) {
   return pattern;
 }
 
+void RequireWamsPattern(const Eigen::MatrixXd& k, const Case& c, const std::string& source) {
+  const int ng = static_cast<int>(c.generators.size());
+  const std::vector<ControlNode> nodes = ControlNodes(c, k.rows() > ng);
+  const Eigen::MatrixXd pattern = CommunicationPattern(c, k.rows() > ng);
+  if (pattern.rows() != k.rows() || pattern.cols() != k.cols()) return;  // LoadGain checked the shape
+  for (int l = 0; l < k.rows(); ++l) {
+    for (int i = 0; i < ng; ++i) {
+      const auto block = k.block(l, kWadcStatesPerGenerator * i, 1, kWadcStatesPerGenerator);
+      if (pattern(l, kWadcStatesPerGenerator * i) != 0.0 || block.isZero(0.0)) continue;
+      throw InputError(source + ": the gain of " + nodes[l].id + " (row " + std::to_string(l + 1) +
+                       ") uses " + c.generators[i].id + " of area " + std::to_string(c.AreaOfGenerator(i)) +
+                       ", which area " + std::to_string(nodes[l].area) +
+                       " does not communicate with in the case's WAMS graph: a distributed run's "
+                       "agents receive only the PMU frames of the areas theirs communicate with");
+    }
+  }
+}
+
 int FreeEntries(const Eigen::MatrixXd& pattern) {
   return static_cast<int>((pattern.array() != 0.0).count());
 }

@@ -29,6 +29,12 @@ std::vector<ControlNode> ControlNodes(const Case& c, bool with_vscs);
 // graph, or are the same), 0 otherwise.
 Eigen::MatrixXd CommunicationPattern(const Case& c, bool with_vscs);
 
+// Throws InputError naming `source`, the control node and the SG when K (the SG rows, or
+// the SG and VSC rows) has a nonzero entry outside the WAMS pattern: the gain of a
+// distributed run, whose agents receive only the PMU frames of the areas theirs
+// communicate with.
+void RequireWamsPattern(const Eigen::MatrixXd& k, const Case& c, const std::string& source);
+
 // Number of free entries n_K of a pattern.
 int FreeEntries(const Eigen::MatrixXd& pattern);
 
