@@ -100,6 +100,9 @@ class Agent::Impl {
   void Finish(const std::string& run_dir) {
     WriteReport(run_dir);
     Announce(msg::kAgentDone, reason_);
+    // A process that exits right after a write can take the sample with it (its shared
+    // memory goes before the reader took it): grid_sim then waits out its 5 s for this one.
+    status_.AwaitDelivery(comm::kLastStatusTimeout);
   }
 
  private:
@@ -125,6 +128,12 @@ class Agent::Impl {
       if (frames == PmuPublishers::Frames::kPerArea) r.streams = std::min(r.streams, 1);
       waiter_.Attach(*r.reader);
     }
+    std::vector<int> reached;
+    for (int g = 0; g < static_cast<int>(s_.grid.generators.size()); ++g) {
+      const int area_id = s_.grid.AreaOfGenerator(g);
+      if (Receives(area_id)) reached.push_back(g);
+    }
+    links_.Watch(reached);
   }
 
   void MakeActuators() {
@@ -193,7 +202,7 @@ class Agent::Impl {
   void OnPmuFrame(const WamsReader& r, const msg::PmuFrame& f) {
     JoinIfFirst(static_cast<long>(f.step()));
     profile_.Arrived(r.source, static_cast<long>(f.step()));
-    const double latency_ms = 1e3 * (WallSeconds() - f.wall_time_s());
+    const double latency_ms = 1e3 * (process::UnixSeconds() - f.wall_time_s());
     for (std::size_t k = 0; k < f.generators().size(); ++k) {
       const int g = f.generators()[k];
       if (g < 0 || g >= static_cast<int>(s_.grid.generators.size()) || 4 * (k + 1) > f.state().size()) continue;
@@ -205,12 +214,16 @@ class Agent::Impl {
     }
   }
 
+  // Whether area `area_id`'s PMU frames come to this agent.
+  bool Receives(int area_id) const {
+    return std::any_of(wams_.begin(), wams_.end(), [area_id](const WamsReader& r) { return r.area_id == area_id; });
+  }
+
   // A gain row over DDS keeps to the WAMS graph: the agent receives no other area's frames.
   void RequireWamsReaches(const Actuator& a) {
     for (int g : a.used_links()) {
       const int area_id = s_.grid.AreaOfGenerator(g);
-      const bool reached = std::any_of(wams_.begin(), wams_.end(), [&](const WamsReader& r) { return r.area_id == area_id; });
-      if (reached) continue;
+      if (Receives(area_id)) continue;
       Refuse("the policy row of " + a.channel().node().id + " uses " + s_.grid.generators[g].id +
              " of area " + std::to_string(area_id) + ", whose PMU frames do not reach " + spec_.name +
              " (the case's WAMS graph): a gain over DDS keeps to the communication pattern");

@@ -11,7 +11,13 @@ LinkHealth::LinkHealth(std::string name, int num_generators, double command_dead
       command_deadline_s_(command_deadline_s),
       newest_step_(num_generators, -1),
       behind_since_(num_generators),
-      down_(num_generators, false) {}
+      down_(num_generators, false),
+      watched_(num_generators, true) {}
+
+void LinkHealth::Watch(const std::vector<int>& generators) {
+  watched_.assign(watched_.size(), false);
+  for (int g : generators) watched_[g] = true;
+}
 
 void LinkHealth::MarkAlive(int generator, long step) {
   newest_step_[generator] = std::max(newest_step_[generator], step);
@@ -24,7 +30,7 @@ void LinkHealth::MarkAlive(int generator, long step) {
 
 void LinkHealth::Check(Clock::time_point now) {
   for (std::size_t g = 0; g < newest_step_.size(); ++g) {
-    if (newest_step_[g] >= newest_step_any_) {
+    if (!watched_[g] || newest_step_[g] >= newest_step_any_) {
       behind_since_[g].reset();
       continue;
     }

@@ -16,8 +16,12 @@ class LinkHealth {
  public:
   using Clock = std::chrono::steady_clock;
 
-  // `name`: the agent's, for the log.
+  // `name`: the agent's, for the log. Every SG's link is watched until Watch says otherwise.
   LinkHealth(std::string name, int num_generators, double command_deadline_s);
+
+  // Only these SGs' links are watched: the others' PMU frames do not come to this agent
+  // (its areas do not communicate with theirs), so they are never behind, never down.
+  void Watch(const std::vector<int>& generators);
 
   // SG `generator`'s PMU sent a sample of `step`.
   void MarkAlive(int generator, long step);
@@ -34,6 +38,7 @@ class LinkHealth {
   long newest_step_any_ = -1;      // of any SG
   std::vector<std::optional<Clock::time_point>> behind_since_;
   std::vector<bool> down_;
+  std::vector<bool> watched_;
 };
 
 }  // namespace wadc::agent

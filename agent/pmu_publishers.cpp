@@ -7,12 +7,9 @@
 #include "comm/wams_profiles.hpp"
 #include "core/models/machine_model.hpp"
 #include "process/roles.hpp"
+#include "process/step_profile.hpp"
 
 namespace wadc::agent {
-
-double WallSeconds() {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
 
 PmuPublishers::PmuPublishers(comm::Participant& participant, const Scenario& s,
                              const std::vector<int>& generators, Frames frames) {
@@ -57,7 +54,7 @@ void PmuPublishers::Publish(const msg::PlantMeasurement& m) {
       f.bus_frequency_hz().push_back(m.bus_frequency_hz()[g]);
       f.quality().push_back(valid ? msg::kSampleValid : msg::kSampleInvalid);
     }
-    f.wall_time_s(WallSeconds());
+    f.wall_time_s(process::UnixSeconds());
     stream.writer->Write(f);
   }
 }

@@ -37,8 +37,4 @@ class PmuPublishers {
   std::vector<Stream> streams_;
 };
 
-// Seconds of the system clock, the one every process on a host shares: a sample's send time,
-// against which its receiver measures the transport latency.
-double WallSeconds();
-
 }  // namespace wadc::agent

@@ -110,6 +110,20 @@ std::string LinkLine(const nlohmann::json& links, const Case& c) {
   return fmt::format("{}", fmt::join(parts, ", "));
 }
 
+// grid_sim's moments (up, agents ready, steps began) in seconds after the launch began, and
+// the stop: from its last step to the last process's end. Empty without them.
+nlohmann::json Timeline(const nlohmann::json& grid, double launched_unix_s, double ended_unix_s) {
+  if (!grid.is_object() || !grid.contains("timeline_unix_s")) return nlohmann::json::object();
+  const nlohmann::json& tl = grid["timeline_unix_s"];
+  for (const char* key : {"up", "agents_ready", "steps_began", "steps_ended"}) {
+    if (!tl.contains(key)) return nlohmann::json::object();
+  }
+  return {{"grid_sim_up", tl["up"].get<double>() - launched_unix_s},
+          {"agents_ready", tl["agents_ready"].get<double>() - launched_unix_s},
+          {"steps_began", tl["steps_began"].get<double>() - launched_unix_s},
+          {"stop", ended_unix_s - tl["steps_ended"].get<double>()}};
+}
+
 // The agents' step profiles (process/step_profile.hpp), each phase's time and each input's
 // arrival percentiles averaged over the agents that reported one.
 nlohmann::json MeanProfile(const std::vector<nlohmann::json>& reports) {
@@ -168,6 +182,7 @@ int RunLaunch(const LaunchRequest& r) {
     return argv;
   };
   const auto launched = std::chrono::steady_clock::now();
+  const double launched_unix_s = process::UnixSeconds();
   ProcessGroup group;
   const std::vector<process::AgentSpec> agents = process::AllAgents(s);
   for (const process::AgentSpec& a : agents) {
@@ -203,6 +218,7 @@ int RunLaunch(const LaunchRequest& r) {
   group.StopAll(3.0);
   for (const ProcessGroup::Exit& e : group.exits()) codes[e.name] = e.code;
   const double launch_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - launched).count();
+  const double ended_unix_s = process::UnixSeconds();
   RemoveStaleSharedMemory(domain);
 
   std::vector<nlohmann::json> reports;
@@ -227,6 +243,7 @@ int RunLaunch(const LaunchRequest& r) {
   nlohmann::json summary = {{"scenario", r.scenario}, {"domain", domain},
                             {"launch_wall_s", launch_wall_s},
                             {"outside_steps_s", launch_wall_s - wall_s},
+                            {"timeline_s", Timeline(grid, launched_unix_s, ended_unix_s)},
                             {"messages_written", written},
                             {"messages_taken", taken},
                             {"deliveries_per_step", steps > 0 ? static_cast<double>(taken) / steps : 0.0},
@@ -253,6 +270,13 @@ int RunLaunch(const LaunchRequest& r) {
     fmt::print("        links (delay s, loss %): {}\n", LinkLine(summary["links"], s.grid));
     fmt::print("        {:.2f} s outside the steps (start, discovery, ready, stop); {:.1f} deliveries a step\n",
                summary["outside_steps_s"].get<double>(), summary["deliveries_per_step"].get<double>());
+    if (!summary["timeline_s"].empty()) {
+      const nlohmann::json& tl = summary["timeline_s"];
+      fmt::print("        start-up: grid_sim up {:.2f} s, agents ready {:.2f} s, first step {:.2f} s after the "
+                 "launch; the last process ended {:.2f} s after the last step\n",
+                 tl["grid_sim_up"].get<double>(), tl["agents_ready"].get<double>(),
+                 tl["steps_began"].get<double>(), tl["stop"].get<double>());
+    }
     if (grid.contains("step_profile")) {
       fmt::print("        grid_sim: {}\n", process::ProfileLine(grid["step_profile"]));
       fmt::print("        agents (mean): {}\n", process::ProfileLine(summary["agents_step_profile"]));

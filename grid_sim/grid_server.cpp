@@ -88,6 +88,7 @@ class GridServer::Impl {
     Announce(msg::kRunStarting, -1, "");
     PublishPolicy();
     WaitUntilReady();
+    timeline_["agents_ready"] = process::UnixSeconds();
   }
 
   void Run() {
@@ -97,6 +98,7 @@ class GridServer::Impl {
     const auto started = WallClock::now();
     const bool realtime = s_.launch.mode == LaunchOptions::TimeMode::kRealtime;
     Announce(msg::kRunRunning, 0, "");  // the steps themselves come with the measurement
+    timeline_["steps_began"] = process::UnixSeconds();
     for (long t = 0; t < steps; ++t) {
       if (comm::StopRequested()) {
         traj_.failure = "stopped by a signal at step " + std::to_string(t);
@@ -121,6 +123,7 @@ class GridServer::Impl {
       if ((t + 1) % kProgressSteps == 0 || t + 1 == steps) Progress(t + 1, steps);
     }
     wall_s_ = SecondsSince(started);
+    timeline_["steps_ended"] = process::UnixSeconds();
   }
 
   void Finish() {
@@ -335,6 +338,12 @@ class GridServer::Impl {
       }
       waiter_.Wait(std::chrono::milliseconds(50));
     }
+    std::string missing;
+    for (const std::string& a : expected_agents_) {
+      if (done.count(a) == 0) missing += " " + a;
+    }
+    spdlog::info("grid_sim: {} of {} agents done after {:.2f} s{}", done.size(), expected_agents_.size(),
+                 SecondsSince(started), missing.empty() ? "" : "; not heard of:" + missing);
   }
 
   // Before the run: the agents, not the plant, let it down.
@@ -371,6 +380,7 @@ class GridServer::Impl {
                       {"command_age_steps_p50", Percentile(command_age_steps_, 0.5)},
                       {"command_age_steps_p99", Percentile(command_age_steps_, 0.99)}}},
         {"step_profile", profile_.Json()},
+        {"timeline_unix_s", timeline_},
         {"messages_written", participant_.traffic().written},
         {"messages_taken", participant_.traffic().taken},
         {"peak_rss_kib", comm::Participant::PeakRssKib()}};
@@ -407,6 +417,9 @@ class GridServer::Impl {
   double wall_s_ = 0.0;
   std::vector<double> wall_s_at_progress_;  // after steps 100, 200, ...: the run's pace
   process::StepProfile profile_;
+  // When grid_sim was up (its participant and endpoints made), its agents ready, its steps
+  // began and ended: the launch lines these up against its own start and end.
+  nlohmann::json timeline_ = {{"up", process::UnixSeconds()}};
 };
 
 GridServer::GridServer(const Scenario& s, const std::string& run_dir)

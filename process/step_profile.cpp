@@ -14,6 +14,10 @@ double Ms(StepProfile::Clock::duration d) { return std::chrono::duration<double,
 
 }  // namespace
 
+double UnixSeconds() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
 StepProfile::StepProfile(std::vector<std::string> phases)
     : names_(std::move(phases)), spent_(names_.size(), Clock::duration::zero()), since_(Clock::now()) {}
 

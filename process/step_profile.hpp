@@ -44,6 +44,11 @@ class StepProfile {
   std::map<std::string, std::vector<double>> arrival_ms_;
 };
 
+// Seconds of the system clock, the one every process on a host shares: a PMU frame's send
+// time, against which its receiver measures the transport latency, and the moments of a
+// run's start-up and stop in the processes' reports, which the launch lines up.
+double UnixSeconds();
+
 // Where `profile` (a StepProfile's Json) says the step goes, as one line of the launch
 // summary: "plant 0.14, waiting 0.41 (last: area-2 p50 0.38), writing 0.02 ms a step".
 std::string ProfileLine(const nlohmann::json& profile);

@@ -223,5 +223,22 @@ TEST(LinkHealth, DownAfterHalfTheDeadlineBehindAndBackWhenCaughtUp) {
   EXPECT_EQ(links.down(), kAllUp);
 }
 
+TEST(LinkHealth, ALinkNotWatchedIsNeverDown) {
+  using namespace std::chrono_literals;
+  LinkHealth links("area-3", kSgs, 1.0);
+  links.Watch({0, 2});  // SG 1's frames do not come to this agent: it never sends any
+  const LinkHealth::Clock::time_point t0{};
+  for (long step = 0; step < 10; ++step) {
+    links.MarkAlive(0, step);
+    links.MarkAlive(2, step);
+    links.Check(t0 + step * 1s);
+  }
+  EXPECT_EQ(links.down(), kAllUp);
+  links.MarkAlive(0, 10);  // a watched link behind still goes down
+  links.Check(t0 + 20s);
+  links.Check(t0 + 21s);
+  EXPECT_EQ(links.down(), (std::vector<bool>{false, false, true}));
+}
+
 }  // namespace
 }  // namespace wadc::agent

@@ -22,7 +22,7 @@ SHARED_QOS = """      <qos>
         <latencyBudget><duration><sec>0</sec><nanosec>{budget_ns}</nanosec></duration></latencyBudget>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
-        <resourceLimitsQos><max_samples>16384</max_samples><max_instances>256</max_instances><max_samples_per_instance>64</max_samples_per_instance><allocated_samples>512</allocated_samples></resourceLimitsQos></topic>"""
+        <resourceLimitsQos><max_samples>16384</max_samples><max_instances>256</max_instances><max_samples_per_instance>64</max_samples_per_instance><allocated_samples>16</allocated_samples></resourceLimitsQos></topic>"""
 
 TEMPLATE = """<?xml version="1.0" encoding="UTF-8" ?>
 <!-- {title}

@@ -10,7 +10,9 @@
      the same (bench/launch_bench.py). Topics whose late joiners need nothing old are
      VOLATILE on both ends, the writer too (Fast DDS's writers default to TRANSIENT_LOCAL).
      A writer whose readers changed clears its acknowledged history (comm/participant.hpp,
-     HistoryRelease, says why and which writers). -->
+     HistoryRelease, says why and which writers). Histories start with room for 16 samples
+     (allocated_samples) and grow up to their depth: with 512 allocated up front, malloc and
+     the page faults of those pools were most of a process's start-up CPU. -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
     <!-- grid_sim -> PMU publishers: the substation link, no delay. -->
@@ -23,13 +25,13 @@
           <announcement_period><sec>0</sec><nanosec>250000000</nanosec></announcement_period></liveliness>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
-        <resourceLimitsQos><max_samples>2048</max_samples><max_instances>256</max_instances><max_samples_per_instance>8</max_samples_per_instance><allocated_samples>512</allocated_samples></resourceLimitsQos></topic>
+        <resourceLimitsQos><max_samples>2048</max_samples><max_instances>256</max_instances><max_samples_per_instance>8</max_samples_per_instance><allocated_samples>16</allocated_samples></resourceLimitsQos></topic>
       <times><heartbeatPeriod><sec>0</sec><nanosec>10000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="wadc/plant/measurement">
       <qos><data_sharing><kind>OFF</kind></data_sharing><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
-        <resourceLimitsQos><max_samples>2048</max_samples><max_instances>256</max_instances><max_samples_per_instance>8</max_samples_per_instance><allocated_samples>512</allocated_samples></resourceLimitsQos></topic>
+        <resourceLimitsQos><max_samples>2048</max_samples><max_instances>256</max_instances><max_samples_per_instance>8</max_samples_per_instance><allocated_samples>16</allocated_samples></resourceLimitsQos></topic>
     </data_reader>
 
     <!-- actuators -> grid_sim: the plant-side link. Its liveliness tells grid_sim that an
@@ -44,7 +46,7 @@
         <deadline><period><sec>1</sec></period></deadline>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
-        <resourceLimitsQos><max_samples>16384</max_samples><max_instances>256</max_instances><max_samples_per_instance>64</max_samples_per_instance><allocated_samples>512</allocated_samples></resourceLimitsQos></topic>
+        <resourceLimitsQos><max_samples>16384</max_samples><max_instances>256</max_instances><max_samples_per_instance>64</max_samples_per_instance><allocated_samples>16</allocated_samples></resourceLimitsQos></topic>
       <times><heartbeatPeriod><sec>0</sec><nanosec>10000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="wadc/control/command">
@@ -57,7 +59,7 @@
         <deadline><period><sec>1</sec></period></deadline>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
-        <resourceLimitsQos><max_samples>16384</max_samples><max_instances>256</max_instances><max_samples_per_instance>64</max_samples_per_instance><allocated_samples>512</allocated_samples></resourceLimitsQos></topic>
+        <resourceLimitsQos><max_samples>16384</max_samples><max_instances>256</max_instances><max_samples_per_instance>64</max_samples_per_instance><allocated_samples>16</allocated_samples></resourceLimitsQos></topic>
     </data_reader>
 
     <!-- trainer or grid_sim -> actuators: the current gain rows; late joiners get them. -->
@@ -68,7 +70,7 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
-        <resourceLimitsQos><max_samples>256</max_samples><max_instances>256</max_instances><max_samples_per_instance>1</max_samples_per_instance><allocated_samples>256</allocated_samples></resourceLimitsQos></topic>
+        <resourceLimitsQos><max_samples>256</max_samples><max_instances>256</max_instances><max_samples_per_instance>1</max_samples_per_instance><allocated_samples>16</allocated_samples></resourceLimitsQos></topic>
       <times><heartbeatPeriod><sec>0</sec><nanosec>10000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="wadc/control/policy">
@@ -78,7 +80,7 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
-        <resourceLimitsQos><max_samples>256</max_samples><max_instances>256</max_instances><max_samples_per_instance>1</max_samples_per_instance><allocated_samples>256</allocated_samples></resourceLimitsQos></topic>
+        <resourceLimitsQos><max_samples>256</max_samples><max_instances>256</max_instances><max_samples_per_instance>1</max_samples_per_instance><allocated_samples>16</allocated_samples></resourceLimitsQos></topic>
     </data_reader>
 
     <!-- grid_sim -> all: the run's phase and the step barrier of lockstep. -->
@@ -89,7 +91,7 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
-        <resourceLimitsQos><max_samples>2048</max_samples><max_instances>256</max_instances><max_samples_per_instance>8</max_samples_per_instance><allocated_samples>512</allocated_samples></resourceLimitsQos></topic>
+        <resourceLimitsQos><max_samples>2048</max_samples><max_instances>256</max_instances><max_samples_per_instance>8</max_samples_per_instance><allocated_samples>16</allocated_samples></resourceLimitsQos></topic>
       <times><heartbeatPeriod><sec>0</sec><nanosec>10000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="wadc/sim/clock">
@@ -99,7 +101,7 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
-        <resourceLimitsQos><max_samples>2048</max_samples><max_instances>256</max_instances><max_samples_per_instance>8</max_samples_per_instance><allocated_samples>512</allocated_samples></resourceLimitsQos></topic>
+        <resourceLimitsQos><max_samples>2048</max_samples><max_instances>256</max_instances><max_samples_per_instance>8</max_samples_per_instance><allocated_samples>16</allocated_samples></resourceLimitsQos></topic>
     </data_reader>
 
     <!-- agents -> grid_sim and the launcher: ready, done, failed. -->
@@ -110,7 +112,7 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
-        <resourceLimitsQos><max_samples>256</max_samples><max_instances>256</max_instances><max_samples_per_instance>1</max_samples_per_instance><allocated_samples>256</allocated_samples></resourceLimitsQos></topic>
+        <resourceLimitsQos><max_samples>256</max_samples><max_instances>256</max_instances><max_samples_per_instance>1</max_samples_per_instance><allocated_samples>16</allocated_samples></resourceLimitsQos></topic>
       <times><heartbeatPeriod><sec>0</sec><nanosec>10000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="wadc/sim/status">
@@ -120,7 +122,7 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
-        <resourceLimitsQos><max_samples>256</max_samples><max_instances>256</max_instances><max_samples_per_instance>1</max_samples_per_instance><allocated_samples>256</allocated_samples></resourceLimitsQos></topic>
+        <resourceLimitsQos><max_samples>256</max_samples><max_instances>256</max_instances><max_samples_per_instance>1</max_samples_per_instance><allocated_samples>16</allocated_samples></resourceLimitsQos></topic>
     </data_reader>
 
     <!-- trainer -> rollout workers: the statistics of xi', durable for late workers. -->

@@ -18,7 +18,7 @@
         <latencyBudget><duration><sec>0</sec><nanosec>100000000</nanosec></duration></latencyBudget>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
-        <resourceLimitsQos><max_samples>16384</max_samples><max_instances>256</max_instances><max_samples_per_instance>64</max_samples_per_instance><allocated_samples>512</allocated_samples></resourceLimitsQos></topic>
+        <resourceLimitsQos><max_samples>16384</max_samples><max_instances>256</max_instances><max_samples_per_instance>64</max_samples_per_instance><allocated_samples>16</allocated_samples></resourceLimitsQos></topic>
       <times><heartbeatPeriod><sec>0</sec><nanosec>10000000</nanosec></heartbeatPeriod></times>
       <propertiesPolicy>
         <properties>
@@ -39,7 +39,7 @@
         <latencyBudget><duration><sec>0</sec><nanosec>100000000</nanosec></duration></latencyBudget>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
-        <resourceLimitsQos><max_samples>16384</max_samples><max_instances>256</max_instances><max_samples_per_instance>64</max_samples_per_instance><allocated_samples>512</allocated_samples></resourceLimitsQos></topic>
+        <resourceLimitsQos><max_samples>16384</max_samples><max_instances>256</max_instances><max_samples_per_instance>64</max_samples_per_instance><allocated_samples>16</allocated_samples></resourceLimitsQos></topic>
     </data_reader>
   </profiles>
 </dds>
