@@ -10,7 +10,9 @@ int AgentMain(CLI::App& app, int argc, char** argv,
   process::AddProcessOptions(app, &options);
   app.callback([&] {
     const Scenario s = process::LoadProcessScenario(options);
-    Agent agent(s, role(s));
+    const process::AgentSpec spec = role(s);
+    process::ApplyScheduling(s.launch, spec.name);
+    Agent agent(s, spec);
     agent.Serve();
     agent.Finish(options.run_dir);
   });

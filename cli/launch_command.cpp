@@ -151,6 +151,27 @@ nlohmann::json MeanProfile(const std::vector<nlohmann::json>& reports) {
   return mean;
 }
 
+// The CPU the run's processes spent a step, summed over grid_sim and the agents (each
+// process's every thread, user and system), and their context switches: over the machine's
+// cores, the least wall time a step can take however the work is scheduled.
+nlohmann::json CpuPerStep(const nlohmann::json& grid, const std::vector<nlohmann::json>& reports) {
+  double agents_ms = 0.0, switches = 0.0;
+  double grid_ms = 0.0;
+  const auto add = [&](const nlohmann::json& r, double* ms) {
+    if (!r.is_object() || !r.contains("step_profile")) return;
+    const nlohmann::json& p = r["step_profile"];
+    if (!p.contains("cpu_ms_per_step")) return;
+    *ms += p["cpu_ms_per_step"].get<double>();
+    for (const auto& [kind, n] : p["context_switches_per_step"].items()) switches += n.get<double>();
+  };
+  add(grid, &grid_ms);
+  for (const nlohmann::json& r : reports) add(r, &agents_ms);
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  return {{"grid_sim_ms_per_step", grid_ms}, {"agents_ms_per_step", agents_ms},
+          {"all_ms_per_step", grid_ms + agents_ms}, {"context_switches_per_step", switches},
+          {"cores", cores}, {"least_wall_ms_per_step", (grid_ms + agents_ms) / cores}};
+}
+
 }  // namespace
 
 std::string ProgramPath(const std::string& program) {
@@ -206,14 +227,16 @@ int RunLaunch(const LaunchRequest& r) {
       break;
     }
     progress.Update();
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    // Polled, not waited for: the progress line and a stop request need the loop too. 20 ms
+    // keeps the launch's end near grid_sim's.
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   progress.Finish();
   // The agents end on grid_sim's last clock; give them time to write their reports.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
   while (group.running() > 0 && std::chrono::steady_clock::now() < deadline && !comm::StopRequested()) {
     for (const ProcessGroup::Exit& e : group.Reap()) codes[e.name] = e.code;
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   group.StopAll(3.0);
   for (const ProcessGroup::Exit& e : group.exits()) codes[e.name] = e.code;
@@ -248,6 +271,7 @@ int RunLaunch(const LaunchRequest& r) {
                             {"messages_taken", taken},
                             {"deliveries_per_step", steps > 0 ? static_cast<double>(taken) / steps : 0.0},
                             {"agents_step_profile", MeanProfile(reports)},
+                            {"cpu", CpuPerStep(grid, reports)},
                             {"messages_written_per_s", wall_s > 0 ? written / wall_s : 0.0},
                             {"messages_taken_per_s", wall_s > 0 ? taken / wall_s : 0.0},
                             {"peak_rss_kib", memory},
@@ -280,6 +304,12 @@ int RunLaunch(const LaunchRequest& r) {
     if (grid.contains("step_profile")) {
       fmt::print("        grid_sim: {}\n", process::ProfileLine(grid["step_profile"]));
       fmt::print("        agents (mean): {}\n", process::ProfileLine(summary["agents_step_profile"]));
+      const nlohmann::json& cpu = summary["cpu"];
+      fmt::print("        CPU: {:.3f} ms a step in all processes (grid_sim {:.3f}, agents {:.3f}), {:.1f} "
+                 "context switches a step: on {} cores no step can take less than {:.3f} ms\n",
+                 cpu["all_ms_per_step"].get<double>(), cpu["grid_sim_ms_per_step"].get<double>(),
+                 cpu["agents_ms_per_step"].get<double>(), cpu["context_switches_per_step"].get<double>(),
+                 cpu["cores"].get<unsigned>(), cpu["least_wall_ms_per_step"].get<double>());
     }
     if (!grid["failure"].get<std::string>().empty()) {
       fmt::print("        ended early: {}\n", grid["failure"].get<std::string>());

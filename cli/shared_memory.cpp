@@ -1,11 +1,13 @@
 #include "cli/shared_memory.hpp"
 
+#include <fcntl.h>
 #include <signal.h>
-#include <spdlog/spdlog.h>
+#include <sys/file.h>
+#include <unistd.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace wadc::cli {
 namespace {
@@ -45,14 +47,43 @@ bool DataSharingWriterGone(const std::string& file) {
   return true;
 }
 
+// Whether a live process holds `lock_file` (Fast DDS's "_el" file of a port or segment: its
+// owner holds an flock on it while it lives).
+bool HeldByALiveProcess(const fs::path& lock_file) {
+  const int fd = ::open(lock_file.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return true;  // gone meanwhile, or not ours to judge
+  const bool held = ::flock(fd, LOCK_EX | LOCK_NB) != 0;
+  ::close(fd);
+  return held;
+}
+
+// What `fastdds shm clean` removes, of every domain, without its Python start-up (a third of
+// a second at the end of each launch): each port or segment whose "_el" lock no live
+// process holds, with the lock and, for a port, its mutex.
+int RemoveZombies() {
+  int removed = 0;
+  std::error_code ec;
+  std::vector<fs::path> locks;
+  for (const auto& entry : fs::directory_iterator("/dev/shm", ec)) {
+    const std::string file = entry.path().filename().string();
+    const bool lock = file.size() > 3 && file.compare(file.size() - 3, 3, "_el") == 0;
+    if (lock && file.rfind("fastrtps_", 0) == 0) locks.push_back(entry.path());
+  }
+  for (const fs::path& lock : locks) {
+    if (HeldByALiveProcess(lock)) continue;
+    const std::string owner = lock.filename().string().substr(0, lock.filename().string().size() - 3);
+    for (const std::string& f : {owner, lock.filename().string(), "sem." + owner + "_mutex"}) {
+      if (fs::remove(fs::path("/dev/shm") / f, ec)) ++removed;
+    }
+  }
+  return removed;
+}
+
 }  // namespace
 
 int RemoveStaleSharedMemory(int domain) {
-  if (std::system("fastdds shm clean > /dev/null 2>&1") != 0) {
-    spdlog::warn("'fastdds shm clean' failed (is fastdds-tools installed?)");
-  }
+  int removed = RemoveZombies();
   const int first = kPortBase + kDomainGain * domain;
-  int removed = 0;
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator("/dev/shm", ec)) {
     const std::string file = entry.path().filename().string();

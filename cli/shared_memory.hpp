@@ -4,10 +4,10 @@
 
 namespace wadc::cli {
 
-// Removes, for DDS domain `domain`: zombie ports and segments (`fastdds shm clean`), port
-// files of the domain's port range that no live listener holds (no `_el` lock file), and
-// data-sharing segments whose writer's process is gone. Call it when no process of the
-// domain should be running. Returns how many files it removed.
+// Removes zombie ports and segments of any domain (what `fastdds shm clean` does: those whose
+// lock no live process holds), port files of domain `domain`'s port range that have no
+// `_el` lock file, and data-sharing segments whose writer's process is gone. Call it when no
+// process of the domain should be running. Returns how many files it removed.
 int RemoveStaleSharedMemory(int domain);
 
 }  // namespace wadc::cli

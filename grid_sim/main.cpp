@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   wadc::process::AddProcessOptions(app, &options);
   app.callback([&] {
     const wadc::Scenario s = wadc::process::LoadProcessScenario(options);
+    wadc::process::ApplyScheduling(s.launch, "grid_sim");
     wadc::grid_sim::GridServer server(s, options.run_dir);
     server.AwaitAgents();
     server.Run();

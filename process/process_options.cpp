@@ -1,5 +1,10 @@
 #include "process/process_options.hpp"
 
+#include <sched.h>
+#include <spdlog/spdlog.h>
+
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 
 #include "comm/stop_signal.hpp"
@@ -28,6 +33,16 @@ Scenario LoadProcessScenario(const ProcessOptions& options) {
   std::filesystem::create_directories(options.run_dir);
   comm::InstallStopHandlers();
   return s;
+}
+
+void ApplyScheduling(const LaunchOptions& launch, const std::string& process_name) {
+  if (launch.fifo_priority <= 0) return;
+  sched_param param{};
+  param.sched_priority = launch.fifo_priority;
+  if (sched_setscheduler(0, SCHED_FIFO, &param) == 0) return;
+  spdlog::warn("{}: launch.scheduling: SCHED_FIFO at priority {} refused ({}): running under the "
+               "default scheduler (it needs CAP_SYS_NICE or an rtprio limit)",
+               process_name, launch.fifo_priority, std::strerror(errno));
 }
 
 }  // namespace wadc::process

@@ -22,4 +22,9 @@ void AddProcessOptions(CLI::App& app, ProcessOptions* options);
 // The scenario with its link profiles read, the domain override applied, the run folder made.
 Scenario LoadProcessScenario(const ProcessOptions& options);
 
+// A run's process (grid_sim, an agent) under the scheduling of `launch.scheduling`, before
+// it makes its participant: Fast DDS's threads, made after, inherit it. Where the system
+// refuses (no CAP_SYS_NICE, no rtprio limit) it says so and runs as it is.
+void ApplyScheduling(const LaunchOptions& launch, const std::string& process_name);
+
 }  // namespace wadc::process

@@ -1,6 +1,7 @@
 #include "process/step_profile.hpp"
 
 #include <fmt/format.h>
+#include <sys/resource.h>
 
 #include "core/percentile.hpp"
 
@@ -11,6 +12,8 @@ namespace {
 constexpr std::size_t kMaxArrivals = 12000;
 
 double Ms(StepProfile::Clock::duration d) { return std::chrono::duration<double, std::milli>(d).count(); }
+
+double PerSpan(long count, double spans) { return static_cast<double>(count) / spans; }
 
 }  // namespace
 
@@ -28,9 +31,19 @@ void StepProfile::Switch(int phase) {
   phase_ = phase;
 }
 
+StepProfile::Usage StepProfile::ProcessUsage() {
+  rusage r{};
+  getrusage(RUSAGE_SELF, &r);
+  const auto seconds = [](const timeval& t) {
+    return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec);
+  };
+  return {seconds(r.ru_utime) + seconds(r.ru_stime), r.ru_nvcsw, r.ru_nivcsw};
+}
+
 void StepProfile::BeginStep(long step) {
   const Clock::time_point now = Clock::now();
   if (steps_ == 0) since_ = now;  // what came before the first step is start-up
+  (steps_ == 0 ? first_step_usage_ : last_step_usage_) = ProcessUsage();
   ++steps_;
   step_ = step;
   step_began_ = now;
@@ -55,7 +68,14 @@ nlohmann::json StepProfile::Json() const {
     arrivals[source] = {{"p50", Percentile(ms, 0.5)}, {"p99", Percentile(ms, 0.99)},
                         {"max", Percentile(ms, 1.0)}};
   }
-  return {{"steps", steps_}, {"ms_per_step", per_step}, {"arrival_ms", arrivals}};
+  const double spans = steps_ > 1 ? static_cast<double>(steps_ - 1) : 1.0;
+  const Usage& a = first_step_usage_;
+  const Usage& b = steps_ > 1 ? last_step_usage_ : first_step_usage_;
+  return {{"steps", steps_}, {"ms_per_step", per_step}, {"arrival_ms", arrivals},
+          {"cpu_ms_per_step", 1e3 * (b.cpu_s - a.cpu_s) / spans},
+          {"context_switches_per_step",
+           {{"voluntary", PerSpan(b.voluntary_switches - a.voluntary_switches, spans)},
+            {"involuntary", PerSpan(b.involuntary_switches - a.involuntary_switches, spans)}}}};
 }
 
 std::string ProfileLine(const nlohmann::json& profile) {

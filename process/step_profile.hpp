@@ -29,11 +29,21 @@ class StepProfile {
   // ahead of the measurement) it counts as 0.
   void Arrived(const std::string& source, long step);
 
-  // {"steps", "ms_per_step": {phase: mean}, "arrival_ms": {source: {p50, p99, max}}};
-  // the phases' times are those since the first step began.
+  // {"steps", "ms_per_step": {phase: mean}, "arrival_ms": {source: {p50, p99, max}},
+  //  "cpu_ms_per_step", "context_switches_per_step": {voluntary, involuntary}}; the phases'
+  // times are those since the first step began; the CPU time (user and system, every thread
+  // of the process, Fast DDS's too) and the context switches are those from the first
+  // step's beginning to the last one's.
   nlohmann::json Json() const;
 
  private:
+  struct Usage {
+    double cpu_s = 0.0;
+    long voluntary_switches = 0;
+    long involuntary_switches = 0;
+  };
+  static Usage ProcessUsage();
+
   std::vector<std::string> names_;
   std::vector<Clock::duration> spent_;
   int phase_ = 0;
@@ -42,6 +52,8 @@ class StepProfile {
   long step_ = -1;
   Clock::time_point step_began_;
   std::map<std::string, std::vector<double>> arrival_ms_;
+  Usage first_step_usage_;
+  Usage last_step_usage_;
 };
 
 // Seconds of the system clock, the one every process on a host shares: a PMU frame's send

@@ -43,6 +43,13 @@ add_test(NAME cli.bad_scenario_names_file_and_field
 set_tests_properties(cli.bad_scenario_names_file_and_field PROPERTIES
   PASS_REGULAR_EXPRESSION "bad_scenario.yaml: disturbances\\[0\\]\\.generator: unknown generator 'G17'")
 
+# `wadc shm-clean` (and every launch's end) removes dead participants' ports and segments
+# from /dev/shm and keeps those a live process holds.
+add_test(NAME cli.shm_clean
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/shm_clean_checks.py $<TARGET_FILE:wadc>)
+set_tests_properties(cli.shm_clean PROPERTIES PASS_REGULAR_EXPRESSION "shm clean checks passed"
+  RESOURCE_LOCK dds)
+
 # The distributed runtime: 9 DDS processes in lockstep equal the in-process simulator, leave
 # nothing behind; bad launch input is rejected before any process starts. DDS tests take
 # the "dds" lock: each owns its domain, but they share the machine's 2 cores.

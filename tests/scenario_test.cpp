@@ -184,6 +184,25 @@ TEST(Scenario, RejectsUnknownTypesFieldsAndValues) {
                  {"operating_point.vsc_percent", "unknown field"});
 }
 
+TEST(Scenario, LaunchScheduling) {
+  EXPECT_EQ(LoadScenario(Temp("plain.yaml", OnIeee68("horizon_s: 1\n"))).launch.fifo_priority, 0);
+  const std::string fifo = "horizon_s: 1\nlaunch: {scheduling: {policy: fifo}}\n";
+  EXPECT_EQ(LoadScenario(Temp("fifo.yaml", OnIeee68(fifo))).launch.fifo_priority, 10);
+  const std::string at_30 = "horizon_s: 1\nlaunch: {scheduling: {policy: fifo, priority: 30}}\n";
+  EXPECT_EQ(LoadScenario(Temp("fifo30.yaml", OnIeee68(at_30))).launch.fifo_priority, 30);
+  const std::string named_default =
+      "horizon_s: 1\nlaunch: {scheduling: {policy: default, priority: 30}}\n";
+  EXPECT_EQ(LoadScenario(Temp("default.yaml", OnIeee68(named_default))).launch.fifo_priority, 0);
+  ExpectRejected(OnIeee68("horizon_s: 1\nlaunch: {scheduling: {policy: rr}}\n"),
+                 {"launch.scheduling.policy", "expected default or fifo"});
+  ExpectRejected(OnIeee68("horizon_s: 1\nlaunch: {scheduling: {policy: fifo, priority: 0}}\n"),
+                 {"launch.scheduling.priority", "[1, 99]"});
+  ExpectRejected(OnIeee68("horizon_s: 1\nlaunch: {scheduling: {policy: fifo, priority: 100}}\n"),
+                 {"launch.scheduling.priority", "[1, 99]"});
+  ExpectRejected(OnIeee68("horizon_s: 1\nlaunch: {scheduling: {policy: fifo, nice: 3}}\n"),
+                 {"launch.scheduling.nice", "unknown field"});
+}
+
 TEST(Scenario, RejectsMissingCaseFile) {
   const std::string path =
       Temp("missing_case.yaml", "case: no_such_case.yaml\nhorizon_s: 1\n");

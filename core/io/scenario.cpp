@@ -250,11 +250,11 @@ void ParseDelayCompensator(const YamlNode& n, Scenario* s) {
 }
 
 // launch: {mode, fail_safe, command_deadline_s, startup_timeout_s, domain, participant, topics,
-//          processes: {area_agents, vsc_agents}}
+//          scheduling: {policy, priority}, processes: {area_agents, vsc_agents}}
 void ParseLaunch(const YamlNode& n, Scenario* s) {
   LaunchOptions& o = s->launch;
   n.ExpectOnly({"mode", "fail_safe", "command_deadline_s", "startup_timeout_s", "domain",
-                "participant", "topics", "processes"});
+                "participant", "topics", "processes", "scheduling"});
   const std::string mode = n.String("mode", "lockstep");
   if (mode != "lockstep" && mode != "realtime") n.Fail("mode", "expected lockstep or realtime");
   o.mode = mode == "lockstep" ? LaunchOptions::TimeMode::kLockstep
@@ -271,6 +271,15 @@ void ParseLaunch(const YamlNode& n, Scenario* s) {
   if (o.domain_id < 0 || o.domain_id > 232) n.Fail("domain", "expected a DDS domain id in [0, 232]");
   if (n.Has("participant")) o.participant_file = PathBeside(s->file, n.String("participant"));
   if (n.Has("topics")) o.topics_file = PathBeside(s->file, n.String("topics"));
+  if (n.Has("scheduling")) {
+    const YamlNode sched = n["scheduling"];
+    sched.ExpectOnly({"policy", "priority"});
+    const std::string policy = sched.String("policy", "default");
+    if (policy != "default" && policy != "fifo") sched.Fail("policy", "expected default or fifo");
+    const int priority = sched.Integer("priority", 10);
+    if (priority < 1 || priority > 99) sched.Fail("priority", "expected an integer in [1, 99]");
+    o.fifo_priority = policy == "fifo" ? priority : 0;
+  }
   if (n.Has("processes")) {
     const YamlNode p = n["processes"];
     p.ExpectOnly({"area_agents", "vsc_agents"});

@@ -31,6 +31,10 @@ struct LaunchOptions {
   std::string topics_file;          // the topics' profiles
   int area_agents = 0;              // what the case needs: one per area ...
   int vsc_agents = 0;               // ... and one per VSC
+  // grid_sim's and the agents' threads under SCHED_FIFO at this priority (1-99), so that a
+  // sample's receiver runs when it arrives whatever else the machine does; 0: the default
+  // scheduler.
+  int fifo_priority = 0;
 };
 
 // What `wadc launch` trains before the run (docs/architecture.md: the trainer collects rollouts from

@@ -12,6 +12,7 @@ seed: 1
 gain: ../gains/vsc-risk.csv
 channel: {qos: ../qos/wams-h100ms-best-effort.xml}
 launch: {mode: realtime, fail_safe: hold_last, command_deadline_s: 0.5,
+         scheduling: {policy: fifo, priority: 10},
          participant: ../qos/participant-emulated-links.xml}
 disturbances:
   - {type: fault, bus: 29, start_s: 0.1, clear_s: 0.15, reactance_pu: 0.0001}
