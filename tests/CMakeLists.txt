@@ -32,6 +32,12 @@ target_link_libraries(wadc_run_wire_tests PRIVATE wadc_scenario_worker GTest::gt
 target_compile_definitions(wadc_run_wire_tests PRIVATE WADC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(wadc_run_wire_tests DISCOVERY_TIMEOUT 60)
 
+# What a process does with bytes from the network that are no sample: no DDS runs, only
+# the wire types (comm/wire_types.hpp).
+add_executable(wadc_wire_tests wire_types_test.cpp)
+target_link_libraries(wadc_wire_tests PRIVATE wadc_comm GTest::gtest_main)
+gtest_discover_tests(wadc_wire_tests DISCOVERY_TIMEOUT 60)
+
 # The wadc command end to end: JSON output, and a clear error for bad input.
 set(IEEE68 ${PROJECT_SOURCE_DIR}/scenarios/cases/ieee68.yaml)
 add_test(NAME cli.outputs
