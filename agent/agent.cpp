@@ -18,6 +18,7 @@
 #include "comm/stop_signal.hpp"
 #include "comm/wams_profiles.hpp"
 #include "core/error.hpp"
+#include "core/io/atomic_file.hpp"
 #include "process/step_profile.hpp"
 
 namespace wadc::agent {
@@ -207,7 +208,7 @@ class Agent::Impl {
       const int g = f.generators()[k];
       if (g < 0 || g >= static_cast<int>(s_.grid.generators.size()) || 4 * (k + 1) > f.state().size()) continue;
       const Eigen::Map<const Eigen::Vector4d> x(f.state().data() + 4 * k);
-      const bool valid = k < f.quality().size() && f.quality()[k] == msg::kSampleValid;
+      const bool valid = k < f.valid().size() && f.valid()[k];
       for (Actuator& a : actuators_) a.Receive(g, static_cast<long>(f.step()), x, valid);
       links_.MarkAlive(g, f.step());
       latency_.Add(g, latency_ms);
@@ -360,7 +361,7 @@ class Agent::Impl {
                                    {"messages_written", participant_.traffic().written},
                                    {"messages_taken", participant_.traffic().taken},
                                    {"peak_rss_kib", comm::Participant::PeakRssKib()}};
-    std::ofstream(run_dir + "/" + spec_.name + ".json") << report.dump(2) << "\n";
+    WriteFileAtomically(run_dir + "/" + spec_.name + ".json", report.dump(2) + "\n");
   }
 
   // More commands than a frame holds (a lockstep catch-up) go in several frames.

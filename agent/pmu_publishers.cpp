@@ -43,7 +43,7 @@ void PmuPublishers::Publish(const msg::PlantMeasurement& m) {
     f.source_time_s(m.time_s());
     f.state().clear();
     f.bus_frequency_hz().clear();
-    f.quality().clear();
+    f.valid().clear();
     for (int16_t g : f.generators()) {
       bool valid = true;
       for (int q = 0; q < kStates; ++q) {
@@ -52,7 +52,7 @@ void PmuPublishers::Publish(const msg::PlantMeasurement& m) {
         valid = valid && std::isfinite(x);
       }
       f.bus_frequency_hz().push_back(m.bus_frequency_hz()[g]);
-      f.quality().push_back(valid ? msg::kSampleValid : msg::kSampleInvalid);
+      f.valid().push_back(valid);
     }
     f.wall_time_s(process::UnixSeconds());
     stream.writer->Write(f);

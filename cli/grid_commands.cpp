@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "cli/commands.hpp"
+#include "core/io/atomic_file.hpp"
 #include "core/io/case.hpp"
 #include "core/error.hpp"
 #include "core/models/grid_ode.hpp"
@@ -101,7 +102,7 @@ void RunLinearize(const std::string& case_path, const std::string& out_dir) {
                                                          s.model->voltage_reference().end())},
                {"mechanical_power", std::vector<double>(s.model->mechanical_power().begin(),
                                                         s.model->mechanical_power().end())}};
-  std::ofstream(path("model.json")) << meta.dump(2) << '\n';
+  WriteFileAtomically(path("model.json"), meta.dump(2) + "\n");
   fmt::print("wrote A, B (dt = {} s), Ac, Bc ({} states, {} inputs) and model.json to {}\n",
              s.linear.dt_s, s.linear.a.rows(), s.linear.b.cols(), out_dir);
 }
@@ -214,7 +215,7 @@ void RunLqr(const std::string& case_path, const std::string& out_path,
       {"rows", inputs},
       {"columns", s.linear.state_names},
       {"units", UnitConventions()}};
-  std::ofstream(out.string() + ".json") << meta.dump(2) << '\n';
+  WriteFileAtomically(out.string() + ".json", meta.dump(2) + "\n");
   const ClosedLoop closed = CloseLoop(s.linear, k, Eigen::MatrixXd::Identity(4 * ng, 4 * ng));
   PrintModes(s.grid,
              ModesInBand(AnalyzeDiscreteModes(closed.a, s.linear.dt_s, *s.model), 0.1, 2.0),

@@ -24,6 +24,7 @@
 #include "core/analysis/simulation.hpp"
 #include "core/control/structured_gain.hpp"
 #include "core/error.hpp"
+#include "core/io/atomic_file.hpp"
 #include "process/roles.hpp"
 #include "process/run_app.hpp"
 #include "process/run_report.hpp"
@@ -277,7 +278,7 @@ int RunLaunch(const LaunchRequest& r) {
                             {"peak_rss_kib", memory},
                             {"exit_codes", codes}, {"links", LinkSummary(reports)},
                             {"grid_sim", grid}};
-  std::ofstream(out / "summary.json") << summary.dump(2) << "\n";
+  WriteFileAtomically((out / "summary.json").string(), summary.dump(2) + "\n");
   if (r.plot && fs::exists(out / "trajectory.csv")) {
     PlotFrequencies((out / "trajectory.csv").string(), (out / "frequency.png").string(),
                     fs::path(r.scenario).filename().string() + " (distributed)");

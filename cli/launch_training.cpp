@@ -22,6 +22,7 @@
 #include "cli/worker_processes.hpp"
 #include "comm/stop_signal.hpp"
 #include "core/error.hpp"
+#include "core/io/atomic_file.hpp"
 #include "core/seeding.hpp"
 #include "core/analysis/simulation.hpp"
 #include "core/control/structured_gain.hpp"
@@ -49,8 +50,8 @@ YAML::Node AbsoluteScenario(const Scenario& s) {
 
 std::string WriteScenario(const YAML::Node& n, const fs::path& path) {
   fs::create_directories(path.parent_path());
-  std::ofstream(path) << "# Written by wadc launch (train section) from the scenario it ran.\n"
-                      << YAML::Dump(n) << "\n";
+  WriteFileAtomically(path.string(), "# Written by wadc launch (train section) from the scenario it ran.\n" +
+                                         YAML::Dump(n) + "\n");
   return path.string();
 }
 

@@ -13,6 +13,7 @@
 #include "comm/wams_profiles.hpp"
 #include "core/error.hpp"
 #include "core/analysis/simulation.hpp"
+#include "core/io/atomic_file.hpp"
 #include "process/run_report.hpp"
 
 namespace wadc::cli {
@@ -44,7 +45,7 @@ void RunSimulate(const std::string& scenario_path, const std::string& out_dir, b
                             {"measures", process::MetricsJson(Measure(traj, s.grid),
                                                      InterAreaModesSeen(traj, LastDisturbanceEnd(s)))},
                             {"trajectory", "trajectory.csv"}};
-  std::ofstream(std::filesystem::path(out_dir) / "summary.json") << summary.dump(2) << '\n';
+  WriteFileAtomically((std::filesystem::path(out_dir) / "summary.json").string(), summary.dump(2) + "\n");
   if (plot) {
     PlotFrequencies(csv, (std::filesystem::path(out_dir) / "frequency.png").string(),
                     std::filesystem::path(scenario_path).filename().string());

@@ -14,6 +14,7 @@
 #include "comm/stop_signal.hpp"
 #include "comm/wams_profiles.hpp"
 #include "core/error.hpp"
+#include "core/io/atomic_file.hpp"
 #include "core/percentile.hpp"
 #include "core/analysis/simulation.hpp"
 #include "process/roles.hpp"
@@ -384,7 +385,7 @@ class GridServer::Impl {
         {"messages_written", participant_.traffic().written},
         {"messages_taken", participant_.traffic().taken},
         {"peak_rss_kib", comm::Participant::PeakRssKib()}};
-    std::ofstream(run_dir_ + "/grid_sim.json") << report.dump(2) << "\n";
+    WriteFileAtomically(run_dir_ + "/grid_sim.json", report.dump(2) + "\n");
   }
 
   std::string node_id(int l) const {

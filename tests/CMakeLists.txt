@@ -14,6 +14,7 @@ add_executable(wadc_core_tests
   mode_estimate_test.cpp
   design_test.cpp
   experiments_test.cpp
+  atomic_file_test.cpp
 )
 target_link_libraries(wadc_core_tests PRIVATE wadc_core GTest::gtest_main)
 target_compile_definitions(wadc_core_tests PRIVATE
@@ -33,8 +34,8 @@ target_compile_definitions(wadc_run_wire_tests PRIVATE WADC_SOURCE_DIR="${PROJEC
 gtest_discover_tests(wadc_run_wire_tests DISCOVERY_TIMEOUT 60)
 
 # What a process does with bytes from the network that are no sample: no DDS runs, only
-# the wire types (comm/wire_types.hpp).
-add_executable(wadc_wire_tests wire_types_test.cpp)
+# the wire types (comm/wire_types.hpp) and the link emulation's datagram classification.
+add_executable(wadc_wire_tests wire_types_test.cpp link_emulation_test.cpp)
 target_link_libraries(wadc_wire_tests PRIVATE wadc_comm GTest::gtest_main)
 gtest_discover_tests(wadc_wire_tests DISCOVERY_TIMEOUT 60)
 
@@ -55,6 +56,15 @@ add_test(NAME cli.shm_clean
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/shm_clean_checks.py $<TARGET_FILE:wadc>)
 set_tests_properties(cli.shm_clean PROPERTIES PASS_REGULAR_EXPRESSION "shm clean checks passed"
   RESOURCE_LOCK dds)
+
+# A killed `wadc` leaves each result whole (the old file or the new one): `wadc simulate`
+# SIGKILLed at random moments, mostly while it writes.
+add_test(NAME results.atomic_under_kill
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/atomic_write_checks.py $<TARGET_FILE:wadc>
+          ${PROJECT_SOURCE_DIR}/scenarios/simulate/fault.yaml
+          ${CMAKE_CURRENT_BINARY_DIR}/atomic_writes 20 1)
+set_tests_properties(results.atomic_under_kill PROPERTIES
+  PASS_REGULAR_EXPRESSION "atomic write checks passed" TIMEOUT 600)
 
 # The distributed runtime: 9 DDS processes in lockstep equal the in-process simulator, leave
 # nothing behind; bad launch input is rejected before any process starts. DDS tests take

@@ -67,6 +67,8 @@ TEST(Case, RejectsBadInputNamingFileAndField) {
                  {"branches[0].xx", "unknown field"});
   ExpectRejected("{id: V1, bus: 8,", "{id: V1, bus: 80,", {"vscs[0] (V1).bus", "unknown bus"});
   ExpectRejected("x: 0.0625}", "x: abc}", {"branches[7].x", "expected a number"});
+  // Found by the fuzz target case_yaml: a list as a key escaped as yaml-cpp's exception.
+  ExpectRejected("base_mva: 100", "? [1, 2]\n: 3\nbase_mva: 100", {"(top level)", "a key that is no field name"});
 }
 
 TEST(Case, RejectsMalformedYamlAndMissingFile) {

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <fastrtps/rtps/common/SerializedPayload.h>
+#include <sys/resource.h>
 
 #include <algorithm>
 #include <cstring>
@@ -74,6 +75,33 @@ TEST(WireTypes, AStringKeyLongerThanItsKeyBufferYieldsNoKey) {
   EXPECT_FALSE(decoding.getKey(&status, &key, false));
   status.agent("area-1");
   EXPECT_TRUE(decoding.getKey(&status, &key, false));
+}
+
+long PeakRssKib() {
+  rusage r{};
+  getrusage(RUSAGE_SELF, &r);
+  return r.ru_maxrss;
+}
+
+// The fuzz target's hang: a PMU frame whose per-SG flags claimed 4 billion entries made
+// the receiver size them before reading one (16 GB for what was then an enum sequence).
+// Now the claimed length is checked against the bytes that are there, and nothing big is
+// allocated.
+TEST(WireTypes, ASequenceLongerThanTheDatagramIsRefusedBeforeAnythingIsAllocated) {
+  std::vector<std::uint8_t> bytes = Encoded<wadc::msg::PmuFramePubSubType>([](auto& f) {
+    f.generators({1, 2, 3});
+    f.valid({true, false, true});
+  });
+  const std::vector<std::uint8_t> flags = {3, 0, 0, 0, 1, 0, 1};  // little-endian length, flags
+  const auto at = std::search(bytes.begin(), bytes.end(), flags.begin(), flags.end());
+  ASSERT_NE(at, bytes.end());
+  std::fill(at, at + 4, std::uint8_t{0xF0});  // 0xF0F0F0F0 flags claimed
+  const long before_kib = PeakRssKib();
+  SerializedPayload_t p = Payload(bytes);
+  wadc::msg::PmuFrame frame;
+  wadc::comm::Decoding<wadc::msg::PmuFramePubSubType> decoding;
+  EXPECT_FALSE(decoding.deserialize(&p, &frame));
+  EXPECT_LT(PeakRssKib() - before_kib, 64 * 1024) << "the claimed length was allocated";
 }
 
 TEST(WireTypes, AnEncodedSampleStillDecodes) {

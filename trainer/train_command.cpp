@@ -12,6 +12,7 @@
 
 #include "comm/stop_signal.hpp"
 #include "core/error.hpp"
+#include "core/io/atomic_file.hpp"
 #include "core/control/structured_gain.hpp"
 #include "core/learning/training.hpp"
 #include "trainer/rollout_service.hpp"
@@ -150,8 +151,8 @@ void ConfigureTrain(CLI::App* cmd) {
       throw InputError("train: give SCENARIO --out RUN, or --resume RUN");
     }
     std::filesystem::create_directories(out);
-    std::ofstream(std::filesystem::path(out) / "scenario.txt")
-        << std::filesystem::absolute(scenario).string() << '\n';
+    WriteFileAtomically((std::filesystem::path(out) / "scenario.txt").string(),
+                        std::filesystem::absolute(scenario).string() + "\n");
     RunTrain(scenario, out, false, rollouts, overrides);
   });
 }

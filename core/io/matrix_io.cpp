@@ -8,13 +8,14 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/io/atomic_file.hpp"
 
 namespace wadc {
 
 void WriteMatrixCsv(const std::string& path, const Eigen::MatrixXd& m,
                     const std::vector<std::string>& header) {
-  std::ofstream out(path);
-  if (!out) throw InputError(path + ": cannot open for writing");
+  AtomicFile file(path);
+  std::ostream& out = file.stream();
   for (std::size_t k = 0; k < header.size(); ++k) out << (k ? "," : "") << header[k];
   if (!header.empty()) out << '\n';
   char buffer[32];
@@ -26,7 +27,7 @@ void WriteMatrixCsv(const std::string& path, const Eigen::MatrixXd& m,
     }
     out << '\n';
   }
-  if (!out) throw InputError(path + ": write failed");
+  file.Commit();
 }
 
 namespace {

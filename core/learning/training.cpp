@@ -12,6 +12,7 @@
 
 #include "core/error.hpp"
 #include "core/analysis/lyapunov.hpp"
+#include "core/io/atomic_file.hpp"
 #include "core/io/matrix_io.hpp"
 #include "core/control/structured_gain.hpp"
 #include "core/io/yaml_node.hpp"
@@ -445,9 +446,7 @@ namespace wadc {
 namespace {
 
 void WriteJson(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream out(path);
-  out << text;
-  if (!out) throw InputError(path.string() + ": write failed");
+  WriteFileAtomically(path.string(), text);
 }
 
 Eigen::MatrixXd StatisticsGain(const TrainingScenario& s, const Case& c,
@@ -462,8 +461,8 @@ Eigen::MatrixXd StatisticsGain(const TrainingScenario& s, const Case& c,
   return k;
 }
 
-// A checkpoint is a gain file of its own plus checkpoint.json naming it, replaced by an
-// atomic rename: a run killed at any instant leaves a consistent pair.
+// A checkpoint is a gain file of its own plus checkpoint.json naming it, each written
+// atomically, the gain first: a run killed at any instant leaves a consistent pair.
 void WriteCheckpoint(const std::filesystem::path& dir, long next_iteration,
                      const Eigen::MatrixXd& k) {
   const std::string gain = "checkpoint-" + std::to_string(next_iteration) + ".csv";
@@ -472,10 +471,8 @@ void WriteCheckpoint(const std::filesystem::path& dir, long next_iteration,
   if (std::filesystem::exists(dir / "checkpoint.json")) {
     previous = YamlNode::LoadFile((dir / "checkpoint.json").string()).String("gain", "");
   }
-  WriteJson(dir / "checkpoint.json.tmp", "{\"next_iteration\": " +
-                                             std::to_string(next_iteration) + ", \"gain\": \"" +
-                                             gain + "\"}\n");
-  std::filesystem::rename(dir / "checkpoint.json.tmp", dir / "checkpoint.json");
+  WriteJson(dir / "checkpoint.json",
+            "{\"next_iteration\": " + std::to_string(next_iteration) + ", \"gain\": \"" + gain + "\"}\n");
   if (!previous.empty() && previous != gain) std::filesystem::remove(dir / previous);
 }
 
@@ -491,8 +488,9 @@ void TruncateCurve(const std::filesystem::path& curve, long keep) {
     }
   }
   in.close();
-  std::ofstream out(curve, std::ios::trunc);
-  for (const std::string& l : lines) out << l << '\n';
+  std::string kept;
+  for (const std::string& l : lines) kept += l + '\n';
+  WriteFileAtomically(curve.string(), kept);  // a kill now must not lose the curve
 }
 
 std::string CurveRow(const IterationRecord& r) {
@@ -568,10 +566,13 @@ TrainingOutcome TrainExact(const TrainingScenario& s, const LinearizedCase& lc,
                            Eigen::MatrixXd k, GapPool gaps, const ProgressFn& progress,
                            std::chrono::steady_clock::time_point t0) {
   const int ng = static_cast<int>(lc.grid.generators.size());
-  std::ofstream curve(dir / "curve.csv", std::ios::trunc);
+  // Both tables appear whole when the design is done (a killed run has none of its own).
+  AtomicFile curve_file((dir / "curve.csv").string());
+  std::ostream& curve = curve_file.stream();
   curve << "evaluation,refresh,lambda,L,R0,state_cost,Rc,gradient_norm,seconds\n";
   curve.precision(10);
-  std::ofstream refreshes(dir / "refreshes.csv", std::ios::trunc);
+  AtomicFile refreshes_file((dir / "refreshes.csv").string());
+  std::ostream& refreshes = refreshes_file.stream();
   refreshes << "refresh,lambda,R0,Rc_trained,Rc_own,start_gradient_norm,gradient_norm,iterations\n";
   refreshes.precision(10);
   long count = 0;
@@ -618,7 +619,6 @@ TrainingOutcome TrainExact(const TrainingScenario& s, const LinearizedCase& lc,
     refreshes << refresh << ',' << lambda << ',' << result.cost.r0 << ',' << rc_trained << ',' << rc_own
               << ',' << result.start_gradient_norm << ',' << result.gradient_norm << ','
               << result.iterations << '\n';
-    refreshes.flush();
     gaps = std::move(own);
     if (!s.risk_constrained) break;
     if (rc_own <= s.tolerance_c && std::abs(rc_own - rc_trained) <= 0.05 * rc_own) break;
@@ -626,6 +626,8 @@ TrainingOutcome TrainExact(const TrainingScenario& s, const LinearizedCase& lc,
   TrainingOutcome out;
   out.k = k;
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  curve_file.Commit();
+  refreshes_file.Commit();
   WriteMatrixCsv((dir / "K.csv").string(), k);
   SaveStatistics((dir / "statistics").string(),
                  PerturbationAt(gaps, k, lc.linear.b.leftCols(k.rows()),
@@ -704,9 +706,11 @@ TrainingOutcome Train(const TrainingScenario& s, const std::string& run_dir, boo
   if (resume) {
     TruncateCurve(curve_path, first);
   } else {
-    std::ofstream(curve_path, std::ios::trunc)
-        << "iteration,L,R0,state_cost,Rc,lambda,gradient_norm,diverged_samples,step_rejected,"
-           "seconds,L_expected,R0_expected,Rc_expected\n";
+    // Then appended row by row on purpose: a resumed run keeps the rows before its
+    // checkpoint (TruncateCurve drops a row a kill tore).
+    WriteFileAtomically(curve_path.string(),
+        "iteration,L,R0,state_cost,Rc,lambda,gradient_norm,diverged_samples,step_rejected,"
+           "seconds,L_expected,R0_expected,Rc_expected\n");
   }
   std::ofstream curve(curve_path, std::ios::app);
   for (long j = first; j < s.sgdmax.iterations; ++j) {
