@@ -100,9 +100,24 @@ void RequireTopicProfiles(const std::vector<std::string>& topics, const std::str
   }
 }
 
+namespace {
+
+// The security properties join the profile's QoS here, in code, rather than in a profile:
+// they name one identity's files, while a profile is shared by every process of a host.
+void AddSecurity(const std::string& name, const SecureIdentity& security, dds::DomainParticipantQos& qos) {
+  const SecurityFiles files =
+      SecurityFilesOf(security.dir, security.identity.empty() ? name : security.identity);
+  CheckSecurityFiles(files);
+  for (auto& [property, value] : SecurityProperties(files)) {
+    qos.properties().properties().emplace_back(property, value);
+  }
+}
+
+}  // namespace
+
 Participant::Participant(const std::string& name, int domain_id,
                          const std::vector<std::string>& profile_files,
-                         std::shared_ptr<LinkEmulation> links)
+                         std::shared_ptr<LinkEmulation> links, const SecureIdentity& security)
     : name_(name), links_(links) {
   auto* factory = dds::DomainParticipantFactory::get_instance();
   dds::DomainParticipantQos qos = ParticipantQos(profile_files);
@@ -114,8 +129,17 @@ Participant::Participant(const std::string& name, int domain_id,
       }
     }
   }
+  if (security.enabled()) AddSecurity(name, security, qos);
   participant_ = factory->create_participant(domain_id, qos);
+  if (participant_ == nullptr && security.enabled()) {
+    throw InputError(name + ": Fast DDS refused the security files of " + security.dir +
+                     " (its message above says which; e.g. permissions that grant another subject)");
+  }
   if (participant_ == nullptr) throw std::runtime_error(name + ": could not create the participant");
+  if (security.enabled()) {
+    spdlog::info("{}: DDS Security on, as identity '{}' of {}", name,
+                 security.identity.empty() ? name : security.identity, security.dir);
+  }
   publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
   if (publisher_ == nullptr || subscriber_ == nullptr) {

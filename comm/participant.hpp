@@ -20,6 +20,8 @@
 #include <string>
 #include <vector>
 
+#include "comm/security.hpp"
+
 namespace wadc::comm {
 
 // The topics (docs/architecture.md); their QoS profiles carry the same names in
@@ -71,10 +73,13 @@ bool ProfileEmulatesLinks(const std::vector<std::string>& profile_files);
 // The participant of one process, from the participant profile "wadc/participant"
 // (loopback and shared memory), with one publisher and one subscriber; `profile_files` are
 // loaded first. With `links`, its UDP transports hold and drop PMU datagrams as the links do.
+// With `security`, it authenticates as that identity and protects its traffic as the
+// folder's governance says (security.hpp): it matches only participants of the same CA, and
+// endpoints its permissions do not grant are refused.
 class Participant {
  public:
   Participant(const std::string& name, int domain_id, const std::vector<std::string>& profile_files,
-              std::shared_ptr<LinkEmulation> links = nullptr);
+              std::shared_ptr<LinkEmulation> links = nullptr, const SecureIdentity& security = {});
   ~Participant();
   Participant(const Participant&) = delete;
   Participant& operator=(const Participant&) = delete;
