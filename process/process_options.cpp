@@ -24,12 +24,21 @@ void AddProcessOptions(CLI::App& app, ProcessOptions* options) {
                  "Fast DDS participant profile file for this host (default: the scenario's "
                  "launch.participant)")
       ->check(CLI::ExistingFile);
+  AddSecureOption(app, &options->secure);
+}
+
+void AddSecureOption(CLI::App& app, std::string* secure_dir) {
+  app.add_option("--secure", *secure_dir,
+                 "DDS Security: the folder of `wadc security init` (CA, governance, identities); "
+                 "this process authenticates as its own name there")
+      ->check(CLI::ExistingDirectory);
 }
 
 Scenario LoadProcessScenario(const ProcessOptions& options) {
   Scenario s = comm::LoadRunScenario(options.scenario);
   if (options.domain >= 0) s.launch.domain_id = options.domain;
   if (!options.participant.empty()) s.launch.participant_file = options.participant;
+  s.launch.security_dir = options.secure;
   std::filesystem::create_directories(options.run_dir);
   comm::InstallStopHandlers();
   return s;

@@ -1,5 +1,5 @@
 // The one way every wadc-dds process starts:
-// `<process> SCENARIO [--run-dir DIR] [--domain N] [--participant XML]`
+// `<process> SCENARIO [--run-dir DIR] [--domain N] [--participant XML] [--secure DIR]`
 // plus its own selector (--area, --vsc, --generator). `wadc launch` starts them this way too.
 #pragma once
 
@@ -15,9 +15,14 @@ struct ProcessOptions {
   std::string run_dir = ".";
   int domain = -1;  // -1: the scenario's launch.domain
   std::string participant;  // empty: the scenario's launch.participant
+  std::string secure;       // empty: no DDS Security
 };
 
 void AddProcessOptions(CLI::App& app, ProcessOptions* options);
+
+// --secure DIR: the security folder of `wadc security init`; the process takes the identity
+// of its own name there. Every process has it, those without ProcessOptions too.
+void AddSecureOption(CLI::App& app, std::string* secure_dir);
 
 // The scenario with its link profiles read, the domain override applied, the run folder made.
 Scenario LoadProcessScenario(const ProcessOptions& options);

@@ -1,4 +1,4 @@
-// scenario_worker --name NAME [--domain N] [--participant XML] [--run-dir DIR]: runs the
+// scenario_worker --name NAME [--domain N] [--participant XML] [--secure DIR] [--run-dir DIR]: runs the
 // designs on test scenarios that a sweep (wadc reproduce --workers) sends over DDS, on this
 // host or any other that reaches the domain (docs/reproduce.md, "Workers").
 #include <unistd.h>
@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "comm/stop_signal.hpp"
+#include "process/process_options.hpp"
 #include "process/run_app.hpp"
 #include "scenario_worker/scenario_run_service.hpp"
 
@@ -31,6 +32,7 @@ int main(int argc, char** argv) {
   app.add_option("--participant", participant,
                  "Fast DDS participant profile file (default: scenarios/qos/participant-loopback.xml)")
       ->check(CLI::ExistingFile);
+  wadc::process::AddSecureOption(app, &options.security_dir);
   app.add_option("--run-dir", run_dir, "folder for the scenario and case files it runs (default: a temporary one)");
   app.add_option("--startup-timeout", options.startup_timeout_s, "wall-clock seconds to wait for a sweep")
       ->check(CLI::PositiveNumber)

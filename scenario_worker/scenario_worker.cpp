@@ -8,6 +8,7 @@
 #include "comm/stop_signal.hpp"
 #include "core/error.hpp"
 #include "core/io/atomic_file.hpp"
+#include "process/permissions.hpp"
 #include "scenario_worker/run_wire.hpp"
 #include "scenario_worker/scenario_run_service.hpp"
 
@@ -22,7 +23,8 @@ using comm::StopRequested;
 // match that reader, and a last status would count as delivered before the sweep had it.
 struct WorkerEndpoints {
   WorkerEndpoints(const std::string& name, const ScenarioServiceOptions& o)
-      : participant(name, o.domain_id, o.profile_files),
+      : participant(name, o.domain_id, o.profile_files, nullptr,
+                    {o.security_dir, process::ScenarioWorkerIdentity(name)}),
         requests(participant, topic::kRunRequest, topic::kRunRequest),
         results(participant, topic::kRunResult, topic::kRunResult),
         status(participant, topic::kStatus, topic::kStatus) {

@@ -39,7 +39,8 @@ class SweepOverDds::Client {
  public:
   explicit Client(const ScenarioServiceOptions& options)
       : options_(options),
-        participant_(kSweepName, options.domain_id, options.profile_files),
+        participant_(kSweepName, options.domain_id, options.profile_files, nullptr,
+                     {options.security_dir}),
         requests_(participant_, topic::kRunRequest, topic::kRunRequest),
         results_(participant_, topic::kRunResult, topic::kRunResult),
         statuses_(participant_, topic::kStatus, topic::kStatus) {

@@ -100,7 +100,7 @@ class RolloutClient final : public Objective {
   // The trainer also reads the statuses: its workers' ready, done and failed.
   struct Endpoints : TrainerEndpoints {
     explicit Endpoints(const RolloutServiceOptions& o)
-        : TrainerEndpoints(kTrainerName, o.domain_id, o.profile_files),
+        : TrainerEndpoints(kTrainerName, o.domain_id, o.profile_files, {o.security_dir}),
           statuses(participant, topic::kStatus, topic::kStatus) {
       waiter.Attach(results);
       waiter.Attach(statuses);

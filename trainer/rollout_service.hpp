@@ -18,6 +18,7 @@ namespace wadc::trainer {
 struct RolloutServiceOptions {
   int domain_id = 0;
   std::vector<std::string> profile_files;  // participant and topics (no WAMS links)
+  std::string security_dir;                // DDS Security (--secure); empty: none
   int workers = 1;                 // the trainer waits for this many before iteration 0
   double startup_timeout_s = 60.0;  // wall clock: workers discovered, set up and ready
   double result_timeout_s = 60.0;   // wall clock: longest wait for one iteration's results

@@ -24,8 +24,9 @@ double SecondsSince(Clock::time_point t0);
 // the trainer writes the setup and the requests and reads the results, a worker the reverse.
 template <class Setup, class Requests, class Results>
 struct TrainingEndpoints {
-  TrainingEndpoints(const std::string& name, int domain_id, const std::vector<std::string>& profile_files)
-      : participant(name, domain_id, profile_files),
+  TrainingEndpoints(const std::string& name, int domain_id, const std::vector<std::string>& profile_files,
+                    const comm::SecureIdentity& security)
+      : participant(name, domain_id, profile_files, nullptr, security),
         setup(participant, comm::topic::kTrainSetup, comm::topic::kTrainSetup),
         requests(participant, comm::topic::kTrainRequest, comm::topic::kTrainRequest),
         results(participant, comm::topic::kTrainResult, comm::topic::kTrainResult),

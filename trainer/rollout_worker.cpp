@@ -7,6 +7,7 @@
 #include "comm/stop_signal.hpp"
 #include "core/error.hpp"
 #include "core/analysis/small_signal.hpp"
+#include "process/permissions.hpp"
 #include "trainer/rollout_service.hpp"
 #include "trainer/rollout_wire.hpp"
 
@@ -26,7 +27,8 @@ class RolloutWorker {
       : s_(s),
         name_(name),
         options_(options),
-        dds_(name, options.domain_id, options.profile_files) {
+        dds_(name, options.domain_id, options.profile_files,
+             {options.security_dir, process::TrainerWorkerIdentity(name)}) {
     dds_.waiter.Attach(dds_.setup);
     dds_.waiter.Attach(dds_.requests);
   }

@@ -15,6 +15,7 @@
 #include "core/io/atomic_file.hpp"
 #include "core/control/structured_gain.hpp"
 #include "core/learning/training.hpp"
+#include "process/process_options.hpp"
 #include "trainer/rollout_service.hpp"
 
 namespace wadc::trainer {
@@ -62,6 +63,7 @@ struct RolloutOptions {
   int workers = 0;
   int domain = 0;
   std::string participant;
+  std::string secure;
   double startup_timeout_s = 60.0;
 
   void AddTo(CLI::App* cmd) {
@@ -71,6 +73,7 @@ struct RolloutOptions {
     cmd->add_option("--participant", participant,
                     "Fast DDS participant profile file (default: scenarios/qos/participant-loopback.xml)")
         ->check(CLI::ExistingFile);
+    process::AddSecureOption(*cmd, &secure);
     cmd->add_option("--startup-timeout", startup_timeout_s, "wall-clock seconds to wait for the other side")
         ->check(CLI::PositiveNumber)
         ->capture_default_str();
@@ -79,6 +82,7 @@ struct RolloutOptions {
     RolloutServiceOptions o;
     o.domain_id = domain;
     o.profile_files = TrainingProfileFiles(participant);
+    o.security_dir = secure;
     o.workers = workers;
     o.startup_timeout_s = startup_timeout_s;
     return o;

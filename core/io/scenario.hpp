@@ -29,6 +29,7 @@ struct LaunchOptions {
   int domain_id = 0;
   std::string participant_file;     // the participant profile (transports, discovery)
   std::string topics_file;          // the topics' profiles
+  std::string security_dir;         // DDS Security (a process's --secure); empty: none
   int area_agents = 0;              // what the case needs: one per area ...
   int vsc_agents = 0;               // ... and one per VSC
   // grid_sim's and the agents' threads under SCHED_FIFO at this priority (1-99), so that a
