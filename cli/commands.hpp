@@ -15,5 +15,6 @@ void AddEvaluateCommand(CLI::App& app);
 void AddLaunchCommand(CLI::App& app);
 void AddShmCleanCommand(CLI::App& app);
 void AddReproduceCommand(CLI::App& app);
+void AddSecurityCommand(CLI::App& app);
 
 }  // namespace wadc::cli

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "core/io/scenario.hpp"
 
@@ -13,6 +14,7 @@ struct LaunchRequest {
   std::string out;
   int domain = -1;  // -1: the scenario's launch.domain
   bool plot = true;
+  std::string secure;  // DDS Security folder (wadc security init), passed on; empty: none
 };
 
 // Runs the scenario's processes into r.out; returns the exit code (0, or grid_sim's, or
@@ -25,5 +27,10 @@ int RunTrainingLaunch(const LaunchRequest& r, const Scenario& s);
 
 // A program beside wadc (CMake puts every program in build/bin).
 std::string ProgramPath(const std::string& program);
+
+// With a security folder: checks the files of these identities (InputError naming the file)
+// and gives the `--secure DIR` every process it starts takes; none without.
+std::vector<std::string> SecureArguments(const std::string& secure_dir,
+                                         const std::vector<std::string>& identities);
 
 }  // namespace wadc::cli

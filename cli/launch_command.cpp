@@ -19,6 +19,7 @@
 #include "cli/shared_memory.hpp"
 #include "comm/participant.hpp"
 #include "comm/link_emulation.hpp"
+#include "comm/security.hpp"
 #include "comm/stop_signal.hpp"
 #include "comm/wams_profiles.hpp"
 #include "core/analysis/simulation.hpp"
@@ -182,6 +183,15 @@ std::string ProgramPath(const std::string& program) {
   return path.string();
 }
 
+std::vector<std::string> SecureArguments(const std::string& secure_dir,
+                                         const std::vector<std::string>& identities) {
+  if (secure_dir.empty()) return {};
+  for (const std::string& identity : identities) {
+    comm::CheckSecurityFiles(comm::SecurityFilesOf(secure_dir, identity));
+  }
+  return {"--secure", fs::absolute(secure_dir).string()};
+}
+
 int RunLaunch(const LaunchRequest& r) {
   // Everything a process would reject is rejected here first, before any process starts.
   Scenario s = comm::LoadRunScenario(r.scenario);
@@ -190,14 +200,19 @@ int RunLaunch(const LaunchRequest& r) {
   comm::RequireTopicProfiles(comm::RunTopics(), comm::ProfileFileOr(s.launch.topics_file, "topics.xml"));
   comm::TransportLinks(s);
   RequireWamsPattern(FullGain(s), s.grid, s.gain_file.empty() ? s.file : s.gain_file);
+  const std::vector<process::AgentSpec> agents = process::AllAgents(s);
+  std::vector<std::string> identities = {"grid_sim"};
+  for (const process::AgentSpec& a : agents) identities.push_back(a.name);
+  const std::vector<std::string> secure = SecureArguments(r.secure, identities);
   const int domain = r.domain >= 0 ? r.domain : s.launch.domain_id;
   const fs::path out = r.out;
   fs::create_directories(out / "logs");
   fs::remove(out / "progress");
   comm::InstallStopHandlers();
 
-  const std::vector<std::string> common = {r.scenario, "--run-dir", out.string(), "--domain",
-                                           std::to_string(domain)};
+  std::vector<std::string> common = {r.scenario, "--run-dir", out.string(), "--domain",
+                                     std::to_string(domain)};
+  common.insert(common.end(), secure.begin(), secure.end());
   const auto command = [&](std::vector<std::string> argv) {
     argv[0] = ProgramPath(argv[0]);
     argv.insert(argv.begin() + 1, common.begin(), common.end());
@@ -206,13 +221,12 @@ int RunLaunch(const LaunchRequest& r) {
   const auto launched = std::chrono::steady_clock::now();
   const double launched_unix_s = process::UnixSeconds();
   ProcessGroup group;
-  const std::vector<process::AgentSpec> agents = process::AllAgents(s);
   for (const process::AgentSpec& a : agents) {
     group.Start(a.name, command(a.command), (out / "logs" / (a.name + ".log")).string());
   }
   group.Start("grid_sim", command({"grid_sim"}), (out / "logs" / "grid_sim.log").string());
-  spdlog::info("launch: grid_sim and {} agents on DDS domain {}; logs in {}", agents.size(), domain,
-               (out / "logs").string());
+  spdlog::info("launch: grid_sim and {} agents on DDS domain {}{}; logs in {}", agents.size(), domain,
+               r.secure.empty() ? "" : " with DDS Security", (out / "logs").string());
 
   ProgressLine progress(out / "progress");
   int grid_code = -1;
@@ -265,7 +279,7 @@ int RunLaunch(const LaunchRequest& r) {
   const double wall_s = grid.is_object() ? grid.value("wall_s", 0.0) : 0.0;
   const long steps = grid.is_object() ? grid.value("steps", 0L) : 0L;
   nlohmann::json summary = {{"scenario", r.scenario}, {"domain", domain},
-                            {"launch_wall_s", launch_wall_s},
+                            {"secure", !r.secure.empty()}, {"launch_wall_s", launch_wall_s},
                             {"outside_steps_s", launch_wall_s - wall_s},
                             {"timeline_s", Timeline(grid, launched_unix_s, ended_unix_s)},
                             {"messages_written", written},
@@ -338,6 +352,10 @@ void AddLaunchCommand(CLI::App& app) {
   cmd->add_option("--domain", request.domain, "DDS domain id (default: the scenario's launch.domain)")
       ->check(CLI::Range(0, 232));
   cmd->add_flag("--no-plot", no_plot, "skip frequency.png");
+  cmd->add_option("--secure", request.secure,
+                  "DDS Security: the folder of `wadc security init` for this scenario; every "
+                  "process authenticates as its own identity there")
+      ->check(CLI::ExistingDirectory);
   cmd->callback([] {
     request.plot = !no_plot;
     const int code = RunLaunch(request);

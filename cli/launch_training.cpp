@@ -27,6 +27,7 @@
 #include "core/analysis/simulation.hpp"
 #include "core/control/structured_gain.hpp"
 #include "core/learning/training.hpp"
+#include "process/permissions.hpp"
 
 namespace wadc::cli {
 namespace {
@@ -81,10 +82,15 @@ std::string RolloutScenario(const YAML::Node& base, const TrainingScenario& t,
 }
 
 // Starts the trainer and its workers, shows the iterations, returns the trainer's code.
-int RunTrainer(const Scenario& s, int domain, const fs::path& dir,
-               const fs::path& statistics) {
+int RunTrainer(const Scenario& s, int domain, const fs::path& dir, const fs::path& statistics,
+               const std::string& secure) {
+  std::vector<std::string> identities = {"trainer"};
+  for (int w = 1; w <= s.train.workers; ++w) {
+    identities.push_back(process::TrainerWorkerIdentity(fmt::format("worker-{}", w)));
+  }
+  std::vector<std::string> dds = SecureArguments(secure, identities);
   ProcessGroup group;
-  std::vector<std::string> dds = {"--domain", std::to_string(domain)};
+  dds.insert(dds.end(), {"--domain", std::to_string(domain)});
   if (!s.launch.participant_file.empty()) {
     dds.insert(dds.end(), {"--participant", fs::absolute(s.launch.participant_file).string()});
   }
@@ -143,7 +149,8 @@ int RunTrainingLaunch(const LaunchRequest& r, const Scenario& s) {
                s.train.statistics_runs, t.window_s);
     std::fflush(stdout);
     const fs::path run = dir / fmt::format("rollout-{}", n);
-    const int code = RunLaunch({RolloutScenario(base, t, gain, n, dir), run.string(), domain, false});
+    const int code =
+        RunLaunch({RolloutScenario(base, t, gain, n, dir), run.string(), domain, false, r.secure});
     if (code != 0) return code;
     // From t = 1: the impulse of step 0 is the disturbance, not the channel's doing.
     runs.push_back(PerturbationSamples(
@@ -154,7 +161,7 @@ int RunTrainingLaunch(const LaunchRequest& r, const Scenario& s) {
                  StatisticsOfRuns(t, static_cast<int>(lc.grid.generators.size()), runs));
   fmt::print("train: statistics of xi' from {} rollouts in {}\n", runs.size(), statistics.string());
 
-  const int code = RunTrainer(s, domain, dir, statistics);
+  const int code = RunTrainer(s, domain, dir, statistics, r.secure);
   if (code != 0) {
     spdlog::error("launch: the trainer exited with {} (its log: {})", code, (dir / "logs" / "trainer.log").string());
     return code;
@@ -163,7 +170,8 @@ int RunTrainingLaunch(const LaunchRequest& r, const Scenario& s) {
   evaluation["gain"] = fs::absolute(dir / "K.csv").string();
   fmt::print("train: trained {} into {}; the run with it:\n", t.design, (dir / "K.csv").string());
   std::fflush(stdout);
-  return RunLaunch({WriteScenario(evaluation, out / "evaluation.yaml"), out.string(), domain, r.plot});
+  return RunLaunch(
+      {WriteScenario(evaluation, out / "evaluation.yaml"), out.string(), domain, r.plot, r.secure});
 }
 
 }  // namespace wadc::cli

@@ -15,5 +15,6 @@ int main(int argc, char** argv) {
   wadc::cli::AddLaunchCommand(app);
   wadc::cli::AddShmCleanCommand(app);
   wadc::cli::AddReproduceCommand(app);
+  wadc::cli::AddSecurityCommand(app);
   return wadc::process::RunApp(app, argc, argv);
 }
