@@ -45,11 +45,24 @@ void LoadProfiles(const std::string& xml_file) {
 
 namespace {
 
-dds::DomainParticipantQos ParticipantQos(const std::vector<std::string>& profile_files) {
+constexpr const char* kParticipantProfile = "wadc/participant";
+constexpr const char* kSecureParticipantProfile = "wadc/participant/secure";
+
+// A secure participant takes the files' secure profile where they have one (the loopback
+// file's leaves shared memory out: docs/security.md), else the participant profile.
+const char* ProfileFor(bool secure) {
+  eprosima::fastrtps::ParticipantAttributes unused;
+  const bool has_secure = secure && eprosima::fastrtps::xmlparser::XMLProfileManager::fillParticipantAttributes(
+                                        kSecureParticipantProfile, unused, false) ==
+                                        eprosima::fastrtps::xmlparser::XMLP_ret::XML_OK;
+  return has_secure ? kSecureParticipantProfile : kParticipantProfile;
+}
+
+dds::DomainParticipantQos ParticipantQos(const std::vector<std::string>& profile_files, bool secure = false) {
   for (const std::string& f : profile_files) LoadProfiles(f);
   dds::DomainParticipantQos qos;
   if (dds::DomainParticipantFactory::get_instance()->get_participant_qos_from_profile(
-          "wadc/participant", qos) != ReturnCode_t::RETCODE_OK) {
+          ProfileFor(secure), qos) != ReturnCode_t::RETCODE_OK) {
     std::string files;
     for (const std::string& f : profile_files) files += (files.empty() ? "" : ", ") + f;
     throw InputError("no participant profile 'wadc/participant' in " + files +
@@ -120,7 +133,7 @@ Participant::Participant(const std::string& name, int domain_id,
                          std::shared_ptr<LinkEmulation> links, const SecureIdentity& security)
     : name_(name), links_(links) {
   auto* factory = dds::DomainParticipantFactory::get_instance();
-  dds::DomainParticipantQos qos = ParticipantQos(profile_files);
+  dds::DomainParticipantQos qos = ParticipantQos(profile_files, security.enabled());
   qos.name(name);
   if (links) {
     for (auto& transport : qos.transport().user_transports) {

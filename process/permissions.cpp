@@ -11,33 +11,26 @@ namespace {
 
 namespace topic = comm::topic;
 
-// Each agent's own streams, one topic each so that a permission can name them: its area's
-// PMU samples (an area agent's name is area-<k>, k the case's area id) and its actuators'
-// commands. "{agent}" stands for the agent's name.
+// Each agent's own streams, one topic each so that a permission can name them
+// (comm::topic::PmuOfArea, CommandOf): its area's PMU frames (an area agent's name is
+// area-<k>, k the case's area id) and its actuators' commands. "{agent}" stands for the
+// agent's name.
 const std::string kOwnPmu = std::string(topic::kPmu) + "/{agent}";
 const std::string kOwnCommand = std::string(topic::kCommand) + "/{agent}";
 const std::string kAnyPmu = std::string(topic::kPmu) + "/*";
 const std::string kAnyCommand = std::string(topic::kCommand) + "/*";
 
 // THE ROLE TABLE: what each role may publish and subscribe; nothing else is granted.
-// LEGACY rows: the shared topics wadc/wams/pmu and wadc/control/command that the processes
-// still use until the per-agent topics land; remove them at that merge.
 const std::map<std::string, TopicGrant>& RoleTable() {
   static const std::map<std::string, TopicGrant> table = {
       {"grid_sim",
-       {{topic::kMeasurement, topic::kClock, topic::kPolicy, topic::kStatus},
-        {kAnyCommand, topic::kStatus,
-         topic::kCommand /* LEGACY: remove at the merge */}}},
+       {{topic::kMeasurement, topic::kClock, topic::kPolicy}, {kAnyCommand, topic::kStatus}}},
       {"area agent",
-       {{kOwnPmu, kOwnCommand, topic::kStatus,
-         topic::kPmu, topic::kCommand /* LEGACY: remove at the merge */},
-        {topic::kMeasurement, topic::kClock, topic::kPolicy, kAnyPmu,
-         topic::kPmu /* LEGACY: remove at the merge */}}},
+       {{kOwnPmu, kOwnCommand, topic::kStatus},
+        {topic::kMeasurement, topic::kClock, topic::kPolicy, kAnyPmu}}},
       {"vsc agent",
-       {{kOwnCommand, topic::kStatus,
-         topic::kCommand /* LEGACY: remove at the merge */},
-        {topic::kClock, topic::kPolicy, kAnyPmu,
-         topic::kPmu /* LEGACY: remove at the merge */}}},
+       {{kOwnCommand, topic::kStatus},
+        {topic::kMeasurement, topic::kClock, topic::kPolicy, kAnyPmu}}},
       {"trainer",
        {{topic::kTrainSetup, topic::kTrainRequest, topic::kStatus},
         {topic::kTrainResult, topic::kStatus}}},

@@ -192,3 +192,31 @@ target_compile_definitions(wadc_design_risk_tests PRIVATE
   WADC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(wadc_design_risk_tests DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 300 PROCESSORS 2)
+
+# DDS Security (docs/security.md): two folders of `wadc security init` for one scenario, the
+# same identities under two CAs (a fixture); participants of the other CA or without
+# security never match the secure ones, access control refuses the writers a role has no
+# right to, bad files are named; a secure lockstep run equals the plain one. Domains 61-68.
+set(SECURITY_DIR ${CMAKE_CURRENT_BINARY_DIR}/security)
+add_test(NAME security.folders
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/security_folders.py $<TARGET_FILE:wadc>
+          ${PROJECT_SOURCE_DIR}/scenarios/launch/equivalence.yaml ${SECURITY_DIR})
+set_tests_properties(security.folders PROPERTIES FIXTURES_SETUP security_folders
+  PASS_REGULAR_EXPRESSION "security folders made" TIMEOUT 120)
+add_executable(wadc_security_tests security_test.cpp)
+target_link_libraries(wadc_security_tests PRIVATE wadc_comm GTest::gtest_main)
+target_compile_definitions(wadc_security_tests PRIVATE WADC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  WADC_SECURITY_DIR="${SECURITY_DIR}/project" WADC_ROGUE_DIR="${SECURITY_DIR}/rogue")
+gtest_discover_tests(wadc_security_tests DISCOVERY_TIMEOUT 60
+  PROPERTIES FIXTURES_REQUIRED security_folders RESOURCE_LOCK dds TIMEOUT 120)
+add_test(NAME launch.secure_equivalence
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/secure_launch_checks.py $<TARGET_FILE:wadc>
+          ${PROJECT_SOURCE_DIR}/scenarios/launch/equivalence.yaml ${SECURITY_DIR}/project
+          ${CMAKE_CURRENT_BINARY_DIR}/launch_secure 67 68)
+set_tests_properties(launch.secure_equivalence PROPERTIES FIXTURES_REQUIRED security_folders
+  PASS_REGULAR_EXPRESSION "secure launch checks passed" RESOURCE_LOCK dds TIMEOUT 900)
+add_test(NAME launch.secure_rejects_a_folder_without_its_files
+  COMMAND wadc launch ${PROJECT_SOURCE_DIR}/scenarios/launch/equivalence.yaml
+          --out ${CMAKE_CURRENT_BINARY_DIR}/launch_secure_missing --secure ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set_tests_properties(launch.secure_rejects_a_folder_without_its_files PROPERTIES
+  PASS_REGULAR_EXPRESSION "tests/data/ca.cert.pem: missing: expected a file here")

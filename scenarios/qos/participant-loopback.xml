@@ -40,5 +40,27 @@
       </rtps>
     </participant>
 
+    <!-- A participant with DDS Security (a process's secure DIR, docs/security.md): the same
+         but UDP loopback only. Over shared memory, Fast DDS 2.9.1's secure participants here
+         left some pairs unmatched for good in 5 of 7 launches of equivalence.yaml (a loaded
+         2-core machine); over UDP loopback every launch matched. -->
+    <participant profile_name="wadc/participant/secure">
+      <rtps>
+        <userTransports>
+          <transport_id>wadc_loopback_udp</transport_id>
+        </userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <builtin>
+          <discovery_config>
+            <leaseDuration><sec>3</sec></leaseDuration>
+            <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
+          </discovery_config>
+          <initialPeersList>
+            <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
+          </initialPeersList>
+        </builtin>
+      </rtps>
+    </participant>
+
   </profiles>
 </dds>
