@@ -39,15 +39,23 @@ inline void RequireFinite(const PowerFlowResult& p) {
   }
 }
 
-// A folder of this process's own under the system's temporary folder, made once.
+// A folder of this process's own under the system's temporary folder, made once and
+// removed when the process ends normally (a finding's abort keeps it, with the input).
 inline const std::filesystem::path& ScratchDir() {
-  static const std::filesystem::path dir = [] {
+  struct Owned {
+    std::filesystem::path dir;
+    ~Owned() {
+      std::error_code ignored;
+      std::filesystem::remove_all(dir, ignored);
+    }
+  };
+  static const Owned scratch = [] {
     auto d = std::filesystem::temp_directory_path() /
              ("wadc-fuzz-" + std::to_string(static_cast<long>(::getpid())));
     std::filesystem::create_directories(d);
-    return d;
+    return Owned{d};
   }();
-  return dir;
+  return scratch.dir;
 }
 
 // The loaders read files: the input goes to `path` first.
