@@ -15,6 +15,7 @@ struct LaunchRequest {
   int domain = -1;  // -1: the scenario's launch.domain
   bool plot = true;
   std::string secure;  // DDS Security folder (wadc security init), passed on; empty: none
+  std::string host;    // launch.hosts' host whose processes to start; empty: all, here
 };
 
 // Runs the scenario's processes into r.out; returns the exit code (0, or grid_sim's, or

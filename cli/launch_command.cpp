@@ -5,6 +5,7 @@
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -18,6 +19,7 @@
 #include "cli/process_group.hpp"
 #include "cli/shared_memory.hpp"
 #include "comm/participant.hpp"
+#include "comm/host_profile.hpp"
 #include "comm/link_emulation.hpp"
 #include "comm/security.hpp"
 #include "comm/stop_signal.hpp"
@@ -174,6 +176,30 @@ nlohmann::json CpuPerStep(const nlohmann::json& grid, const std::vector<nlohmann
           {"cores", cores}, {"least_wall_ms_per_step", (grid_ms + agents_ms) / cores}};
 }
 
+// `--participant` for the processes of `host`: its profile (comm/host_profile.hpp), written
+// into the run folder, with the links emulated in the transport where the scenario's
+// participant profile asks for it.
+std::vector<std::string> HostParticipant(const Scenario& s, const LaunchHost& host, const fs::path& out) {
+  const fs::path profile = out / ("participant-" + host.name + ".xml");
+  const bool emulate = comm::ProfileEmulatesLinks(comm::RunProfileFiles(s));
+  WriteFileAtomically(profile.string(), comm::HostParticipantProfile(s.launch.hosts, host, emulate));
+  return {"--participant", fs::absolute(profile).string()};
+}
+
+// A host without grid_sim: its processes' exit codes; grid_sim's host writes the summary.
+int HostEnded(const LaunchHost& host, const std::map<std::string, int>& codes) {
+  int code = 0;
+  std::vector<std::string> ended;
+  for (const auto& [name, c] : codes) {
+    ended.push_back(fmt::format("{} {}", name, c));
+    if (c != 0 && code == 0) code = c;
+  }
+  fmt::print("launch: host {}: {} (exit codes); the summary is grid_sim's host's\n", host.name,
+             fmt::join(ended, ", "));
+  if (comm::StopRequested()) return 130;
+  return code;
+}
+
 }  // namespace
 
 std::string ProgramPath(const std::string& program) {
@@ -195,6 +221,9 @@ std::vector<std::string> SecureArguments(const std::string& secure_dir,
 int RunLaunch(const LaunchRequest& r) {
   // Everything a process would reject is rejected here first, before any process starts.
   Scenario s = comm::LoadRunScenario(r.scenario);
+  if (s.has_train && !r.host.empty()) {
+    throw InputError(r.scenario + ": --host " + r.host + ": a scenario with a train section runs on one host");
+  }
   if (s.has_train) return RunTrainingLaunch(r, s);
   for (const std::string& f : comm::RunProfileFiles(s)) comm::LoadProfiles(f);
   comm::RequireTopicProfiles(comm::RunTopics(), comm::ProfileFileOr(s.launch.topics_file, "topics.xml"));
@@ -204,15 +233,26 @@ int RunLaunch(const LaunchRequest& r) {
   std::vector<std::string> identities = {"grid_sim"};
   for (const process::AgentSpec& a : agents) identities.push_back(a.name);
   const std::vector<std::string> secure = SecureArguments(r.secure, identities);
+  process::RequireHostsCoverRun(s);
+  const LaunchHost* host = r.host.empty() ? nullptr : &process::HostNamed(s, r.host);
+  const auto here = [host](const std::string& process) {
+    return host == nullptr ||
+           std::find(host->processes.begin(), host->processes.end(), process) != host->processes.end();
+  };
+  const bool grid_here = here("grid_sim");
   const int domain = r.domain >= 0 ? r.domain : s.launch.domain_id;
   const fs::path out = r.out;
   fs::create_directories(out / "logs");
-  fs::remove(out / "progress");
+  if (grid_here) fs::remove(out / "progress");  // grid_sim's, whichever host it is on
   comm::InstallStopHandlers();
 
   std::vector<std::string> common = {r.scenario, "--run-dir", out.string(), "--domain",
                                      std::to_string(domain)};
   common.insert(common.end(), secure.begin(), secure.end());
+  if (host != nullptr) {
+    const std::vector<std::string> participant = HostParticipant(s, *host, out);
+    common.insert(common.end(), participant.begin(), participant.end());
+  }
   const auto command = [&](std::vector<std::string> argv) {
     argv[0] = ProgramPath(argv[0]);
     argv.insert(argv.begin() + 1, common.begin(), common.end());
@@ -222,16 +262,24 @@ int RunLaunch(const LaunchRequest& r) {
   const double launched_unix_s = process::UnixSeconds();
   ProcessGroup group;
   for (const process::AgentSpec& a : agents) {
-    group.Start(a.name, command(a.command), (out / "logs" / (a.name + ".log")).string());
+    if (here(a.name)) group.Start(a.name, command(a.command), (out / "logs" / (a.name + ".log")).string());
   }
-  group.Start("grid_sim", command({"grid_sim"}), (out / "logs" / "grid_sim.log").string());
-  spdlog::info("launch: grid_sim and {} agents on DDS domain {}{}; logs in {}", agents.size(), domain,
-               r.secure.empty() ? "" : " with DDS Security", (out / "logs").string());
+  if (grid_here) group.Start("grid_sim", command({"grid_sim"}), (out / "logs" / "grid_sim.log").string());
+  if (host == nullptr) {
+    spdlog::info("launch: grid_sim and {} agents on DDS domain {}{}; logs in {}", agents.size(), domain,
+                 r.secure.empty() ? "" : " with DDS Security", (out / "logs").string());
+  } else {
+    spdlog::info("launch: host {} ({}): {} on DDS domain {}{}; logs in {}", host->name, host->address,
+                 fmt::join(host->processes, ", "), domain, r.secure.empty() ? "" : " with DDS Security",
+                 (out / "logs").string());
+  }
 
   ProgressLine progress(out / "progress");
   int grid_code = -1;
   std::map<std::string, int> codes;
-  while (grid_code < 0) {
+  // The host of grid_sim waits for it, as a launch on one host does; another host for its
+  // own processes, which end with the run.
+  while (grid_here ? grid_code < 0 : group.running() > 0) {
     for (const ProcessGroup::Exit& e : group.Reap()) {
       codes[e.name] = e.code;
       if (e.name == "grid_sim") grid_code = e.code;
@@ -258,10 +306,15 @@ int RunLaunch(const LaunchRequest& r) {
   const double launch_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - launched).count();
   const double ended_unix_s = process::UnixSeconds();
   RemoveStaleSharedMemory(domain);
+  if (!grid_here) return HostEnded(*host, codes);
 
   std::vector<nlohmann::json> reports;
   for (const process::AgentSpec& a : agents) reports.push_back(ReadJson(out / (a.name + ".json")));
   const nlohmann::json grid = ReadJson(out / "grid_sim.json");
+  std::vector<std::string> unreported;  // agents of other hosts whose run folder is their own
+  for (std::size_t a = 0; a < agents.size(); ++a) {
+    if (!reports[a].is_object()) unreported.push_back(agents[a].name);
+  }
   // DDS traffic: every message written, by every process, over the stepping's wall time.
   long written = 0, taken = 0;
   nlohmann::json memory = nlohmann::json::object();
@@ -279,7 +332,8 @@ int RunLaunch(const LaunchRequest& r) {
   const double wall_s = grid.is_object() ? grid.value("wall_s", 0.0) : 0.0;
   const long steps = grid.is_object() ? grid.value("steps", 0L) : 0L;
   nlohmann::json summary = {{"scenario", r.scenario}, {"domain", domain},
-                            {"secure", !r.secure.empty()}, {"launch_wall_s", launch_wall_s},
+                            {"secure", !r.secure.empty()}, {"host", r.host},
+                            {"reports_missing", unreported}, {"launch_wall_s", launch_wall_s},
                             {"outside_steps_s", launch_wall_s - wall_s},
                             {"timeline_s", Timeline(grid, launched_unix_s, ended_unix_s)},
                             {"messages_written", written},
@@ -330,6 +384,10 @@ int RunLaunch(const LaunchRequest& r) {
       fmt::print("        ended early: {}\n", grid["failure"].get<std::string>());
     }
   }
+  if (!unreported.empty()) {
+    fmt::print("        no report from {} (agents of a host whose run folder is not this one's: "
+               "their reports are there)\n", fmt::join(unreported, ", "));
+  }
   fmt::print("        wrote {}\n", (out / "summary.json").string());
   if (comm::StopRequested()) return 130;
   return grid_code < 0 ? 4 : grid_code;
@@ -356,6 +414,9 @@ void AddLaunchCommand(CLI::App& app) {
                   "DDS Security: the folder of `wadc security init` for this scenario; every "
                   "process authenticates as its own identity there")
       ->check(CLI::ExistingDirectory);
+  cmd->add_option("--host", request.host,
+                  "start only this host's processes of the scenario's launch.hosts, with a "
+                  "participant profile for it (its address, every host an initial peer)");
   cmd->callback([] {
     request.plot = !no_plot;
     const int code = RunLaunch(request);

@@ -150,7 +150,7 @@ int RunTrainingLaunch(const LaunchRequest& r, const Scenario& s) {
     std::fflush(stdout);
     const fs::path run = dir / fmt::format("rollout-{}", n);
     const int code =
-        RunLaunch({RolloutScenario(base, t, gain, n, dir), run.string(), domain, false, r.secure});
+        RunLaunch({RolloutScenario(base, t, gain, n, dir), run.string(), domain, false, r.secure, ""});
     if (code != 0) return code;
     // From t = 1: the impulse of step 0 is the disturbance, not the channel's doing.
     runs.push_back(PerturbationSamples(
@@ -171,7 +171,7 @@ int RunTrainingLaunch(const LaunchRequest& r, const Scenario& s) {
   fmt::print("train: trained {} into {}; the run with it:\n", t.design, (dir / "K.csv").string());
   std::fflush(stdout);
   return RunLaunch(
-      {WriteScenario(evaluation, out / "evaluation.yaml"), out.string(), domain, r.plot, r.secure});
+      {WriteScenario(evaluation, out / "evaluation.yaml"), out.string(), domain, r.plot, r.secure, ""});
 }
 
 }  // namespace wadc::cli

@@ -1,9 +1,10 @@
-# The DDS plumbing any process needs: participants from XML profiles, typed endpoints, the
-# WAMS link profiles, the links emulated in the transport, the stop signal, DDS Security's
-# files (checked with OpenSSL before Fast DDS loads them).
+# The DDS plumbing any process needs: participants from XML profiles (and a host's profile,
+# generated), typed endpoints, the WAMS link profiles, the links emulated in the transport,
+# the stop signal, DDS Security's files (checked with OpenSSL before Fast DDS loads them).
 find_package(OpenSSL REQUIRED)
 add_library(wadc_comm STATIC
   participant.cpp
+  host_profile.cpp
   link_emulation.cpp
   security.cpp
   stop_signal.cpp

@@ -1,6 +1,8 @@
 #include "process/roles.hpp"
 
 #include <algorithm>
+#include <map>
+#include <string>
 
 #include "core/control/structured_gain.hpp"
 #include "core/error.hpp"
@@ -63,6 +65,61 @@ int WamsReaders(const Scenario& s, int area_id) {
     readers += std::count(areas.begin(), areas.end(), area_id) > 0;
   }
   return readers;
+}
+
+std::vector<std::string> RunProcessNames(const Scenario& s) {
+  std::vector<std::string> names = {"grid_sim"};
+  for (const AgentSpec& a : AllAgents(s)) names.push_back(a.name);
+  return names;
+}
+
+namespace {
+
+std::string Joined(const std::vector<std::string>& names) {
+  std::string list;
+  for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+  return list;
+}
+
+}  // namespace
+
+void RequireHostsCoverRun(const Scenario& s) {
+  if (s.launch.hosts.empty()) return;
+  const std::vector<std::string> run = RunProcessNames(s);
+  std::map<std::string, std::string> host_of;
+  for (std::size_t h = 0; h < s.launch.hosts.size(); ++h) {
+    const LaunchHost& host = s.launch.hosts[h];
+    for (std::size_t p = 0; p < host.processes.size(); ++p) {
+      const std::string& name = host.processes[p];
+      const std::string field =
+          s.file + ": launch.hosts[" + std::to_string(h) + "].processes[" + std::to_string(p) + "]";
+      if (std::find(run.begin(), run.end(), name) == run.end()) {
+        throw InputError(field + ": unknown process '" + name + "' (the run's: " + Joined(run) + ")");
+      }
+      if (host_of.count(name) > 0) {
+        throw InputError(field + ": '" + name + "' is on host " + host_of[name] + " already");
+      }
+      host_of[name] = host.name;
+    }
+  }
+  std::vector<std::string> nowhere;
+  for (const std::string& name : run) {
+    if (host_of.count(name) == 0) nowhere.push_back(name);
+  }
+  if (!nowhere.empty()) {
+    throw InputError(s.file + ": launch.hosts: no host runs " + Joined(nowhere) +
+                     " (every process of the run is on one host)");
+  }
+}
+
+const LaunchHost& HostNamed(const Scenario& s, const std::string& name) {
+  std::vector<std::string> names;
+  for (const LaunchHost& h : s.launch.hosts) {
+    if (h.name == name) return h;
+    names.push_back(h.name);
+  }
+  throw InputError(s.file + ": launch.hosts: no host '" + name + "'" +
+                   (names.empty() ? " (the scenario has no hosts section)" : " (hosts: " + Joined(names) + ")"));
 }
 
 }  // namespace wadc::process

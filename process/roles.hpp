@@ -32,4 +32,14 @@ std::vector<int> WamsAreas(const Scenario& s, const AgentSpec& agent);
 // How many agents of a full launch take area `area_id`'s PMU frames.
 int WamsReaders(const Scenario& s, int area_id);
 
+// The processes of a full launch by name: grid_sim, then AllAgents' names.
+std::vector<std::string> RunProcessNames(const Scenario& s);
+
+// With `launch.hosts`: throws InputError naming the scenario and the field unless every
+// process of the run is on exactly one host and every name listed is one of the run's.
+void RequireHostsCoverRun(const Scenario& s);
+
+// The host named `name` of `launch.hosts`; InputError naming the hosts there are otherwise.
+const LaunchHost& HostNamed(const Scenario& s, const std::string& name);
+
 }  // namespace wadc::process

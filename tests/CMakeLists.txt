@@ -76,7 +76,7 @@ add_test(NAME launch.equivalence
 set_tests_properties(launch.equivalence PROPERTIES PASS_REGULAR_EXPRESSION "launch checks passed"
   RESOURCE_LOCK dds TIMEOUT 900)
 foreach(bad IN ITEMS not_xml negative_delay unknown_link process_count emulated_lockstep topics_missing
-                outside_pattern)
+                outside_pattern hosts_unknown_process hosts_process_missing)
   add_test(NAME launch.rejects_${bad}
     COMMAND wadc launch ${CMAKE_CURRENT_SOURCE_DIR}/data/launch_${bad}.yaml
             --out ${CMAKE_CURRENT_BINARY_DIR}/launch_${bad})
@@ -93,6 +93,15 @@ set_tests_properties(launch.rejects_topics_missing PROPERTIES
   PASS_REGULAR_EXPRESSION "topics_no_command_writer.xml: no data_writer profile 'wadc/control/command'")
 set_tests_properties(launch.rejects_outside_pattern PROPERTIES
   PASS_REGULAR_EXPRESSION "gain_outside_pattern.csv: the gain of G14.dV \\(row 14\\) uses G1 of area 1, which area 3 does not communicate with")
+set_tests_properties(launch.rejects_hosts_unknown_process PROPERTIES
+  PASS_REGULAR_EXPRESSION "launch_hosts_unknown_process.yaml: launch.hosts\\[1\\].processes\\[5\\]: unknown process 'area-6'")
+set_tests_properties(launch.rejects_hosts_process_missing PROPERTIES
+  PASS_REGULAR_EXPRESSION "launch_hosts_process_missing.yaml: launch.hosts: no host runs area-4, area-5")
+add_test(NAME launch.rejects_unknown_host
+  COMMAND wadc launch ${CMAKE_CURRENT_SOURCE_DIR}/data/launch_hosts.yaml
+          --out ${CMAKE_CURRENT_BINARY_DIR}/launch_unknown_host --host nowhere)
+set_tests_properties(launch.rejects_unknown_host PROPERTIES
+  PASS_REGULAR_EXPRESSION "launch_hosts.yaml: launch.hosts: no host 'nowhere' \\(hosts: grid, areas\\)")
 set_tests_properties(launch.rejects_process_count PROPERTIES
   PASS_REGULAR_EXPRESSION "launch.processes.area_agents: expected 5 \\(one per area of the case\\), got 4")
 add_test(NAME launch.agent_fault

@@ -4,16 +4,19 @@
 Six network namespaces stand for six hosts joined by one switch: grid_sim and the 3 VSC
 agents on host "grid", area agent k alone on host "area<k>". The switch is a bridge in the
 grid namespace with a veth pair to each area host; each host has its own 10.77.<d>.0/24
-address and no shared memory. Every process starts by hand with its host's participant
-profile (UDP on its own address only, discovery by the initial peers of all six hosts) and
-the links emulated in its transport (wadc.transport.link_emulation: receive): there is no
-netem here. The run is realtime (scenarios/launch/realtime.yaml, 5 s, the 0.1 s links over
+address and no shared memory. The scenario's launch.hosts section says which host runs
+what, and each host's share is started as a user would on six machines, `wadc launch
+SCENARIO --host NAME` in its namespace, which gives its processes a participant profile of
+the host's own (UDP on its address only, discovery by the initial peers of all six hosts)
+with the links emulated in its transport (the scenario's participant profile asks for it):
+there is no netem here. The run is realtime (scenarios/launch/realtime.yaml, 5 s, the 0.1 s links over
 best effort with 5 % loss: wams-h100ms-best-effort.xml) at the operating point, without the fault: the
 samples flow all the same, and the run does not hang on the gain's delay margin, which a
 loaded machine's extra latency can cross (with the fault and reliable links, runs here lost
 synchronism while other tests ran).
 Checks:
-  - every process ends with exit 0 and the run completes every step;
+  - every host's launch and process ends with exit 0 and the run completes every step;
+  - each host's generated profile binds to the host's own address;
   - the PMU samples crossed the veth links (the area hosts' interface counters);
   - per link and actuator, the transport time of the samples follows the link's configured
     delay (never less; its median the delay plus what the path adds to every link into the
@@ -88,49 +91,16 @@ class Hosts:
             sh("ip", "netns", "del", ns, check=False)
 
 
-def participant_profile(path, hosts, host, emulated_links=True):
-    """The host's participant: UDP on its own address, the six hosts as initial peers, no
-    intra-process shortcut; with `emulated_links` the WAMS links emulated in the transport
-    (the run's processes), without them plain UDP (the trainer and its workers)."""
-    emulation = """
-        <propertiesPolicy><properties>
-          <property><name>wadc.transport.link_emulation</name><value>receive</value></property>
-        </properties></propertiesPolicy>""" if emulated_links else ""
-    peers = "\n".join(f"            <locator><udpv4><address>{hosts.address(h)}</address></udpv4></locator>"
-                      for h in hosts.names)
-    path.write_text(f"""<?xml version="1.0" encoding="UTF-8" ?>
-<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
-  <library_settings><intraprocess_delivery>OFF</intraprocess_delivery></library_settings>
-  <profiles>
-    <transport_descriptors>
-      <transport_descriptor>
-        <transport_id>host_udp</transport_id>
-        <type>UDPv4</type>
-        <interfaceWhiteList><address>{hosts.address(host)}</address></interfaceWhiteList>
-        <maxInitialPeersRange>16</maxInitialPeersRange>
-      </transport_descriptor>
-    </transport_descriptors>
-    <participant profile_name="wadc/participant" is_default_profile="true">
-      <rtps>
-        <userTransports><transport_id>host_udp</transport_id></userTransports>
-        <useBuiltinTransports>false</useBuiltinTransports>{emulation}
-        <builtin>
-          <discovery_config>
-            <leaseDuration><sec>3</sec></leaseDuration>
-            <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
-          </discovery_config>
-          <initialPeersList>
-{peers}
-          </initialPeersList>
-        </builtin>
-      </rtps>
-    </participant>
-  </profiles>
-</dds>
-""")
+def hosts_section(hosts):
+    """launch.hosts: grid_sim and the VSC agents on host grid, area agent k on host area<k>."""
+    def host(name, processes):
+        return f"{{name: {name}, address: {hosts.address(name)}, processes: [{', '.join(processes)}]}}"
+    entries = [host("grid", ["grid_sim", "vsc-V1", "vsc-V2", "vsc-V3"])]
+    entries += [host(f"area{k}", [f"area-{k}"]) for k in range(1, 6)]
+    return "hosts: [" + ", ".join(entries) + "]"
 
 
-def scenario_for(source, work):
+def scenario_for(source, work, hosts):
     root = source.resolve().parent.parent
     links = (root / "qos/wams-h100ms-best-effort.xml").read_text()
     (work / "links.xml").write_text(links.replace(
@@ -138,6 +108,8 @@ def scenario_for(source, work):
     text = source.read_text().replace("../", f"{root}/").replace("horizon_s: 10", f"horizon_s: {HORIZON_STEPS // 100}")
     text = text[:text.index("disturbances:")]  # at the operating point: see the docstring
     text = text.replace(f"{root}/qos/wams-h100ms.xml", str(work / "links.xml"))
+    text = text.replace("launch: {", "launch: {" + hosts_section(hosts) +
+                        f", participant: {root}/qos/participant-emulated-links.xml, ", 1)
     path = work / "across_hosts.yaml"
     path.write_text(text)
     return path
@@ -189,18 +161,17 @@ def check_links(work):
     return checked
 
 
-def check_training(bin_dir, source, hosts, work, domain):
+def check_training(bin_dir, source, hosts, work, run, domain):
     """SGDmax on host grid, its rollouts answered over the switch by workers on area1 and
-    area2: the same K as in-process training."""
+    area2, each on its host's profile as `wadc launch --host` wrote it: the same K as
+    in-process training."""
     trainer = str(bin_dir / "trainer")
     scenario = short_scenario(source.resolve().parent.parent / "train/paper/vsc-risk.yaml", work, "train.yaml")
     subprocess.run([trainer, str(scenario), "--out", str(work / "train_in_process")], check=True, capture_output=True)
-    for host in ("grid", "area1", "area2"):
-        participant_profile(work / f"{host}-training.xml", hosts, host, emulated_links=False)
 
     def in_host(host, *argv):
         return ["ip", "netns", "exec", hosts.ns(host), trainer, *argv, "--domain", domain,
-                "--participant", str(work / f"{host}-training.xml"), "--startup-timeout", "60"]
+                "--participant", str(run / f"participant-{host}.xml"), "--startup-timeout", "60"]
 
     rx_before = {h: hosts.rx_bytes(h) for h in ("area1", "area2")}
     workers = [subprocess.Popen(in_host(f"area{k}", "worker", str(scenario), "--name", f"worker-{k}"),
@@ -243,29 +214,27 @@ def main():
     shm_before = shm_files()
     processes = []
     try:
-        scenario = scenario_for(source, work)
+        scenario = scenario_for(source, work, hosts)
         run = work / "run"
         run.mkdir()
-        for host in hosts.names:
-            participant_profile(work / f"{host}.xml", hosts, host)
-
-        def start(host, program, *selector):
-            argv = ["ip", "netns", "exec", hosts.ns(host), str(bin_dir / program), str(scenario),
-                    "--run-dir", str(run), "--domain", domain, "--participant", str(work / f"{host}.xml"), *selector]
-            log = open(work / f"{program}{''.join(selector).replace('--', '-')}.log", "w")
-            processes.append((program + " " + " ".join(selector), subprocess.Popen(argv, stdout=log, stderr=subprocess.STDOUT)))
-
         rx_before = {h: hosts.rx_bytes(h) for h in hosts.names[1:]}
-        start("grid", "grid_sim")
-        for v in ("V1", "V2", "V3"):
-            start("grid", "vsc_agent", "--vsc", v)
-        for k in range(1, 6):
-            start(f"area{k}", "area_agent", "--area", str(k))
+        for host in hosts.names:
+            argv = ["ip", "netns", "exec", hosts.ns(host), str(bin_dir / "wadc"), "launch", str(scenario),
+                    "--host", host, "--out", str(run), "--domain", domain, "--no-plot"]
+            log = open(work / f"launch-{host}.log", "w")
+            processes.append((f"wadc launch --host {host}", subprocess.Popen(argv, stdout=log, stderr=subprocess.STDOUT)))
         deadline = time.time() + 180
         for name, p in processes:
             code = p.wait(timeout=max(1, deadline - time.time()))
             if code != 0:
-                fail(f"{name} exited with {code} (logs in {work})")
+                fail(f"{name} exited with {code} (logs in {work} and {run / 'logs'})")
+        for host in hosts.names:
+            profile = (run / f"participant-{host}.xml").read_text()
+            if f"<address>{hosts.address(host)}</address></interfaceWhiteList>" not in profile:
+                fail(f"participant-{host}.xml does not bind to {hosts.address(host)}")
+        summary = json.loads((run / "summary.json").read_text())
+        if summary["reports_missing"] or any(code != 0 for code in summary["exit_codes"].values()):
+            fail(f"grid's summary: reports missing {summary['reports_missing']}, exit codes {summary['exit_codes']}")
         grid = completed_run(run, HORIZON_STEPS)
         crossed = {h: hosts.rx_bytes(h) - rx_before[h] for h in hosts.names[1:]}
         if min(crossed.values()) < 100_000:
@@ -275,7 +244,7 @@ def main():
         rt = grid["realtime"]
         print(f"tick lateness p50 {rt['tick_lateness_ms_p50']:.3f} ms, p99 {rt['tick_lateness_ms_p99']:.3f} ms; "
               f"R0 {grid['measures']['r0']:.4g}")
-        check_training(bin_dir, source, hosts, work, domain)
+        check_training(bin_dir, source, hosts, work, run, domain)
     finally:
         for _, p in processes:
             if p.poll() is None:

@@ -203,6 +203,32 @@ TEST(Scenario, LaunchScheduling) {
                  {"launch.scheduling.nice", "unknown field"});
 }
 
+TEST(Scenario, LaunchHosts) {
+  const std::string two = "horizon_s: 1\nlaunch:\n  hosts:\n"
+                          "    - {name: grid, address: 10.0.0.1, processes: [grid_sim, vsc-V1]}\n"
+                          "    - {name: a1, address: 10.0.0.2, processes: [area-1]}\n";
+  const Scenario s = LoadScenario(Temp("hosts.yaml", OnIeee68(two)));
+  ASSERT_EQ(s.launch.hosts.size(), 2u);
+  EXPECT_EQ(s.launch.hosts[1].name, "a1");
+  EXPECT_EQ(s.launch.hosts[1].address, "10.0.0.2");
+  EXPECT_EQ(s.launch.hosts[0].processes, (std::vector<std::string>{"grid_sim", "vsc-V1"}));
+  const auto with = [](const std::string& host) {
+    return OnIeee68("horizon_s: 1\nlaunch:\n  hosts:\n    - " + host + "\n");
+  };
+  ExpectRejected(with("{name: grid, address: 10.0.0.300, processes: [grid_sim]}"),
+                 {"launch.hosts[0].address", "expected an IPv4 address", "'10.0.0.300'"});
+  ExpectRejected(with("{name: grid, address: grid.example, processes: [grid_sim]}"),
+                 {"launch.hosts[0].address", "expected an IPv4 address"});
+  ExpectRejected(with("{name: grid, address: 10.0.0.1, processes: []}"),
+                 {"launch.hosts[0].processes", "expected the processes"});
+  ExpectRejected(with("{name: grid, address: 10.0.0.1}"), {"launch.hosts[0].processes"});
+  ExpectRejected(with("{name: grid, address: 10.0.0.1, processes: [grid_sim], port: 7400}"),
+                 {"launch.hosts[0].port", "unknown field"});
+  ExpectRejected(with("{name: g, address: 10.0.0.1, processes: [grid_sim]}\n"
+                      "    - {name: g, address: 10.0.0.2, processes: [area-1]}"),
+                 {"launch.hosts[1].name", "'g' names two hosts"});
+}
+
 TEST(Scenario, RejectsMissingCaseFile) {
   const std::string path =
       Temp("missing_case.yaml", "case: no_such_case.yaml\nhorizon_s: 1\n");

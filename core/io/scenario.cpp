@@ -1,5 +1,7 @@
 #include "core/io/scenario.hpp"
 
+#include <arpa/inet.h>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -249,12 +251,34 @@ void ParseDelayCompensator(const YamlNode& n, Scenario* s) {
   s->delay_compensator = {e, static_cast<std::uint64_t>(seed)};
 }
 
+// hosts: [{name, address, processes: [...]}]: names unique, addresses IPv4, each process
+// named once.
+std::vector<LaunchHost> ParseHosts(const YamlNode& n) {
+  std::vector<LaunchHost> hosts;
+  for (const YamlNode& h : n.Sequence("hosts")) {
+    h.ExpectOnly({"name", "address", "processes"});
+    LaunchHost host{h.String("name"), h.String("address"), {}};
+    if (host.name.empty()) h.Fail("name", "expected a host name");
+    for (const LaunchHost& other : hosts) {
+      if (other.name == host.name) h.Fail("name", "'" + host.name + "' names two hosts");
+    }
+    in_addr parsed{};
+    if (inet_pton(AF_INET, host.address.c_str(), &parsed) != 1) {
+      h.Fail("address", "expected an IPv4 address such as 10.0.0.2, got '" + host.address + "'");
+    }
+    for (const YamlNode& p : h.Sequence("processes")) host.processes.push_back(p.String());
+    if (host.processes.empty()) h.Fail("processes", "expected the processes this host runs");
+    hosts.push_back(std::move(host));
+  }
+  return hosts;
+}
+
 // launch: {mode, fail_safe, command_deadline_s, startup_timeout_s, domain, participant, topics,
-//          scheduling: {policy, priority}, processes: {area_agents, vsc_agents}}
+//          scheduling: {policy, priority}, processes: {area_agents, vsc_agents}, hosts}
 void ParseLaunch(const YamlNode& n, Scenario* s) {
   LaunchOptions& o = s->launch;
   n.ExpectOnly({"mode", "fail_safe", "command_deadline_s", "startup_timeout_s", "domain",
-                "participant", "topics", "processes", "scheduling"});
+                "participant", "topics", "processes", "scheduling", "hosts"});
   const std::string mode = n.String("mode", "lockstep");
   if (mode != "lockstep" && mode != "realtime") n.Fail("mode", "expected lockstep or realtime");
   o.mode = mode == "lockstep" ? LaunchOptions::TimeMode::kLockstep
@@ -280,6 +304,7 @@ void ParseLaunch(const YamlNode& n, Scenario* s) {
     if (priority < 1 || priority > 99) sched.Fail("priority", "expected an integer in [1, 99]");
     o.fifo_priority = policy == "fifo" ? priority : 0;
   }
+  if (n.Has("hosts")) o.hosts = ParseHosts(n);
   if (n.Has("processes")) {
     const YamlNode p = n["processes"];
     p.ExpectOnly({"area_agents", "vsc_agents"});

@@ -19,6 +19,14 @@
 namespace wadc {
 
 // How `wadc launch` runs the scenario as DDS processes (docs/architecture.md, "Two time modes").
+// One host of a run across machines: its name, the IPv4 address its processes bind to and
+// are found at, and the run's processes it runs ("grid_sim", "area-3", "vsc-V1").
+struct LaunchHost {
+  std::string name;
+  std::string address;
+  std::vector<std::string> processes;
+};
+
 struct LaunchOptions {
   enum class TimeMode { kLockstep, kRealtime };
   enum class FailSafe { kHoldLast, kZero };  // a control input whose command did not come
@@ -36,6 +44,10 @@ struct LaunchOptions {
   // sample's receiver runs when it arrives whatever else the machine does; 0: the default
   // scheduler.
   int fifo_priority = 0;
+  // Where each process runs when `wadc launch --host NAME` starts one host's share; empty:
+  // one host. Which processes a case has is checked where the roles are known
+  // (process/roles.hpp, RequireHostsCoverRun).
+  std::vector<LaunchHost> hosts;
 };
 
 // What `wadc launch` trains before the run (docs/architecture.md: the trainer collects rollouts from

@@ -5,9 +5,9 @@
      so the delays are wall-clock time on the wire, as netem would make them. The same
      seeded draws per SG as the lockstep channel (channel.qos). Intra-process delivery is
      off so that an area's own PMUs reach its actuators through the transport as well (an
-     actuator's own SG still comes undelayed, as in the model). A host of a run across
-     machines copies this file with its own address whitelisted and the other hosts as
-     initial peers (tests/netns_checks.py writes such files). -->
+     actuator's own SG still comes undelayed, as in the model). On a run across
+     machines, `wadc launch --host NAME` gives each host's processes a file like this one
+     with the host's address whitelisted and every host an initial peer (launch.hosts). -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <library_settings><intraprocess_delivery>OFF</intraprocess_delivery></library_settings>
   <profiles>
