@@ -110,6 +110,13 @@ add_test(NAME launch.agent_fault
           ${CMAKE_CURRENT_BINARY_DIR}/launch_agent_fault 42)
 set_tests_properties(launch.agent_fault PROPERTIES PASS_REGULAR_EXPRESSION "fault checks passed"
   RESOURCE_LOCK dds TIMEOUT 900)
+# A soak: agents killed at random steps and started again, lockstep and realtime as a
+# seeded draw says; every run ends whole (tests/soak_checks.py; longer: more ROUNDS).
+add_test(NAME launch.soak
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/soak_checks.py ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
+          ${CMAKE_CURRENT_BINARY_DIR}/launch_soak 71 3 1)
+set_tests_properties(launch.soak PROPERTIES PASS_REGULAR_EXPRESSION "soak checks passed"
+  RESOURCE_LOCK dds TIMEOUT 900)
 add_test(NAME launch.realtime
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/realtime_checks.py $<TARGET_FILE:wadc>
           ${PROJECT_SOURCE_DIR}/scenarios/launch/realtime.yaml

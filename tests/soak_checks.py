@@ -1,0 +1,149 @@
+#!/usr/bin/python3
+"""A soak of the distributed run: agents killed and started again at random (ctest: launch.soak).
+
+ROUNDS launches, each lockstep (scenarios/launch/agent_fault.yaml, 6000 steps) or realtime
+(scenarios/launch/realtime.yaml, 1000 steps) as the seeded draw says; in each, one or two
+agents drawn from the case's (area and VSC agents; one in realtime) are SIGKILLed at random steps and
+started again after their discovery lease (3.5 s), the way a supervisor would. Every round
+must end with a result and a fault log:
+  - `wadc launch` exits 0, grid_sim made every step, summary.json and a whole
+    trajectory.csv (a row per step) are there; or the plant lost synchronism while agents
+    were down (exit 3, grid_sim's failure says so), a physical outcome the soak counts:
+    lockstep does not wait for a dead agent after its first missed deadline, so its nodes
+    stay without feedback for the thousands of steps its restart takes, and the design
+    without, say, area 2's exciters is no longer stable; the results up to that step must
+    then be whole;
+  - the launch's summary names each killed agent's exit by SIGKILL, and, in lockstep, the
+    only deadline misses grid_sim logged are those of the killed agents' control nodes;
+  - each restarted agent joined the running system and ended with the horizon;
+  - nothing is left behind (processes, shared memory, after shm-clean).
+Prints the figures: kills tried and survived, runs completed, results lost (must be 0).
+A longer soak: soak_checks.py BIN_DIR WORK_DIR DOMAIN 20 SEED.
+Usage: soak_checks.py BIN_DIR WORK_DIR DOMAIN ROUNDS SEED
+"""
+import json
+import pathlib
+import random
+import shutil
+import signal
+import subprocess
+import sys
+import time
+
+from dds_test_support import expect_nothing_left, fail, shm_files
+from fault_checks import progress, wait_for
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+MODES = {"lockstep": (ROOT / "scenarios/launch/agent_fault.yaml", 6000),
+         "realtime": (ROOT / "scenarios/launch/realtime.yaml", 1000)}
+AGENTS = {**{f"area-{k}": ("area_agent", "--area", str(k)) for k in range(1, 6)},
+          **{f"vsc-{v}": ("vsc_agent", "--vsc", v) for v in ("V1", "V2", "V3")}}
+LEASE_S = 3.5  # the dead participant's discovery lease (3 s) and a margin: see fault_checks.py
+# The control nodes of each agent in the 68-bus case: area k's exciters, the VSC's power.
+AREAS = {1: range(1, 10), 2: range(10, 14), 3: (14,), 4: (15,), 5: (16,)}
+NODES = {**{f"area-{k}": {f"G{g}.dV" for g in gens} for k, gens in AREAS.items()},
+         **{f"vsc-{v}": {f"{v}.dP"} for v in ("V1", "V2", "V3")}}
+
+
+def pid_of(program, scenario, run, selector):
+    found = subprocess.run(["pgrep", "-f", f"{program} {scenario} --run-dir {run} .*{' '.join(selector)}$"],
+                           capture_output=True, text=True).stdout.split()
+    return int(found[0]) if len(found) == 1 else None
+
+
+def one_round(bin_dir, work, domain, mode, rng):
+    scenario, steps = MODES[mode]
+    run = work / "run"
+    shm_before = shm_files()
+    # Realtime keeps time: one victim, killed early enough to be back before the horizon.
+    victims = rng.sample(sorted(AGENTS), rng.choice((1, 2)) if mode == "lockstep" else 1)
+    kill_steps = sorted(rng.randrange(150, steps * (6 if mode == "lockstep" else 4) // 10) for _ in victims)
+    launch = subprocess.Popen([str(bin_dir / "wadc"), "launch", str(scenario), "--out", str(run), "--domain", domain,
+                               "--no-plot"], stdout=open(work / "launch.log", "w"), stderr=subprocess.STDOUT)
+    restarted = []
+    for victim, step in zip(victims, kill_steps):
+        wait_for(lambda: progress(run) >= step or launch.poll() is not None, 120, f"step {step}")
+        program, flag, value = AGENTS[victim]
+        pid = pid_of(program, scenario, run, (flag, value))
+        if pid is None:
+            fail(f"{mode}: no {victim} to kill at step {step}")
+        subprocess.run(["kill", "-KILL", str(pid)], check=True)
+        print(f"  {mode}: killed {victim} at step {progress(run)}")
+        time.sleep(LEASE_S)
+        log = work / f"restarted-{victim}.log"
+        restarted.append((victim, log, subprocess.Popen(
+            [str(bin_dir / program), str(scenario), "--run-dir", str(run), "--domain", domain, flag, value],
+            stdout=open(log, "w"), stderr=subprocess.STDOUT)))
+    code = launch.wait(timeout=900)
+    for victim, _, p in restarted:
+        if p.wait(timeout=120) != 0:
+            fail(f"{mode}: the restarted {victim} exited with {p.returncode}")
+    grid = json.loads((run / "grid_sim.json").read_text())
+    lost_synchronism = code == 3 and "lost synchronism" in grid["failure"]
+    if code != 0 and not lost_synchronism:
+        fail(f"{mode}: wadc launch exited with {code} (its log: {work / 'launch.log'})")
+    results_lost = check_results(run, grid["steps"] if lost_synchronism else steps, lost_synchronism)
+    summary = json.loads((run / "summary.json").read_text())
+    for victim in victims:
+        if summary["exit_codes"].get(victim) != 128 + signal.SIGKILL:
+            fail(f"{mode}: the summary has {victim} ending with {summary['exit_codes'].get(victim)}, not SIGKILL")
+        report = json.loads((run / f"{victim}.json").read_text())
+        joined = "joined the run at step" in (work / f"restarted-{victim}.log").read_text()
+        if (report["run_end"] != "horizon reached" and not lost_synchronism) or not joined:
+            fail(f"{mode}: restarted {victim}: joined {joined}, ended {report['run_end']!r}")
+    if lost_synchronism:
+        print(f"  {mode}: the plant lost synchronism at step {grid['steps']} with {', '.join(victims)} "
+              f"down or back: {grid['failure']}")
+    if mode == "lockstep":
+        missed = {m["node"] for m in grid["deadline_misses"]}
+        allowed = set().union(*(NODES[v] for v in victims))
+        if not missed or not missed <= allowed:
+            fail(f"lockstep: deadline misses of {sorted(missed)}; only the killed agents' {sorted(allowed)} may miss")
+    subprocess.run([str(bin_dir / "wadc"), "shm-clean", "--domain", domain], check=True, capture_output=True)
+    expect_nothing_left(run, shm_before)
+    shutil.rmtree(run)
+    return len(victims), results_lost, lost_synchronism
+
+
+def check_results(run, steps, ended_early):
+    """The run's results are whole: summary.json parses, trajectory.csv has every step made
+    (all of them, unless the plant lost synchronism); 1 when they are not, else 0."""
+    try:
+        json.loads((run / "summary.json").read_text())
+        rows = (run / "trajectory.csv").read_text().splitlines()
+        grid = json.loads((run / "grid_sim.json").read_text())
+    except (OSError, ValueError) as e:
+        print(f"  a result is lost: {e}")
+        return 1
+    if len(rows) != steps + 2 or not all(rows):  # the header, steps 0..steps
+        print(f"  {run}/trajectory.csv: {len(rows)} lines for {steps} steps")
+        return 1
+    if grid["steps"] != steps or (bool(grid["failure"]) != ended_early):
+        fail(f"{run}: {grid['steps']} of {steps} steps, {grid['failure']!r}")
+    return 0
+
+
+def main():
+    bin_dir, work, domain = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2]), sys.argv[3]
+    rounds, seed = int(sys.argv[4]), int(sys.argv[5])
+    rng = random.Random(seed)
+    shutil.rmtree(work, ignore_errors=True)
+    work.mkdir(parents=True)
+    kills = runs = lost = unstable = 0
+    for r in range(rounds):
+        mode = rng.choice(sorted(MODES))
+        print(f"round {r + 1} of {rounds}: {mode}")
+        killed, results_lost, lost_synchronism = one_round(bin_dir, work, domain, mode, rng)
+        kills += killed
+        runs += 1
+        lost += results_lost
+        unstable += lost_synchronism
+    print(f"soak: {kills} kills survived of {kills} tried, {runs} runs of {rounds} completed ({unstable} of them "
+          f"ended by the plant losing synchronism), {lost} results lost")
+    if lost:
+        fail(f"{lost} results lost")
+    print("soak checks passed")
+
+
+if __name__ == "__main__":
+    main()
