@@ -142,7 +142,7 @@ class Agent::Impl {
     const std::vector<ControlNode> nodes = ControlNodes(s_.grid, true);
     const int ng = static_cast<int>(s_.grid.generators.size());
     // Links emulated in the transport deliver each sample when its delay has passed.
-    const ChannelModel channel = emulated_links_ ? IdealChannel(ng) : s_.channel;
+    const ChannelModel channel = ReceivingChannel(s_, emulated_links_ ? IdealChannel(ng) : s_.channel);
     const Actuator::Delays delays = emulated_links_ ? Actuator::Delays::kInTransport : Actuator::Delays::kInModel;
     for (int l : spec_.control_nodes) actuators_.emplace_back(nodes[l], l, channel, ng, delays);
   }

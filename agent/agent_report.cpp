@@ -25,7 +25,11 @@ nlohmann::json ActuatorReport(const Actuator& a, const Case& c, double step_s,
                      {"steps_link_down", r.down},
                      {"mean_age_s", r.aged > 0 ? r.age_sum_s / r.aged : 0.0},
                      {"min_age_s", r.aged > 0 ? r.age_min_s : 0.0},
-                     {"max_age_s", r.age_max_s}});
+                     {"max_age_s", r.age_max_s},
+                     {"samples_attacked", channel.Tampering(i).attacked},
+                     {"samples_refused", {{"out_of_bounds", channel.Tampering(i).out_of_bounds},
+                                          {"too_fast", channel.Tampering(i).too_fast},
+                                          {"stale", channel.Tampering(i).stale}}}});
   }
   return {{"node", channel.node().id}, {"policy_version", a.version()},
           {"steps_commanded", a.steps_commanded()}, {"links", links}};

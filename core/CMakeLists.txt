@@ -27,6 +27,7 @@ add_library(wadc_core
   analysis/riccati.cpp
   analysis/lyapunov.cpp
   analysis/simulation.cpp
+  control/wams_attack.cpp
   control/wams_channel.cpp
   control/delay_compensator.cpp
   control/structured_gain.cpp

@@ -15,6 +15,7 @@ add_executable(wadc_core_tests
   design_test.cpp
   experiments_test.cpp
   atomic_file_test.cpp
+  wams_attack_test.cpp
 )
 target_link_libraries(wadc_core_tests PRIVATE wadc_core GTest::gtest_main)
 target_compile_definitions(wadc_core_tests PRIVATE
@@ -110,6 +111,14 @@ add_test(NAME launch.agent_fault
           ${CMAKE_CURRENT_BINARY_DIR}/launch_agent_fault 42)
 set_tests_properties(launch.agent_fault PROPERTIES PASS_REGULAR_EXPRESSION "fault checks passed"
   RESOURCE_LOCK dds TIMEOUT 900)
+# An attack on the WAMS (scenario section `attacks`) is applied where the network is, at
+# each receiver's link model: over DDS the same trajectory as in one process.
+add_test(NAME launch.attack_equivalence
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/attack_launch_checks.py $<TARGET_FILE:wadc>
+          ${PROJECT_SOURCE_DIR}/scenarios/attacks/attack-replay.yaml ${CMAKE_CURRENT_BINARY_DIR}/launch_attack 73)
+set_tests_properties(launch.attack_equivalence PROPERTIES PASS_REGULAR_EXPRESSION "attack launch checks passed"
+  RESOURCE_LOCK dds TIMEOUT 600)
+
 # A soak: agents killed at random steps and started again, lockstep and realtime as a
 # seeded draw says; every run ends whole (tests/soak_checks.py; longer: more ROUNDS).
 add_test(NAME launch.soak

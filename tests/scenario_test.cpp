@@ -229,6 +229,45 @@ TEST(Scenario, LaunchHosts) {
                  {"launch.hosts[1].name", "'g' names two hosts"});
 }
 
+TEST(Scenario, AttacksAndSampleChecks) {
+  const std::string text =
+      "horizon_s: 10\nattacks:\n"
+      "  - {type: false_data, kind: bias, generator: G5, start_s: 1, end_s: 2, bias: [0, 0.01, 0, 0]}\n"
+      "  - {type: false_data, kind: ramp, generator: G6, start_s: 1, rate_per_s: [0, 0.1, 0, 0]}\n"
+      "  - {type: false_data, kind: replay, generator: G7, start_s: 2, end_s: 4, lag_s: 1.5}\n"
+      "  - {type: denial_of_service, generator: G10, start_s: 3, end_s: 5}\n"
+      "  - {type: timestamp, generator: G11, start_s: 3, end_s: 5, offset_s: -0.2}\n"
+      "sample_checks: {max_abs: [3.2, 0.05, 1, 10]}\n";
+  const Scenario s = LoadScenario(Temp("attacks.yaml", OnIeee68(text)));
+  ASSERT_EQ(s.attacks.size(), 5u);
+  EXPECT_EQ(s.attacks[0].kind, WamsAttack::Kind::kBias);
+  EXPECT_EQ(s.attacks[0].generator, 4);
+  EXPECT_EQ(s.attacks[0].first_step, 100);
+  EXPECT_EQ(s.attacks[0].last_step, 199);  // [start_s, end_s)
+  EXPECT_DOUBLE_EQ(s.attacks[1].amount(1), 0.1 * 0.01) << "a rate per second, added per step";
+  EXPECT_EQ(s.attacks[1].last_step, 999) << "to the horizon by default";
+  EXPECT_EQ(s.attacks[2].steps, 150);
+  EXPECT_EQ(s.attacks[3].kind, WamsAttack::Kind::kDenial);
+  EXPECT_EQ(s.attacks[4].steps, -20);
+  EXPECT_DOUBLE_EQ(s.sample_checks.max_abs(1), 0.05);
+  EXPECT_EQ(s.sample_checks.max_change_per_step(0), SampleChecks::kNone);
+  const auto attack = [](const std::string& a) { return OnIeee68("horizon_s: 10\nattacks:\n  - " + a + "\n"); };
+  ExpectRejected(attack("{type: jamming, generator: G5}"),
+                 {"attacks[0].type", "expected false_data, denial_of_service or timestamp", "'jamming'"});
+  ExpectRejected(attack("{type: false_data, kind: spoof, generator: G5}"), {"attacks[0].kind", "bias, ramp or replay"});
+  ExpectRejected(attack("{type: denial_of_service, generator: G17}"), {"attacks[0].generator", "unknown generator"});
+  ExpectRejected(attack("{type: denial_of_service, generator: G5, start_s: 3, end_s: 2}"),
+                 {"attacks[0].end_s", "expected end_s > start_s"});
+  ExpectRejected(attack("{type: false_data, kind: bias, generator: G5, bias: [1, 2]}"),
+                 {"attacks[0].bias", "expected 4 numbers"});
+  ExpectRejected(attack("{type: false_data, kind: replay, generator: G5, lag_s: 0.001}"),
+                 {"attacks[0].lag_s", "at least one step"});
+  ExpectRejected(attack("{type: denial_of_service, generator: G5, bias: [0, 0, 0, 0]}"),
+                 {"attacks[0].bias", "unknown field"});
+  ExpectRejected(OnIeee68("horizon_s: 1\nsample_checks: {max_abs: [1, 0, 1, 1]}\n"),
+                 {"sample_checks", "expected bounds > 0"});
+}
+
 TEST(Scenario, RejectsMissingCaseFile) {
   const std::string path =
       Temp("missing_case.yaml", "case: no_such_case.yaml\nhorizon_s: 1\n");

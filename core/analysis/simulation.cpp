@@ -75,8 +75,8 @@ Trajectory Simulate(const Scenario& s) {
     throw InputError(s.file + ": channel.qos: the link profiles of " + s.channel_qos_file +
                      " were not read (load the scenario with comm::LoadRunScenario)");
   }
-  WamsChannel channel(ControlNodes(s.grid, true), s.has_channel ? s.channel : IdealChannel(ng),
-                      ng);
+  WamsChannel channel(ControlNodes(s.grid, true),
+                      ReceivingChannel(s, s.has_channel ? s.channel : IdealChannel(ng)), ng);
   std::unique_ptr<DelayCompensator> compensator;
   if (s.has_delay_compensator) {
     // The compensator's model is the design model at the scenario's operating point.

@@ -64,7 +64,18 @@ NodeChannel::NodeChannel(ControlNode node, int node_index, const ChannelModel& m
       held_(Eigen::VectorXd::Zero(kWadcStatesPerGenerator * num_generators)),
       held_step_(num_generators, -1),
       lost_(num_generators, 0),
-      newest_(num_generators, -1) {
+      newest_(num_generators, -1),
+      tampering_(num_generators),
+      examined_(num_generators, -1),
+      history_steps_(num_generators, 0),
+      history_(num_generators) {
+  for (const WamsAttack& a : model.attacks) {
+    if (a.generator < 0 || a.generator >= num_generators) {
+      throw std::invalid_argument("NodeChannel: an attack on SG " + std::to_string(a.generator) + " of " +
+                                  std::to_string(num_generators));
+    }
+    history_steps_[a.generator] = std::max(history_steps_[a.generator], a.LagSteps());
+  }
   if (static_cast<int>(model.delay_steps.size()) != num_generators ||
       static_cast<int>(model.loss_probability.size()) != num_generators) {
     throw std::invalid_argument("NodeChannel: the channel model has " +
@@ -79,6 +90,11 @@ int NodeChannel::DelaySteps(int generator) const {
 
 void NodeChannel::Receive(int generator, long sent, const Eigen::Ref<const Eigen::VectorXd>& state) {
   newest_[generator] = std::max(newest_[generator], sent);
+  if (history_steps_[generator] > 0) {
+    std::map<long, Eigen::Vector4d>& h = history_[generator];
+    h[sent] = state;
+    while (!h.empty() && h.begin()->first < sent - history_steps_[generator] - depth_) h.erase(h.begin());
+  }
   long& slot_step = ring_step_[static_cast<std::size_t>(generator) * depth_ + sent % depth_];
   if (sent < slot_step) return;  // a late duplicate of a sample already replaced
   slot_step = sent;
@@ -102,21 +118,63 @@ void NodeChannel::Advance(long t) {
       ++lost_[i];
       continue;  // hold the last one
     }
-    const auto sample = ring_.block<s, 1>(s * i, sent % depth_);
-    if (!sample.allFinite()) continue;
+    Eigen::Vector4d sample = ring_.block<s, 1>(s * i, sent % depth_);
+    if (!Take(i, sent, &sample)) continue;
     held_.segment<s>(s * i) = sample;
     held_step_[i] = sent;
   }
+}
+
+const WamsAttack* NodeChannel::AttackOn(int generator, long sent) const {
+  if (generator == node_.generator) return nullptr;  // measured here, not over the WAMS
+  for (const WamsAttack& a : model_.attacks) {
+    if (a.Touches(generator, sent)) return &a;
+  }
+  return nullptr;
+}
+
+bool NodeChannel::Take(int generator, long sent, Eigen::Vector4d* sample) {
+  LinkTampering& count = tampering_[generator];
+  if (const WamsAttack* a = AttackOn(generator, sent)) {
+    ++count.attacked;
+    switch (a->kind) {
+      case WamsAttack::Kind::kBias: *sample += a->amount; break;
+      case WamsAttack::Kind::kRamp: *sample += static_cast<double>(sent - a->first_step + 1) * a->amount; break;
+      case WamsAttack::Kind::kDenial: return false;
+      case WamsAttack::Kind::kReplay:
+      case WamsAttack::Kind::kTimestamp: {
+        if (a->kind == WamsAttack::Kind::kTimestamp && a->steps < 0) {
+          ++count.stale;  // it carries an older stamp than the step asks for: refused
+          return false;
+        }
+        const auto recorded = history_[generator].find(sent - a->LagSteps());
+        if (recorded == history_[generator].end()) return false;  // nothing that old to send
+        *sample = recorded->second;
+        break;
+      }
+    }
+  }
+  if (!sample->allFinite()) return false;
+  if (generator == node_.generator) return true;
+  constexpr int s = kWadcStatesPerGenerator;
+  const long since = held_step_[generator] < 0 ? 1 : sent - held_step_[generator];
+  switch (model_.checks.Check(*sample, held_.segment<s>(s * generator), since)) {
+    case SampleChecks::Verdict::kGood: return true;
+    case SampleChecks::Verdict::kOutOfBounds: ++count.out_of_bounds; return false;
+    case SampleChecks::Verdict::kTooFast: ++count.too_fast; return false;
+  }
+  return false;
 }
 
 void NodeChannel::AdvanceToNewest(long t) {
   constexpr int s = kWadcStatesPerGenerator;
   for (int i = 0; i < static_cast<int>(newest_.size()); ++i) {
     const long sent = newest_[i];
-    if (sent < 0 || sent > t || !HasNewer(i)) continue;
+    if (sent < 0 || sent > t || !HasNewer(i) || sent == examined_[i]) continue;
     if (ring_step_[static_cast<std::size_t>(i) * depth_ + sent % depth_] != sent) continue;
-    const auto sample = ring_.block<s, 1>(s * i, sent % depth_);
-    if (!sample.allFinite()) continue;
+    examined_[i] = sent;  // taken or refused once
+    Eigen::Vector4d sample = ring_.block<s, 1>(s * i, sent % depth_);
+    if (!Take(i, sent, &sample)) continue;
     held_.segment<s>(s * i) = sample;
     held_step_[i] = sent;
   }

@@ -8,9 +8,11 @@
 
 #include <Eigen/Dense>
 #include <cstdint>
+#include <map>
 #include <vector>
 
 #include "core/control/structured_gain.hpp"
+#include "core/control/wams_attack.hpp"
 
 namespace wadc {
 
@@ -29,6 +31,9 @@ struct ChannelModel {
   // The paper's slot model (Section V-D): one draw per step for every link and node, the
   // whole measurement held; otherwise each link and node draws apart.
   bool slot_losses = false;
+  // Cyber perturbations of the links and what a receiver checks of a sample (wams_attack.hpp).
+  std::vector<WamsAttack> attacks;
+  SampleChecks checks;
 
   int max_delay_steps() const;
 };
@@ -80,12 +85,18 @@ class NodeChannel {
   long LostPackets(int generator) const { return lost_[generator]; }
   // The delay of SG i's states at this node, in steps (0 for its own SG).
   int DelaySteps(int generator) const;
+  // What the attacks did to SG i's samples here, and what the checks refused.
+  const LinkTampering& Tampering(int generator) const { return tampering_[generator]; }
 
   const Eigen::VectorXd& held() const { return held_; }
   const ControlNode& node() const { return node_; }
 
  private:
   long SentFor(int generator, long t) const { return t - DelaySteps(generator); }
+  // The sample of SG i sent at `sent` as this node takes it: attacked, then checked. False
+  // when there is none to take (withheld by an attack, non-finite, refused): hold the last.
+  bool Take(int generator, long sent, Eigen::Vector4d* sample);
+  const WamsAttack* AttackOn(int generator, long sent) const;
 
   ControlNode node_;
   int node_index_;
@@ -98,6 +109,11 @@ class NodeChannel {
   std::vector<long> lost_;
   std::vector<long> newest_;     // per SG, the newest step received
   long start_step_ = 0;
+  std::vector<LinkTampering> tampering_;
+  std::vector<long> examined_;   // per SG, the newest sample AdvanceToNewest looked at
+  // Per SG a replay or a moved time stamp draws on: the samples received, by step.
+  std::vector<long> history_steps_;
+  std::vector<std::map<long, Eigen::Vector4d>> history_;
 };
 
 // The control law of node l: u_l = -K_l x~(l), K_l its row of the gain.

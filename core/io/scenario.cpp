@@ -251,6 +251,79 @@ void ParseDelayCompensator(const YamlNode& n, Scenario* s) {
   s->delay_compensator = {e, static_cast<std::uint64_t>(seed)};
 }
 
+// Four numbers, one per state of an SG's PMU sample (delta rad, omega pu, E' pu, Efd pu).
+Eigen::Vector4d FourStates(const YamlNode& n, const std::string& key, double bound_below) {
+  const std::vector<YamlNode> v = n.Sequence(key);
+  if (v.size() != 4) n.Fail(key, "expected 4 numbers, one per state (delta, omega, E', Efd)");
+  Eigen::Vector4d x;
+  for (int k = 0; k < 4; ++k) {
+    x(k) = v[k].Number();
+    if (!std::isfinite(x(k)) || x(k) < bound_below) {
+      n.Fail(key, bound_below > -kForever ? "expected numbers > 0" : "expected finite numbers");
+    }
+  }
+  return x;
+}
+
+// attacks: [{type: false_data, kind: bias|ramp|replay, ...} | {type: denial_of_service} |
+//           {type: timestamp, offset_s}], each on one SG's stream over [start_s, end_s).
+WamsAttack ParseAttack(const Scenario& s, const YamlNode& n) {
+  const std::string type = n.String("type");
+  WamsAttack a;
+  a.generator = GeneratorOf(s.grid, n, "generator");
+  const double start_s = n.NonNegativeNumber("start_s", 0.0);
+  const double end_s = n.Number("end_s", s.horizon_s);
+  if (end_s <= start_s) n.Fail("end_s", "expected end_s > start_s");
+  a.first_step = std::lround(start_s / s.step_s);
+  a.last_step = std::lround(end_s / s.step_s) - 1;
+  const auto steps_of = [&](const std::string& key) {
+    const long steps = std::lround(n.Number(key) / s.step_s);
+    if (steps == 0) n.Fail(key, "expected at least one step (" + std::to_string(s.step_s) + " s)");
+    return steps;
+  };
+  if (type == "false_data") {
+    const std::string kind = n.String("kind");
+    if (kind == "bias") {
+      n.ExpectOnly({"type", "kind", "generator", "start_s", "end_s", "bias"});
+      a.kind = WamsAttack::Kind::kBias;
+      a.amount = FourStates(n, "bias", -kForever);
+    } else if (kind == "ramp") {
+      n.ExpectOnly({"type", "kind", "generator", "start_s", "end_s", "rate_per_s"});
+      a.kind = WamsAttack::Kind::kRamp;
+      a.amount = s.step_s * FourStates(n, "rate_per_s", -kForever);
+    } else if (kind == "replay") {
+      n.ExpectOnly({"type", "kind", "generator", "start_s", "end_s", "lag_s"});
+      a.kind = WamsAttack::Kind::kReplay;
+      a.steps = steps_of("lag_s");
+      if (a.steps < 0) n.Fail("lag_s", "expected a lag > 0");
+    } else {
+      n.Fail("kind", "expected bias, ramp or replay, got '" + kind + "'");
+    }
+  } else if (type == "denial_of_service") {
+    n.ExpectOnly({"type", "generator", "start_s", "end_s"});
+    a.kind = WamsAttack::Kind::kDenial;
+  } else if (type == "timestamp") {
+    n.ExpectOnly({"type", "generator", "start_s", "end_s", "offset_s"});
+    a.kind = WamsAttack::Kind::kTimestamp;
+    a.steps = steps_of("offset_s");
+  } else {
+    n.Fail("type", "expected false_data, denial_of_service or timestamp, got '" + type + "'");
+  }
+  return a;
+}
+
+// sample_checks: {max_abs: [4], max_change_per_step: [4]}
+void ParseSampleChecks(const YamlNode& n, SampleChecks* c) {
+  n.ExpectOnly({"max_abs", "max_change_per_step"});
+  if (n.Has("max_abs")) c->max_abs = FourStates(n, "max_abs", 0.0);
+  if (n.Has("max_change_per_step")) c->max_change_per_step = FourStates(n, "max_change_per_step", 0.0);
+  for (int k = 0; k < 4; ++k) {
+    if (c->max_abs(k) <= 0.0 || c->max_change_per_step(k) <= 0.0) {
+      n.Fail("expected bounds > 0 (leave a field out for none)");
+    }
+  }
+}
+
 // hosts: [{name, address, processes: [...]}]: names unique, addresses IPv4, each process
 // named once.
 std::vector<LaunchHost> ParseHosts(const YamlNode& n) {
@@ -346,7 +419,8 @@ void ParseTrain(const YamlNode& n, Scenario* s) {
 Scenario LoadScenario(const std::string& path) {
   const YamlNode root = YamlNode::LoadFile(path);
   root.ExpectOnly({"case", "plant", "horizon_s", "step_s", "seed", "gain", "channel",
-                   "operating_point", "disturbances", "delay_compensator", "launch", "train"});
+                   "operating_point", "disturbances", "delay_compensator", "launch", "train",
+                   "attacks", "sample_checks"});
   Scenario s;
   s.file = path;
   s.case_file = PathBeside(path, root.String("case"));
@@ -411,7 +485,17 @@ Scenario LoadScenario(const std::string& path) {
       AddDisturbance(s, d, rng, &s.disturbances);
     }
   }
+  if (root.Has("attacks")) {
+    for (const YamlNode& a : root.Sequence("attacks")) s.attacks.push_back(ParseAttack(s, a));
+  }
+  if (root.Has("sample_checks")) ParseSampleChecks(root["sample_checks"], &s.sample_checks);
   return s;
+}
+
+ChannelModel ReceivingChannel(const Scenario& s, ChannelModel links) {
+  links.attacks = s.attacks;
+  links.checks = s.sample_checks;
+  return links;
 }
 
 }  // namespace wadc

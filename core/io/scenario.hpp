@@ -91,9 +91,16 @@ struct Scenario {
   Case grid;                                // the case with the operating point applied
   PowerFlowResult power_flow;
   DisturbanceSchedule disturbances;
+  // Cyber perturbations of the WAMS and the receivers' checks (core/control/wams_attack.hpp).
+  std::vector<WamsAttack> attacks;
+  SampleChecks sample_checks;
 };
 
 // Loads and validates the scenario, its case and its disturbances, and solves the power flow.
 Scenario LoadScenario(const std::string& path);
+
+// The channel the control nodes receive through: `links` (the scenario's, or ideal ones
+// where the transport makes the delays) with the scenario's attacks and sample checks.
+ChannelModel ReceivingChannel(const Scenario& s, ChannelModel links);
 
 }  // namespace wadc
