@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""A soak of the distributed run: agents killed and started again at random (ctest: launch.soak).
+"""A soak of the distributed run: agents and trainer workers killed at random (ctest: launch.soak).
 
 ROUNDS launches, each lockstep (scenarios/launch/agent_fault.yaml, 6000 steps) or realtime
 (scenarios/launch/realtime.yaml, 1000 steps) as the seeded draw says; in each, one or two
@@ -17,6 +17,10 @@ must end with a result and a fault log:
     only deadline misses grid_sim logged are those of the killed agents' control nodes;
   - each restarted agent joined the running system and ended with the horizon;
   - nothing is left behind (processes, shared memory, after shm-clean).
+And a training round: SGDmax (scenarios/train/paper/vsc-risk.yaml, 40 iterations) with 3
+trainer workers over DDS, of which one or two are SIGKILLed after random iterations and a
+new one started each time; it must end with the K and curve of the undisturbed in-process
+training of the same seed.
 Prints the figures: kills tried and survived, runs completed, results lost (must be 0).
 A longer soak: soak_checks.py BIN_DIR WORK_DIR DOMAIN 20 SEED.
 Usage: soak_checks.py BIN_DIR WORK_DIR DOMAIN ROUNDS SEED
@@ -32,12 +36,15 @@ import time
 
 from dds_test_support import expect_nothing_left, fail, shm_files
 from fault_checks import progress, wait_for
+from train_workers_checks import curve_without_time, short_scenario
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 MODES = {"lockstep": (ROOT / "scenarios/launch/agent_fault.yaml", 6000),
          "realtime": (ROOT / "scenarios/launch/realtime.yaml", 1000)}
 AGENTS = {**{f"area-{k}": ("area_agent", "--area", str(k)) for k in range(1, 6)},
           **{f"vsc-{v}": ("vsc_agent", "--vsc", v) for v in ("V1", "V2", "V3")}}
+TRAINING = ROOT / "scenarios/train/paper/vsc-risk.yaml"
+TRAINING_ITERATIONS = 40
 LEASE_S = 3.5  # the dead participant's discovery lease (3 s) and a margin: see fault_checks.py
 # The control nodes of each agent in the 68-bus case: area k's exciters, the VSC's power.
 AREAS = {1: range(1, 10), 2: range(10, 14), 3: (14,), 4: (15,), 5: (16,)}
@@ -105,6 +112,55 @@ def one_round(bin_dir, work, domain, mode, rng):
     return len(victims), results_lost, lost_synchronism
 
 
+def training_round(bin_dir, work, domain, rng):
+    """Workers killed after random iterations: the K and curve of in-process training."""
+    trainer = str(bin_dir / "trainer")
+    scenario = short_scenario(TRAINING, work, "train.yaml", iterations=TRAINING_ITERATIONS)
+    reference = work / "train_in_process"
+    if not (reference / "K.csv").exists():
+        subprocess.run([trainer, str(scenario), "--out", str(reference)], check=True, capture_output=True)
+    shm_before = shm_files()
+    dds = ["--domain", domain]
+    names = iter(range(1, 100))
+
+    def start_worker():
+        name = f"worker-{next(names)}"
+        return name, subprocess.Popen([trainer, "worker", str(scenario), "--name", name, *dds],
+                                      stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    workers = [start_worker() for _ in range(3)]
+    run_dir = work / "train_over_dds"
+    shutil.rmtree(run_dir, ignore_errors=True)
+    run = subprocess.Popen([trainer, str(scenario), "--out", str(run_dir), "--workers", "3", *dds],
+                           stdout=open(work / "train.log", "w"), stderr=subprocess.STDOUT)
+    kills = sorted(rng.sample(range(3, TRAINING_ITERATIONS - 5), rng.choice((1, 2))))
+    try:
+        for iteration in kills:
+            wait_for(lambda: run.poll() is not None or ((run_dir / "curve.csv").exists() and
+                     len((run_dir / "curve.csv").read_text().splitlines()) > iteration), 300, f"iteration {iteration}")
+            alive = [(n, w) for n, w in workers if w.poll() is None]
+            name, victim = rng.choice(alive)
+            victim.kill()
+            victim.wait()
+            workers.append(start_worker())
+            print(f"  training: killed {name} after iteration {iteration}, started {workers[-1][0]}")
+        code = run.wait(timeout=600)
+    finally:
+        for _, w in workers:
+            if w.poll() is None:
+                w.terminate()
+                w.wait(timeout=30)
+    if code != 0:
+        fail(f"training: the trainer exited with {code} (its log: {work / 'train.log'})")
+    if (reference / "K.csv").read_text() != (run_dir / "K.csv").read_text():
+        fail("training: K with workers killed differs from the in-process K")
+    if curve_without_time(reference, TRAINING_ITERATIONS) != curve_without_time(run_dir, TRAINING_ITERATIONS):
+        fail("training: the curve with workers killed differs from in-process training")
+    subprocess.run([str(bin_dir / "wadc"), "shm-clean", "--domain", domain], check=True, capture_output=True)
+    if shm_files() - shm_before:
+        fail(f"training: shared memory left behind: {sorted(shm_files() - shm_before)}")
+    return len(kills), 0, False
+
+
 def check_results(run, steps, ended_early):
     """The run's results are whole: summary.json parses, trajectory.csv has every step made
     (all of them, unless the plant lost synchronism); 1 when they are not, else 0."""
@@ -131,9 +187,12 @@ def main():
     work.mkdir(parents=True)
     kills = runs = lost = unstable = 0
     for r in range(rounds):
-        mode = rng.choice(sorted(MODES))
+        mode = "training" if r == 0 else rng.choice(sorted(MODES))  # the first round trains
         print(f"round {r + 1} of {rounds}: {mode}")
-        killed, results_lost, lost_synchronism = one_round(bin_dir, work, domain, mode, rng)
+        if mode == "training":
+            killed, results_lost, lost_synchronism = training_round(bin_dir, work, domain, rng)
+        else:
+            killed, results_lost, lost_synchronism = one_round(bin_dir, work, domain, mode, rng)
         kills += killed
         runs += 1
         lost += results_lost
