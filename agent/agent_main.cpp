@@ -15,6 +15,7 @@ int AgentMain(CLI::App& app, int argc, char** argv,
     Agent agent(s, spec);
     agent.Serve();
     agent.Finish(options.run_dir);
+    process::BoundTeardown(spec.name, std::chrono::seconds(10));
   });
   return process::RunApp(app, argc, argv);
 }

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
     server.AwaitAgents();
     server.Run();
     server.Finish();
+    wadc::process::BoundTeardown("grid_sim", std::chrono::seconds(10));
   });
   return wadc::process::RunApp(app, argc, argv);
 }

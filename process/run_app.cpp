@@ -2,6 +2,9 @@
 
 #include <spdlog/spdlog.h>
 
+#include <cstdlib>
+#include <thread>
+
 #include "comm/comm_error.hpp"
 #include "core/error.hpp"
 
@@ -30,6 +33,15 @@ int RunApp(CLI::App& app, int argc, char** argv) {
     return 4;
   }
   return 0;
+}
+
+void BoundTeardown(const std::string& process_name, std::chrono::seconds limit) {
+  std::thread([process_name, limit] {
+    std::this_thread::sleep_for(limit);
+    spdlog::warn("{}: the DDS teardown did not end within {} s (a Fast DDS deadlock); exiting with "
+                 "the results written", process_name, limit.count());
+    std::_Exit(0);
+  }).detach();
 }
 
 }  // namespace wadc::process

@@ -6,7 +6,7 @@ run is past step 500, starts it again by hand 3.5 s later (after the dead one's 
   - the launch still completes the horizon and exits 0;
   - grid_sim saw only G14.dV miss deadlines, in one gap, and took it back, and saw its
     command writer lose liveliness;
-  - the other agents' PMU readers saw area-3's links miss their deadline QoS;
+  - the agents that read area 3's PMU frames (areas 2 and 4) saw its links miss their deadline QoS;
   - the restarted agent joined at a later step, got the current policy and commanded
     until the end;
   - the run kept its pace after the restart (the last 1000 steps no more than 4x slower
@@ -103,8 +103,10 @@ def main():
     if not lost:
         fail(f"grid_sim saw no command writer lose liveliness: {grid['command_liveliness_changes']}")
     print(f"grid_sim saw a command writer lose liveliness at step {lost[0]['step']}")
-    # Its PMUs were silent for 3.5 s, past the links' 1 s deadline: the others' readers saw it.
-    misses = {a: json.loads((run / f"{a}.json").read_text())["pmu_deadline_misses"] for a in ("area-1", "vsc-V1")}
+    # Its PMUs were silent for 3.5 s, past the links' 1 s deadline: the readers of area 3's
+    # frames saw it (area 2 reads every area, area 4 its neighbour 3; area 1 and V1 do not
+    # subscribe to area 3 at all, and saw a miss only when the run's 1 s stall crossed theirs).
+    misses = {a: json.loads((run / f"{a}.json").read_text())["pmu_deadline_misses"] for a in ("area-2", "area-4")}
     if min(misses.values()) < 1:
         fail(f"no PMU deadline missed while area-3 was down: {misses}")
     print(f"PMU deadline misses seen while area-3 was down: {misses}")
