@@ -178,10 +178,10 @@ nlohmann::json CpuPerStep(const nlohmann::json& grid, const std::vector<nlohmann
 
 // `--participant` for the processes of `host`: its profile (comm/host_profile.hpp), written
 // into the run folder, with the links emulated in the transport where the scenario's
-// participant profile asks for it.
-std::vector<std::string> HostParticipant(const Scenario& s, const LaunchHost& host, const fs::path& out) {
+// participant profile asks for it (`emulate`).
+std::vector<std::string> HostParticipant(const Scenario& s, const LaunchHost& host, const fs::path& out,
+                                         bool emulate) {
   const fs::path profile = out / ("participant-" + host.name + ".xml");
-  const bool emulate = comm::ProfileEmulatesLinks(comm::RunProfileFiles(s));
   WriteFileAtomically(profile.string(), comm::HostParticipantProfile(s.launch.hosts, host, emulate));
   return {"--participant", fs::absolute(profile).string()};
 }
@@ -227,7 +227,7 @@ int RunLaunch(const LaunchRequest& r) {
   if (s.has_train) return RunTrainingLaunch(r, s);
   for (const std::string& f : comm::RunProfileFiles(s)) comm::LoadProfiles(f);
   comm::RequireTopicProfiles(comm::RunTopics(), comm::ProfileFileOr(s.launch.topics_file, "topics.xml"));
-  comm::TransportLinks(s);
+  const bool links_in_transport = comm::TransportLinks(s) != nullptr;
   RequireWamsPattern(FullGain(s), s.grid, s.gain_file.empty() ? s.file : s.gain_file);
   const std::vector<process::AgentSpec> agents = process::AllAgents(s);
   std::vector<std::string> identities = {"grid_sim"};
@@ -250,7 +250,7 @@ int RunLaunch(const LaunchRequest& r) {
                                      std::to_string(domain)};
   common.insert(common.end(), secure.begin(), secure.end());
   if (host != nullptr) {
-    const std::vector<std::string> participant = HostParticipant(s, *host, out);
+    const std::vector<std::string> participant = HostParticipant(s, *host, out, links_in_transport);
     common.insert(common.end(), participant.begin(), participant.end());
   }
   const auto command = [&](std::vector<std::string> argv) {

@@ -1,5 +1,8 @@
 #include "process/roles.hpp"
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
 #include <algorithm>
 #include <map>
 #include <string>
@@ -73,16 +76,6 @@ std::vector<std::string> RunProcessNames(const Scenario& s) {
   return names;
 }
 
-namespace {
-
-std::string Joined(const std::vector<std::string>& names) {
-  std::string list;
-  for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
-  return list;
-}
-
-}  // namespace
-
 void RequireHostsCoverRun(const Scenario& s) {
   if (s.launch.hosts.empty()) return;
   const std::vector<std::string> run = RunProcessNames(s);
@@ -94,7 +87,7 @@ void RequireHostsCoverRun(const Scenario& s) {
       const std::string field =
           s.file + ": launch.hosts[" + std::to_string(h) + "].processes[" + std::to_string(p) + "]";
       if (std::find(run.begin(), run.end(), name) == run.end()) {
-        throw InputError(field + ": unknown process '" + name + "' (the run's: " + Joined(run) + ")");
+        throw InputError(fmt::format("{}: unknown process '{}' (the run's: {})", field, name, fmt::join(run, ", ")));
       }
       if (host_of.count(name) > 0) {
         throw InputError(field + ": '" + name + "' is on host " + host_of[name] + " already");
@@ -107,8 +100,8 @@ void RequireHostsCoverRun(const Scenario& s) {
     if (host_of.count(name) == 0) nowhere.push_back(name);
   }
   if (!nowhere.empty()) {
-    throw InputError(s.file + ": launch.hosts: no host runs " + Joined(nowhere) +
-                     " (every process of the run is on one host)");
+    throw InputError(fmt::format("{}: launch.hosts: no host runs {} (every process of the run is on one host)",
+                                 s.file, fmt::join(nowhere, ", ")));
   }
 }
 
@@ -118,8 +111,8 @@ const LaunchHost& HostNamed(const Scenario& s, const std::string& name) {
     if (h.name == name) return h;
     names.push_back(h.name);
   }
-  throw InputError(s.file + ": launch.hosts: no host '" + name + "'" +
-                   (names.empty() ? " (the scenario has no hosts section)" : " (hosts: " + Joined(names) + ")"));
+  if (names.empty()) throw InputError(s.file + ": launch.hosts: no host '" + name + "' (the scenario has no hosts section)");
+  throw InputError(fmt::format("{}: launch.hosts: no host '{}' (hosts: {})", s.file, name, fmt::join(names, ", ")));
 }
 
 }  // namespace wadc::process

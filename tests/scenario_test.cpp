@@ -265,7 +265,7 @@ TEST(Scenario, AttacksAndSampleChecks) {
   ExpectRejected(attack("{type: denial_of_service, generator: G5, bias: [0, 0, 0, 0]}"),
                  {"attacks[0].bias", "unknown field"});
   ExpectRejected(OnIeee68("horizon_s: 1\nsample_checks: {max_abs: [1, 0, 1, 1]}\n"),
-                 {"sample_checks", "expected bounds > 0"});
+                 {"sample_checks.max_abs", "expected bounds > 0"});
 }
 
 TEST(Scenario, RejectsMissingCaseFile) {

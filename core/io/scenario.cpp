@@ -251,17 +251,14 @@ void ParseDelayCompensator(const YamlNode& n, Scenario* s) {
   s->delay_compensator = {e, static_cast<std::uint64_t>(seed)};
 }
 
-// Four numbers, one per state of an SG's PMU sample (delta rad, omega pu, E' pu, Efd pu).
-Eigen::Vector4d FourStates(const YamlNode& n, const std::string& key, double bound_below) {
+// Four finite numbers, one per state of an SG's PMU sample (delta rad, omega rad/s
+// electrical, E' pu, Efd pu).
+Eigen::Vector4d FourStates(const YamlNode& n, const std::string& key) {
   const std::vector<YamlNode> v = n.Sequence(key);
   if (v.size() != 4) n.Fail(key, "expected 4 numbers, one per state (delta, omega, E', Efd)");
   Eigen::Vector4d x;
-  for (int k = 0; k < 4; ++k) {
-    x(k) = v[k].Number();
-    if (!std::isfinite(x(k)) || x(k) < bound_below) {
-      n.Fail(key, bound_below > -kForever ? "expected numbers > 0" : "expected finite numbers");
-    }
-  }
+  for (int k = 0; k < 4; ++k) x(k) = v[k].Number();
+  if (!x.allFinite()) n.Fail(key, "expected finite numbers");
   return x;
 }
 
@@ -286,11 +283,11 @@ WamsAttack ParseAttack(const Scenario& s, const YamlNode& n) {
     if (kind == "bias") {
       n.ExpectOnly({"type", "kind", "generator", "start_s", "end_s", "bias"});
       a.kind = WamsAttack::Kind::kBias;
-      a.amount = FourStates(n, "bias", -kForever);
+      a.amount = FourStates(n, "bias");
     } else if (kind == "ramp") {
       n.ExpectOnly({"type", "kind", "generator", "start_s", "end_s", "rate_per_s"});
       a.kind = WamsAttack::Kind::kRamp;
-      a.amount = s.step_s * FourStates(n, "rate_per_s", -kForever);
+      a.amount = s.step_s * FourStates(n, "rate_per_s");
     } else if (kind == "replay") {
       n.ExpectOnly({"type", "kind", "generator", "start_s", "end_s", "lag_s"});
       a.kind = WamsAttack::Kind::kReplay;
@@ -315,13 +312,13 @@ WamsAttack ParseAttack(const Scenario& s, const YamlNode& n) {
 // sample_checks: {max_abs: [4], max_change_per_step: [4]}
 void ParseSampleChecks(const YamlNode& n, SampleChecks* c) {
   n.ExpectOnly({"max_abs", "max_change_per_step"});
-  if (n.Has("max_abs")) c->max_abs = FourStates(n, "max_abs", 0.0);
-  if (n.Has("max_change_per_step")) c->max_change_per_step = FourStates(n, "max_change_per_step", 0.0);
-  for (int k = 0; k < 4; ++k) {
-    if (c->max_abs(k) <= 0.0 || c->max_change_per_step(k) <= 0.0) {
-      n.Fail("expected bounds > 0 (leave a field out for none)");
-    }
-  }
+  const auto bounds = [&n](const std::string& key, Eigen::Vector4d* out) {
+    if (!n.Has(key)) return;  // no check of that kind
+    *out = FourStates(n, key);
+    if ((out->array() <= 0.0).any()) n.Fail(key, "expected bounds > 0 (leave the field out for none)");
+  };
+  bounds("max_abs", &c->max_abs);
+  bounds("max_change_per_step", &c->max_change_per_step);
 }
 
 // hosts: [{name, address, processes: [...]}]: names unique, addresses IPv4, each process

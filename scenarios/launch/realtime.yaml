@@ -5,7 +5,7 @@
 # tick lateness and the commands' age (grid_sim.json), per link the ages of the states used
 # and the PMU-to-actuator latency (the agents' reports). grid_sim and the agents run under
 # SCHED_FIFO (launch.scheduling) where the system allows, so that a frame's receiver runs when
-# it arrives: PMU-to-actuator p99 1.0-1.1 ms against 1.6-1.8 ms without, on 2 cores
+# it arrives: PMU-to-actuator p99 1.1-1.4 ms against 1.6-2.0 ms without, on 2 cores
 # (bench/launch_bench.py); refused (no root, CAP_SYS_NICE or rtprio limit), they say so and run as is.
 case: ../cases/ieee68.yaml
 plant: {model: 6th, exciters: paper}
