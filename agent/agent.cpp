@@ -205,12 +205,22 @@ class Agent::Impl {
     JoinIfFirst(static_cast<long>(f.step()));
     profile_.Arrived(r.source, static_cast<long>(f.step()));
     const double latency_ms = 1e3 * (process::UnixSeconds() - f.wall_time_s());
+    // In realtime the wait time holds on this host's clock too (a PDC's: the PMUs' stamps
+    // are GPS time), finer than the steps the channel counts.
+    const bool stale = s_.launch.mode == LaunchOptions::TimeMode::kRealtime &&
+                       s_.sample_checks.StaleOnArrival(1e-3 * latency_ms, s_.step_s);
     for (std::size_t k = 0; k < f.generators().size(); ++k) {
       const int g = f.generators()[k];
       if (g < 0 || g >= static_cast<int>(s_.grid.generators.size()) || 4 * (k + 1) > f.state().size()) continue;
       const Eigen::Map<const Eigen::Vector4d> x(f.state().data() + 4 * k);
       const bool valid = k < f.valid().size() && f.valid()[k];
-      for (Actuator& a : actuators_) a.Receive(g, static_cast<long>(f.step()), x, valid);
+      for (Actuator& a : actuators_) {
+        if (stale) {
+          a.ReceiveStale(g, static_cast<long>(f.step()), x);
+        } else {
+          a.Receive(g, static_cast<long>(f.step()), x, valid);
+        }
+      }
       links_.MarkAlive(g, f.step());
       latency_.Add(g, latency_ms);
     }

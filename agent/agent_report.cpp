@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/percentile.hpp"
+#include "process/run_report.hpp"
 
 namespace wadc::agent {
 namespace {
@@ -18,18 +19,16 @@ nlohmann::json ActuatorReport(const Actuator& a, const Case& c, double step_s,
   for (int i : a.used_links()) {
     const LinkRecord& r = a.record(i);
     const bool emulated = transport && i != channel.node().generator;
-    links.push_back({{"generator", c.generators[i].id},
+    nlohmann::json link = {{"generator", c.generators[i].id},
                      {"delay_s", emulated ? transport->delay_s(i) : channel.DelaySteps(i) * step_s},
                      {"packets_lost", emulated ? transport->counts()[i].dropped : channel.LostPackets(i)},
                      {"steps_used", r.used},
                      {"steps_link_down", r.down},
                      {"mean_age_s", r.aged > 0 ? r.age_sum_s / r.aged : 0.0},
                      {"min_age_s", r.aged > 0 ? r.age_min_s : 0.0},
-                     {"max_age_s", r.age_max_s},
-                     {"samples_attacked", channel.Tampering(i).attacked},
-                     {"samples_refused", {{"out_of_bounds", channel.Tampering(i).out_of_bounds},
-                                          {"too_fast", channel.Tampering(i).too_fast},
-                                          {"stale", channel.Tampering(i).stale}}}});
+                     {"max_age_s", r.age_max_s}};
+    link.update(process::TamperingJson(channel.Tampering(i)));
+    links.push_back(link);
   }
   return {{"node", channel.node().id}, {"policy_version", a.version()},
           {"steps_commanded", a.steps_commanded()}, {"links", links}};

@@ -44,6 +44,7 @@ void RunSimulate(const std::string& scenario_path, const std::string& out_dir, b
                             {"wall_time_s", wall},
                             {"measures", process::MetricsJson(Measure(traj, s.grid),
                                                      InterAreaModesSeen(traj, LastDisturbanceEnd(s)))},
+                            {"wams", process::TamperingJson(traj.wams)},
                             {"trajectory", "trajectory.csv"}};
   WriteFileAtomically((std::filesystem::path(out_dir) / "summary.json").string(), summary.dump(2) + "\n");
   if (plot) {

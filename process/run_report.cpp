@@ -26,4 +26,9 @@ std::string ModeSeenLine(const nlohmann::json& measures) {
                      seen[0]["freq_hz"].get<double>(), seen[0]["damping"].get<double>());
 }
 
+nlohmann::json TamperingJson(const LinkTampering& t) {
+  return {{"samples_attacked", t.attacked},
+          {"samples_refused", {{"out_of_bounds", t.out_of_bounds}, {"too_fast", t.too_fast}, {"stale", t.stale}}}};
+}
+
 }  // namespace wadc::process

@@ -1,4 +1,6 @@
-// The JSON of a run's measures, the same in `wadc simulate`'s summary and grid_sim's report.
+// The JSON of a run's measures, the same in `wadc simulate`'s summary and grid_sim's report,
+// and of what attacks and sample checks did to WAMS samples, the same in that summary and
+// the agents' reports.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -11,5 +13,7 @@ namespace wadc::process {
 nlohmann::json MetricsJson(const TrajectoryMetrics& m, const std::vector<SeenMode>& modes);
 // "inter-area mode seen: 0.61 Hz, damping 0.214" or why none was.
 std::string ModeSeenLine(const nlohmann::json& measures);
+// {"samples_attacked": n, "samples_refused": {"out_of_bounds", "too_fast", "stale"}}
+nlohmann::json TamperingJson(const LinkTampering& t);
 
 }  // namespace wadc::process

@@ -132,6 +132,14 @@ add_test(NAME launch.realtime
           ${CMAKE_CURRENT_BINARY_DIR}/launch_realtime 43)
 set_tests_properties(launch.realtime PROPERTIES PASS_REGULAR_EXPRESSION "realtime checks passed"
   RESOURCE_LOCK dds TIMEOUT 600)
+# A wait time (sample_checks.max_age_s) in realtime with the links' delays in the
+# transport: the agents refuse, by their own clocks, the samples of the links slower than it.
+add_test(NAME launch.wait_time
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/wait_time_checks.py $<TARGET_FILE:wadc>
+          ${PROJECT_SOURCE_DIR}/scenarios/launch/realtime-emulated-links.yaml
+          ${CMAKE_CURRENT_BINARY_DIR}/launch_wait_time 47)
+set_tests_properties(launch.wait_time PROPERTIES PASS_REGULAR_EXPRESSION "wait time checks passed"
+  RESOURCE_LOCK dds TIMEOUT 300)
 
 # SGDmax with its M rollouts per iteration answered by `trainer worker` processes over DDS
 # ends with the K of in-process training, to the last digit, also when workers leave.

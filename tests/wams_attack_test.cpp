@@ -113,6 +113,59 @@ TEST(SampleChecks, ASampleOutOfBoundsIsHeldLikeALostOne) {
   EXPECT_EQ(a.tampering.too_fast, 0);
 }
 
+TEST(SampleChecks, ALinkSlowerThanTheWaitTimeIsRefusedAsStale) {
+  // Node 1 (G2's) takes G1's samples 3 steps old and G3's 5 steps old: a wait time of 4
+  // steps lets G1's through and refuses every one of G3's, which holds the operating point.
+  ChannelModel waited = Links();
+  waited.checks.max_age_steps = 4;
+  const Held g1 = HeldThrough(waited, 1, 0), g1_clean = HeldThrough(Links(), 1, 0);
+  for (int t = 0; t < kSteps; ++t) EXPECT_EQ(g1.states[t], g1_clean.states[t]) << "step " << t;
+  EXPECT_EQ(g1.tampering.stale, 0);
+  const Held g3 = HeldThrough(waited, 1, 2);
+  for (int t = 0; t < kSteps; ++t) EXPECT_EQ(g3.states[t], Eigen::Vector4d::Zero()) << "step " << t;
+  EXPECT_EQ(g3.tampering.stale, kSteps - 5) << "each of the samples sent at steps 0..14";
+  // At exactly the link's delay the samples are not stale: the limit is inclusive.
+  waited.checks.max_age_steps = 5;
+  EXPECT_EQ(HeldThrough(waited, 1, 2).tampering.stale, 0);
+  // Its own SG is measured at the node and never refused, whatever the wait time.
+  waited.checks.max_age_steps = 0;
+  const Held own = HeldThrough(waited, 2, 2), own_clean = HeldThrough(Links(), 2, 2);
+  for (int t = 0; t < kSteps; ++t) EXPECT_EQ(own.states[t], own_clean.states[t]) << "step " << t;
+}
+
+TEST(SampleChecks, ASampleAgedInTheTransportIsStaleAtItsStep) {
+  // Delays in the transport (the model's are zero): the node holds each link's newest
+  // sample, and one that comes 3 steps after it was taken is refused with a wait of 2 steps.
+  const Case c = LoadCase(test::Wscc9());
+  ChannelModel ideal = IdealChannel(3);
+  ideal.checks.max_age_steps = 2;
+  NodeChannel node(ControlNodes(c, true)[1], 1, ideal, 3);
+  node.Receive(0, 10, Eigen::Vector4d::Constant(1.0));
+  node.AdvanceToNewest(12);  // 2 steps old: taken
+  EXPECT_EQ(node.HeldStep(0), 10);
+  node.Receive(0, 11, Eigen::Vector4d::Constant(2.0));
+  node.AdvanceToNewest(14);  // 3 steps old: stale, the one of step 10 held
+  EXPECT_EQ(node.HeldStep(0), 10);
+  EXPECT_EQ(node.held().segment<4>(0), Eigen::Vector4d::Constant(1.0));
+  EXPECT_EQ(node.Tampering(0).stale, 1);
+  // Refused on arrival by the receiver's clock: counted, never held; the own SG's taken.
+  node.ReceiveStale(0, 15, Eigen::Vector4d::Constant(3.0));
+  node.ReceiveStale(1, 15, Eigen::Vector4d::Constant(4.0));
+  node.AdvanceToNewest(15);
+  EXPECT_EQ(node.HeldStep(0), 10);
+  EXPECT_EQ(node.Tampering(0).stale, 2);
+  EXPECT_EQ(node.HeldStep(1), 15);
+  EXPECT_EQ(node.Tampering(1).stale, 0);
+}
+
+TEST(SampleChecks, AnAgeOnArrivalCountsInWholeSteps) {
+  SampleChecks checks;
+  EXPECT_FALSE(checks.StaleOnArrival(1e9, 0.01)) << "no wait time: nothing is stale";
+  checks.max_age_steps = 5;
+  EXPECT_FALSE(checks.StaleOnArrival(0.049, 0.01));
+  EXPECT_TRUE(checks.StaleOnArrival(0.051, 0.01));
+}
+
 TEST(SampleChecks, ARampFasterThanAStateCanChangeIsRefused) {
   ChannelModel attacked = Links(), denied = Links();
   WamsAttack ramp = On(0, WamsAttack::Kind::kRamp, 6, 12);

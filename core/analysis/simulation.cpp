@@ -91,6 +91,14 @@ Trajectory Simulate(const Scenario& s) {
     if (compensator) compensator->Applied(u);
     if (!AdvancePlant(*plant, u, &traj)) break;
   }
+  // Of the links each node's gain row uses, as the agents report theirs.
+  for (int l = 0; l < k.rows(); ++l) {
+    for (int i = 0; i < ng; ++i) {
+      if (!k.block(l, kWadcStatesPerGenerator * i, 1, kWadcStatesPerGenerator).isZero(0.0)) {
+        traj.wams += channel.node(l).Tampering(i);
+      }
+    }
+  }
   return traj;
 }
 

@@ -18,6 +18,9 @@ struct Trajectory {
   std::vector<Eigen::VectorXd> inputs;  // u applied on [t_k, t_k+1)
   std::string failure;                  // empty when the run reached the horizon
   bool lost_synchronism = false;        // the failure: a generator slipped a pole
+  // What the scenario's attacks and sample checks did to the WAMS samples, summed over the
+  // links each control node's gain row uses (Simulate; each DDS agent reports its own).
+  LinkTampering wams;
 };
 
 // K with a row per control input (SGs, then VSCs): the scenario's gain, zero rows added.

@@ -36,11 +36,21 @@ struct WamsAttack {
 
 // The checks a control node makes of each remote sample before it holds it (besides a
 // non-finite state, always refused): each state's deviation within max_abs, its change
-// from the sample held within max_change_per_step for each step between them.
+// from the sample held within max_change_per_step for each step between them, and its age
+// when a step would take it (that step less the step it was sampled at) within
+// max_age_steps: a phasor data concentrator's wait time, past which a sample is stale.
 struct SampleChecks {
   static constexpr double kNone = std::numeric_limits<double>::infinity();
+  static constexpr long kNoAgeLimit = std::numeric_limits<long>::max();
   Eigen::Vector4d max_abs = Eigen::Vector4d::Constant(kNone);
   Eigen::Vector4d max_change_per_step = Eigen::Vector4d::Constant(kNone);
+  long max_age_steps = kNoAgeLimit;
+
+  bool Stale(long age_steps) const { return age_steps > max_age_steps; }
+  // By a receiver's own clock (realtime): a sample `age_s` old on arrival.
+  bool StaleOnArrival(double age_s, double step_s) const {
+    return max_age_steps != kNoAgeLimit && age_s > static_cast<double>(max_age_steps) * step_s;
+  }
 
   enum class Verdict { kGood, kOutOfBounds, kTooFast };
   Verdict Check(const Eigen::Vector4d& sample, const Eigen::Vector4d& held, long steps_since_held) const;
@@ -53,6 +63,14 @@ struct LinkTampering {
   long out_of_bounds = 0;
   long too_fast = 0;
   long stale = 0;
+
+  LinkTampering& operator+=(const LinkTampering& o) {
+    attacked += o.attacked;
+    out_of_bounds += o.out_of_bounds;
+    too_fast += o.too_fast;
+    stale += o.stale;
+    return *this;
+  }
 };
 
 }  // namespace wadc

@@ -101,6 +101,14 @@ void NodeChannel::Receive(int generator, long sent, const Eigen::Ref<const Eigen
   ring_.block(kWadcStatesPerGenerator * generator, sent % depth_, kWadcStatesPerGenerator, 1) = state;
 }
 
+void NodeChannel::ReceiveStale(int generator, long sent, const Eigen::Ref<const Eigen::VectorXd>& state) {
+  if (generator == node_.generator) {
+    Receive(generator, sent, state);
+  } else {
+    ++tampering_[generator].stale;
+  }
+}
+
 bool NodeChannel::HasArrived(int generator, long t) const {
   const long sent = SentFor(generator, t);
   return sent < start_step_ ||
@@ -119,7 +127,7 @@ void NodeChannel::Advance(long t) {
       continue;  // hold the last one
     }
     Eigen::Vector4d sample = ring_.block<s, 1>(s * i, sent % depth_);
-    if (!Take(i, sent, &sample)) continue;
+    if (!Take(i, sent, t, &sample)) continue;
     held_.segment<s>(s * i) = sample;
     held_step_[i] = sent;
   }
@@ -133,7 +141,7 @@ const WamsAttack* NodeChannel::AttackOn(int generator, long sent) const {
   return nullptr;
 }
 
-bool NodeChannel::Take(int generator, long sent, Eigen::Vector4d* sample) {
+bool NodeChannel::Take(int generator, long sent, long t, Eigen::Vector4d* sample) {
   LinkTampering& count = tampering_[generator];
   if (const WamsAttack* a = AttackOn(generator, sent)) {
     ++count.attacked;
@@ -156,6 +164,10 @@ bool NodeChannel::Take(int generator, long sent, Eigen::Vector4d* sample) {
   }
   if (!sample->allFinite()) return false;
   if (generator == node_.generator) return true;
+  if (model_.checks.Stale(t - sent)) {
+    ++count.stale;  // past the wait time: as good as lost
+    return false;
+  }
   constexpr int s = kWadcStatesPerGenerator;
   const long since = held_step_[generator] < 0 ? 1 : sent - held_step_[generator];
   switch (model_.checks.Check(*sample, held_.segment<s>(s * generator), since)) {
@@ -174,7 +186,7 @@ void NodeChannel::AdvanceToNewest(long t) {
     if (ring_step_[static_cast<std::size_t>(i) * depth_ + sent % depth_] != sent) continue;
     examined_[i] = sent;  // taken or refused once
     Eigen::Vector4d sample = ring_.block<s, 1>(s * i, sent % depth_);
-    if (!Take(i, sent, &sample)) continue;
+    if (!Take(i, sent, t, &sample)) continue;
     held_.segment<s>(s * i) = sample;
     held_step_[i] = sent;
   }

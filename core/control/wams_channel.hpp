@@ -63,6 +63,9 @@ class NodeChannel {
 
   // A PMU sample of SG `generator` taken at step `sent` (4 states).
   void Receive(int generator, long sent, const Eigen::Ref<const Eigen::VectorXd>& state);
+  // A sample that arrived past the checks' wait time by the receiver's own clock (realtime):
+  // counted as stale and never held. Its own SG's, measured here, is received as ever.
+  void ReceiveStale(int generator, long sent, const Eigen::Ref<const Eigen::VectorXd>& state);
   // Whether everything step t needs from SG `generator` has arrived.
   bool HasArrived(int generator, long t) const;
   // Whether it never will: a newer sample came first (each link delivers in order).
@@ -93,9 +96,10 @@ class NodeChannel {
 
  private:
   long SentFor(int generator, long t) const { return t - DelaySteps(generator); }
-  // The sample of SG i sent at `sent` as this node takes it: attacked, then checked. False
-  // when there is none to take (withheld by an attack, non-finite, refused): hold the last.
-  bool Take(int generator, long sent, Eigen::Vector4d* sample);
+  // The sample of SG i sent at `sent` as this node takes it for step t: attacked, then
+  // checked. False when there is none to take (withheld by an attack, non-finite, refused):
+  // hold the last.
+  bool Take(int generator, long sent, long t, Eigen::Vector4d* sample);
   const WamsAttack* AttackOn(int generator, long sent) const;
 
   ControlNode node_;

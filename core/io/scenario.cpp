@@ -309,9 +309,13 @@ WamsAttack ParseAttack(const Scenario& s, const YamlNode& n) {
   return a;
 }
 
-// sample_checks: {max_abs: [4], max_change_per_step: [4]}
-void ParseSampleChecks(const YamlNode& n, SampleChecks* c) {
-  n.ExpectOnly({"max_abs", "max_change_per_step"});
+// sample_checks: {max_abs: [4], max_change_per_step: [4], max_age_s}
+void ParseSampleChecks(const YamlNode& n, double step_s, SampleChecks* c) {
+  n.ExpectOnly({"max_abs", "max_change_per_step", "max_age_s"});
+  if (n.Has("max_age_s")) {  // whole steps: a sample's age is counted in them
+    const double steps = std::floor(n.NonNegativeNumber("max_age_s", 0.0) / step_s + 1e-9);
+    c->max_age_steps = steps < 1e15 ? static_cast<long>(steps) : SampleChecks::kNoAgeLimit;
+  }
   const auto bounds = [&n](const std::string& key, Eigen::Vector4d* out) {
     if (!n.Has(key)) return;  // no check of that kind
     *out = FourStates(n, key);
@@ -485,7 +489,7 @@ Scenario LoadScenario(const std::string& path) {
   if (root.Has("attacks")) {
     for (const YamlNode& a : root.Sequence("attacks")) s.attacks.push_back(ParseAttack(s, a));
   }
-  if (root.Has("sample_checks")) ParseSampleChecks(root["sample_checks"], &s.sample_checks);
+  if (root.Has("sample_checks")) ParseSampleChecks(root["sample_checks"], s.step_s, &s.sample_checks);
   return s;
 }
 
