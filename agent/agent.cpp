@@ -19,6 +19,7 @@
 #include "comm/wams_profiles.hpp"
 #include "core/error.hpp"
 #include "core/io/atomic_file.hpp"
+#include "process/run_report.hpp"
 #include "process/step_profile.hpp"
 
 namespace wadc::agent {
@@ -50,6 +51,7 @@ class Agent::Impl {
         clock_(participant_, topic::kClock, topic::kClock),
         policy_(participant_, topic::kPolicy, topic::kPolicy),
         status_(participant_, topic::kStatus, topic::kStatus),
+        report_(participant_, topic::ReportOf(spec.name), topic::kReport),
         measurement_(participant_, topic::kMeasurement, topic::kMeasurement),
         links_(spec.name, static_cast<int>(s.grid.generators.size()), s.launch.command_deadline_s),
         latency_(static_cast<int>(s.grid.generators.size())),
@@ -99,12 +101,20 @@ class Agent::Impl {
     }
   }
 
+  // The report into this host's run folder and to grid_sim, whose run folder may be another
+  // host's; then Done.
   void Finish(const std::string& run_dir) {
-    WriteReport(run_dir);
+    const nlohmann::json report = Report();
+    WriteFileAtomically(process::AgentReportPath(run_dir, spec_.name), report.dump(2) + "\n");
+    msg::AgentReport sample;
+    sample.agent(spec_.name);
+    sample.json(report.dump());
+    report_.Write(sample);
     Announce(msg::kAgentDone, reason_);
     // A process that exits right after a write can take the sample with it (its shared
     // memory goes before the reader took it): grid_sim then waits out its 5 s for this one.
     status_.AwaitDelivery(comm::kLastStatusTimeout);
+    report_.AwaitDelivery(comm::kLastStatusTimeout);
   }
 
  private:
@@ -352,7 +362,7 @@ class Agent::Impl {
     return misses;
   }
 
-  void WriteReport(const std::string& run_dir) {
+  nlohmann::json Report() {
     nlohmann::json actuators = nlohmann::json::array();
     for (const Actuator& a : actuators_) {
       actuators.push_back(ActuatorReport(a, s_.grid, s_.step_s, emulated_links_.get()));
@@ -372,7 +382,7 @@ class Agent::Impl {
                                    {"messages_written", participant_.traffic().written},
                                    {"messages_taken", participant_.traffic().taken},
                                    {"peak_rss_kib", comm::Participant::PeakRssKib()}};
-    WriteFileAtomically(run_dir + "/" + spec_.name + ".json", report.dump(2) + "\n");
+    return report;
   }
 
   // More commands than a frame holds (a lockstep catch-up) go in several frames.
@@ -385,6 +395,7 @@ class Agent::Impl {
   comm::ClockReader clock_;
   comm::PolicyReader policy_;
   comm::StatusWriter status_;
+  comm::ReportWriter report_;
   comm::MeasurementReader measurement_;
   std::unique_ptr<PmuPublishers> pmu_publishers_;
   std::vector<WamsReader> wams_;

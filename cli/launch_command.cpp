@@ -244,6 +244,12 @@ int RunLaunch(const LaunchRequest& r) {
   const fs::path out = r.out;
   fs::create_directories(out / "logs");
   if (grid_here) fs::remove(out / "progress");  // grid_sim's, whichever host it is on
+  // What an earlier run left in this folder would pass for this run's: the reports of the
+  // agents of this host, and on grid_sim's, which gathers them all, every one and its own.
+  for (const process::AgentSpec& a : agents) {
+    if (grid_here || here(a.name)) fs::remove(process::AgentReportPath(out.string(), a.name));
+  }
+  if (grid_here) fs::remove(out / "grid_sim.json");
   comm::InstallStopHandlers();
 
   std::vector<std::string> common = {r.scenario, "--run-dir", out.string(), "--domain",
@@ -309,9 +315,9 @@ int RunLaunch(const LaunchRequest& r) {
   if (!grid_here) return HostEnded(*host, codes);
 
   std::vector<nlohmann::json> reports;
-  for (const process::AgentSpec& a : agents) reports.push_back(ReadJson(out / (a.name + ".json")));
+  for (const process::AgentSpec& a : agents) reports.push_back(ReadJson(process::AgentReportPath(out.string(), a.name)));
   const nlohmann::json grid = ReadJson(out / "grid_sim.json");
-  std::vector<std::string> unreported;  // agents of other hosts whose run folder is their own
+  std::vector<std::string> unreported;  // agents that failed, or whose report never reached grid_sim
   for (std::size_t a = 0; a < agents.size(); ++a) {
     if (!reports[a].is_object()) unreported.push_back(agents[a].name);
   }
@@ -385,8 +391,8 @@ int RunLaunch(const LaunchRequest& r) {
     }
   }
   if (!unreported.empty()) {
-    fmt::print("        no report from {} (agents of a host whose run folder is not this one's: "
-               "their reports are there)\n", fmt::join(unreported, ", "));
+    fmt::print("        no report from {}: neither written here nor sent to grid_sim (see their logs)\n",
+               fmt::join(unreported, ", "));
   }
   fmt::print("        wrote {}\n", (out / "summary.json").string());
   if (comm::StopRequested()) return 130;

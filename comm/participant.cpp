@@ -28,6 +28,8 @@ std::string topic::PmuOfArea(int area_id) { return std::string(kPmu) + "/area-" 
 
 std::string topic::CommandOf(const std::string& agent) { return std::string(kCommand) + "/" + agent; }
 
+std::string topic::ReportOf(const std::string& agent) { return std::string(kReport) + "/" + agent; }
+
 bool topic::IsPmu(const std::string& name) { return name.rfind(std::string(kPmu) + "/", 0) == 0; }
 
 void LoadProfiles(const std::string& xml_file) {

@@ -25,10 +25,11 @@
 namespace wadc::comm {
 
 // The topics (docs/architecture.md); their QoS profiles carry the same names in
-// scenarios/qos/topics.xml. The PMU frames and the commands have a topic per sender (an
-// area's WAMS stream, an agent's commands), so that a receiver subscribes to the senders it
-// needs and a permission can name who may write what; those topics take the QoS of the
-// profile named as their prefix (kCommand; the WAMS links' own profiles for kPmu).
+// scenarios/qos/topics.xml. The PMU frames, the commands and the reports have a topic per
+// sender (an area's WAMS stream, an agent's commands or report), so that a receiver
+// subscribes to the senders it needs and a permission can name who may write what; those
+// topics take the QoS of the profile named as their prefix (kCommand, kReport; the WAMS
+// links' own profiles for kPmu).
 namespace topic {
 inline constexpr const char* kMeasurement = "wadc/plant/measurement";
 inline constexpr const char* kPmu = "wadc/wams/pmu";
@@ -42,6 +43,9 @@ bool IsPmu(const std::string& name);
 inline constexpr const char* kPolicy = "wadc/control/policy";
 inline constexpr const char* kClock = "wadc/sim/clock";
 inline constexpr const char* kStatus = "wadc/sim/status";
+inline constexpr const char* kReport = "wadc/sim/report";
+// "wadc/sim/report/<agent>": the end-of-run report of agent <agent>.
+std::string ReportOf(const std::string& agent);
 inline constexpr const char* kTrainSetup = "wadc/train/setup";
 inline constexpr const char* kTrainRequest = "wadc/train/request";
 inline constexpr const char* kTrainResult = "wadc/train/result";
@@ -57,8 +61,8 @@ class LinkEmulation;
 
 // The topics every run's processes use (the WAMS links have profiles of their own).
 inline const std::vector<std::string>& RunTopics() {
-  static const std::vector<std::string> topics = {topic::kMeasurement, topic::kCommand,
-                                                  topic::kPolicy, topic::kClock, topic::kStatus};
+  static const std::vector<std::string> topics = {topic::kMeasurement, topic::kCommand, topic::kPolicy,
+                                                  topic::kClock, topic::kStatus, topic::kReport};
   return topics;
 }
 

@@ -39,7 +39,8 @@ class Decoding final : public Generated {
 
 // Every wire type, one a line: the endpoints (endpoints.hpp) and the decoding fuzz target
 // (fuzz/idl_samples_target.cpp) take them from here, and that target checks that every
-// struct of idl/wadc.idl is in this list.
+// struct of idl/wadc.idl is in this list. A new type goes at the end: the target's inputs
+// pick a type by its index here.
 using WireTypes = std::tuple<
     Decoding<msg::PlantMeasurementPubSubType>,
     Decoding<msg::PmuFramePubSubType>,
@@ -51,6 +52,7 @@ using WireTypes = std::tuple<
     Decoding<msg::RolloutRequestPubSubType>,
     Decoding<msg::RolloutResultPubSubType>,
     Decoding<msg::ScenarioRunRequestPubSubType>,
-    Decoding<msg::ScenarioRunResultPubSubType>>;
+    Decoding<msg::ScenarioRunResultPubSubType>,
+    Decoding<msg::AgentReportPubSubType>>;
 
 }  // namespace wadc::comm

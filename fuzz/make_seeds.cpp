@@ -55,6 +55,7 @@ void Fill(wadc::msg::CommandFrame& m) {
 void Fill(wadc::msg::Policy& m) { m.gain_row(std::vector<double>(64, -0.5)); }
 void Fill(wadc::msg::SimClock& m) { m.reason("horizon reached"); }
 void Fill(wadc::msg::AgentStatus& m) { m.agent("area-1"); m.message("ready"); }
+void Fill(wadc::msg::AgentReport& m) { m.agent("area-1"); m.json(R"({"agent": "area-1", "actuators": []})"); }
 void Fill(wadc::msg::TrainingSetup& m) {
   m.trainer("trainer");
   m.states(2);

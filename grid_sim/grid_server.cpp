@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -49,11 +50,15 @@ struct DeadlineMiss {
 // The stepping loop's phases, for the step profile (process/step_profile.hpp).
 enum Phase { kOther, kWritingMeasurement, kWaitingForCommands, kTakingCommands, kPlant };
 
-// One agent's commands, as grid_sim receives them (each agent writes a topic of its own).
-struct CommandSource {
+// One agent's commands or report, as grid_sim receives them (each agent writes topics of
+// its own).
+template <class Reader>
+struct AgentSource {
   std::string agent;
-  std::unique_ptr<CommandReader> reader;
+  std::unique_ptr<Reader> reader;
 };
+using CommandSource = AgentSource<CommandReader>;
+using ReportSource = AgentSource<comm::ReportReader>;
 
 }  // namespace
 
@@ -78,6 +83,10 @@ class GridServer::Impl {
     waiter_.Attach(status_);
     for (const process::AgentSpec& a : process::AllAgents(s)) {
       expected_agents_.insert(a.name);
+      ReportSource& r = reports_.emplace_back();
+      r.agent = a.name;
+      r.reader = std::make_unique<comm::ReportReader>(participant_, topic::ReportOf(a.name), topic::kReport);
+      waiter_.Attach(*r.reader);
       if (a.control_nodes.empty()) continue;
       CommandSource& c = commands_.emplace_back();
       c.agent = a.name;
@@ -330,22 +339,54 @@ class GridServer::Impl {
     }
   }
 
+  // Every agent done or failed, and the report of each one done in the run folder.
   void WaitForAgentsDone() {
     const auto started = WallClock::now();
-    std::set<std::string> done;
-    while (SecondsSince(started) < 5.0 && done.size() < expected_agents_.size() &&
-           !comm::StopRequested()) {
+    std::set<std::string> ended, done, reported;
+    const auto all_in = [&] {
+      return ended.size() == expected_agents_.size() &&
+             std::includes(reported.begin(), reported.end(), done.begin(), done.end());
+    };
+    while (SecondsSince(started) < 5.0 && !all_in() && !comm::StopRequested()) {
       for (const msg::AgentStatus& st : status_.Take()) {
-        if (st.state() != msg::kAgentReady) done.insert(st.agent());
+        if (st.state() != msg::kAgentReady) ended.insert(st.agent());
+        if (st.state() == msg::kAgentDone) done.insert(st.agent());
       }
+      KeepReports(&reported);
       waiter_.Wait(std::chrono::milliseconds(50));
     }
+    KeepReports(&reported);
     std::string missing;
     for (const std::string& a : expected_agents_) {
-      if (done.count(a) == 0) missing += " " + a;
+      if (ended.count(a) == 0) missing += " " + a;
     }
-    spdlog::info("grid_sim: {} of {} agents done after {:.2f} s{}", done.size(), expected_agents_.size(),
+    spdlog::info("grid_sim: {} of {} agents done after {:.2f} s{}", ended.size(), expected_agents_.size(),
                  SecondsSince(started), missing.empty() ? "" : "; not heard of:" + missing);
+    if (!kept_over_dds_.empty()) {
+      spdlog::info("grid_sim: kept the reports of {} sent over DDS (their run folders are not this one)",
+                   fmt::join(kept_over_dds_, ", "));
+    }
+  }
+
+  // The reports that came, into this run folder where the agent's own is not (an agent of
+  // another host). What came over the network is checked before it is written.
+  void KeepReports(std::set<std::string>* reported) {
+    for (const ReportSource& source : reports_) {
+      for (const msg::AgentReport& r : source.reader->Take()) {
+        const nlohmann::json report = nlohmann::json::parse(r.json(), nullptr, false);
+        if (r.agent() != source.agent || !report.is_object() || !report.contains("agent") ||
+            report["agent"] != source.agent) {
+          spdlog::warn("grid_sim: a report on {}'s topic is not {}'s JSON report: dropped", source.agent,
+                       source.agent);
+          continue;
+        }
+        reported->insert(source.agent);
+        const std::string path = process::AgentReportPath(run_dir_, source.agent);
+        if (std::filesystem::exists(path)) continue;  // the agent shares this run folder
+        WriteFileAtomically(path, report.dump(2) + "\n");
+        kept_over_dds_.push_back(source.agent);
+      }
+    }
   }
 
   // Before the run: the agents, not the plant, let it down.
@@ -403,6 +444,8 @@ class GridServer::Impl {
   ClockWriter clock_;
   PolicyWriter policy_;
   std::vector<CommandSource> commands_;
+  std::vector<ReportSource> reports_;
+  std::vector<std::string> kept_over_dds_;
   StatusReader status_;
   comm::DataWaiter waiter_;
   std::set<std::string> expected_agents_;

@@ -12,24 +12,26 @@ namespace {
 namespace topic = comm::topic;
 
 // Each agent's own streams, one topic each so that a permission can name them
-// (comm::topic::PmuOfArea, CommandOf): its area's PMU frames (an area agent's name is
-// area-<k>, k the case's area id) and its actuators' commands. "{agent}" stands for the
+// (comm::topic::PmuOfArea, CommandOf, ReportOf): its area's PMU frames (an area agent's name
+// is area-<k>, k the case's area id), its actuators' commands and its report. "{agent}" stands for the
 // agent's name.
 const std::string kOwnPmu = std::string(topic::kPmu) + "/{agent}";
 const std::string kOwnCommand = std::string(topic::kCommand) + "/{agent}";
+const std::string kOwnReport = std::string(topic::kReport) + "/{agent}";
 const std::string kAnyPmu = std::string(topic::kPmu) + "/*";
 const std::string kAnyCommand = std::string(topic::kCommand) + "/*";
+const std::string kAnyReport = std::string(topic::kReport) + "/*";
 
 // THE ROLE TABLE: what each role may publish and subscribe; nothing else is granted.
 const std::map<std::string, TopicGrant>& RoleTable() {
   static const std::map<std::string, TopicGrant> table = {
       {"grid_sim",
-       {{topic::kMeasurement, topic::kClock, topic::kPolicy}, {kAnyCommand, topic::kStatus}}},
+       {{topic::kMeasurement, topic::kClock, topic::kPolicy}, {kAnyCommand, topic::kStatus, kAnyReport}}},
       {"area agent",
-       {{kOwnPmu, kOwnCommand, topic::kStatus},
+       {{kOwnPmu, kOwnCommand, topic::kStatus, kOwnReport},
         {topic::kMeasurement, topic::kClock, topic::kPolicy, kAnyPmu}}},
       {"vsc agent",
-       {{kOwnCommand, topic::kStatus},
+       {{kOwnCommand, topic::kStatus, kOwnReport},
         {topic::kMeasurement, topic::kClock, topic::kPolicy, kAnyPmu}}},
       {"trainer",
        {{topic::kTrainSetup, topic::kTrainRequest, topic::kStatus},

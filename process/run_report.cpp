@@ -26,6 +26,10 @@ std::string ModeSeenLine(const nlohmann::json& measures) {
                      seen[0]["freq_hz"].get<double>(), seen[0]["damping"].get<double>());
 }
 
+std::string AgentReportPath(const std::string& run_dir, const std::string& agent) {
+  return run_dir + "/" + agent + ".json";
+}
+
 nlohmann::json TamperingJson(const LinkTampering& t) {
   return {{"samples_attacked", t.attacked},
           {"samples_refused", {{"out_of_bounds", t.out_of_bounds}, {"too_fast", t.too_fast}, {"stale", t.stale}}}};

@@ -13,6 +13,8 @@ namespace wadc::process {
 nlohmann::json MetricsJson(const TrajectoryMetrics& m, const std::vector<SeenMode>& modes);
 // "inter-area mode seen: 0.61 Hz, damping 0.214" or why none was.
 std::string ModeSeenLine(const nlohmann::json& measures);
+// <run_dir>/<agent>.json: where an agent's end-of-run report goes.
+std::string AgentReportPath(const std::string& run_dir, const std::string& agent);
 // {"samples_attacked": n, "samples_refused": {"out_of_bounds", "too_fast", "stale"}}
 nlohmann::json TamperingJson(const LinkTampering& t);
 

@@ -14,9 +14,14 @@ best effort with 5 % loss: wams-h100ms-best-effort.xml) at the operating point, 
 samples flow all the same, and the run does not hang on the gain's delay margin, which a
 loaded machine's extra latency can cross (with the fault and reliable links, runs here lost
 synchronism while other tests ran).
+Each host has a run folder of its own, as on six machines: the area agents' reports reach
+grid_sim's host over DDS.
 Checks:
   - every host's launch and process ends with exit 0 and the run completes every step;
   - each host's generated profile binds to the host's own address;
+  - grid's run folder holds every agent's report, each the one its own host wrote (not
+    the one an earlier run left there, planted before the launch), and its summary misses
+    none;
   - the PMU samples crossed the veth links (the area hosts' interface counters);
   - per link and actuator, the transport time of the samples follows the link's configured
     delay (never less; its median the delay plus what the path adds to every link into the
@@ -161,7 +166,24 @@ def check_links(work):
     return checked
 
 
-def check_training(bin_dir, source, hosts, work, run, domain):
+def check_reports_gathered(runs):
+    """Each area agent wrote its report in its host's run folder only; grid_sim's host has
+    the same report, sent over DDS."""
+    for k in range(1, 6):
+        name = f"area-{k}.json"
+        own = runs[f"area{k}"] / name
+        gathered = runs["grid"] / name
+        if not own.exists() or not gathered.exists():
+            fail(f"{name}: in area{k}'s run folder {own.exists()}, in grid's {gathered.exists()}")
+        if json.loads(own.read_text()) != json.loads(gathered.read_text()):
+            fail(f"{name}: the report grid_sim kept differs from the one area{k} wrote")
+        elsewhere = [h for h, r in runs.items() if h not in ("grid", f"area{k}") and (r / name).exists()]
+        if elsewhere:
+            fail(f"{name} also in the run folders of {elsewhere}")
+    print("the 5 area agents' reports reached grid's run folder over DDS, each equal to its host's")
+
+
+def check_training(bin_dir, source, hosts, work, runs, domain):
     """SGDmax on host grid, its rollouts answered over the switch by workers on area1 and
     area2, each on its host's profile as `wadc launch --host` wrote it: the same K as
     in-process training."""
@@ -171,7 +193,7 @@ def check_training(bin_dir, source, hosts, work, run, domain):
 
     def in_host(host, *argv):
         return ["ip", "netns", "exec", hosts.ns(host), trainer, *argv, "--domain", domain,
-                "--participant", str(run / f"participant-{host}.xml"), "--startup-timeout", "60"]
+                "--participant", str(runs[host] / f"participant-{host}.xml"), "--startup-timeout", "60"]
 
     rx_before = {h: hosts.rx_bytes(h) for h in ("area1", "area2")}
     workers = [subprocess.Popen(in_host(f"area{k}", "worker", str(scenario), "--name", f"worker-{k}"),
@@ -215,26 +237,29 @@ def main():
     processes = []
     try:
         scenario = scenario_for(source, work, hosts)
-        run = work / "run"
+        runs = {host: work / f"run-{host}" for host in hosts.names}
+        run = runs["grid"]
         run.mkdir()
+        (run / "area-3.json").write_text(json.dumps({"agent": "area-3", "run_end": "an earlier run"}))
         rx_before = {h: hosts.rx_bytes(h) for h in hosts.names[1:]}
         for host in hosts.names:
             argv = ["ip", "netns", "exec", hosts.ns(host), str(bin_dir / "wadc"), "launch", str(scenario),
-                    "--host", host, "--out", str(run), "--domain", domain, "--no-plot"]
+                    "--host", host, "--out", str(runs[host]), "--domain", domain, "--no-plot"]
             log = open(work / f"launch-{host}.log", "w")
             processes.append((f"wadc launch --host {host}", subprocess.Popen(argv, stdout=log, stderr=subprocess.STDOUT)))
         deadline = time.time() + 180
         for name, p in processes:
             code = p.wait(timeout=max(1, deadline - time.time()))
             if code != 0:
-                fail(f"{name} exited with {code} (logs in {work} and {run / 'logs'})")
+                fail(f"{name} exited with {code} (logs in {work} and its run-*/logs)")
         for host in hosts.names:
-            profile = (run / f"participant-{host}.xml").read_text()
+            profile = (runs[host] / f"participant-{host}.xml").read_text()
             if f"<address>{hosts.address(host)}</address></interfaceWhiteList>" not in profile:
                 fail(f"participant-{host}.xml does not bind to {hosts.address(host)}")
         summary = json.loads((run / "summary.json").read_text())
         if summary["reports_missing"] or any(code != 0 for code in summary["exit_codes"].values()):
             fail(f"grid's summary: reports missing {summary['reports_missing']}, exit codes {summary['exit_codes']}")
+        check_reports_gathered(runs)
         grid = completed_run(run, HORIZON_STEPS)
         crossed = {h: hosts.rx_bytes(h) - rx_before[h] for h in hosts.names[1:]}
         if min(crossed.values()) < 100_000:
@@ -244,14 +269,15 @@ def main():
         rt = grid["realtime"]
         print(f"tick lateness p50 {rt['tick_lateness_ms_p50']:.3f} ms, p99 {rt['tick_lateness_ms_p99']:.3f} ms; "
               f"R0 {grid['measures']['r0']:.4g}")
-        check_training(bin_dir, source, hosts, work, run, domain)
+        check_training(bin_dir, source, hosts, work, runs, domain)
     finally:
         for _, p in processes:
             if p.poll() is None:
                 p.kill()
                 p.wait()
         hosts.remove()
-    expect_nothing_left(run, shm_before)
+    for host_run in runs.values():
+        expect_nothing_left(host_run, shm_before)
     left = sh("ip", "netns", "list").stdout
     if hosts.prefix in left:
         fail(f"namespaces left behind: {left}")

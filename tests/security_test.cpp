@@ -110,7 +110,7 @@ void ExpectRefused(comm::Participant& p, const std::string& name, const std::str
       << p.name() << " was let create a " << name << " endpoint";
 }
 
-TEST(SecurityTest, AnAreaAgentWritesOnlyItsOwnAreasPmuStreamAndCommands) {
+TEST(SecurityTest, AnAreaAgentWritesOnlyItsOwnAreasPmuStreamCommandsAndReport) {
   const int domain = 62;
   comm::Participant area3("area-3", domain, Profiles(), nullptr, Project());
   EXPECT_NO_THROW(comm::PmuWriter(area3, "wadc/wams/pmu/area-3", comm::kWamsProfile));
@@ -122,19 +122,24 @@ TEST(SecurityTest, AnAreaAgentWritesOnlyItsOwnAreasPmuStreamAndCommands) {
   ExpectRefused<comm::MeasurementWriter>(area3, topic::kMeasurement, topic::kMeasurement);
   ExpectRefused<comm::ClockWriter>(area3, topic::kClock, topic::kClock);
   ExpectRefused<comm::PolicyWriter>(area3, topic::kPolicy, topic::kPolicy);
+  EXPECT_NO_THROW(comm::ReportWriter(area3, topic::ReportOf("area-3"), topic::kReport));
+  ExpectRefused<comm::ReportWriter>(area3, topic::ReportOf("area-1"), topic::kReport);
+  ExpectRefused<comm::ReportReader>(area3, topic::ReportOf("area-1"), topic::kReport);
   // Not the profiles, not the topics: without security the same writers are made.
   comm::Participant plain("area-3", domain + 1, Profiles());
   EXPECT_NO_THROW(comm::PmuWriter(plain, "wadc/wams/pmu/area-1", comm::kWamsProfile));
   EXPECT_NO_THROW(comm::CommandWriter(plain, "wadc/control/command/area-1", topic::kCommand));
 }
 
-TEST(SecurityTest, AVscAgentWritesOnlyItsOwnCommand) {
+TEST(SecurityTest, AVscAgentWritesOnlyItsOwnCommandAndReport) {
   const int domain = 64;
   comm::Participant vsc("vsc-V2", domain, Profiles(), nullptr, Project());
   EXPECT_NO_THROW(comm::CommandWriter(vsc, "wadc/control/command/vsc-V2", topic::kCommand));
   ExpectRefused<comm::CommandWriter>(vsc, "wadc/control/command/vsc-V1", topic::kCommand);
   ExpectRefused<comm::PmuWriter>(vsc, "wadc/wams/pmu/area-1", comm::kWamsProfile);
   ExpectRefused<comm::ResultWriter>(vsc, topic::kTrainResult, topic::kTrainResult);
+  EXPECT_NO_THROW(comm::ReportWriter(vsc, topic::ReportOf("vsc-V2"), topic::kReport));
+  ExpectRefused<comm::ReportWriter>(vsc, topic::ReportOf("vsc-V1"), topic::kReport);
 }
 
 // A copy of the project's folder to spoil one file of.

@@ -125,6 +125,26 @@
         <resourceLimitsQos><max_samples>256</max_samples><max_instances>256</max_instances><max_samples_per_instance>1</max_samples_per_instance><allocated_samples>16</allocated_samples></resourceLimitsQos></topic>
     </data_reader>
 
+    <!-- each agent -> grid_sim: its end-of-run report, once; durable for a grid_sim that
+         matches late. A topic per agent (wadc/sim/report/<agent>) with this profile. -->
+    <data_writer profile_name="wadc/sim/report">
+      <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+      </qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>10000000</nanosec></heartbeatPeriod></times>
+    </data_writer>
+    <data_reader profile_name="wadc/sim/report">
+      <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+      </qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+    </data_reader>
+
     <!-- trainer -> rollout workers: the statistics of xi', durable for late workers. -->
     <data_writer profile_name="wadc/train/setup">
       <qos>
