@@ -7,15 +7,20 @@ agents drawn from the case's (area and VSC agents; one in realtime) are SIGKILLe
 started again after their discovery lease (3.5 s), the way a supervisor would. Every round
 must end with a result and a fault log:
   - `wadc launch` exits 0, grid_sim made every step, summary.json and a whole
-    trajectory.csv (a row per step) are there; or the plant lost synchronism while agents
-    were down (exit 3, grid_sim's failure says so), a physical outcome the soak counts:
+    trajectory.csv (a row per step) are there; or the plant went unstable while agents
+    were down (exit 3, grid_sim's failure says it lost synchronism, or that the integrator
+    failed as the states diverged before the speed check saw it), a physical outcome the
+    soak counts:
     lockstep does not wait for a dead agent after its first missed deadline, so its nodes
     stay without feedback for the thousands of steps its restart takes, and the design
     without, say, area 2's exciters is no longer stable; the results up to that step must
     then be whole;
   - the launch's summary names each killed agent's exit by SIGKILL, and, in lockstep, the
     only deadline misses grid_sim logged are those of the killed agents' control nodes;
-  - each restarted agent joined the running system and ended with the horizon;
+  - each restarted agent joined the running system and ended with the horizon, or, when
+    the plant went unstable while it was down, found the run over and ended with it; one
+    whose run was over by the time it would have been started again is not, and the
+    summary names it among the reports missing;
   - nothing is left behind (processes, shared memory, after shm-clean).
 And a training round: SGDmax (scenarios/train/paper/vsc-risk.yaml, 40 iterations) with 3
 trainer workers over DDS, of which one or two are SIGKILLed after random iterations and a
@@ -70,6 +75,8 @@ def one_round(bin_dir, work, domain, mode, rng):
     restarted = []
     for victim, step in zip(victims, kill_steps):
         wait_for(lambda: progress(run) >= step or launch.poll() is not None, 120, f"step {step}")
+        if (run / "grid_sim.json").exists():
+            break  # the plant went unstable before this victim's step: the run is over
         program, flag, value = AGENTS[victim]
         pid = pid_of(program, scenario, run, (flag, value))
         if pid is None:
@@ -78,28 +85,41 @@ def one_round(bin_dir, work, domain, mode, rng):
         print(f"  {mode}: killed {victim} at step {progress(run)}")
         time.sleep(LEASE_S)
         log = work / f"restarted-{victim}.log"
+        if (run / "grid_sim.json").exists():  # grid_sim's report: the run has ended
+            restarted.append((victim, log, None))
+            continue
         restarted.append((victim, log, subprocess.Popen(
             [str(bin_dir / program), str(scenario), "--run-dir", str(run), "--domain", domain, flag, value],
             stdout=open(log, "w"), stderr=subprocess.STDOUT)))
     code = launch.wait(timeout=900)
     for victim, _, p in restarted:
-        if p.wait(timeout=120) != 0:
+        if p is not None and p.wait(timeout=120) != 0:
             fail(f"{mode}: the restarted {victim} exited with {p.returncode}")
     grid = json.loads((run / "grid_sim.json").read_text())
-    lost_synchronism = code == 3 and "lost synchronism" in grid["failure"]
-    if code != 0 and not lost_synchronism:
+    unstable = code == 3 and any(f in grid["failure"] for f in ("lost synchronism", "plant integration failed"))
+    if code != 0 and not unstable:
         fail(f"{mode}: wadc launch exited with {code} (its log: {work / 'launch.log'})")
-    results_lost = check_results(run, grid["steps"] if lost_synchronism else steps, lost_synchronism)
+    results_lost = check_results(run, grid["steps"] if unstable else steps, unstable)
     summary = json.loads((run / "summary.json").read_text())
-    for victim in victims:
+    for victim, log, p in restarted:
         if summary["exit_codes"].get(victim) != 128 + signal.SIGKILL:
             fail(f"{mode}: the summary has {victim} ending with {summary['exit_codes'].get(victim)}, not SIGKILL")
+        if p is None:
+            if not unstable or victim not in summary["reports_missing"] or (run / f"{victim}.json").exists():
+                fail(f"{mode}: {victim}, not started again, ended a run that {grid['failure']!r}; "
+                     f"reports missing {summary['reports_missing']}")
+            print(f"  {mode}: the run was over before {victim} would have been back; its report is missing")
+            continue
         report = json.loads((run / f"{victim}.json").read_text())
-        joined = "joined the run at step" in (work / f"restarted-{victim}.log").read_text()
-        if (report["run_end"] != "horizon reached" and not lost_synchronism) or not joined:
+        joined = "joined the run at step" in log.read_text()
+        found_it_over = not joined and unstable and report["run_end"] == grid["failure"]
+        if not found_it_over and ((report["run_end"] != "horizon reached" and not unstable) or not joined):
             fail(f"{mode}: restarted {victim}: joined {joined}, ended {report['run_end']!r}")
-    if lost_synchronism:
-        print(f"  {mode}: the plant lost synchronism at step {grid['steps']} with {', '.join(victims)} "
+        if found_it_over:
+            print(f"  {mode}: {victim}, started again, found the run over")
+    victims = [victim for victim, _, _ in restarted]
+    if unstable:
+        print(f"  {mode}: the plant went unstable at step {grid['steps']} with {', '.join(victims)} "
               f"down or back: {grid['failure']}")
     if mode == "lockstep":
         missed = {m["node"] for m in grid["deadline_misses"]}
@@ -109,7 +129,7 @@ def one_round(bin_dir, work, domain, mode, rng):
     subprocess.run([str(bin_dir / "wadc"), "shm-clean", "--domain", domain], check=True, capture_output=True)
     expect_nothing_left(run, shm_before)
     shutil.rmtree(run)
-    return len(victims), results_lost, lost_synchronism
+    return len(victims), results_lost, unstable
 
 
 def training_round(bin_dir, work, domain, rng):
@@ -163,7 +183,7 @@ def training_round(bin_dir, work, domain, rng):
 
 def check_results(run, steps, ended_early):
     """The run's results are whole: summary.json parses, trajectory.csv has every step made
-    (all of them, unless the plant lost synchronism); 1 when they are not, else 0."""
+    (all of them, unless the plant went unstable); 1 when they are not, else 0."""
     try:
         json.loads((run / "summary.json").read_text())
         rows = (run / "trajectory.csv").read_text().splitlines()
@@ -185,20 +205,20 @@ def main():
     rng = random.Random(seed)
     shutil.rmtree(work, ignore_errors=True)
     work.mkdir(parents=True)
-    kills = runs = lost = unstable = 0
+    kills = runs = lost = unstable_runs = 0
     for r in range(rounds):
         mode = "training" if r == 0 else rng.choice(sorted(MODES))  # the first round trains
         print(f"round {r + 1} of {rounds}: {mode}")
         if mode == "training":
-            killed, results_lost, lost_synchronism = training_round(bin_dir, work, domain, rng)
+            killed, results_lost, unstable = training_round(bin_dir, work, domain, rng)
         else:
-            killed, results_lost, lost_synchronism = one_round(bin_dir, work, domain, mode, rng)
+            killed, results_lost, unstable = one_round(bin_dir, work, domain, mode, rng)
         kills += killed
         runs += 1
         lost += results_lost
-        unstable += lost_synchronism
-    print(f"soak: {kills} kills survived of {kills} tried, {runs} runs of {rounds} completed ({unstable} of them "
-          f"ended by the plant losing synchronism), {lost} results lost")
+        unstable_runs += unstable
+    print(f"soak: {kills} kills survived of {kills} tried, {runs} runs of {rounds} completed ({unstable_runs} of them "
+          f"ended by the plant going unstable), {lost} results lost")
     if lost:
         fail(f"{lost} results lost")
     print("soak checks passed")
