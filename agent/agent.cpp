@@ -51,7 +51,6 @@ class Agent::Impl {
         clock_(participant_, topic::kClock, topic::kClock),
         policy_(participant_, topic::kPolicy, topic::kPolicy),
         status_(participant_, topic::kStatus, topic::kStatus),
-        report_(participant_, topic::ReportOf(spec.name), topic::kReport),
         measurement_(participant_, topic::kMeasurement, topic::kMeasurement),
         links_(spec.name, static_cast<int>(s.grid.generators.size()), s.launch.command_deadline_s),
         latency_(static_cast<int>(s.grid.generators.size())),
@@ -106,15 +105,18 @@ class Agent::Impl {
   void Finish(const std::string& run_dir) {
     const nlohmann::json report = Report();
     WriteFileAtomically(process::AgentReportPath(run_dir, spec_.name), report.dump(2) + "\n");
+    // The writer only now: made with the others, its match with grid_sim's reader added to
+    // every secure start-up's handshakes, and made it slower by a second in some runs.
+    comm::ReportWriter writer(participant_, topic::ReportOf(spec_.name), topic::kReport);
     msg::AgentReport sample;
     sample.agent(spec_.name);
     sample.json(report.dump());
-    report_.Write(sample);
+    writer.Write(sample);
     Announce(msg::kAgentDone, reason_);
     // A process that exits right after a write can take the sample with it (its shared
     // memory goes before the reader took it): grid_sim then waits out its 5 s for this one.
     status_.AwaitDelivery(comm::kLastStatusTimeout);
-    report_.AwaitDelivery(comm::kLastStatusTimeout);
+    writer.AwaitDelivery(comm::kLastStatusTimeout);
   }
 
  private:
@@ -395,7 +397,6 @@ class Agent::Impl {
   comm::ClockReader clock_;
   comm::PolicyReader policy_;
   comm::StatusWriter status_;
-  comm::ReportWriter report_;
   comm::MeasurementReader measurement_;
   std::unique_ptr<PmuPublishers> pmu_publishers_;
   std::vector<WamsReader> wams_;
