@@ -19,6 +19,14 @@ void Actuator::Receive(int generator, long sent, const Eigen::Vector4d& state, b
   channel_.Receive(generator, sent, valid ? state : Eigen::Vector4d::Constant(std::nan("")));
 }
 
+void Actuator::ReceiveLate(int generator, long sent, const Eigen::Vector4d& state, bool valid) {
+  if (generator == channel_.node().generator) {
+    Receive(generator, sent, state, valid);
+  } else {
+    channel_.ReceiveStale(generator, sent);
+  }
+}
+
 void Actuator::ReceiveOwn(long step, const Eigen::Ref<const Eigen::VectorXd>& wadc_state) {
   const int g = channel_.node().generator;
   if (g < 0 || kStates * (g + 1) > wadc_state.size()) return;

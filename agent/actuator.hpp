@@ -55,10 +55,9 @@ class Actuator {
   // A PMU sample of SG `generator` taken at step `sent`; `valid` false (the PMU's quality
   // flag) drops it at its step like a lost one.
   void Receive(int generator, long sent, const Eigen::Vector4d& state, bool valid);
-  // One that came past the sample checks' wait time by this process's clock (realtime).
-  void ReceiveStale(int generator, long sent, const Eigen::Vector4d& state) {
-    channel_.ReceiveStale(generator, sent, state);
-  }
+  // One that came past the sample checks' wait time by this process's clock (realtime):
+  // refused, but the node's own SG's, measured here and never over the WAMS, is taken.
+  void ReceiveLate(int generator, long sent, const Eigen::Vector4d& state, bool valid);
   // Its own SG's states straight from the plant's measurement (4 per SG), with no link
   // between: the model's own state is undelayed, and a transport that delays every datagram
   // of a link cannot spare one receiver in the process.

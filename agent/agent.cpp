@@ -103,20 +103,23 @@ class Agent::Impl {
   // The report into this host's run folder and to grid_sim, whose run folder may be another
   // host's; then Done.
   void Finish(const std::string& run_dir) {
-    const nlohmann::json report = Report();
-    WriteFileAtomically(process::AgentReportPath(run_dir, spec_.name), report.dump(2) + "\n");
-    // The writer only now: made with the others, its match with grid_sim's reader added to
-    // every secure start-up's handshakes, and made it slower by a second in some runs.
-    comm::ReportWriter writer(participant_, topic::ReportOf(spec_.name), topic::kReport);
-    msg::AgentReport sample;
-    sample.agent(spec_.name);
-    sample.json(report.dump());
-    writer.Write(sample);
+    const std::string report = Report().dump(2) + "\n";
+    WriteFileAtomically(process::AgentReportPath(run_dir, spec_.name), report);
+    std::unique_ptr<comm::ReportWriter> writer;
+    if (GridSimExpects()) {  // a lone pmu_publisher's report has no reader
+      // The writer only now: made with the others, its match with grid_sim's reader added
+      // to every secure start-up's handshakes, and made it slower by a second in some runs.
+      writer = std::make_unique<comm::ReportWriter>(participant_, topic::ReportOf(spec_.name), topic::kReport);
+      msg::AgentReport sample;
+      sample.agent(spec_.name);
+      sample.json(report);
+      writer->Write(sample);
+    }
     Announce(msg::kAgentDone, reason_);
     // A process that exits right after a write can take the sample with it (its shared
     // memory goes before the reader took it): grid_sim then waits out its 5 s for this one.
     status_.AwaitDelivery(comm::kLastStatusTimeout);
-    writer.AwaitDelivery(comm::kLastStatusTimeout);
+    if (writer) writer->AwaitDelivery(comm::kLastStatusTimeout);
   }
 
  private:
@@ -153,8 +156,10 @@ class Agent::Impl {
   void MakeActuators() {
     const std::vector<ControlNode> nodes = ControlNodes(s_.grid, true);
     const int ng = static_cast<int>(s_.grid.generators.size());
-    // Links emulated in the transport deliver each sample when its delay has passed.
-    const ChannelModel channel = ReceivingChannel(s_, emulated_links_ ? IdealChannel(ng) : s_.channel);
+    // Links emulated in the transport deliver each sample when its delay has passed; the
+    // wait time then holds on arrival, by this process's clock (OnPmuFrame), not in steps.
+    ChannelModel channel = ReceivingChannel(s_, emulated_links_ ? IdealChannel(ng) : s_.channel);
+    if (emulated_links_) channel.checks.wait_steps = SampleChecks::kNoWait;
     const Actuator::Delays delays = emulated_links_ ? Actuator::Delays::kInTransport : Actuator::Delays::kInModel;
     for (int l : spec_.control_nodes) actuators_.emplace_back(nodes[l], l, channel, ng, delays);
   }
@@ -217,10 +222,10 @@ class Agent::Impl {
     JoinIfFirst(static_cast<long>(f.step()));
     profile_.Arrived(r.source, static_cast<long>(f.step()));
     const double latency_ms = 1e3 * (process::UnixSeconds() - f.wall_time_s());
-    // In realtime the wait time holds on this host's clock too (a PDC's: the PMUs' stamps
-    // are GPS time), finer than the steps the channel counts.
+    // In realtime the wait time holds on this host's clock (a PDC's: the PMUs' stamps are GPS
+    // time) for the delay on the wire; the channel counts the model's in steps.
     const bool stale = s_.launch.mode == LaunchOptions::TimeMode::kRealtime &&
-                       s_.sample_checks.StaleOnArrival(1e-3 * latency_ms, s_.step_s);
+                       s_.sample_checks.LateOnArrival(1e-3 * latency_ms, s_.step_s);
     for (std::size_t k = 0; k < f.generators().size(); ++k) {
       const int g = f.generators()[k];
       if (g < 0 || g >= static_cast<int>(s_.grid.generators.size()) || 4 * (k + 1) > f.state().size()) continue;
@@ -228,7 +233,7 @@ class Agent::Impl {
       const bool valid = k < f.valid().size() && f.valid()[k];
       for (Actuator& a : actuators_) {
         if (stale) {
-          a.ReceiveStale(g, static_cast<long>(f.step()), x);
+          a.ReceiveLate(g, static_cast<long>(f.step()), x, valid);
         } else {
           a.Receive(g, static_cast<long>(f.step()), x, valid);
         }
@@ -236,6 +241,12 @@ class Agent::Impl {
       links_.MarkAlive(g, f.step());
       latency_.Add(g, latency_ms);
     }
+  }
+
+  // Whether this agent is one of the run's, whose reports grid_sim gathers.
+  bool GridSimExpects() const {
+    const std::vector<process::AgentSpec> all = process::AllAgents(s_);
+    return std::any_of(all.begin(), all.end(), [this](const process::AgentSpec& a) { return a.name == spec_.name; });
   }
 
   // Whether area `area_id`'s PMU frames come to this agent.

@@ -20,13 +20,13 @@ nlohmann::json ActuatorReport(const Actuator& a, const Case& c, double step_s,
     const LinkRecord& r = a.record(i);
     const bool emulated = transport && i != channel.node().generator;
     nlohmann::json link = {{"generator", c.generators[i].id},
-                     {"delay_s", emulated ? transport->delay_s(i) : channel.DelaySteps(i) * step_s},
-                     {"packets_lost", emulated ? transport->counts()[i].dropped : channel.LostPackets(i)},
-                     {"steps_used", r.used},
-                     {"steps_link_down", r.down},
-                     {"mean_age_s", r.aged > 0 ? r.age_sum_s / r.aged : 0.0},
-                     {"min_age_s", r.aged > 0 ? r.age_min_s : 0.0},
-                     {"max_age_s", r.age_max_s}};
+                            {"delay_s", emulated ? transport->delay_s(i) : channel.DelaySteps(i) * step_s},
+                            {"packets_lost", emulated ? transport->counts()[i].dropped : channel.LostPackets(i)},
+                            {"steps_used", r.used},
+                            {"steps_link_down", r.down},
+                            {"mean_age_s", r.aged > 0 ? r.age_sum_s / r.aged : 0.0},
+                            {"min_age_s", r.aged > 0 ? r.age_min_s : 0.0},
+                            {"max_age_s", r.age_max_s}};
     link.update(process::TamperingJson(channel.Tampering(i)));
     links.push_back(link);
   }

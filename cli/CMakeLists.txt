@@ -7,6 +7,7 @@ add_library(wadc_commands STATIC
   process_group.cpp
   reproduce_command.cpp
   reproduce_outputs.cpp
+  run_summary.cpp
   security_command.cpp
   shared_memory.cpp
   simulate_command.cpp

@@ -17,6 +17,7 @@
 #include "cli/launch.hpp"
 #include "cli/plots.hpp"
 #include "cli/process_group.hpp"
+#include "cli/run_summary.hpp"
 #include "cli/shared_memory.hpp"
 #include "comm/participant.hpp"
 #include "comm/host_profile.hpp"
@@ -70,111 +71,6 @@ class ProgressLine {
   bool tty_;
   long shown_ = 0;
 };
-
-// Per WAMS link (SG), over every actuator that used it but the SG's own (its state comes
-// undelayed, no link between): the delay applied and the losses.
-nlohmann::json LinkSummary(const std::vector<nlohmann::json>& agents) {
-  struct Link { double delay_min = 1e9, delay_max = 0; long lost = 0, used = 0; double age_max = 0; };
-  std::map<std::string, Link> links;
-  for (const nlohmann::json& a : agents) {
-    if (!a.is_object()) continue;  // an agent that died (or still runs, started by hand)
-    for (const nlohmann::json& act : a.value("actuators", nlohmann::json::array())) {
-      for (const nlohmann::json& l : act["links"]) {
-        const std::string generator = l["generator"].get<std::string>();
-        if (act["node"].get<std::string>() == generator + ".dV") continue;
-        Link& s = links[generator];
-        s.delay_min = std::min(s.delay_min, l["delay_s"].get<double>());
-        s.delay_max = std::max(s.delay_max, l["delay_s"].get<double>());
-        s.lost += l["packets_lost"].get<long>();
-        s.used += l["steps_used"].get<long>();
-        s.age_max = std::max(s.age_max, l["max_age_s"].get<double>());
-      }
-    }
-  }
-  nlohmann::json out = nlohmann::json::object();
-  for (const auto& [g, s] : links) {
-    out[g] = {{"delay_s_min", s.delay_min}, {"delay_s_max", s.delay_max},
-              {"loss_rate", s.used > 0 ? static_cast<double>(s.lost) / s.used : 0.0},
-              {"max_sample_age_s", s.age_max}};
-  }
-  return out;
-}
-
-// "G1 0.01 0.0, G2 0.01 0.0, ...", in the case's order: the delay each link had (its range
-// over the actuators that used it, when they differ) and the share of its packets lost.
-std::string LinkLine(const nlohmann::json& links, const Case& c) {
-  std::vector<std::string> parts;
-  for (const Generator& g : c.generators) {
-    if (!links.contains(g.id)) continue;
-    const nlohmann::json& l = links[g.id];
-    const double lo = l["delay_s_min"], hi = l["delay_s_max"];
-    const std::string delay = lo == hi ? fmt::format("{:.2f}", lo) : fmt::format("{:.2f}-{:.2f}", lo, hi);
-    parts.push_back(fmt::format("{} {} {:.1f}", g.id, delay, 100.0 * l["loss_rate"].get<double>()));
-  }
-  return fmt::format("{}", fmt::join(parts, ", "));
-}
-
-// grid_sim's moments (up, agents ready, steps began) in seconds after the launch began, and
-// the stop: from its last step to the last process's end. Empty without them.
-nlohmann::json Timeline(const nlohmann::json& grid, double launched_unix_s, double ended_unix_s) {
-  if (!grid.is_object() || !grid.contains("timeline_unix_s")) return nlohmann::json::object();
-  const nlohmann::json& tl = grid["timeline_unix_s"];
-  for (const char* key : {"up", "agents_ready", "steps_began", "steps_ended"}) {
-    if (!tl.contains(key)) return nlohmann::json::object();
-  }
-  return {{"grid_sim_up", tl["up"].get<double>() - launched_unix_s},
-          {"agents_ready", tl["agents_ready"].get<double>() - launched_unix_s},
-          {"steps_began", tl["steps_began"].get<double>() - launched_unix_s},
-          {"stop", ended_unix_s - tl["steps_ended"].get<double>()}};
-}
-
-// The agents' step profiles (process/step_profile.hpp), each phase's time and each input's
-// arrival percentiles averaged over the agents that reported one.
-nlohmann::json MeanProfile(const std::vector<nlohmann::json>& reports) {
-  nlohmann::json mean = {{"steps", 0L}, {"ms_per_step", nlohmann::json::object()}, {"arrival_ms", nlohmann::json::object()}};
-  std::map<std::string, int> arrivals;
-  int n = 0;
-  for (const nlohmann::json& r : reports) {
-    if (!r.is_object() || !r.contains("step_profile")) continue;
-    const nlohmann::json& p = r["step_profile"];
-    ++n;
-    mean["steps"] = std::max(mean["steps"].get<long>(), p["steps"].get<long>());
-    for (const auto& [phase, ms] : p["ms_per_step"].items()) {
-      mean["ms_per_step"][phase] = mean["ms_per_step"].value(phase, 0.0) + ms.get<double>();
-    }
-    for (const auto& [source, a] : p["arrival_ms"].items()) {
-      nlohmann::json& sum = mean["arrival_ms"][source];
-      if (arrivals[source]++ == 0) sum = {{"p50", 0.0}, {"p99", 0.0}, {"max", 0.0}};
-      for (const char* q : {"p50", "p99", "max"}) sum[q] = sum[q].get<double>() + a[q].get<double>();
-    }
-  }
-  for (auto& [phase, ms] : mean["ms_per_step"].items()) ms = ms.get<double>() / std::max(n, 1);
-  for (auto& [source, a] : mean["arrival_ms"].items()) {
-    for (auto& [q, v] : a.items()) v = v.get<double>() / arrivals[source];
-  }
-  return mean;
-}
-
-// The CPU the run's processes spent a step, summed over grid_sim and the agents (each
-// process's every thread, user and system), and their context switches: over the machine's
-// cores, the least wall time a step can take however the work is scheduled.
-nlohmann::json CpuPerStep(const nlohmann::json& grid, const std::vector<nlohmann::json>& reports) {
-  double agents_ms = 0.0, switches = 0.0;
-  double grid_ms = 0.0;
-  const auto add = [&](const nlohmann::json& r, double* ms) {
-    if (!r.is_object() || !r.contains("step_profile")) return;
-    const nlohmann::json& p = r["step_profile"];
-    if (!p.contains("cpu_ms_per_step")) return;
-    *ms += p["cpu_ms_per_step"].get<double>();
-    for (const auto& [kind, n] : p["context_switches_per_step"].items()) switches += n.get<double>();
-  };
-  add(grid, &grid_ms);
-  for (const nlohmann::json& r : reports) add(r, &agents_ms);
-  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-  return {{"grid_sim_ms_per_step", grid_ms}, {"agents_ms_per_step", agents_ms},
-          {"all_ms_per_step", grid_ms + agents_ms}, {"context_switches_per_step", switches},
-          {"cores", cores}, {"least_wall_ms_per_step", (grid_ms + agents_ms) / cores}};
-}
 
 // `--participant` for the processes of `host`: its profile (comm/host_profile.hpp), written
 // into the run folder, with the links emulated in the transport where the scenario's
@@ -315,12 +211,19 @@ int RunLaunch(const LaunchRequest& r) {
   if (!grid_here) return HostEnded(*host, codes);
 
   std::vector<nlohmann::json> reports;
-  for (const process::AgentSpec& a : agents) reports.push_back(ReadJson(process::AgentReportPath(out.string(), a.name)));
-  const nlohmann::json grid = ReadJson(out / "grid_sim.json");
   std::vector<std::string> unreported;  // agents that failed, or whose report never reached grid_sim
-  for (std::size_t a = 0; a < agents.size(); ++a) {
-    if (!reports[a].is_object()) unreported.push_back(agents[a].name);
+  for (const process::AgentSpec& a : agents) {
+    const std::string file = process::AgentReportPath(out.string(), a.name);
+    reports.push_back(ReadJson(file));
+    if (!reports.back().is_object()) {
+      unreported.push_back(a.name);
+    } else if (const std::string why = UnreadableBecause(reports.back()); !why.empty()) {
+      spdlog::warn("launch: {}: not a report this summary can read ({}): left out", file, why);
+      reports.back() = nullptr;
+      unreported.push_back(a.name);
+    }
   }
+  const nlohmann::json grid = ReadJson(out / "grid_sim.json");
   // DDS traffic: every message written, by every process, over the stepping's wall time.
   long written = 0, taken = 0;
   nlohmann::json memory = nlohmann::json::object();
@@ -339,7 +242,8 @@ int RunLaunch(const LaunchRequest& r) {
   const long steps = grid.is_object() ? grid.value("steps", 0L) : 0L;
   nlohmann::json summary = {{"scenario", r.scenario}, {"domain", domain},
                             {"secure", !r.secure.empty()}, {"host", r.host},
-                            {"reports_missing", unreported}, {"launch_wall_s", launch_wall_s},
+                            {"reports_missing", unreported}, {"wams", process::TamperingJson(WamsTotals(reports))},
+                            {"launch_wall_s", launch_wall_s},
                             {"outside_steps_s", launch_wall_s - wall_s},
                             {"timeline_s", Timeline(grid, launched_unix_s, ended_unix_s)},
                             {"messages_written", written},
@@ -391,8 +295,8 @@ int RunLaunch(const LaunchRequest& r) {
     }
   }
   if (!unreported.empty()) {
-    fmt::print("        no report from {}: neither written here nor sent to grid_sim (see their logs)\n",
-               fmt::join(unreported, ", "));
+    fmt::print("        no report from {}: none written here or sent to grid_sim, or one the summary cannot read "
+               "(see their logs)\n", fmt::join(unreported, ", "));
   }
   fmt::print("        wrote {}\n", (out / "summary.json").string());
   if (comm::StopRequested()) return 130;

@@ -39,8 +39,9 @@ class Decoding final : public Generated {
 
 // Every wire type, one a line: the endpoints (endpoints.hpp) and the decoding fuzz target
 // (fuzz/idl_samples_target.cpp) take them from here, and that target checks that every
-// struct of idl/wadc.idl is in this list. A new type goes at the end: the target's inputs
-// pick a type by its index here.
+// struct of idl/wadc.idl is in this list. A new type goes at the end: an input picks its
+// type by its first byte modulo the count, so a regression input (fuzz/regressions/) whose
+// first byte is the count or more must then be given its type's index instead.
 using WireTypes = std::tuple<
     Decoding<msg::PlantMeasurementPubSubType>,
     Decoding<msg::PmuFramePubSubType>,

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -349,6 +350,7 @@ class GridServer::Impl {
     };
     while (SecondsSince(started) < 5.0 && !all_in() && !comm::StopRequested()) {
       for (const msg::AgentStatus& st : status_.Take()) {
+        if (st.role() != msg::kRoleRunAgent || expected_agents_.count(st.agent()) == 0) continue;
         if (st.state() != msg::kAgentReady) ended.insert(st.agent());
         if (st.state() == msg::kAgentDone) done.insert(st.agent());
       }
@@ -368,26 +370,36 @@ class GridServer::Impl {
     }
   }
 
-  // The reports that came, into this run folder where the agent's own is not (an agent of
-  // another host). What came over the network is checked before it is written.
+  // The reports that came, into this run folder where the agent's own is not there (an
+  // agent of another host) or is another run's. What came over the network is checked
+  // before it is written, and written as it came: the agent's own text.
   void KeepReports(std::set<std::string>* reported) {
     for (const ReportSource& source : reports_) {
       for (const msg::AgentReport& r : source.reader->Take()) {
-        const nlohmann::json report = nlohmann::json::parse(r.json(), nullptr, false);
-        if (r.agent() != source.agent || !report.is_object() || !report.contains("agent") ||
-            report["agent"] != source.agent) {
-          spdlog::warn("grid_sim: a report on {}'s topic is not {}'s JSON report: dropped", source.agent,
-                       source.agent);
+        if (!IsReportOf(r, source.agent)) {
+          spdlog::warn("grid_sim: a report on {}'s topic is not {}'s JSON report of at most {} bytes: dropped",
+                       source.agent, source.agent, kMaxReportBytes);
           continue;
         }
         reported->insert(source.agent);
         const std::string path = process::AgentReportPath(run_dir_, source.agent);
-        if (std::filesystem::exists(path)) continue;  // the agent shares this run folder
-        WriteFileAtomically(path, report.dump(2) + "\n");
+        std::ifstream in(path);
+        if (in && std::string(std::istreambuf_iterator<char>(in), {}) == r.json()) continue;  // the agent's
+        WriteFileAtomically(path, r.json());
         kept_over_dds_.push_back(source.agent);
       }
     }
   }
+
+  static bool IsReportOf(const msg::AgentReport& r, const std::string& agent) {
+    if (r.agent() != agent || r.json().size() > kMaxReportBytes) return false;
+    const nlohmann::json report = nlohmann::json::parse(r.json(), nullptr, false);
+    return report.is_object() && report.contains("agent") && report["agent"] == agent;
+  }
+
+  // An agent's report is tens of kB (its latency log is bounded); a bound on what a
+  // participant on the domain can make grid_sim write.
+  static constexpr std::size_t kMaxReportBytes = std::size_t{16} << 20;
 
   // Before the run: the agents, not the plant, let it down.
   [[noreturn]] void Abort(const std::string& reason) {

@@ -141,6 +141,26 @@ TEST(Actuator, InvalidOrNanSampleIsHeldLikeALostOne) {
   EXPECT_EQ(a.record(2).down, 0);
 }
 
+TEST(Actuator, ASampleLateOnArrivalIsRefusedButItsOwnSgsIsTaken) {
+  // Node G2's (index 1) with G2 and G3 used: late samples of G3 are refused and not waited
+  // for; a late one of its own G2 is taken, and its quality flag still holds.
+  const ControlNode g2{"G2.dV", 1, 1};
+  Actuator a(g2, 1, IdealChannel(kSgs), kSgs, Actuator::Delays::kInTransport);
+  a.SetGainRow(GainRow(), 1);
+  Receive(a, 1, 0);
+  Receive(a, 2, 0);
+  EXPECT_DOUBLE_EQ(One(a.CommandFreshest(0, false, kStep, kAllUp)).value, Expected(0, 0));
+  a.ReceiveLate(2, 1, State(2, 1), true);
+  a.ReceiveLate(1, 1, State(1, 1), true);
+  const Command c = One(a.CommandFreshest(1, false, kStep, kAllUp));  // nothing waited for
+  EXPECT_DOUBLE_EQ(c.value, Expected(1, 0));
+  EXPECT_EQ(a.channel().Tampering(2).stale, 1);
+  EXPECT_EQ(a.channel().Tampering(1).stale, 0);
+  a.ReceiveLate(1, 2, State(1, 2), false);  // its own, flagged invalid: held like a lost one
+  Receive(a, 2, 2);
+  EXPECT_DOUBLE_EQ(One(a.CommandFreshest(2, false, kStep, kAllUp)).value, Expected(1, 2));
+}
+
 TEST(Actuator, RealtimeCommandsFromTheFreshestSamples) {
   // Delays in the transport: the model's are zero, each link's newest sample is the one.
   Actuator a = Make(IdealChannel(kSgs), Actuator::Delays::kInTransport);

@@ -3,13 +3,14 @@
 
 Runs `wadc simulate` and `wadc launch` (lockstep, 9 processes) of a scenario with attacks
 (scenarios/attacks/attack-replay.yaml: area 2's PMU streams replayed 1 s late) and, added
-here, a wait time of 0.08 s (`sample_checks.max_age_s`), which refuses the samples of the
+here, a wait time of 0.08 s (`sample_checks.wait_time_s`), which refuses the samples of the
 links drawn slower than that as stale; then checks:
   - the two trajectory.csv are the same to the last digit;
   - every agent whose gain uses an attacked stream counted the samples the attack touched on
     that link, and only on the attacked links;
   - what the agents counted (attacked, refused by each check) sums to `wadc simulate`'s
-    counts: the same receivers' models, in 9 processes or one;
+    counts, and the launch's summary has that sum: the same receivers' models, in 9
+    processes or one;
   - nothing is left behind.
 Usage: attack_launch_checks.py WADC SCENARIO WORK_DIR DOMAIN
 """
@@ -19,18 +20,18 @@ import shutil
 import subprocess
 import sys
 
-from dds_test_support import expect_nothing_left, fail, shm_files
+from dds_test_support import absolute_paths, expect_nothing_left, fail, shm_files
 
 ATTACKED = {"G10", "G11", "G12", "G13"}
 
 
 def with_wait_time(source, work):
-    text = source.read_text().replace("../", f"{source.resolve().parent.parent}/")
+    text = absolute_paths(source)
     checks = "sample_checks: {max_abs: [3.2, 10.0, 1.0, 10.0]}"
     if checks not in text:
         fail(f"{source} has no '{checks}' line to add the wait time to")
     path = work / "attack-with-wait-time.yaml"
-    path.write_text(text.replace(checks, checks[:-1] + ", max_age_s: 0.08}"))
+    path.write_text(text.replace(checks, checks[:-1] + ", wait_time_s: 0.08}"))
     return str(path)
 
 
@@ -69,6 +70,9 @@ def main():
     in_process = json.loads((work / "simulate/summary.json").read_text())["wams"]
     if in_process != {"samples_attacked": touched, "samples_refused": refused}:
         fail(f"the agents counted {touched} attacked and refused {refused}; wadc simulate {in_process}")
+    launched = json.loads((work / "launch/summary.json").read_text())["wams"]
+    if launched != in_process:
+        fail(f"wadc launch's summary counts {launched}, wadc simulate's {in_process}")
     if refused["stale"] == 0:
         fail("no sample was refused as stale: the wait time was not applied")
     print(f"wadc simulate counted the same: {in_process}")

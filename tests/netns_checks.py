@@ -175,12 +175,12 @@ def check_reports_gathered(runs):
         gathered = runs["grid"] / name
         if not own.exists() or not gathered.exists():
             fail(f"{name}: in area{k}'s run folder {own.exists()}, in grid's {gathered.exists()}")
-        if json.loads(own.read_text()) != json.loads(gathered.read_text()):
+        if own.read_bytes() != gathered.read_bytes():
             fail(f"{name}: the report grid_sim kept differs from the one area{k} wrote")
         elsewhere = [h for h, r in runs.items() if h not in ("grid", f"area{k}") and (r / name).exists()]
         if elsewhere:
             fail(f"{name} also in the run folders of {elsewhere}")
-    print("the 5 area agents' reports reached grid's run folder over DDS, each equal to its host's")
+    print("the 5 area agents' reports reached grid's run folder over DDS, each the bytes its host wrote")
 
 
 def check_training(bin_dir, source, hosts, work, runs, domain):

@@ -237,7 +237,7 @@ TEST(Scenario, AttacksAndSampleChecks) {
       "  - {type: false_data, kind: replay, generator: G7, start_s: 2, end_s: 4, lag_s: 1.5}\n"
       "  - {type: denial_of_service, generator: G10, start_s: 3, end_s: 5}\n"
       "  - {type: timestamp, generator: G11, start_s: 3, end_s: 5, offset_s: -0.2}\n"
-      "sample_checks: {max_abs: [3.2, 0.05, 1, 10], max_age_s: 0.129}\n";
+      "sample_checks: {max_abs: [3.2, 0.05, 1, 10], wait_time_s: 0.129}\n";
   const Scenario s = LoadScenario(Temp("attacks.yaml", OnIeee68(text)));
   ASSERT_EQ(s.attacks.size(), 5u);
   EXPECT_EQ(s.attacks[0].kind, WamsAttack::Kind::kBias);
@@ -251,9 +251,9 @@ TEST(Scenario, AttacksAndSampleChecks) {
   EXPECT_EQ(s.attacks[4].steps, -20);
   EXPECT_DOUBLE_EQ(s.sample_checks.max_abs(1), 0.05);
   EXPECT_EQ(s.sample_checks.max_change_per_step(0), SampleChecks::kNone);
-  EXPECT_EQ(s.sample_checks.max_age_steps, 12) << "0.129 s in whole 0.01 s steps, rounded down";
-  EXPECT_EQ(LoadScenario(Temp("no_wait.yaml", OnIeee68("horizon_s: 1\n"))).sample_checks.max_age_steps,
-            SampleChecks::kNoAgeLimit);
+  EXPECT_EQ(s.sample_checks.wait_steps, 12) << "0.129 s in whole 0.01 s steps, rounded down";
+  EXPECT_EQ(LoadScenario(Temp("no_wait.yaml", OnIeee68("horizon_s: 1\n"))).sample_checks.wait_steps,
+            SampleChecks::kNoWait);
   const auto attack = [](const std::string& a) { return OnIeee68("horizon_s: 10\nattacks:\n  - " + a + "\n"); };
   ExpectRejected(attack("{type: jamming, generator: G5}"),
                  {"attacks[0].type", "expected false_data, denial_of_service or timestamp", "'jamming'"});
@@ -269,8 +269,8 @@ TEST(Scenario, AttacksAndSampleChecks) {
                  {"attacks[0].bias", "unknown field"});
   ExpectRejected(OnIeee68("horizon_s: 1\nsample_checks: {max_abs: [1, 0, 1, 1]}\n"),
                  {"sample_checks.max_abs", "expected bounds > 0"});
-  ExpectRejected(OnIeee68("horizon_s: 1\nsample_checks: {max_age_s: -0.1}\n"),
-                 {"sample_checks.max_age_s", "expected a number >= 0"});
+  ExpectRejected(OnIeee68("horizon_s: 1\nsample_checks: {wait_time_s: -0.1}\n"),
+                 {"sample_checks.wait_time_s", "expected a number >= 0"});
 }
 
 TEST(Scenario, RejectsMissingCaseFile) {

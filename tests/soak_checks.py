@@ -19,8 +19,9 @@ must end with a result and a fault log:
     only deadline misses grid_sim logged are those of the killed agents' control nodes;
   - each restarted agent joined the running system and ended with the horizon, or, when
     the plant went unstable while it was down, found the run over and ended with it; one
-    whose run was over by the time it would have been started again is not, and the
-    summary names it among the reports missing;
+    whose run was over by the time it would have been started again (unstable, or a late
+    kill in a lockstep run that reached its horizon while the victim was down) is not, and
+    the summary names it among the reports missing;
   - nothing is left behind (processes, shared memory, after shm-clean).
 And a training round: SGDmax (scenarios/train/paper/vsc-risk.yaml, 40 iterations) with 3
 trainer workers over DDS, of which one or two are SIGKILLed after random iterations and a
@@ -105,7 +106,7 @@ def one_round(bin_dir, work, domain, mode, rng):
         if summary["exit_codes"].get(victim) != 128 + signal.SIGKILL:
             fail(f"{mode}: the summary has {victim} ending with {summary['exit_codes'].get(victim)}, not SIGKILL")
         if p is None:
-            if not unstable or victim not in summary["reports_missing"] or (run / f"{victim}.json").exists():
+            if victim not in summary["reports_missing"] or (run / f"{victim}.json").exists():
                 fail(f"{mode}: {victim}, not started again, ended a run that {grid['failure']!r}; "
                      f"reports missing {summary['reports_missing']}")
             print(f"  {mode}: the run was over before {victim} would have been back; its report is missing")

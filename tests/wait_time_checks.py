@@ -3,14 +3,14 @@
 
 Launches scenarios/launch/realtime-emulated-links.yaml (realtime, the WAMS links' delays
 drawn in [0, 0.1] s and emulated in each receiver's transport) at its operating point for
-3 s with `sample_checks.max_age_s: 0.05`. An agent refuses as stale a sample that reaches
-it more than 0.05 s after its PMU sent it, by its own clock, or that is older than that in
-steps when its step takes it. So, per actuator and remote link its gain uses:
+3 s with `sample_checks.wait_time_s: 0.05`. The delays being on the wire, an agent checks a
+sample's age on arrival alone, by its own clock: one that reaches it more than 0.05 s after
+its PMU sent it is refused as stale. So, per actuator and remote link its gain uses:
   - a link slower than the wait time by more than a step: every sample refused, no state
     ever held (the operating point instead);
-  - a link faster than it by more than two steps: a few refusals at most (a tick that came
-    late), states held, on average younger than the wait time;
-  - its own SG, measured locally: never refused;
+  - a link faster than it by more than two steps: a few refusals at most (a sample the
+    machine's load held up), states held, on average younger than the wait time;
+  - its own SG (measured locally; its area's frames come late all the same): never refused;
   - both kinds of link occur, and nothing is left behind.
 Usage: wait_time_checks.py WADC SCENARIO WORK_DIR DOMAIN
 """
@@ -33,7 +33,7 @@ def scenario_for(source, work):
         fail(f"{source}: no disturbances section to leave out")
     text = text[:text.index("disturbances:")]  # the operating point: ages, not states, matter
     path = work / "wait-time.yaml"
-    path.write_text(text + f"sample_checks: {{max_age_s: {WAIT_S}}}\n")
+    path.write_text(text + f"sample_checks: {{wait_time_s: {WAIT_S}}}\n")
     return path
 
 

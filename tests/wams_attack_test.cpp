@@ -84,7 +84,9 @@ TEST(WamsAttack, ATimestampMovedForwardIsAReplayOfThatLag) {
   for (int t = 0; t < kSteps; ++t) {
     EXPECT_EQ(a.states[t], b.states[t]) << "step " << t;
     const long sent = t - 3;
-    if (sent >= 6 && sent <= 12) EXPECT_EQ(a.states[t], clean.states[t - 2]) << "the state of 2 steps before";
+    if (sent >= 6 && sent <= 12) {
+      EXPECT_EQ(a.states[t], clean.states[t - 2]) << "the state of 2 steps before";
+    }
   }
 }
 
@@ -117,7 +119,7 @@ TEST(SampleChecks, ALinkSlowerThanTheWaitTimeIsRefusedAsStale) {
   // Node 1 (G2's) takes G1's samples 3 steps old and G3's 5 steps old: a wait time of 4
   // steps lets G1's through and refuses every one of G3's, which holds the operating point.
   ChannelModel waited = Links();
-  waited.checks.max_age_steps = 4;
+  waited.checks.wait_steps = 4;
   const Held g1 = HeldThrough(waited, 1, 0), g1_clean = HeldThrough(Links(), 1, 0);
   for (int t = 0; t < kSteps; ++t) EXPECT_EQ(g1.states[t], g1_clean.states[t]) << "step " << t;
   EXPECT_EQ(g1.tampering.stale, 0);
@@ -125,10 +127,10 @@ TEST(SampleChecks, ALinkSlowerThanTheWaitTimeIsRefusedAsStale) {
   for (int t = 0; t < kSteps; ++t) EXPECT_EQ(g3.states[t], Eigen::Vector4d::Zero()) << "step " << t;
   EXPECT_EQ(g3.tampering.stale, kSteps - 5) << "each of the samples sent at steps 0..14";
   // At exactly the link's delay the samples are not stale: the limit is inclusive.
-  waited.checks.max_age_steps = 5;
+  waited.checks.wait_steps = 5;
   EXPECT_EQ(HeldThrough(waited, 1, 2).tampering.stale, 0);
   // Its own SG is measured at the node and never refused, whatever the wait time.
-  waited.checks.max_age_steps = 0;
+  waited.checks.wait_steps = 0;
   const Held own = HeldThrough(waited, 2, 2), own_clean = HeldThrough(Links(), 2, 2);
   for (int t = 0; t < kSteps; ++t) EXPECT_EQ(own.states[t], own_clean.states[t]) << "step " << t;
 }
@@ -138,7 +140,7 @@ TEST(SampleChecks, ASampleAgedInTheTransportIsStaleAtItsStep) {
   // sample, and one that comes 3 steps after it was taken is refused with a wait of 2 steps.
   const Case c = LoadCase(test::Wscc9());
   ChannelModel ideal = IdealChannel(3);
-  ideal.checks.max_age_steps = 2;
+  ideal.checks.wait_steps = 2;
   NodeChannel node(ControlNodes(c, true)[1], 1, ideal, 3);
   node.Receive(0, 10, Eigen::Vector4d::Constant(1.0));
   node.AdvanceToNewest(12);  // 2 steps old: taken
@@ -148,22 +150,33 @@ TEST(SampleChecks, ASampleAgedInTheTransportIsStaleAtItsStep) {
   EXPECT_EQ(node.HeldStep(0), 10);
   EXPECT_EQ(node.held().segment<4>(0), Eigen::Vector4d::Constant(1.0));
   EXPECT_EQ(node.Tampering(0).stale, 1);
-  // Refused on arrival by the receiver's clock: counted, never held; the own SG's taken.
-  node.ReceiveStale(0, 15, Eigen::Vector4d::Constant(3.0));
-  node.ReceiveStale(1, 15, Eigen::Vector4d::Constant(4.0));
-  node.AdvanceToNewest(15);
-  EXPECT_EQ(node.HeldStep(0), 10);
-  EXPECT_EQ(node.Tampering(0).stale, 2);
-  EXPECT_EQ(node.HeldStep(1), 15);
+  EXPECT_TRUE(node.HasNewer(0)) << "refused, but arrived: no step waits for it";
+  // Its own SG's sample (node 1 is G2's) is never refused, however old.
+  node.Receive(1, 10, Eigen::Vector4d::Constant(5.0));
+  node.AdvanceToNewest(14);
+  EXPECT_EQ(node.HeldStep(1), 10);
   EXPECT_EQ(node.Tampering(1).stale, 0);
 }
 
-TEST(SampleChecks, AnAgeOnArrivalCountsInWholeSteps) {
+TEST(SampleChecks, ASampleRefusedOnArrivalIsCountedAndNotWaitedFor) {
+  const Case c = LoadCase(test::Wscc9());
+  NodeChannel node(ControlNodes(c, true)[1], 1, IdealChannel(3), 3);
+  node.Receive(0, 10, Eigen::Vector4d::Constant(1.0));
+  node.AdvanceToNewest(10);
+  node.ReceiveStale(0, 11);
+  EXPECT_TRUE(node.HasNewer(0));  // as for one refused at its step
+  node.AdvanceToNewest(12);
+  EXPECT_EQ(node.HeldStep(0), 10);
+  EXPECT_EQ(node.Tampering(0).stale, 1);
+  EXPECT_FALSE(node.HasArrived(0, 11)) << "its state never held";
+}
+
+TEST(SampleChecks, AnAgeOnArrivalIsAgainstTheWaitTimeInWholeSteps) {
   SampleChecks checks;
-  EXPECT_FALSE(checks.StaleOnArrival(1e9, 0.01)) << "no wait time: nothing is stale";
-  checks.max_age_steps = 5;
-  EXPECT_FALSE(checks.StaleOnArrival(0.049, 0.01));
-  EXPECT_TRUE(checks.StaleOnArrival(0.051, 0.01));
+  EXPECT_FALSE(checks.LateOnArrival(1e9, 0.01)) << "no wait time: nothing is late";
+  checks.wait_steps = 12;  // a wait time of 0.129 s in 0.01 s steps
+  EXPECT_FALSE(checks.LateOnArrival(0.119, 0.01));
+  EXPECT_TRUE(checks.LateOnArrival(0.125, 0.01)) << "within 0.129 s, but past its whole steps";
 }
 
 TEST(SampleChecks, ARampFasterThanAStateCanChangeIsRefused) {

@@ -37,19 +37,20 @@ struct WamsAttack {
 // The checks a control node makes of each remote sample before it holds it (besides a
 // non-finite state, always refused): each state's deviation within max_abs, its change
 // from the sample held within max_change_per_step for each step between them, and its age
-// when a step would take it (that step less the step it was sampled at) within
-// max_age_steps: a phasor data concentrator's wait time, past which a sample is stale.
+// within wait_steps (a phasor data concentrator's wait time, past which a sample is stale):
+// in steps, the step that would take it less the step it was sampled at.
 struct SampleChecks {
   static constexpr double kNone = std::numeric_limits<double>::infinity();
-  static constexpr long kNoAgeLimit = std::numeric_limits<long>::max();
+  static constexpr long kNoWait = std::numeric_limits<long>::max();
   Eigen::Vector4d max_abs = Eigen::Vector4d::Constant(kNone);
   Eigen::Vector4d max_change_per_step = Eigen::Vector4d::Constant(kNone);
-  long max_age_steps = kNoAgeLimit;
+  long wait_steps = kNoWait;
 
-  bool Stale(long age_steps) const { return age_steps > max_age_steps; }
-  // By a receiver's own clock (realtime): a sample `age_s` old on arrival.
-  bool StaleOnArrival(double age_s, double step_s) const {
-    return max_age_steps != kNoAgeLimit && age_s > static_cast<double>(max_age_steps) * step_s;
+  bool Late(long age_steps) const { return age_steps > wait_steps; }
+  // By a receiver's own clock (realtime): a sample `age_s` old on arrival, against the wait
+  // time in its whole steps.
+  bool LateOnArrival(double age_s, double step_s) const {
+    return wait_steps != kNoWait && age_s > static_cast<double>(wait_steps) * step_s;
   }
 
   enum class Verdict { kGood, kOutOfBounds, kTooFast };

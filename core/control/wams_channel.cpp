@@ -101,12 +101,10 @@ void NodeChannel::Receive(int generator, long sent, const Eigen::Ref<const Eigen
   ring_.block(kWadcStatesPerGenerator * generator, sent % depth_, kWadcStatesPerGenerator, 1) = state;
 }
 
-void NodeChannel::ReceiveStale(int generator, long sent, const Eigen::Ref<const Eigen::VectorXd>& state) {
-  if (generator == node_.generator) {
-    Receive(generator, sent, state);
-  } else {
-    ++tampering_[generator].stale;
-  }
+void NodeChannel::ReceiveStale(int generator, long sent) {
+  ++tampering_[generator].stale;
+  newest_[generator] = std::max(newest_[generator], sent);
+  examined_[generator] = std::max(examined_[generator], sent);
 }
 
 bool NodeChannel::HasArrived(int generator, long t) const {
@@ -164,7 +162,7 @@ bool NodeChannel::Take(int generator, long sent, long t, Eigen::Vector4d* sample
   }
   if (!sample->allFinite()) return false;
   if (generator == node_.generator) return true;
-  if (model_.checks.Stale(t - sent)) {
+  if (model_.checks.Late(t - sent)) {
     ++count.stale;  // past the wait time: as good as lost
     return false;
   }

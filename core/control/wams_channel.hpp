@@ -63,9 +63,10 @@ class NodeChannel {
 
   // A PMU sample of SG `generator` taken at step `sent` (4 states).
   void Receive(int generator, long sent, const Eigen::Ref<const Eigen::VectorXd>& state);
-  // A sample that arrived past the checks' wait time by the receiver's own clock (realtime):
-  // counted as stale and never held. Its own SG's, measured here, is received as ever.
-  void ReceiveStale(int generator, long sent, const Eigen::Ref<const Eigen::VectorXd>& state);
+  // That a remote SG's sample sent at `sent` arrived past the checks' wait time by the
+  // receiver's own clock (realtime): counted as stale and never held, but arrived, so that
+  // no step waits for it (as for one the wait time refuses at its step).
+  void ReceiveStale(int generator, long sent);
   // Whether everything step t needs from SG `generator` has arrived.
   bool HasArrived(int generator, long t) const;
   // Whether it never will: a newer sample came first (each link delivers in order).

@@ -309,12 +309,12 @@ WamsAttack ParseAttack(const Scenario& s, const YamlNode& n) {
   return a;
 }
 
-// sample_checks: {max_abs: [4], max_change_per_step: [4], max_age_s}
+// sample_checks: {max_abs: [4], max_change_per_step: [4], wait_time_s}
 void ParseSampleChecks(const YamlNode& n, double step_s, SampleChecks* c) {
-  n.ExpectOnly({"max_abs", "max_change_per_step", "max_age_s"});
-  if (n.Has("max_age_s")) {  // whole steps: a sample's age is counted in them
-    const double steps = std::floor(n.NonNegativeNumber("max_age_s", 0.0) / step_s + 1e-9);
-    c->max_age_steps = steps < 1e15 ? static_cast<long>(steps) : SampleChecks::kNoAgeLimit;
+  n.ExpectOnly({"max_abs", "max_change_per_step", "wait_time_s"});
+  if (n.Has("wait_time_s")) {  // whole steps: a sample's age is counted in them
+    const double steps = std::floor(n.NonNegativeNumber("wait_time_s", 0.0) / step_s + 1e-9);
+    c->wait_steps = steps < 1e15 ? static_cast<long>(steps) : SampleChecks::kNoWait;
   }
   const auto bounds = [&n](const std::string& key, Eigen::Vector4d* out) {
     if (!n.Has(key)) return;  // no check of that kind
