@@ -271,6 +271,9 @@ int RunLaunch(const LaunchRequest& r) {
                m["max_frequency_deviation_hz"].get<double>());
     fmt::print("        {}\n", process::ModeSeenLine(m));
     fmt::print("        links (delay s, loss %): {}\n", LinkLine(summary["links"], s.grid));
+    if (const std::string wams = process::TamperingLine(WamsTotals(reports)); !wams.empty()) {
+      fmt::print("        {}\n", wams);
+    }
     fmt::print("        {:.2f} s outside the steps (start, discovery, ready, stop); {:.1f} deliveries a step\n",
                summary["outside_steps_s"].get<double>(), summary["deliveries_per_step"].get<double>());
     if (!summary["timeline_s"].empty()) {

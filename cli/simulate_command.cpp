@@ -58,6 +58,7 @@ void RunSimulate(const std::string& scenario_path, const std::string& out_dir, b
   fmt::print("simulated {} s in {:.3f} s wall; wrote {}, summary.json{}\n", reached, wall, csv,
              plot ? " and frequency.png" : "");
   fmt::print("  {}\n", process::ModeSeenLine(summary["measures"]));
+  if (const std::string wams = process::TamperingLine(traj.wams); !wams.empty()) fmt::print("  {}\n", wams);
 }
 
 }  // namespace

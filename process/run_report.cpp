@@ -35,4 +35,10 @@ nlohmann::json TamperingJson(const LinkTampering& t) {
           {"samples_refused", {{"out_of_bounds", t.out_of_bounds}, {"too_fast", t.too_fast}, {"stale", t.stale}}}};
 }
 
+std::string TamperingLine(const LinkTampering& t) {
+  if (t.attacked + t.out_of_bounds + t.too_fast + t.stale == 0) return "";
+  return fmt::format("WAMS: {} samples attacked; refused {} out of bounds, {} too fast, {} stale", t.attacked,
+                     t.out_of_bounds, t.too_fast, t.stale);
+}
+
 }  // namespace wadc::process

@@ -17,5 +17,8 @@ std::string ModeSeenLine(const nlohmann::json& measures);
 std::string AgentReportPath(const std::string& run_dir, const std::string& agent);
 // {"samples_attacked": n, "samples_refused": {"out_of_bounds", "too_fast", "stale"}}
 nlohmann::json TamperingJson(const LinkTampering& t);
+// "WAMS: 120 samples attacked; refused 0 out of bounds, 3 too fast, 40 stale", empty when
+// nothing was attacked or refused.
+std::string TamperingLine(const LinkTampering& t);
 
 }  // namespace wadc::process
