@@ -43,10 +43,7 @@ void Actuator::SetGainRow(const std::vector<double>& row, unsigned version) {
     throw InputError("policy for " + channel_.node().id + ": a gain is not finite");
   }
   version_ = version;
-  used_.clear();  // the links this row needs
-  for (int i = 0; i < static_cast<int>(links_.size()); ++i) {
-    if (!gain_row_.segment<kStates>(kStates * i).isZero(0.0)) used_.push_back(i);
-  }
+  used_ = UsedLinks(gain_row_);
 }
 
 void Actuator::StartAt(long t0) {

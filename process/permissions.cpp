@@ -13,8 +13,8 @@ namespace topic = comm::topic;
 
 // Each agent's own streams, one topic each so that a permission can name them
 // (comm::topic::PmuOfArea, CommandOf, ReportOf): its area's PMU frames (an area agent's name
-// is area-<k>, k the case's area id), its actuators' commands and its report. "{agent}" stands for the
-// agent's name.
+// is area-<k>, k the case's area id), its actuators' commands and its report. "{agent}"
+// stands for the agent's name.
 const std::string kOwnPmu = std::string(topic::kPmu) + "/{agent}";
 const std::string kOwnCommand = std::string(topic::kCommand) + "/{agent}";
 const std::string kOwnReport = std::string(topic::kReport) + "/{agent}";

@@ -93,11 +93,7 @@ Trajectory Simulate(const Scenario& s) {
   }
   // Of the links each node's gain row uses, as the agents report theirs.
   for (int l = 0; l < k.rows(); ++l) {
-    for (int i = 0; i < ng; ++i) {
-      if (!k.block(l, kWadcStatesPerGenerator * i, 1, kWadcStatesPerGenerator).isZero(0.0)) {
-        traj.wams += channel.node(l).Tampering(i);
-      }
-    }
+    for (int i : UsedLinks(k.row(l))) traj.wams += channel.node(l).Tampering(i);
   }
   return traj;
 }

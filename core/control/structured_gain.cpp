@@ -65,6 +65,14 @@ void RequireWamsPattern(const Eigen::MatrixXd& k, const Case& c, const std::stri
   }
 }
 
+std::vector<int> UsedLinks(const Eigen::Ref<const Eigen::RowVectorXd>& gain_row) {
+  std::vector<int> used;
+  for (int i = 0; i < gain_row.size() / kWadcStatesPerGenerator; ++i) {
+    if (!gain_row.segment<kWadcStatesPerGenerator>(kWadcStatesPerGenerator * i).isZero(0.0)) used.push_back(i);
+  }
+  return used;
+}
+
 int FreeEntries(const Eigen::MatrixXd& pattern) {
   return static_cast<int>((pattern.array() != 0.0).count());
 }

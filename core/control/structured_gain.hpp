@@ -35,6 +35,10 @@ Eigen::MatrixXd CommunicationPattern(const Case& c, bool with_vscs);
 // communicate with.
 void RequireWamsPattern(const Eigen::MatrixXd& k, const Case& c, const std::string& source);
 
+// The SGs whose states a row of K uses (a nonzero among their 4 entries), in SG order: the
+// WAMS links that control node depends on.
+std::vector<int> UsedLinks(const Eigen::Ref<const Eigen::RowVectorXd>& gain_row);
+
 // Number of free entries n_K of a pattern.
 int FreeEntries(const Eigen::MatrixXd& pattern);
 
