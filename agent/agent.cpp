@@ -158,7 +158,7 @@ class Agent::Impl {
     const int ng = static_cast<int>(s_.grid.generators.size());
     // Links emulated in the transport deliver each sample when its delay has passed; the
     // wait time then holds on arrival, by this process's clock (OnPmuFrame), not in steps.
-    ChannelModel channel = ReceivingChannel(s_, emulated_links_ ? IdealChannel(ng) : s_.channel);
+    ChannelModel channel = ReceivingChannel(s_, emulated_links_ ? IdealChannel(ng) : ScenarioLinks(s_));
     if (emulated_links_) channel.checks.wait_steps = SampleChecks::kNoWait;
     const Actuator::Delays delays = emulated_links_ ? Actuator::Delays::kInTransport : Actuator::Delays::kInModel;
     for (int l : spec_.control_nodes) actuators_.emplace_back(nodes[l], l, channel, ng, delays);

@@ -7,7 +7,7 @@
 #include <memory>
 #include <string>
 
-#include "core/io/scenario.hpp"
+#include "core/simulation/scenario.hpp"
 #include "process/roles.hpp"
 
 namespace wadc::agent {

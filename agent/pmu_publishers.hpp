@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "comm/endpoints.hpp"
-#include "core/io/scenario.hpp"
+#include "core/simulation/scenario.hpp"
 
 namespace wadc::agent {
 

@@ -11,7 +11,8 @@
 
 #include "core/models/grid_ode.hpp"
 #include "core/analysis/linear_model.hpp"
-#include "core/analysis/simulation.hpp"
+#include "core/simulation/simulation.hpp"
+#include "core/analysis/power_flow.hpp"
 
 namespace wadc {
 namespace {

@@ -25,7 +25,7 @@
 #include "comm/security.hpp"
 #include "comm/stop_signal.hpp"
 #include "comm/wams_profiles.hpp"
-#include "core/analysis/simulation.hpp"
+#include "core/simulation/simulation.hpp"
 #include "core/control/structured_gain.hpp"
 #include "core/error.hpp"
 #include "core/io/atomic_file.hpp"

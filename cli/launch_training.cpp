@@ -24,7 +24,7 @@
 #include "core/error.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/seeding.hpp"
-#include "core/analysis/simulation.hpp"
+#include "core/simulation/simulation.hpp"
 #include "core/control/structured_gain.hpp"
 #include "core/learning/training.hpp"
 #include "process/permissions.hpp"
@@ -41,7 +41,7 @@ YAML::Node AbsoluteScenario(const Scenario& s) {
   n.remove("train");
   n["case"] = fs::absolute(s.case_file).string();
   if (!s.gain_file.empty()) n["gain"] = fs::absolute(s.gain_file).string();
-  if (!s.channel_qos_file.empty()) n["channel"]["qos"] = fs::absolute(s.channel_qos_file).string();
+  if (!s.channel.qos_file.empty()) n["channel"]["qos"] = fs::absolute(s.channel.qos_file).string();
   if (!s.launch.participant_file.empty()) {
     n["launch"]["participant"] = fs::absolute(s.launch.participant_file).string();
   }

@@ -350,7 +350,7 @@ std::string LaunchScenario(const Settings& s, const std::string& set, const std:
                            const DesignUnderTest& design, bool realtime, const fs::path& dir) {
   const Scenario test = LoadScenario(ScenarioFile(s, set, scenario));
   std::vector<double> delays;
-  for (int h : test.channel.delay_steps) delays.push_back(h * test.step_s);
+  for (int h : ScenarioLinks(test).delay_steps) delays.push_back(h * test.step_s);
   const std::string qos = std::string(WADC_SOURCE_DIR) + "/scenarios/qos/";
   const std::string links = fs::absolute(dir / "links.xml").string();  // the scenario names it from its own folder
   comm::WriteFixedDelayProfiles(qos + (realtime ? "wams-h100ms-best-effort.xml" : "wams-h100ms.xml"),

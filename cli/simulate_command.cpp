@@ -12,7 +12,7 @@
 #include "cli/plots.hpp"
 #include "comm/wams_profiles.hpp"
 #include "core/error.hpp"
-#include "core/analysis/simulation.hpp"
+#include "core/simulation/simulation.hpp"
 #include "core/io/atomic_file.hpp"
 #include "process/run_report.hpp"
 

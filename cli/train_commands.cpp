@@ -13,6 +13,7 @@
 #include "core/analysis/small_signal.hpp"
 #include "core/control/structured_gain.hpp"
 #include "core/learning/training.hpp"
+#include "core/parallel.hpp"
 #include "trainer/train_command.hpp"
 
 namespace wadc::cli {

@@ -250,7 +250,7 @@ std::shared_ptr<LinkEmulation> TransportLinks(const Scenario& s) {
                      "transport (" + std::string(kLinkEmulationProperty) +
                      "), which needs realtime; lockstep delays in simulation time");
   }
-  return std::make_shared<LinkEmulation>(s.channel, s.step_s);
+  return std::make_shared<LinkEmulation>(ScenarioLinks(s), s.step_s);
 }
 
 }  // namespace wadc::comm

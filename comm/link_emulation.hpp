@@ -24,7 +24,7 @@
 #include <set>
 #include <vector>
 
-#include "core/io/scenario.hpp"
+#include "core/simulation/scenario.hpp"
 #include "core/control/wams_channel.hpp"
 
 namespace wadc::comm {

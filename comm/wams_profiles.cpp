@@ -4,6 +4,7 @@
 #include <fastrtps/xmlparser/XMLParser.h>
 #include <fastrtps/xmlparser/XMLTree.h>
 
+#include <fmt/format.h>
 #include <tinyxml2.h>
 
 #include <algorithm>
@@ -48,8 +49,9 @@ class LinkProfile {
   LinkSpec Spec() const {
     const auto& budget = attributes_.qos.m_latencyBudget.duration;
     const double bound_s = budget.seconds + budget.nanosec * 1e-9;
-    if (!(bound_s >= 0.0 && bound_s <= 10.0)) {
-      Fail("qos.latencyBudget", "expected a delay in [0, 10] s, got " + std::to_string(bound_s));
+    if (!(bound_s >= 0.0 && bound_s <= kMaxLinkDelayS)) {
+      Fail("qos.latencyBudget", fmt::format("expected a delay in [0, {:g}] s, got {}",
+                                            kMaxLinkDelayS, std::to_string(bound_s)));
     }
     const std::string delay = Property("wadc.channel.delay", "fixed");
     LinkSpec spec;
@@ -159,10 +161,11 @@ WamsProfiles ReadWamsProfiles(const std::string& xml_file, const Case& c) {
 }
 
 void ResolveChannelProfiles(Scenario* s) {
-  if (s->channel_qos_file.empty()) return;
+  if (s->channel.qos_file.empty()) return;
   try {
-    const WamsProfiles p = ReadWamsProfiles(s->channel_qos_file, s->grid);
-    s->channel = SampleChannel(p.links, s->step_s, p.seed);
+    const WamsProfiles p = ReadWamsProfiles(s->channel.qos_file, s->grid);
+    s->channel.links = p.links;
+    s->channel.seed = p.seed;
   } catch (const InputError& e) {
     throw InputError(s->file + ": channel.qos: " + e.what());
   }
@@ -173,7 +176,7 @@ std::string ProfileFileOr(const std::string& file, const std::string& shipped) {
 }
 
 std::string LinkProfileFile(const Scenario& s) {
-  return ProfileFileOr(s.channel_qos_file, "wams-ideal.xml");
+  return ProfileFileOr(s.channel.qos_file, "wams-ideal.xml");
 }
 
 std::vector<std::string> RunProfileFiles(const Scenario& s) {

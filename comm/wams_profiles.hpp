@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "core/io/case.hpp"
-#include "core/io/scenario.hpp"
+#include "core/simulation/scenario.hpp"
 #include "core/control/wams_channel.hpp"
 
 namespace wadc::comm {
@@ -36,7 +36,8 @@ WamsProfiles ReadWamsProfiles(const std::string& xml_file, const Case& c);
 // The profile name of SG `generator_id`'s link in a file that has `names` profiles.
 std::string WamsProfileFor(const std::string& generator_id, const std::vector<std::string>& names);
 
-// Fills s->channel from s->channel_qos_file (the scenario's `channel: {qos: FILE}`).
+// Fills s->channel.links and its seed from s->channel.qos_file (the scenario's
+// `channel: {qos: FILE}`): what the profiles say, the draw left to DrawChannel.
 void ResolveChannelProfiles(Scenario* s);
 
 // The XML files a process of the scenario's run loads: the participant's (launch.participant,

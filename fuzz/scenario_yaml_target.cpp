@@ -31,8 +31,9 @@ void RequireFinite(const wadc::Scenario& s) {
   wadc::fuzz::RequireFinite(s.step_s, "step_s");
   wadc::fuzz::RequireFinite(s.power_flow);
   if (!s.gain.allFinite()) wadc::fuzz::Finding("the gain has a non-finite entry after a successful load");
-  for (double p : s.channel.loss_probability) wadc::fuzz::RequireFinite(p, "a link's loss");
-  for (int h : s.channel.delay_steps) {
+  const wadc::ChannelModel links = wadc::ScenarioLinks(s);
+  for (double p : links.loss_probability) wadc::fuzz::RequireFinite(p, "a link's loss");
+  for (int h : links.delay_steps) {
     if (h < 0) wadc::fuzz::Finding("a negative link delay after a successful load");
   }
   for (double v : s.vsc_power_percent) wadc::fuzz::RequireFinite(v, "operating_point.vsc_power_percent");

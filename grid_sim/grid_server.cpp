@@ -18,7 +18,7 @@
 #include "core/error.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/percentile.hpp"
-#include "core/analysis/simulation.hpp"
+#include "core/simulation/simulation.hpp"
 #include "process/roles.hpp"
 #include "process/run_report.hpp"
 #include "process/step_profile.hpp"

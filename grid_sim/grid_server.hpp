@@ -5,7 +5,7 @@
 #include <memory>
 #include <string>
 
-#include "core/io/scenario.hpp"
+#include "core/simulation/scenario.hpp"
 
 namespace wadc::grid_sim {
 

@@ -6,7 +6,7 @@
 #include <CLI/CLI.hpp>
 #include <string>
 
-#include "core/io/scenario.hpp"
+#include "core/simulation/scenario.hpp"
 
 namespace wadc::process {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "core/io/scenario.hpp"
+#include "core/simulation/scenario.hpp"
 
 namespace wadc::process {
 

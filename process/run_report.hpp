@@ -5,7 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/analysis/simulation.hpp"
+#include "core/simulation/simulation.hpp"
 
 namespace wadc::process {
 

@@ -22,6 +22,53 @@ target_compile_definitions(wadc_core_tests PRIVATE
   WADC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(wadc_core_tests DISCOVERY_TIMEOUT 60)
 
+# core.layers: one header of each layer included from every layer; it builds where the
+# layer is built on the header's layer (core/CMakeLists.txt) and fails elsewhere.
+set(WADC_LAYER_HEADER_base core/error.hpp)
+set(WADC_LAYER_HEADER_io core/io/case.hpp)
+set(WADC_LAYER_HEADER_models core/models/plant.hpp)
+set(WADC_LAYER_HEADER_analysis core/analysis/riccati.hpp)
+set(WADC_LAYER_HEADER_control core/control/wams_channel.hpp)
+set(WADC_LAYER_HEADER_simulation core/simulation/scenario.hpp)
+set(WADC_LAYER_HEADER_learning core/learning/sgdmax.hpp)
+set(WADC_LAYER_HEADER_experiments core/experiments/test_sets.hpp)
+set(allowed_probes "")
+set(refused_probes "")
+foreach(layer IN LISTS WADC_CORE_LAYERS)
+  foreach(other IN LISTS WADC_CORE_LAYERS)
+    set(probe layer_probe_${layer}_includes_${other})
+    add_library(${probe} OBJECT EXCLUDE_FROM_ALL layer_probe.cpp)
+    target_link_libraries(${probe} PRIVATE wadc_core_${layer})
+    target_compile_definitions(${probe} PRIVATE
+      WADC_PROBE_HEADER="${WADC_LAYER_HEADER_${other}}")
+    if(other STREQUAL layer)
+      list(APPEND allowed_probes ${probe})
+    else()
+      # Whether `layer` is built on `other`, directly or through the layers between.
+      set(reaches OFF)
+      set(frontier wadc_core_${layer})
+      while(frontier)
+        list(POP_FRONT frontier current)
+        get_target_property(below ${current} INTERFACE_LINK_LIBRARIES)
+        foreach(lib IN LISTS below)
+          if(lib STREQUAL "wadc_core_${other}")
+            set(reaches ON)
+          elseif(lib MATCHES "^wadc_core_")
+            list(APPEND frontier ${lib})
+          endif()
+        endforeach()
+      endwhile()
+      if(NOT reaches)
+        list(APPEND refused_probes ${probe})
+      endif()
+    endif()
+  endforeach()
+endforeach()
+add_test(NAME core.layers
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} "-DALLOWED=${allowed_probes}"
+          "-DREFUSED=${refused_probes}" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.cmake)
+set_tests_properties(core.layers PROPERTIES RUN_SERIAL TRUE)
+
 # What and when an agent's actuator commands, and which links it waits for, step by step:
 # a test binary that links no DDS.
 add_executable(wadc_actuator_tests actuator_test.cpp)

@@ -9,13 +9,13 @@
 #include <set>
 #include <string>
 
-#include "core/analysis/simulation.hpp"
+#include "core/simulation/simulation.hpp"
 #include "core/control/delay_compensator.hpp"
 #include "core/error.hpp"
 #include "core/experiments/scenario_runs.hpp"
 #include "core/experiments/sweep.hpp"
 #include "core/experiments/test_sets.hpp"
-#include "core/io/scenario.hpp"
+#include "core/simulation/scenario.hpp"
 #include "core/models/network.hpp"
 #include "tests/test_paths.hpp"
 
@@ -54,7 +54,8 @@ std::string CompensatedLinearScenario(double max_relative_error) {
 
 // The largest delay of any link, in steps: a bound on every node's prediction horizon.
 int LongestLink(const Scenario& s) {
-  return *std::max_element(s.channel.delay_steps.begin(), s.channel.delay_steps.end());
+  const ChannelModel links = ScenarioLinks(s);
+  return *std::max_element(links.delay_steps.begin(), links.delay_steps.end());
 }
 
 TEST(DelayCompensator, ExactEstimatesGiveTheUndelayedLawOnTheLinearPlant) {
@@ -204,9 +205,10 @@ TEST(TestSets, WrittenScenariosLoadWithTheirDraws) {
   for (const TestScenario& t : set.scenarios) {
     const Scenario s = LoadScenario((dir / (t.name + ".yaml")).string());
     EXPECT_EQ(s.seed, static_cast<std::uint64_t>(t.seed));
-    ASSERT_EQ(s.channel.delay_steps.size(), 16u);
-    for (int i = 0; i < 16; ++i) EXPECT_EQ(s.channel.delay_steps[i], std::lround(t.delays_s[i] / 0.01));
-    EXPECT_DOUBLE_EQ(s.channel.loss_probability[0], 0.05);
+    const ChannelModel links = ScenarioLinks(s);
+    ASSERT_EQ(links.delay_steps.size(), 16u);
+    for (int i = 0; i < 16; ++i) EXPECT_EQ(links.delay_steps[i], std::lround(t.delays_s[i] / 0.01));
+    EXPECT_DOUBLE_EQ(links.loss_probability[0], 0.05);
     EXPECT_EQ(s.disturbances.pulses.size(), 16u);
   }
   EXPECT_TRUE(std::filesystem::exists(dir / "index.csv"));

@@ -5,7 +5,7 @@
 #include <random>
 
 #include "core/error.hpp"
-#include "core/learning/lqr_cost.hpp"
+#include "core/control/window_cost.hpp"
 #include "core/analysis/lyapunov.hpp"
 #include "core/analysis/riccati.hpp"
 #include "core/io/matrix_io.hpp"

@@ -4,9 +4,10 @@
 #include "core/analysis/linear_model.hpp"
 #include "core/models/plant.hpp"
 #include "core/analysis/riccati.hpp"
-#include "core/io/scenario.hpp"
-#include "core/analysis/simulation.hpp"
+#include "core/simulation/scenario.hpp"
+#include "core/simulation/simulation.hpp"
 #include "core/learning/training.hpp"
+#include "core/analysis/power_flow.hpp"
 #include "tests/test_paths.hpp"
 
 namespace wadc {

@@ -18,6 +18,7 @@
 #include "core/learning/sgdmax.hpp"
 #include "core/mean_estimate.hpp"
 #include "core/seeding.hpp"
+#include "core/parallel.hpp"
 
 namespace wadc::test {
 

@@ -10,7 +10,7 @@
 #include <limits>
 
 #include "core/control/structured_gain.hpp"
-#include "core/io/scenario.hpp"
+#include "core/simulation/scenario.hpp"
 #include "scenario_worker/run_wire.hpp"
 #include "tests/test_paths.hpp"
 
@@ -91,8 +91,8 @@ TEST(RunWire, TheScenarioWithItsCaseElsewhereIsTheSame) {
   const Scenario a = LoadScenario(file), b = LoadScenario(moved);
   EXPECT_EQ(b.case_file, copy);
   EXPECT_EQ(a.seed, b.seed);
-  EXPECT_EQ(a.channel.delay_steps, b.channel.delay_steps);
-  EXPECT_EQ(a.channel.loss_probability, b.channel.loss_probability);
+  EXPECT_EQ(ScenarioLinks(a).delay_steps, ScenarioLinks(b).delay_steps);
+  EXPECT_EQ(ScenarioLinks(a).loss_probability, ScenarioLinks(b).loss_probability);
   EXPECT_EQ(a.horizon_s, b.horizon_s);
   std::filesystem::remove_all(dir);
 }

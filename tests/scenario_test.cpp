@@ -9,8 +9,8 @@
 
 #include "core/error.hpp"
 #include "core/io/matrix_io.hpp"
-#include "core/io/scenario.hpp"
-#include "core/analysis/simulation.hpp"
+#include "core/simulation/scenario.hpp"
+#include "core/simulation/simulation.hpp"
 #include "core/control/structured_gain.hpp"
 #include "tests/test_paths.hpp"
 

@@ -6,6 +6,7 @@
 #include "core/models/grid_ode.hpp"
 #include "core/analysis/linear_model.hpp"
 #include "core/analysis/small_signal.hpp"
+#include "core/analysis/power_flow.hpp"
 #include "tests/test_paths.hpp"
 
 namespace wadc {

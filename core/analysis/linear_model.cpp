@@ -2,8 +2,9 @@
 
 #include <unsupported/Eigen/MatrixFunctions>
 
+#include "core/analysis/power_flow.hpp"
 #include "core/error.hpp"
-#include "core/analysis/finite_difference.hpp"
+#include "core/finite_difference.hpp"
 
 namespace wadc {
 

@@ -9,12 +9,6 @@
 
 namespace wadc {
 
-Eigen::VectorXcd PowerFlowResult::Voltage() const {
-  Eigen::VectorXcd v(vm.size());
-  for (int i = 0; i < vm.size(); ++i) v(i) = std::polar(vm(i), va_rad(i));
-  return v;
-}
-
 PowerFlowResult SolvePowerFlow(const Case& c, const PowerFlowOptions& options) {
   const int n = static_cast<int>(c.buses.size());
   const Eigen::MatrixXcd y = BusAdmittance(c);

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "core/error.hpp"
-#include "core/learning/sgdmax.hpp"
+#include "core/parallel.hpp"
 
 namespace wadc {
 namespace {

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "core/analysis/linear_model.hpp"
-#include "core/learning/lqr_cost.hpp"
+#include "core/control/window_cost.hpp"
 #include "core/control/rollout_kernel.hpp"
 #include "core/control/wams_channel.hpp"
 

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/models/machine_model.hpp"
+#include "core/error.hpp"
 #include "core/seeding.hpp"
 
 namespace wadc {
@@ -31,6 +32,16 @@ ChannelModel SampleChannel(int num_generators, double max_delay_s, double step_s
                            double loss_probability, std::uint64_t seed) {
   return SampleChannel(std::vector<LinkSpec>(num_generators, {0.0, max_delay_s, loss_probability}),
                        step_s, seed);
+}
+
+ChannelModel DrawChannel(const ChannelSpec& spec, double step_s) {
+  if (spec.links.empty() && !spec.qos_file.empty()) {
+    throw InputError(spec.qos_file + ": the link profiles were not read (comm::LoadRunScenario "
+                     "reads a scenario's channel.qos)");
+  }
+  ChannelModel m = SampleChannel(spec.links, step_s, spec.seed);
+  m.slot_losses = spec.slot_losses;
+  return m;
 }
 
 ChannelModel IdealChannel(int num_generators) {

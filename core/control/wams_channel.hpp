@@ -9,6 +9,7 @@
 #include <Eigen/Dense>
 #include <cstdint>
 #include <map>
+#include <string>
 #include <vector>
 
 #include "core/control/structured_gain.hpp"
@@ -16,12 +17,25 @@
 
 namespace wadc {
 
+// The longest delay a link may be given (s): every parser of delays checks against it.
+inline constexpr double kMaxLinkDelayS = 10.0;
+
 // What a scenario or a link's QoS profile says about SG i's link: h_i ~ U[min, max] (a fixed
 // delay when min == max) and the loss probability.
 struct LinkSpec {
   double min_delay_s = 0.0;
   double max_delay_s = 0.0;
   double loss_probability = 0.0;
+};
+
+// A channel as a scenario specifies it, before any draw: the links' distributions, the seed
+// of the draws and the losses, and the loss model. Links given by a Fast DDS profile file
+// (`channel: {qos: FILE}`) are read by comm/ (core has no DDS), which fills `links`.
+struct ChannelSpec {
+  std::vector<LinkSpec> links;  // per SG, the case's order; empty until a qos file is read
+  std::uint64_t seed = 0;
+  bool slot_losses = false;
+  std::string qos_file;         // empty: the links are the scenario's own
 };
 
 struct ChannelModel {
@@ -44,6 +58,10 @@ ChannelModel SampleChannel(const std::vector<LinkSpec>& links, double step_s, st
 // Every link alike: h_i ~ U[0, max_delay_s], loss p.
 ChannelModel SampleChannel(int num_generators, double max_delay_s, double step_s,
                            double loss_probability, std::uint64_t seed);
+
+// The channel of a specification: SampleChannel of its links and seed, with its loss model.
+// Throws InputError when the links of a qos file were never read.
+ChannelModel DrawChannel(const ChannelSpec& spec, double step_s);
 
 // No delay, no loss on any link.
 ChannelModel IdealChannel(int num_generators);

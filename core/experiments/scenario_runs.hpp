@@ -5,9 +5,9 @@
 #include <optional>
 #include <string>
 
-#include "core/analysis/simulation.hpp"
+#include "core/simulation/simulation.hpp"
 #include "core/control/delay_compensator.hpp"
-#include "core/io/scenario.hpp"
+#include "core/simulation/scenario.hpp"
 
 namespace wadc {
 

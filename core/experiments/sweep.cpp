@@ -10,8 +10,8 @@
 
 #include "core/error.hpp"
 #include "core/io/atomic_file.hpp"
-#include "core/io/scenario.hpp"
-#include "core/learning/sgdmax.hpp"
+#include "core/simulation/scenario.hpp"
+#include "core/parallel.hpp"
 
 namespace wadc {
 

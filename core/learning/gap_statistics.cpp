@@ -10,6 +10,7 @@
 #include "core/models/machine_model.hpp"
 #include "core/seeding.hpp"
 #include "core/learning/sgdmax.hpp"
+#include "core/parallel.hpp"
 
 namespace wadc {
 namespace {

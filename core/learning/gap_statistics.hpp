@@ -16,7 +16,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/learning/lqr_cost.hpp"
+#include "core/control/window_cost.hpp"
 #include "core/control/wams_channel.hpp"
 
 namespace wadc {

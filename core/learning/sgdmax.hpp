@@ -5,10 +5,9 @@
 
 #include <Eigen/Dense>
 #include <cstdint>
-#include <functional>
 #include <vector>
 
-#include "core/learning/lqr_cost.hpp"
+#include "core/control/window_cost.hpp"
 
 namespace wadc {
 
@@ -82,8 +81,5 @@ IterationRecord SgdmaxIteration(Objective& objective, Eigen::MatrixXd& k,
 
 // Seed of iteration j, from the run's seed: a resumed run redraws exactly the same numbers.
 std::uint64_t IterationSeed(std::uint64_t seed, long iteration);
-
-// Runs fn(0..n-1) on `threads` threads (0: all cores); results must not depend on the split.
-void ParallelFor(int n, int threads, const std::function<void(int)>& fn);
 
 }  // namespace wadc

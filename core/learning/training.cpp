@@ -16,6 +16,7 @@
 #include "core/io/matrix_io.hpp"
 #include "core/control/structured_gain.hpp"
 #include "core/io/yaml_node.hpp"
+#include "core/parallel.hpp"
 
 namespace wadc {
 namespace {

@@ -11,7 +11,7 @@
 #include "core/learning/design_optimizer.hpp"
 #include "core/learning/gap_statistics.hpp"
 #include "core/analysis/linear_model.hpp"
-#include "core/learning/lqr_cost.hpp"
+#include "core/control/window_cost.hpp"
 #include "core/control/rollout.hpp"
 #include "core/learning/sgdmax.hpp"
 

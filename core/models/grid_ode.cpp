@@ -1,6 +1,6 @@
 #include "core/models/grid_ode.hpp"
 
-#include "core/analysis/finite_difference.hpp"
+#include "core/finite_difference.hpp"
 
 namespace wadc {
 

@@ -10,7 +10,7 @@
 
 #include "core/io/case.hpp"
 #include "core/models/exciter.hpp"
-#include "core/analysis/power_flow.hpp"
+#include "core/io/power_flow_result.hpp"
 
 namespace wadc {
 

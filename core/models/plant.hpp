@@ -10,7 +10,6 @@
 #include "core/models/disturbance.hpp"
 #include "core/error.hpp"
 #include "core/models/grid_ode.hpp"
-#include "core/analysis/linear_model.hpp"
 
 namespace wadc {
 
@@ -89,30 +88,6 @@ class NonlinearPlant final : public Plant {
   NetworkChanges network_now_;
   std::unique_ptr<Integrator> integrator_;
   std::vector<bool> kicked_;  // speed kicks already applied
-  PlantOutputs outputs_;
-};
-
-// The linear design model as a plant (scenario `plant: {model: linear}`): the paper's 4
-// states per SG, x_{k+1} = A x_k + B (u_k + the disturbances' input pulses), speed kicks
-// added to omega at their time. Bus frequencies are the generator speeds' (the model has
-// no network frequencies); terminal voltages and VSC powers are not modelled (NaN).
-class LinearPlant final : public Plant {
- public:
-  LinearPlant(const Case& c, LinearModel lin, DisturbanceSchedule disturbances,
-              PlantOptions options = {});
-  void Step(const Eigen::VectorXd& u) override;
-  const PlantOutputs& outputs() const override { return outputs_; }
-  int num_inputs() const override { return static_cast<int>(lin_.b.cols()); }
-
- private:
-  void ApplyKicks();
-
-  const Case& case_;
-  LinearModel lin_;
-  DisturbanceSchedule disturbances_;
-  PlantOptions options_;
-  long step_index_ = 0;
-  std::vector<bool> kicked_;
   PlantOutputs outputs_;
 };
 

@@ -1,6 +1,7 @@
-#include "core/io/scenario.hpp"
+#include "core/simulation/scenario.hpp"
 
 #include <arpa/inet.h>
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
@@ -11,6 +12,7 @@
 #include "core/error.hpp"
 #include "core/control/structured_gain.hpp"
 #include "core/models/network.hpp"
+#include "core/analysis/power_flow.hpp"
 
 namespace wadc {
 namespace {
@@ -157,14 +159,15 @@ void AddDisturbance(const Scenario& s, const YamlNode& n, std::mt19937_64& rng,
   }
 }
 
-// channel: {max_delay_s: 0.1, loss: 0.05, seed: 3} draws h_i ~ U[0, max] per SG, or
-// {delays_s: [...one per SG...], loss: ...} gives them.
-// {qos: FILE} names the links' Fast DDS profiles instead.
+// channel: {max_delay_s: 0.1, loss: 0.05, seed: 3}: h_i ~ U[0, max] per SG, or
+// {delays_s: [...one per SG...], loss: ...} fixed ones; {qos: FILE} names the links' Fast DDS
+// profiles instead. Only specified here: the draw is DrawChannel's.
 void ParseChannel(const YamlNode& n, Scenario* s) {
   s->has_channel = true;
+  ChannelSpec& spec = s->channel;
   if (n.Has("qos")) {
     n.ExpectOnly({"qos"});
-    s->channel_qos_file = PathBeside(s->file, n.String("qos"));
+    spec.qos_file = PathBeside(s->file, n.String("qos"));
     return;
   }
   n.ExpectOnly({"max_delay_s", "delays_s", "loss", "loss_model", "seed"});
@@ -173,29 +176,31 @@ void ParseChannel(const YamlNode& n, Scenario* s) {
   if (loss >= 1.0) n.Fail("loss", "expected a probability in [0, 1)");
   const int seed = n.Integer("seed", static_cast<int>(s->seed));
   if (seed < 0) n.Fail("seed", "expected a non-negative integer");
+  spec.seed = static_cast<std::uint64_t>(seed);
   if (n.Has("delays_s") == n.Has("max_delay_s")) {
     n.Fail("expected either max_delay_s or delays_s");
   }
+  const std::string bound = fmt::format("expected a delay in [0, {:g}] s", kMaxLinkDelayS);
   if (n.Has("max_delay_s")) {
     const double max_delay = n.NonNegativeNumber("max_delay_s", 0.0);
-    if (max_delay > 10.0) n.Fail("max_delay_s", "expected a delay of at most 10 s");
-    s->channel = SampleChannel(ng, max_delay, s->step_s, loss, static_cast<std::uint64_t>(seed));
+    if (max_delay > kMaxLinkDelayS) {
+      n.Fail("max_delay_s", fmt::format("expected a delay of at most {:g} s", kMaxLinkDelayS));
+    }
+    spec.links.assign(ng, {0.0, max_delay, loss});
   } else {
     const auto delays = n.Sequence("delays_s");
     if (static_cast<int>(delays.size()) != ng) {
       n.Fail("delays_s", "expected one delay per SG (" + std::to_string(ng) + ")");
     }
-    std::vector<LinkSpec> links;
     for (const YamlNode& d : delays) {
       const double h = d.Number();
-      if (!(h >= 0.0 && h <= 10.0)) d.Fail("expected a delay in [0, 10] s");
-      links.push_back({h, h, loss});
+      if (!(h >= 0.0 && h <= kMaxLinkDelayS)) d.Fail(bound);
+      spec.links.push_back({h, h, loss});
     }
-    s->channel = SampleChannel(links, s->step_s, static_cast<std::uint64_t>(seed));
   }
   const std::string loss_model = n.String("loss_model", "link");
   if (loss_model != "link" && loss_model != "slot") n.Fail("loss_model", "expected link or slot");
-  s->channel.slot_losses = loss_model == "slot";
+  spec.slot_losses = loss_model == "slot";
 }
 
 // operating_point: {vsc_power_percent: [...], branches_out: [{from, to, circuit}, ...]}: the
@@ -240,7 +245,7 @@ void ParseOperatingPoint(const YamlNode& op, Scenario* s) {
 // delay_compensator: {max_relative_error: 0.15, seed: 3}: the DC baseline's delay estimates.
 void ParseDelayCompensator(const YamlNode& n, Scenario* s) {
   n.ExpectOnly({"max_relative_error", "seed"});
-  if (!s->has_channel || !s->channel_qos_file.empty()) {
+  if (!s->has_channel || !s->channel.qos_file.empty()) {
     n.Fail("expected a channel with max_delay_s or delays_s to compensate");
   }
   const double e = n.NonNegativeNumber("max_relative_error", 0.0);
@@ -491,6 +496,15 @@ Scenario LoadScenario(const std::string& path) {
   }
   if (root.Has("sample_checks")) ParseSampleChecks(root["sample_checks"], s.step_s, &s.sample_checks);
   return s;
+}
+
+ChannelModel ScenarioLinks(const Scenario& s) {
+  if (!s.has_channel) return IdealChannel(static_cast<int>(s.grid.generators.size()));
+  try {
+    return DrawChannel(s.channel, s.step_s);
+  } catch (const InputError& e) {
+    throw InputError(s.file + ": channel.qos: " + e.what());
+  }
 }
 
 ChannelModel ReceivingChannel(const Scenario& s, ChannelModel links) {

@@ -73,12 +73,11 @@ struct Scenario {
   std::string gain_file;                    // empty: no WADC (K = 0)
   Eigen::MatrixXd gain;                     // K, checked at load (0 rows without a gain)
   // The WAMS channel between the PMUs and the control nodes: delays and losses (paper
-  // III, V-D). Absent: every node sees every state at once.
+  // III, V-D), as specified; ScenarioLinks draws them. Absent: every node sees every state
+  // at once. With channel: {qos: FILE} the links are a Fast DDS profile file, read by comm/
+  // (core has no DDS); until then `channel.links` is empty and the draw refuses.
   bool has_channel = false;
-  ChannelModel channel;
-  // channel: {qos: FILE}: the links are a Fast DDS profile file, read by comm/ (core has no
-  // DDS); until then `channel` is empty and Simulate refuses to run.
-  std::string channel_qos_file;
+  ChannelSpec channel;
   // delay_compensator: the DC baseline of Section V (core/control/delay_compensator.hpp)
   // instead of the plain structured feedback.
   bool has_delay_compensator = false;
@@ -98,6 +97,10 @@ struct Scenario {
 
 // Loads and validates the scenario, its case and its disturbances, and solves the power flow.
 Scenario LoadScenario(const std::string& path);
+
+// The scenario's links drawn from its channel's specification (DrawChannel); ideal ones
+// without a channel.
+ChannelModel ScenarioLinks(const Scenario& s);
 
 // The channel the control nodes receive through: `links` (the scenario's, or ideal ones
 // where the transport makes the delays) with the scenario's attacks and sample checks.

@@ -8,7 +8,7 @@
 
 #include "core/analysis/mode_estimate.hpp"
 #include "core/models/plant.hpp"
-#include "core/io/scenario.hpp"
+#include "core/simulation/scenario.hpp"
 
 namespace wadc {
 

@@ -1,4 +1,4 @@
-#include "core/learning/lqr_cost.hpp"
+#include "core/control/window_cost.hpp"
 
 namespace wadc {
 

@@ -1,10 +1,11 @@
-#include "core/analysis/simulation.hpp"
+#include "core/simulation/simulation.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 
 #include "core/error.hpp"
+#include "core/analysis/linear_plant.hpp"
 #include "core/io/matrix_io.hpp"
 #include "core/control/structured_gain.hpp"
 #include "core/control/delay_compensator.hpp"
@@ -71,19 +72,16 @@ Trajectory Simulate(const Scenario& s) {
   traj.steps.push_back(plant->outputs());
   // Through the WAMS channel (the same control law as the linear rollouts and the DDS
   // actuators): the scenario's, or an ideal one.
-  if (s.has_channel && s.channel.delay_steps.empty()) {
-    throw InputError(s.file + ": channel.qos: the link profiles of " + s.channel_qos_file +
-                     " were not read (load the scenario with comm::LoadRunScenario)");
-  }
+  const ChannelModel links = ScenarioLinks(s);
   WamsChannel channel(ControlNodes(s.grid, true),
-                      ReceivingChannel(s, s.has_channel ? s.channel : IdealChannel(ng)), ng);
+                      ReceivingChannel(s, links), ng);
   std::unique_ptr<DelayCompensator> compensator;
   if (s.has_delay_compensator) {
     // The compensator's model is the design model at the scenario's operating point.
     const LinearModel design =
         LinearizeCase(s.grid, ModelOrder::kFourth, ExciterChoice::kPaper, s.step_s).linear;
     compensator = std::make_unique<DelayCompensator>(
-        design.a, design.b, k, EstimatedDelaySteps(s.channel, s.delay_compensator));
+        design.a, design.b, k, EstimatedDelaySteps(links, s.delay_compensator));
   }
   for (int t = 0; t < steps; ++t) {
     channel.Publish(plant->outputs().wadc_state);
