@@ -5,7 +5,8 @@
 // A request carries the scenario's and its case's text, the gain's numbers and the design's
 // settings, nothing by path, so that a worker on any host can run it; a run's measures depend
 // on nothing else, so the tables are those of an in-process sweep whichever worker ran what.
-// The requests of a worker that leaves (it says so, or it falls silent) go to the others.
+// The workers are a process::WorkerPool: the requests of a worker that leaves (it says so,
+// or it falls silent) go to the others.
 #pragma once
 
 #include <memory>

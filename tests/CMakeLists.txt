@@ -34,6 +34,12 @@ target_link_libraries(wadc_run_wire_tests PRIVATE wadc_scenario_worker GTest::gt
 target_compile_definitions(wadc_run_wire_tests PRIVATE WADC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(wadc_run_wire_tests DISCOVERY_TIMEOUT 60)
 
+# The worker pool of the trainer's and the sweep's services (process/worker_pool.hpp),
+# driven by a fake link and a fake clock: no DDS, no waiting.
+add_executable(wadc_worker_pool_tests worker_pool_test.cpp)
+target_link_libraries(wadc_worker_pool_tests PRIVATE wadc_process GTest::gtest_main)
+gtest_discover_tests(wadc_worker_pool_tests DISCOVERY_TIMEOUT 60)
+
 # What a process does with bytes from the network that are no sample: no DDS runs, only
 # the wire types (comm/wire_types.hpp) and the link emulation's datagram classification.
 add_executable(wadc_wire_tests wire_types_test.cpp link_emulation_test.cpp)
