@@ -4,6 +4,9 @@
 // processes with participant.hpp.
 #pragma once
 
+#include <string>
+#include <vector>
+
 #include "comm/participant.hpp"
 #include "comm/wire_types.hpp"
 
@@ -29,11 +32,41 @@ using RequestWriter = Writer<msg::RolloutRequest, Decoding<msg::RolloutRequestPu
 using RequestReader = Reader<msg::RolloutRequest, Decoding<msg::RolloutRequestPubSubType>>;
 using ResultWriter = Writer<msg::RolloutResult, Decoding<msg::RolloutResultPubSubType>>;
 using ResultReader = Reader<msg::RolloutResult, Decoding<msg::RolloutResultPubSubType>>;
+using CaseWriter = Writer<msg::SweepCase, Decoding<msg::SweepCasePubSubType>>;
+using CaseReader = Reader<msg::SweepCase, Decoding<msg::SweepCasePubSubType>>;
 using RunRequestWriter =
     Writer<msg::ScenarioRunRequest, Decoding<msg::ScenarioRunRequestPubSubType>>;
 using RunRequestReader =
     Reader<msg::ScenarioRunRequest, Decoding<msg::ScenarioRunRequestPubSubType>>;
 using RunResultWriter = Writer<msg::ScenarioRunResult, Decoding<msg::ScenarioRunResultPubSubType>>;
 using RunResultReader = Reader<msg::ScenarioRunResult, Decoding<msg::ScenarioRunResultPubSubType>>;
+
+// The topics of a worker service: what its workers read once, the requests, the results.
+struct ServiceTopics {
+  const char* setup;
+  const char* request;
+  const char* result;
+};
+
+// The endpoints of a worker service and of the status topic, from either side: the client
+// writes the setup and the requests and reads the results, a worker the reverse (the
+// trainer's rollouts, a sweep's runs).
+template <class Setup, class Requests, class Results, class Status>
+struct ServiceEndpoints {
+  ServiceEndpoints(const std::string& name, int domain_id,
+                   const std::vector<std::string>& profile_files, const SecureIdentity& security,
+                   const ServiceTopics& topics)
+      : participant(name, domain_id, profile_files, nullptr, security),
+        setup(participant, topics.setup, topics.setup),
+        requests(participant, topics.request, topics.request),
+        results(participant, topics.result, topics.result),
+        status(participant, topic::kStatus, topic::kStatus) {}
+  Participant participant;
+  Setup setup;
+  Requests requests;
+  Results results;
+  Status status;
+  DataWaiter waiter;
+};
 
 }  // namespace wadc::comm

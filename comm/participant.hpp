@@ -49,6 +49,7 @@ std::string ReportOf(const std::string& agent);
 inline constexpr const char* kTrainSetup = "wadc/train/setup";
 inline constexpr const char* kTrainRequest = "wadc/train/request";
 inline constexpr const char* kTrainResult = "wadc/train/result";
+inline constexpr const char* kRunCase = "wadc/experiment/case";
 inline constexpr const char* kRunRequest = "wadc/experiment/run_request";
 inline constexpr const char* kRunResult = "wadc/experiment/run_result";
 }  // namespace topic

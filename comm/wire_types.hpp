@@ -54,6 +54,7 @@ using WireTypes = std::tuple<
     Decoding<msg::RolloutResultPubSubType>,
     Decoding<msg::ScenarioRunRequestPubSubType>,
     Decoding<msg::ScenarioRunResultPubSubType>,
-    Decoding<msg::AgentReportPubSubType>>;
+    Decoding<msg::AgentReportPubSubType>,
+    Decoding<msg::SweepCasePubSubType>>;
 
 }  // namespace wadc::comm

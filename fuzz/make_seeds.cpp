@@ -68,10 +68,11 @@ void Fill(wadc::msg::RolloutResult& m) { m.worker("worker-1"); m.diverged(true);
 void Fill(wadc::msg::ScenarioRunRequest& m) {
   m.worker("worker-1");
   m.scenario_yaml("case: c.yaml\nhorizon_s: 1\n");
-  m.case_yaml("name: x\n");
+  m.case_id(1);
   m.gain_rows(1);
   m.gain({0.5, 0.5, 0.5, 0.5});
 }
+void Fill(wadc::msg::SweepCase& m) { m.case_id(1); m.case_yaml("name: x\n"); }
 void Fill(wadc::msg::ScenarioRunResult& m) { m.worker("worker-1"); m.error("none"); }
 
 template <class Type>

@@ -38,9 +38,9 @@ const std::map<std::string, TopicGrant>& RoleTable() {
         {topic::kTrainResult, topic::kStatus}}},
       {"trainer worker",
        {{topic::kTrainResult, topic::kStatus}, {topic::kTrainSetup, topic::kTrainRequest}}},
-      {"sweep", {{topic::kRunRequest}, {topic::kRunResult, topic::kStatus}}},
+      {"sweep", {{topic::kRunCase, topic::kRunRequest}, {topic::kRunResult, topic::kStatus}}},
       {"scenario worker",
-       {{topic::kRunResult, topic::kStatus}, {topic::kRunRequest}}},
+       {{topic::kRunResult, topic::kStatus}, {topic::kRunCase, topic::kRunRequest}}},
   };
   return table;
 }

@@ -37,12 +37,12 @@ std::string WithCase(const std::string& scenario_yaml, const std::string& case_f
 }
 
 msg::ScenarioRunRequest RequestOf(const SweepRun& run, const std::string& scenario_yaml,
-                                  const std::string& case_yaml, double r, int watched_generator) {
+                                  std::uint32_t case_id, double r, int watched_generator) {
   const DesignUnderTest& d = *run.design;
   msg::ScenarioRunRequest m;
   m.label(run.label);
   m.scenario_yaml(scenario_yaml);
-  m.case_yaml(case_yaml);
+  m.case_id(case_id);
   m.design(d.name);
   m.gain_file(d.gain_file);
   m.gain_rows(static_cast<std::uint16_t>(d.gain.rows()));

@@ -18,6 +18,18 @@ inline constexpr auto kPoll = std::chrono::milliseconds(100);
 
 double SecondsSince(Clock::time_point t0);
 
+// The endpoints of either side on kScenarioTopics. The sweep also reads the statuses: its
+// workers' ready, done and failed. A worker reads none: with a status reader of its own, its
+// status writer would match that reader, and a last status would count as delivered before
+// the sweep had it.
+using SweepEndpoints = comm::ServiceEndpoints<comm::CaseWriter, comm::RunRequestWriter,
+                                              comm::RunResultReader, comm::StatusReader>;
+using WorkerEndpoints = comm::ServiceEndpoints<comm::CaseReader, comm::RunRequestReader,
+                                               comm::RunResultWriter, comm::StatusWriter>;
+// The wadc/experiment/* topics: the cases (the setup), the runs' requests and results.
+inline constexpr comm::ServiceTopics kScenarioTopics{
+    comm::topic::kRunCase, comm::topic::kRunRequest, comm::topic::kRunResult};
+
 // The whole text of a file; throws InputError naming it.
 std::string ReadText(const std::string& path);
 
@@ -28,9 +40,10 @@ std::string CaseFileOf(const std::string& scenario_file);
 // The scenario's text with its case at `case_file` instead: what a worker runs.
 std::string WithCase(const std::string& scenario_yaml, const std::string& case_file);
 
-// The request of `run` with the texts of its scenario and case, addressed to no one yet.
+// The request of `run` with its scenario's text and its case's number (the case's text goes
+// once, as a SweepCase), addressed to no one yet.
 msg::ScenarioRunRequest RequestOf(const SweepRun& run, const std::string& scenario_yaml,
-                                  const std::string& case_yaml, double r, int watched_generator);
+                                  std::uint32_t case_id, double r, int watched_generator);
 // The design the request names, as the sweep holds it.
 DesignUnderTest DesignOf(const msg::ScenarioRunRequest& r);
 

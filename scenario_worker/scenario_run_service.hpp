@@ -2,11 +2,12 @@
 // --workers N) sends each run of a design on a test scenario as a request addressed to one
 // scenario worker, a few under way per worker, the next as each result comes; the worker runs
 // it with core's RunDesign, as the sweep would in-process, and answers with the measures.
-// A request carries the scenario's and its case's text, the gain's numbers and the design's
-// settings, nothing by path, so that a worker on any host can run it; a run's measures depend
-// on nothing else, so the tables are those of an in-process sweep whichever worker ran what.
-// The workers are a process::WorkerPool: the requests of a worker that leaves (it says so,
-// or it falls silent) go to the others.
+// A request carries the scenario's text, the gain's numbers and the design's settings, and
+// names its case, whose text goes out once per case file (wadc/experiment/case), nothing by
+// path, so that a worker on any host can run it; a run's measures depend on nothing else, so
+// the tables are those of an in-process sweep whichever worker ran what. The workers are a
+// process::WorkerPool: the requests of a worker that leaves (it says so, or it falls
+// silent) go to the others.
 #pragma once
 
 #include <memory>

@@ -1,6 +1,7 @@
 // The worker's side of the scenario-run service (scenario_run_service.hpp).
 #include <spdlog/spdlog.h>
 
+#include <deque>
 #include <filesystem>
 #include <map>
 
@@ -16,32 +17,19 @@ namespace wadc::scenario_worker {
 namespace {
 
 namespace fs = std::filesystem;
-namespace topic = comm::topic;
 using comm::StopRequested;
-
-// A worker reads no statuses: with a status reader of its own, its status writer would
-// match that reader, and a last status would count as delivered before the sweep had it.
-struct WorkerEndpoints {
-  WorkerEndpoints(const std::string& name, const ScenarioServiceOptions& o)
-      : participant(name, o.domain_id, o.profile_files, nullptr,
-                    {o.security_dir, process::ScenarioWorkerIdentity(name)}),
-        requests(participant, topic::kRunRequest, topic::kRunRequest),
-        results(participant, topic::kRunResult, topic::kRunResult),
-        status(participant, topic::kStatus, topic::kStatus) {
-    waiter.Attach(requests);
-  }
-  comm::Participant participant;
-  comm::RunRequestReader requests;
-  comm::RunResultWriter results;
-  comm::StatusWriter status;
-  comm::DataWaiter waiter;
-};
 
 class ScenarioWorker {
  public:
   ScenarioWorker(const std::string& name, const std::string& scratch_dir, const ScenarioServiceOptions& options)
-      : name_(name), scratch_(scratch_dir), options_(options), dds_(name, options) {
+      : name_(name),
+        scratch_(scratch_dir),
+        options_(options),
+        dds_(name, options.domain_id, options.profile_files,
+             {options.security_dir, process::ScenarioWorkerIdentity(name)}, kScenarioTopics) {
     fs::create_directories(scratch_);
+    dds_.waiter.Attach(dds_.setup);
+    dds_.waiter.Attach(dds_.requests);
   }
 
   // Stopped or failed while the sweep still counts on it, the worker says so: the sweep gives
@@ -84,41 +72,49 @@ class ScenarioWorker {
     }
   }
 
+  // The requests addressed to this worker, in the order they came, each once its case has
+  // (the case and the requests come on topics of their own, in no set order).
   void Serve() {
     long served = 0;
+    std::deque<msg::ScenarioRunRequest> waiting;
     while (!StopRequested() && !SweepGone()) {
       dds_.waiter.Wait(kPoll);
-      for (const msg::ScenarioRunRequest& r : dds_.requests.Take()) {
-        if (r.worker() != name_) continue;
-        msg::ScenarioRunResult result = Answer(r);
+      for (const msg::SweepCase& c : dds_.setup.Take()) KeepCase(c);
+      for (msg::ScenarioRunRequest& r : dds_.requests.Take()) {
+        if (r.worker() == name_) waiting.push_back(std::move(r));
+      }
+      while (!waiting.empty() && case_files_.count(waiting.front().case_id()) > 0) {
+        const msg::ScenarioRunRequest& r = waiting.front();
+        msg::ScenarioRunResult result = Answer(r, case_files_.at(r.case_id()));
         dds_.results.Write(result);
         spdlog::info("{}: run {} ({}) in {:.2f} s{}", name_, r.request(), r.label(), result.wall_s(),
                      result.error().empty() ? "" : ": " + result.error());
+        waiting.pop_front();
         ++served;
       }
     }
     spdlog::info("{}: served {} runs", name_, served);
   }
 
+  // A case of the sweep's, written once under scratch_ for the runs that name it.
+  void KeepCase(const msg::SweepCase& c) {
+    const std::string file = (scratch_ / fmt::format("case-{}.yaml", c.case_id())).string();
+    WriteFileAtomically(file, c.case_yaml());
+    case_files_[c.case_id()] = file;
+  }
+
   // What the sweep would have done in-process, errors included: an error of one run is that
   // run's answer (the sweep stops on it as it would in-process), not the worker's end.
-  msg::ScenarioRunResult Answer(const msg::ScenarioRunRequest& r) {
+  msg::ScenarioRunResult Answer(const msg::ScenarioRunRequest& r, const std::string& case_file) {
     try {
       const fs::path file = scratch_ / "scenario.yaml";
-      WriteFileAtomically(file.string(), WithCase(r.scenario_yaml(), CaseFile(r.case_yaml())));
+      WriteFileAtomically(file.string(), WithCase(r.scenario_yaml(), case_file));
       return ResultOf(r, name_, RunDesign(LoadScenario(file.string()), DesignOf(r), r.r(), r.watched_generator()));
     } catch (const InputError& e) {
       return FailureOf(r, name_, e.what(), true);
     } catch (const std::exception& e) {
       return FailureOf(r, name_, e.what(), false);
     }
-  }
-
-  // The case of a request, written once per text (a sweep names one case, or a few).
-  std::string CaseFile(const std::string& text) {
-    const auto [it, added] = cases_.emplace(text, (scratch_ / fmt::format("case-{}.yaml", cases_.size())).string());
-    if (added) WriteFileAtomically(it->second, text);
-    return it->second;
   }
 
   // The sweep's participant left (its request writer unmatched).
@@ -131,7 +127,7 @@ class ScenarioWorker {
   fs::path scratch_;
   ScenarioServiceOptions options_;
   WorkerEndpoints dds_;
-  std::map<std::string, std::string> cases_;  // case text -> its file under scratch_
+  std::map<std::uint32_t, std::string> case_files_;  // the sweep's cases under scratch_, by number
   bool sweep_seen_ = false;
 };
 

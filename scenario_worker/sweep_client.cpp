@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <map>
 
 #include "comm/comm_error.hpp"
@@ -16,7 +17,6 @@
 
 namespace wadc::scenario_worker {
 
-namespace topic = comm::topic;
 using comm::StopRequested;
 
 namespace {
@@ -51,28 +51,16 @@ process::WorkerPoolOptions PoolOptionsOf(const ScenarioServiceOptions& o) {
 
 }  // namespace
 
-struct SweepEndpoints {
-  explicit SweepEndpoints(const ScenarioServiceOptions& o)
-      : participant(kSweepName, o.domain_id, o.profile_files, nullptr, {o.security_dir}),
-        requests(participant, topic::kRunRequest, topic::kRunRequest),
-        results(participant, topic::kRunResult, topic::kRunResult),
-        status(participant, topic::kStatus, topic::kStatus) {
-    waiter.Attach(results);
-    waiter.Attach(status);
-  }
-  comm::Participant participant;
-  comm::RunRequestWriter requests;
-  comm::RunResultReader results;
-  comm::StatusReader status;
-  comm::DataWaiter waiter;
-};
-
 // The pool's view of the endpoints: a sweep's runs out as requests, their measures back to
 // the sweep as each comes.
 class SweepOverDds::Client final : public process::WorkerLink {
  public:
   explicit Client(const ScenarioServiceOptions& options)
-      : dds_(options), pool_(PoolOptionsOf(options)) {
+      : dds_(kSweepName, options.domain_id, options.profile_files, {options.security_dir},
+             kScenarioTopics),
+        pool_(PoolOptionsOf(options)) {
+    dds_.waiter.Attach(dds_.results);
+    dds_.waiter.Attach(dds_.status);
     spdlog::info("sweep: waiting for {} scenario worker(s) on domain {}", options.workers,
                  options.domain_id);
     pool_.AwaitWorkers(*this);
@@ -80,15 +68,16 @@ class SweepOverDds::Client final : public process::WorkerLink {
 
   void RunAll(const std::vector<SweepRun>& runs, double r, int watched_generator,
               const RunDone& done) {
-    batch_ = Batch{&runs, r, watched_generator, &done};
+    std::vector<std::uint32_t> case_ids;
+    for (const SweepRun& run : runs) case_ids.push_back(CaseIdOf(run.scenario_file));
+    batch_ = Batch{&runs, std::move(case_ids), r, watched_generator, &done};
     pool_.Run(*this, runs.size());
   }
 
   void Send(std::uint64_t request, std::size_t job, const std::string& worker) override {
     const SweepRun& run = (*batch_.runs)[job];
-    msg::ScenarioRunRequest m = RequestOf(run, ReadText(run.scenario_file),
-                                          CaseText(run.scenario_file), batch_.r,
-                                          batch_.watched_generator);
+    msg::ScenarioRunRequest m = RequestOf(run, ReadText(run.scenario_file), batch_.case_ids[job],
+                                          batch_.r, batch_.watched_generator);
     m.request(request);
     m.worker(worker);
     dds_.requests.Write(m);
@@ -120,23 +109,30 @@ class SweepOverDds::Client final : public process::WorkerLink {
  private:
   struct Batch {
     const std::vector<SweepRun>* runs = nullptr;
+    std::vector<std::uint32_t> case_ids;  // per run
     double r = 0.0;
     int watched_generator = 0;
     const RunDone* done = nullptr;
   };
 
-  // The case text of a scenario file, read once per case file.
-  const std::string& CaseText(const std::string& scenario_file) {
-    const std::string file = CaseFileOf(scenario_file);
-    auto it = case_texts_.find(file);
-    if (it == case_texts_.end()) it = case_texts_.emplace(file, ReadText(file)).first;
+  // The number of a scenario file's case; its text goes out the first time. Every test set's
+  // scenarios name the case from their own folder: one file by many paths.
+  std::uint32_t CaseIdOf(const std::string& scenario_file) {
+    const std::string file = std::filesystem::weakly_canonical(CaseFileOf(scenario_file)).string();
+    const auto [it, added] = case_ids_.emplace(file, static_cast<std::uint32_t>(case_ids_.size()));
+    if (added) {
+      msg::SweepCase c;
+      c.case_id(it->second);
+      c.case_yaml(ReadText(file));
+      dds_.setup.Write(c);
+    }
     return it->second;
   }
 
   SweepEndpoints dds_;
   process::WorkerPool pool_;
   Batch batch_;
-  std::map<std::string, std::string> case_texts_;  // by case file
+  std::map<std::string, std::uint32_t> case_ids_;  // by case file
 };
 
 std::vector<std::string> ScenarioServiceProfileFiles(const std::string& participant_file) {

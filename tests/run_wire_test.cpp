@@ -23,7 +23,7 @@ TEST(RunWire, TheWorkersDesignIsTheSweeps) {
   const DesignUnderTest dc{"DC-15", "vsc.csv", LoadGain(test::SourcePath("scenarios/gains/vsc.csv"), 16, 3),
                            DelayCompensatorSpec{0.15, 15}};
   const SweepRun run{"delay-0.10/s000 DC-15", "s000.yaml", &dc};
-  msg::ScenarioRunRequest m = RequestOf(run, "scenario text", "case text", 100.0, 2);
+  msg::ScenarioRunRequest m = RequestOf(run, "scenario text", 3, 100.0, 2);
   const DesignUnderTest back = DesignOf(m);
   EXPECT_EQ(back.name, "DC-15");
   EXPECT_EQ(back.gain_file, "vsc.csv");
@@ -35,9 +35,10 @@ TEST(RunWire, TheWorkersDesignIsTheSweeps) {
   EXPECT_EQ(back.compensator->seed, 15u);
   EXPECT_EQ(m.r(), 100.0);
   EXPECT_EQ(m.watched_generator(), 2);
+  EXPECT_EQ(m.case_id(), 3u);  // the case by its number, its text sent once per sweep
 
   const DesignUnderTest none{"no-WADC", "", Eigen::MatrixXd(), std::nullopt};
-  const DesignUnderTest none_back = DesignOf(RequestOf({"x", "s.yaml", &none}, "", "", 1.0, 2));
+  const DesignUnderTest none_back = DesignOf(RequestOf({"x", "s.yaml", &none}, "", 0, 1.0, 2));
   EXPECT_EQ(none_back.gain.rows(), 0);
   EXPECT_FALSE(none_back.compensator.has_value());
 

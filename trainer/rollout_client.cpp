@@ -21,7 +21,8 @@ namespace topic = comm::topic;
 // The trainer also reads the statuses: its workers' ready, done and failed.
 struct Endpoints : TrainerEndpoints {
   explicit Endpoints(const RolloutServiceOptions& o)
-      : TrainerEndpoints(kTrainerName, o.domain_id, o.profile_files, {o.security_dir}),
+      : TrainerEndpoints(kTrainerName, o.domain_id, o.profile_files, {o.security_dir},
+                         kTrainTopics),
         statuses(participant, topic::kStatus, topic::kStatus) {
     waiter.Attach(results);
     waiter.Attach(statuses);

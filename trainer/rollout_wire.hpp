@@ -20,26 +20,14 @@ inline constexpr auto kPoll = std::chrono::milliseconds(100);
 
 double SecondsSince(Clock::time_point t0);
 
-// The endpoints of the wadc/train/* topics and of the status topic, from either side:
-// the trainer writes the setup and the requests and reads the results, a worker the reverse.
-template <class Setup, class Requests, class Results>
-struct TrainingEndpoints {
-  TrainingEndpoints(const std::string& name, int domain_id, const std::vector<std::string>& profile_files,
-                    const comm::SecureIdentity& security)
-      : participant(name, domain_id, profile_files, nullptr, security),
-        setup(participant, comm::topic::kTrainSetup, comm::topic::kTrainSetup),
-        requests(participant, comm::topic::kTrainRequest, comm::topic::kTrainRequest),
-        results(participant, comm::topic::kTrainResult, comm::topic::kTrainResult),
-        status(participant, comm::topic::kStatus, comm::topic::kStatus) {}
-  comm::Participant participant;
-  Setup setup;
-  Requests requests;
-  Results results;
-  comm::StatusWriter status;
-  comm::DataWaiter waiter;
-};
-using TrainerEndpoints = TrainingEndpoints<comm::SetupWriter, comm::RequestWriter, comm::ResultReader>;
-using WorkerEndpoints = TrainingEndpoints<comm::SetupReader, comm::RequestReader, comm::ResultWriter>;
+// The wadc/train/* topics: the statistics of xi' (the setup), the rollouts' requests and
+// results.
+inline constexpr comm::ServiceTopics kTrainTopics{
+    comm::topic::kTrainSetup, comm::topic::kTrainRequest, comm::topic::kTrainResult};
+using TrainerEndpoints = comm::ServiceEndpoints<comm::SetupWriter, comm::RequestWriter,
+                                                comm::ResultReader, comm::StatusWriter>;
+using WorkerEndpoints = comm::ServiceEndpoints<comm::SetupReader, comm::RequestReader,
+                                               comm::ResultWriter, comm::StatusWriter>;
 
 // The training scenario's files (scenario and case), hashed.
 std::string TrainingFingerprint(const TrainingScenario& s);

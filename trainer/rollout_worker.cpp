@@ -16,7 +16,6 @@ namespace {
 
 using comm::kLastStatusTimeout;
 using comm::StopRequested;
-namespace topic = comm::topic;
 
 // The worker's side: its own objective on the scenario's linear model and the trainer's
 // statistics.
@@ -28,7 +27,7 @@ class RolloutWorker {
         name_(name),
         options_(options),
         dds_(name, options.domain_id, options.profile_files,
-             {options.security_dir, process::TrainerWorkerIdentity(name)}) {
+             {options.security_dir, process::TrainerWorkerIdentity(name)}, kTrainTopics) {
     dds_.waiter.Attach(dds_.setup);
     dds_.waiter.Attach(dds_.requests);
   }

@@ -184,6 +184,28 @@
       <qos><data_sharing><kind>OFF</kind></data_sharing><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>4096</depth></historyQos></topic>
     </data_reader>
+    <!-- a sweep -> scenario workers: the case files its runs name, once each, durable for
+         late workers (one sample per case: its key; room for far more cases than a
+         sweep names, Fast DDS's default being 10). -->
+    <data_writer profile_name="wadc/experiment/case">
+      <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+      </qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos><max_samples>256</max_samples><max_instances>256</max_instances><max_samples_per_instance>1</max_samples_per_instance><allocated_samples>4</allocated_samples></resourceLimitsQos></topic>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>10000000</nanosec></heartbeatPeriod></times>
+    </data_writer>
+    <data_reader profile_name="wadc/experiment/case">
+      <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+      </qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos><max_samples>256</max_samples><max_instances>256</max_instances><max_samples_per_instance>1</max_samples_per_instance><allocated_samples>4</allocated_samples></resourceLimitsQos></topic>
+    </data_reader>
     <!-- a sweep <-> scenario workers: one run of a design on a test scenario and its
          measures, none lost. The sweep keeps a few requests per worker under way, so the
          history holds far fewer than its depth; volatile: a worker that joins gets only
