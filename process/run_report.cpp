@@ -4,7 +4,7 @@
 
 namespace wadc::process {
 
-nlohmann::json MetricsJson(const TrajectoryMetrics& m, const std::vector<SeenMode>& modes) {
+nlohmann::json MetricsJson(const TrajectoryMetrics& m, const std::vector<Mode>& modes) {
   nlohmann::json seen = nlohmann::json::array();
   for (std::size_t i = 0; i < std::min<std::size_t>(3, modes.size()); ++i) {
     seen.push_back({{"freq_hz", modes[i].freq_hz}, {"damping", modes[i].damping}});

@@ -10,7 +10,7 @@
 namespace wadc::process {
 
 // With the inter-area modes the run showed (InterAreaModesSeen), the three most energetic.
-nlohmann::json MetricsJson(const TrajectoryMetrics& m, const std::vector<SeenMode>& modes);
+nlohmann::json MetricsJson(const TrajectoryMetrics& m, const std::vector<Mode>& modes);
 // "inter-area mode seen: 0.61 Hz, damping 0.214" or why none was.
 std::string ModeSeenLine(const nlohmann::json& measures);
 // <run_dir>/<agent>.json: where an agent's end-of-run report goes.

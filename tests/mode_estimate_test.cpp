@@ -35,8 +35,8 @@ TEST(ModeEstimate, RecoversKnownModesExactly) {
   // Two oscillatory modes are four poles; mean removal adds none worth the name.
   const auto modes = EstimateModes(TwoModeRingDown(0.05, 400), 0.05, 4, 0.1, 2.0);
   ASSERT_EQ(modes.size(), 2u);
-  const SeenMode& slow = modes[0].freq_hz < modes[1].freq_hz ? modes[0] : modes[1];
-  const SeenMode& fast = modes[0].freq_hz < modes[1].freq_hz ? modes[1] : modes[0];
+  const Mode& slow = modes[0].freq_hz < modes[1].freq_hz ? modes[0] : modes[1];
+  const Mode& fast = modes[0].freq_hz < modes[1].freq_hz ? modes[1] : modes[0];
   EXPECT_NEAR(slow.freq_hz, 0.4, 1e-9);
   EXPECT_NEAR(slow.damping, 0.1, 1e-9);
   EXPECT_NEAR(fast.freq_hz, 0.8, 1e-9);

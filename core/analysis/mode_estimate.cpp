@@ -6,12 +6,10 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/analysis/small_signal.hpp"
-
 namespace wadc {
 
-std::vector<SeenMode> EstimateModes(const Eigen::MatrixXd& signals, double dt_s, int order,
-                                    double min_hz, double max_hz) {
+std::vector<Mode> EstimateModes(const Eigen::MatrixXd& signals, double dt_s, int order,
+                                double min_hz, double max_hz) {
   const Eigen::Index n = signals.rows(), m = signals.cols(), p = order;
   if (p < 2 || n < 3 * p) {
     throw std::invalid_argument("EstimateModes: " + std::to_string(n) + " samples for " +
@@ -48,13 +46,10 @@ std::vector<SeenMode> EstimateModes(const Eigen::MatrixXd& signals, double dt_s,
   vandermonde.col(p).setOnes();
   const Eigen::MatrixXcd c =
       vandermonde.completeOrthogonalDecomposition().solve(y.cast<std::complex<double>>());
-  std::vector<SeenMode> modes;
+  std::vector<Mode> modes;
   for (Eigen::Index i = 0; i < p; ++i) {
     if (z(i).imag() <= 0.0 || std::abs(z(i)) == 0.0) continue;
-    SeenMode mode;
-    mode.eigenvalue = std::log(z(i)) / dt_s;
-    mode.freq_hz = FrequencyHz(mode.eigenvalue);
-    mode.damping = DampingRatio(mode.eigenvalue);
+    Mode mode = ModeOf(std::log(z(i)) / dt_s);
     // What the mode puts into the signals over the window: sum_k |c z^k|^2.
     const double r2 = std::norm(z(i));
     const double window = std::abs(r2 - 1.0) < 1e-12
@@ -65,7 +60,7 @@ std::vector<SeenMode> EstimateModes(const Eigen::MatrixXd& signals, double dt_s,
     if (oscillation && mode.freq_hz >= min_hz && mode.freq_hz <= max_hz) modes.push_back(mode);
   }
   std::sort(modes.begin(), modes.end(),
-            [](const SeenMode& x, const SeenMode& y) { return x.energy > y.energy; });
+            [](const Mode& x, const Mode& y) { return x.energy > y.energy; });
   return modes;
 }
 

@@ -5,17 +5,11 @@
 #pragma once
 
 #include <Eigen/Dense>
-#include <complex>
 #include <vector>
 
-namespace wadc {
+#include "core/analysis/mode.hpp"
 
-struct SeenMode {
-  std::complex<double> eigenvalue;  // continuous time, 1/s
-  double freq_hz = 0.0;
-  double damping = 0.0;             // -Re / |lambda|
-  double energy = 0.0;              // sum over the signals of |amplitude|^2
-};
+namespace wadc {
 
 // Poles damped more than this are the fit's spare poles, not oscillations.
 inline constexpr double kMaxOscillationDamping = 0.5;
@@ -25,7 +19,7 @@ inline constexpr double kMaxOscillationDamping = 0.5;
 // damping below kMaxOscillationDamping) with freq_hz in [min_hz, max_hz], the most
 // energetic first (energy: what the mode puts into the signals over the window). Throws
 // std::invalid_argument when there are fewer than 3 * order samples.
-std::vector<SeenMode> EstimateModes(const Eigen::MatrixXd& signals, double dt_s, int order,
-                                    double min_hz, double max_hz);
+std::vector<Mode> EstimateModes(const Eigen::MatrixXd& signals, double dt_s, int order,
+                                double min_hz, double max_hz);
 
 }  // namespace wadc

@@ -130,7 +130,7 @@ TrajectoryMetrics Measure(const Trajectory& traj, const Case& grid) {
   return m;
 }
 
-std::vector<SeenMode> InterAreaModesSeen(const Trajectory& traj, double from_s) {
+std::vector<Mode> InterAreaModesSeen(const Trajectory& traj, double from_s) {
   constexpr double kSampleS = 0.05, kMinWindowS = 5.0;
   constexpr int kPoles = 24;  // the 15 electromechanical modes of 16 SGs need 30; the
                               // inter-area ones carry most of the frequencies' swing

@@ -60,7 +60,7 @@ double CoiFrequencyDeviationHz(const PlantOutputs& step, const Case& grid);
 // The inter-area modes (0.1-1 Hz) that the generator-bus frequencies of a run show from
 // `from_s` on (after its last disturbance): Prony analysis on 0.05 s samples, the most
 // energetic first. Empty when fewer than 5 s remain or the run failed.
-std::vector<SeenMode> InterAreaModesSeen(const Trajectory& traj, double from_s);
+std::vector<Mode> InterAreaModesSeen(const Trajectory& traj, double from_s);
 // When the scenario's last disturbance event has happened (0 without any).
 double LastDisturbanceEnd(const Scenario& s);
 

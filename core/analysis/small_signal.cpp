@@ -1,7 +1,6 @@
 #include "core/analysis/small_signal.hpp"
 
 #include <algorithm>
-#include <numbers>
 
 namespace wadc {
 
@@ -24,17 +23,6 @@ Eigen::VectorXcd LeftEigenvector(const Eigen::MatrixXcd& a_t, Complex lambda) {
   return w;
 }
 
-}  // namespace
-
-double FrequencyHz(Complex lambda) { return lambda.imag() / (2.0 * std::numbers::pi); }
-
-double DampingRatio(Complex lambda) {
-  const double mag = std::abs(lambda);
-  return mag > 0.0 ? -lambda.real() / mag : 0.0;
-}
-
-namespace {
-
 // lambda: the continuous eigenvalues to report; `a_t` and its eigenvalues `mu` (equal to
 // lambda for a continuous matrix, exp(lambda dt) for a discrete one) give the left vectors.
 std::vector<Mode> ModesFrom(const Eigen::VectorXcd& lambda, const Eigen::MatrixXcd& right,
@@ -46,10 +34,7 @@ std::vector<Mode> ModesFrom(const Eigen::VectorXcd& lambda, const Eigen::MatrixX
     if (lambda(k).imag() < 0.0) continue;
     const Eigen::VectorXcd w = LeftEigenvector(a_t, mu(k));
     const Complex scale = w.transpose() * right.col(k);
-    Mode m;
-    m.eigenvalue = lambda(k);
-    m.freq_hz = FrequencyHz(lambda(k));
-    m.damping = DampingRatio(lambda(k));
+    Mode m = ModeOf(lambda(k));
     m.generator_participation = Eigen::VectorXd::Zero(ng);
     for (int s = 0; s < right.rows(); ++s) {
       m.generator_participation(layout.generator_of_state(s)) +=

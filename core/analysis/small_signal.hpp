@@ -3,28 +3,12 @@
 #pragma once
 
 #include <Eigen/Dense>
-#include <complex>
-#include <string>
 #include <vector>
 
+#include "core/analysis/mode.hpp"
 #include "core/models/machine_model.hpp"
 
 namespace wadc {
-
-struct Mode {
-  std::complex<double> eigenvalue;  // continuous time, 1/s
-  double freq_hz = 0.0;
-  double damping = 0.0;                      // -Re / |lambda|
-  Eigen::VectorXd generator_participation;  // sums of participation factors, total 1
-  // Generators taking part (participation >= 10 % of the largest), split by the phase of
-  // their speed in the right eigenvector: group_a swings against group_b.
-  std::vector<int> group_a, group_b;
-};
-
-// Frequency (Hz) and damping ratio -Re / |lambda| of a continuous eigenvalue (a zero one is
-// undamped).
-double FrequencyHz(std::complex<double> lambda);
-double DampingRatio(std::complex<double> lambda);
 
 // Every eigenvalue of the continuous-time matrix a_c with imag >= 0, by frequency.
 std::vector<Mode> AnalyzeModes(const Eigen::MatrixXd& a_c, const MachineModel& layout);

@@ -42,7 +42,7 @@ RunMeasures RunDesign(Scenario scenario, const DesignUnderTest& design, double r
   const Eigen::VectorXd window = f.head(static_cast<int>(traj.inputs.size()));
   out.msfd_bus_hz2 = window.size() > 0 ? window.squaredNorm() / static_cast<double>(window.size()) : 0.0;
   out.peak_bus_hz = f.cwiseAbs().maxCoeff();
-  const std::vector<SeenMode> seen = InterAreaModesSeen(traj, LastDisturbanceEnd(scenario));
+  const std::vector<Mode> seen = InterAreaModesSeen(traj, LastDisturbanceEnd(scenario));
   out.seen_freq_hz = seen.empty() ? std::numeric_limits<double>::quiet_NaN() : seen[0].freq_hz;
   out.seen_damping = seen.empty() ? std::numeric_limits<double>::quiet_NaN() : seen[0].damping;
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
