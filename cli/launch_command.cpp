@@ -11,6 +11,7 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <thread>
 
 #include "cli/commands.hpp"
@@ -114,73 +115,122 @@ std::vector<std::string> SecureArguments(const std::string& secure_dir,
   return {"--secure", fs::absolute(secure_dir).string()};
 }
 
-int RunLaunch(const LaunchRequest& r) {
-  // Everything a process would reject is rejected here first, before any process starts.
-  Scenario s = comm::LoadRunScenario(r.scenario);
-  if (s.has_train && !r.host.empty()) {
-    throw InputError(r.scenario + ": --host " + r.host + ": a scenario with a train section runs on one host");
-  }
-  if (s.has_train) return RunTrainingLaunch(r, s);
-  for (const std::string& f : comm::RunProfileFiles(s)) comm::LoadProfiles(f);
-  comm::RequireTopicProfiles(comm::RunTopics(), comm::ProfileFileOr(s.launch.topics_file, "topics.xml"));
-  const bool links_in_transport = comm::TransportLinks(s) != nullptr;
-  RequireWamsPattern(FullGain(s), s.grid, s.gain_file.empty() ? s.file : s.gain_file);
-  const std::vector<process::AgentSpec> agents = process::AllAgents(s);
-  std::vector<std::string> identities = {"grid_sim"};
-  for (const process::AgentSpec& a : agents) identities.push_back(a.name);
-  const std::vector<std::string> secure = SecureArguments(r.secure, identities);
-  process::RequireHostsCoverRun(s);
-  const LaunchHost* host = r.host.empty() ? nullptr : &process::HostNamed(s, r.host);
-  const auto here = [host](const std::string& process) {
-    return host == nullptr ||
-           std::find(host->processes.begin(), host->processes.end(), process) != host->processes.end();
-  };
-  const bool grid_here = here("grid_sim");
-  const int domain = r.domain >= 0 ? r.domain : s.launch.domain_id;
-  const fs::path out = r.out;
-  fs::create_directories(out / "logs");
-  if (grid_here) fs::remove(out / "progress");  // grid_sim's, whichever host it is on
-  // What an earlier run left in this folder would pass for this run's: the reports of the
-  // agents of this host, and on grid_sim's, which gathers them all, every one and its own.
-  for (const process::AgentSpec& a : agents) {
-    if (grid_here || here(a.name)) fs::remove(process::AgentReportPath(out.string(), a.name));
-  }
-  if (grid_here) fs::remove(out / "grid_sim.json");
-  comm::InstallStopHandlers();
+namespace {
 
-  std::vector<std::string> common = {r.scenario, "--run-dir", out.string(), "--domain",
-                                     std::to_string(domain)};
-  common.insert(common.end(), secure.begin(), secure.end());
-  if (host != nullptr) {
-    const std::vector<std::string> participant = HostParticipant(s, *host, out, links_in_transport);
+using ExitCodes = std::map<std::string, int>;
+
+// What a launch of one distributed run starts, checked before any process starts.
+struct LaunchPlan {
+  Scenario scenario;
+  std::vector<process::AgentSpec> agents;
+  std::vector<std::string> secure;  // `--secure DIR`, or none
+  std::optional<LaunchHost> host;   // this host's processes only; none: every process, here
+  int domain = 0;
+  fs::path out;
+  bool links_in_transport = false;
+
+  bool Here(const std::string& process) const {
+    return !host || std::find(host->processes.begin(), host->processes.end(), process) !=
+                        host->processes.end();
+  }
+};
+
+struct LaunchTimes {
+  std::chrono::steady_clock::time_point launched;
+  double launched_unix_s = 0.0;
+  double ended_unix_s = 0.0;
+  double wall_s = 0.0;  // from before the first process started until the last ended
+};
+
+// What the processes wrote of the run: the agents' reports (null where none could be read,
+// those agents in `unreported`) and grid_sim's.
+struct RunReports {
+  std::vector<nlohmann::json> agents;
+  std::vector<std::string> unreported;
+  nlohmann::json grid;
+};
+
+// Everything a process would reject is rejected here first.
+LaunchPlan CheckLaunch(const LaunchRequest& r, Scenario s) {
+  for (const std::string& f : comm::RunProfileFiles(s)) comm::LoadProfiles(f);
+  comm::RequireTopicProfiles(comm::RunTopics(),
+                             comm::ProfileFileOr(s.launch.topics_file, "topics.xml"));
+  LaunchPlan p;
+  p.links_in_transport = comm::TransportLinks(s) != nullptr;
+  RequireWamsPattern(FullGain(s), s.grid, s.gain_file.empty() ? s.file : s.gain_file);
+  p.agents = process::AllAgents(s);
+  std::vector<std::string> identities = {"grid_sim"};
+  for (const process::AgentSpec& a : p.agents) identities.push_back(a.name);
+  p.secure = SecureArguments(r.secure, identities);
+  process::RequireHostsCoverRun(s);
+  if (!r.host.empty()) p.host = process::HostNamed(s, r.host);
+  p.domain = r.domain >= 0 ? r.domain : s.launch.domain_id;
+  p.out = r.out;
+  p.scenario = std::move(s);
+  return p;
+}
+
+// Makes the run folder and removes what an earlier run left in it that would pass for this
+// run's: the progress and grid_sim's report where grid_sim runs, the reports of the agents of
+// this host, and on grid_sim's, which gathers them all, every one.
+void PrepareRunFolder(const LaunchPlan& p) {
+  fs::create_directories(p.out / "logs");
+  const bool grid_here = p.Here("grid_sim");
+  if (grid_here) fs::remove(p.out / "progress");
+  for (const process::AgentSpec& a : p.agents) {
+    if (grid_here || p.Here(a.name)) fs::remove(process::AgentReportPath(p.out.string(), a.name));
+  }
+  if (grid_here) fs::remove(p.out / "grid_sim.json");
+}
+
+// The arguments every process takes after its program: the scenario, the run folder, the
+// domain, security, and on one host of several its participant profile.
+std::vector<std::string> CommonArguments(const LaunchRequest& r, const LaunchPlan& p) {
+  std::vector<std::string> common = {r.scenario, "--run-dir", p.out.string(), "--domain",
+                                     std::to_string(p.domain)};
+  common.insert(common.end(), p.secure.begin(), p.secure.end());
+  if (p.host) {
+    const std::vector<std::string> participant =
+        HostParticipant(p.scenario, *p.host, p.out, p.links_in_transport);
     common.insert(common.end(), participant.begin(), participant.end());
   }
+  return common;
+}
+
+// Starts this host's agents, then grid_sim if it is here, each logging into logs/.
+void StartProcesses(const LaunchRequest& r, const LaunchPlan& p,
+                    const std::vector<std::string>& common, ProcessGroup& group) {
   const auto command = [&](std::vector<std::string> argv) {
     argv[0] = ProgramPath(argv[0]);
     argv.insert(argv.begin() + 1, common.begin(), common.end());
     return argv;
   };
-  const auto launched = std::chrono::steady_clock::now();
-  const double launched_unix_s = process::UnixSeconds();
-  ProcessGroup group;
-  for (const process::AgentSpec& a : agents) {
-    if (here(a.name)) group.Start(a.name, command(a.command), (out / "logs" / (a.name + ".log")).string());
+  const fs::path logs = p.out / "logs";
+  for (const process::AgentSpec& a : p.agents) {
+    if (p.Here(a.name)) {
+      group.Start(a.name, command(a.command), (logs / (a.name + ".log")).string());
+    }
   }
-  if (grid_here) group.Start("grid_sim", command({"grid_sim"}), (out / "logs" / "grid_sim.log").string());
-  if (host == nullptr) {
-    spdlog::info("launch: grid_sim and {} agents on DDS domain {}{}; logs in {}", agents.size(), domain,
-                 r.secure.empty() ? "" : " with DDS Security", (out / "logs").string());
+  if (p.Here("grid_sim")) {
+    group.Start("grid_sim", command({"grid_sim"}), (logs / "grid_sim.log").string());
+  }
+  const char* const security = r.secure.empty() ? "" : " with DDS Security";
+  if (!p.host) {
+    spdlog::info("launch: grid_sim and {} agents on DDS domain {}{}; logs in {}", p.agents.size(),
+                 p.domain, security, logs.string());
   } else {
-    spdlog::info("launch: host {} ({}): {} on DDS domain {}{}; logs in {}", host->name, host->address,
-                 fmt::join(host->processes, ", "), domain, r.secure.empty() ? "" : " with DDS Security",
-                 (out / "logs").string());
+    spdlog::info("launch: host {} ({}): {} on DDS domain {}{}; logs in {}", p.host->name,
+                 p.host->address, fmt::join(p.host->processes, ", "), p.domain, security,
+                 logs.string());
   }
+}
 
-  ProgressLine progress(out / "progress");
+// The host of grid_sim waits for it, as a launch on one host does; another host for its own
+// processes, which end with the run. Returns grid_sim's exit code (-1: it did not end).
+int WaitForRun(const LaunchPlan& p, ProcessGroup& group, ExitCodes& codes) {
+  const bool grid_here = p.Here("grid_sim");
+  ProgressLine progress(p.out / "progress");
   int grid_code = -1;
-  std::map<std::string, int> codes;
-  // The host of grid_sim waits for it, as a launch on one host does; another host for its
-  // own processes, which end with the run.
   while (grid_here ? grid_code < 0 : group.running() > 0) {
     for (const ProcessGroup::Exit& e : group.Reap()) {
       codes[e.name] = e.code;
@@ -197,41 +247,52 @@ int RunLaunch(const LaunchRequest& r) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   progress.Finish();
-  // The agents end on grid_sim's last clock; give them time to write their reports.
+  return grid_code;
+}
+
+// The agents end on grid_sim's last clock: gives them time to write their reports, then
+// stops whatever still runs.
+void StopProcesses(ProcessGroup& group, ExitCodes& codes) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
-  while (group.running() > 0 && std::chrono::steady_clock::now() < deadline && !comm::StopRequested()) {
+  while (group.running() > 0 && std::chrono::steady_clock::now() < deadline &&
+         !comm::StopRequested()) {
     for (const ProcessGroup::Exit& e : group.Reap()) codes[e.name] = e.code;
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   group.StopAll(3.0);
   for (const ProcessGroup::Exit& e : group.exits()) codes[e.name] = e.code;
-  const double launch_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - launched).count();
-  const double ended_unix_s = process::UnixSeconds();
-  RemoveStaleSharedMemory(domain);
-  if (!grid_here) return HostEnded(*host, codes);
+}
 
-  std::vector<nlohmann::json> reports;
-  std::vector<std::string> unreported;  // agents that failed, or whose report never reached grid_sim
-  for (const process::AgentSpec& a : agents) {
-    const std::string file = process::AgentReportPath(out.string(), a.name);
-    reports.push_back(ReadJson(file));
-    if (!reports.back().is_object()) {
-      unreported.push_back(a.name);
-    } else if (const std::string why = UnreadableBecause(reports.back()); !why.empty()) {
+RunReports ReadReports(const LaunchPlan& p) {
+  RunReports reports;
+  for (const process::AgentSpec& a : p.agents) {
+    const std::string file = process::AgentReportPath(p.out.string(), a.name);
+    nlohmann::json& report = reports.agents.emplace_back(ReadJson(file));
+    if (!report.is_object()) {
+      reports.unreported.push_back(a.name);
+    } else if (const std::string why = UnreadableBecause(report); !why.empty()) {
       spdlog::warn("launch: {}: not a report this summary can read ({}): left out", file, why);
-      reports.back() = nullptr;
-      unreported.push_back(a.name);
+      report = nullptr;
+      reports.unreported.push_back(a.name);
     }
   }
-  const nlohmann::json grid = ReadJson(out / "grid_sim.json");
+  reports.grid = ReadJson(p.out / "grid_sim.json");
+  return reports;
+}
+
+// summary.json: the run's figures over every process, its exit codes and grid_sim's report.
+nlohmann::json Summary(const LaunchRequest& r, const LaunchPlan& p, const RunReports& reports,
+                       const ExitCodes& codes, const LaunchTimes& times) {
+  const nlohmann::json& grid = reports.grid;
   // DDS traffic: every message written, by every process, over the stepping's wall time.
   long written = 0, taken = 0;
   nlohmann::json memory = nlohmann::json::object();
-  for (std::size_t a = 0; a < agents.size(); ++a) {
-    if (!reports[a].is_object()) continue;
-    written += reports[a].value("messages_written", 0L);
-    taken += reports[a].value("messages_taken", 0L);
-    memory[agents[a].name] = reports[a].value("peak_rss_kib", 0L);
+  for (std::size_t a = 0; a < p.agents.size(); ++a) {
+    const nlohmann::json& report = reports.agents[a];
+    if (!report.is_object()) continue;
+    written += report.value("messages_written", 0L);
+    taken += report.value("messages_taken", 0L);
+    memory[p.agents[a].name] = report.value("peak_rss_kib", 0L);
   }
   if (grid.is_object()) {
     written += grid.value("messages_written", 0L);
@@ -240,68 +301,120 @@ int RunLaunch(const LaunchRequest& r) {
   }
   const double wall_s = grid.is_object() ? grid.value("wall_s", 0.0) : 0.0;
   const long steps = grid.is_object() ? grid.value("steps", 0L) : 0L;
-  nlohmann::json summary = {{"scenario", r.scenario}, {"domain", domain},
-                            {"secure", !r.secure.empty()}, {"host", r.host},
-                            {"reports_missing", unreported}, {"wams", process::TamperingJson(WamsTotals(reports))},
-                            {"launch_wall_s", launch_wall_s},
-                            {"outside_steps_s", launch_wall_s - wall_s},
-                            {"timeline_s", Timeline(grid, launched_unix_s, ended_unix_s)},
-                            {"messages_written", written},
-                            {"messages_taken", taken},
-                            {"deliveries_per_step", steps > 0 ? static_cast<double>(taken) / steps : 0.0},
-                            {"agents_step_profile", MeanProfile(reports)},
-                            {"cpu", CpuPerStep(grid, reports)},
-                            {"messages_written_per_s", wall_s > 0 ? written / wall_s : 0.0},
-                            {"messages_taken_per_s", wall_s > 0 ? taken / wall_s : 0.0},
-                            {"peak_rss_kib", memory},
-                            {"exit_codes", codes}, {"links", LinkSummary(reports)},
-                            {"grid_sim", grid}};
-  WriteFileAtomically((out / "summary.json").string(), summary.dump(2) + "\n");
-  if (r.plot && fs::exists(out / "trajectory.csv")) {
-    PlotFrequencies((out / "trajectory.csv").string(), (out / "frequency.png").string(),
+  const std::vector<nlohmann::json>& agents = reports.agents;
+  return {{"scenario", r.scenario},
+          {"domain", p.domain},
+          {"secure", !r.secure.empty()},
+          {"host", r.host},
+          {"reports_missing", reports.unreported},
+          {"wams", process::TamperingJson(WamsTotals(agents))},
+          {"launch_wall_s", times.wall_s},
+          {"outside_steps_s", times.wall_s - wall_s},
+          {"timeline_s", Timeline(grid, times.launched_unix_s, times.ended_unix_s)},
+          {"messages_written", written},
+          {"messages_taken", taken},
+          {"deliveries_per_step", steps > 0 ? static_cast<double>(taken) / steps : 0.0},
+          {"agents_step_profile", MeanProfile(agents)},
+          {"cpu", CpuPerStep(grid, agents)},
+          {"messages_written_per_s", wall_s > 0 ? written / wall_s : 0.0},
+          {"messages_taken_per_s", wall_s > 0 ? taken / wall_s : 0.0},
+          {"peak_rss_kib", memory},
+          {"exit_codes", codes},
+          {"links", LinkSummary(agents)},
+          {"grid_sim", grid}};
+}
+
+// The console lines of grid_sim's report and the summary.
+void PrintGridSimLines(const LaunchPlan& p, const RunReports& reports,
+                       const nlohmann::json& summary) {
+  const nlohmann::json& grid = reports.grid;
+  const nlohmann::json& m = grid["measures"];
+  fmt::print("launch: {} steps in {:.2f} s wall ({:.3f} ms per step), {} deadline misses\n",
+             grid["steps"].get<long>(), grid["wall_s"].get<double>(),
+             grid["wall_per_step_ms"].get<double>(), grid["deadline_misses"].size());
+  fmt::print("        R0 {:.6g} (state cost {:.6g}), MSFD {:.4g} Hz^2, max |df| {:.4g} Hz\n",
+             m["r0"].get<double>(), m["state_cost"].get<double>(), m["msfd_hz2"].get<double>(),
+             m["max_frequency_deviation_hz"].get<double>());
+  fmt::print("        {}\n", process::ModeSeenLine(m));
+  fmt::print("        links (delay s, loss %): {}\n", LinkLine(summary["links"], p.scenario.grid));
+  if (const std::string wams = process::TamperingLine(WamsTotals(reports.agents)); !wams.empty()) {
+    fmt::print("        {}\n", wams);
+  }
+  fmt::print("        {:.2f} s outside the steps (start, discovery, ready, stop); {:.1f} "
+             "deliveries a step\n",
+             summary["outside_steps_s"].get<double>(),
+             summary["deliveries_per_step"].get<double>());
+  if (!summary["timeline_s"].empty()) {
+    const nlohmann::json& tl = summary["timeline_s"];
+    fmt::print("        start-up: grid_sim up {:.2f} s, agents ready {:.2f} s, first step {:.2f} s "
+               "after the launch; the last process ended {:.2f} s after the last step\n",
+               tl["grid_sim_up"].get<double>(), tl["agents_ready"].get<double>(),
+               tl["steps_began"].get<double>(), tl["stop"].get<double>());
+  }
+  if (grid.contains("step_profile")) {
+    fmt::print("        grid_sim: {}\n", process::ProfileLine(grid["step_profile"]));
+    fmt::print("        agents (mean): {}\n", process::ProfileLine(summary["agents_step_profile"]));
+    const nlohmann::json& cpu = summary["cpu"];
+    fmt::print("        CPU: {:.3f} ms a step in all processes (grid_sim {:.3f}, agents {:.3f}), "
+               "{:.1f} context switches a step: on {} cores no step can take less than {:.3f} ms\n",
+               cpu["all_ms_per_step"].get<double>(), cpu["grid_sim_ms_per_step"].get<double>(),
+               cpu["agents_ms_per_step"].get<double>(),
+               cpu["context_switches_per_step"].get<double>(), cpu["cores"].get<unsigned>(),
+               cpu["least_wall_ms_per_step"].get<double>());
+  }
+  if (!grid["failure"].get<std::string>().empty()) {
+    fmt::print("        ended early: {}\n", grid["failure"].get<std::string>());
+  }
+}
+
+// On grid_sim's host: summary.json, the plot, and the console lines.
+void Summarise(const LaunchRequest& r, const LaunchPlan& p, const ExitCodes& codes,
+               const LaunchTimes& times) {
+  const RunReports reports = ReadReports(p);
+  const nlohmann::json summary = Summary(r, p, reports, codes, times);
+  WriteFileAtomically((p.out / "summary.json").string(), summary.dump(2) + "\n");
+  if (r.plot && fs::exists(p.out / "trajectory.csv")) {
+    PlotFrequencies((p.out / "trajectory.csv").string(), (p.out / "frequency.png").string(),
                     fs::path(r.scenario).filename().string() + " (distributed)");
   }
-  if (grid.is_object()) {
-    const nlohmann::json& m = grid["measures"];
-    fmt::print("launch: {} steps in {:.2f} s wall ({:.3f} ms per step), {} deadline misses\n",
-               grid["steps"].get<long>(), grid["wall_s"].get<double>(),
-               grid["wall_per_step_ms"].get<double>(), grid["deadline_misses"].size());
-    fmt::print("        R0 {:.6g} (state cost {:.6g}), MSFD {:.4g} Hz^2, max |df| {:.4g} Hz\n",
-               m["r0"].get<double>(), m["state_cost"].get<double>(), m["msfd_hz2"].get<double>(),
-               m["max_frequency_deviation_hz"].get<double>());
-    fmt::print("        {}\n", process::ModeSeenLine(m));
-    fmt::print("        links (delay s, loss %): {}\n", LinkLine(summary["links"], s.grid));
-    if (const std::string wams = process::TamperingLine(WamsTotals(reports)); !wams.empty()) {
-      fmt::print("        {}\n", wams);
-    }
-    fmt::print("        {:.2f} s outside the steps (start, discovery, ready, stop); {:.1f} deliveries a step\n",
-               summary["outside_steps_s"].get<double>(), summary["deliveries_per_step"].get<double>());
-    if (!summary["timeline_s"].empty()) {
-      const nlohmann::json& tl = summary["timeline_s"];
-      fmt::print("        start-up: grid_sim up {:.2f} s, agents ready {:.2f} s, first step {:.2f} s after the "
-                 "launch; the last process ended {:.2f} s after the last step\n",
-                 tl["grid_sim_up"].get<double>(), tl["agents_ready"].get<double>(),
-                 tl["steps_began"].get<double>(), tl["stop"].get<double>());
-    }
-    if (grid.contains("step_profile")) {
-      fmt::print("        grid_sim: {}\n", process::ProfileLine(grid["step_profile"]));
-      fmt::print("        agents (mean): {}\n", process::ProfileLine(summary["agents_step_profile"]));
-      const nlohmann::json& cpu = summary["cpu"];
-      fmt::print("        CPU: {:.3f} ms a step in all processes (grid_sim {:.3f}, agents {:.3f}), {:.1f} "
-                 "context switches a step: on {} cores no step can take less than {:.3f} ms\n",
-                 cpu["all_ms_per_step"].get<double>(), cpu["grid_sim_ms_per_step"].get<double>(),
-                 cpu["agents_ms_per_step"].get<double>(), cpu["context_switches_per_step"].get<double>(),
-                 cpu["cores"].get<unsigned>(), cpu["least_wall_ms_per_step"].get<double>());
-    }
-    if (!grid["failure"].get<std::string>().empty()) {
-      fmt::print("        ended early: {}\n", grid["failure"].get<std::string>());
-    }
+  if (reports.grid.is_object()) PrintGridSimLines(p, reports, summary);
+  if (!reports.unreported.empty()) {
+    fmt::print("        no report from {}: none written here or sent to grid_sim, or one the "
+               "summary cannot read (see their logs)\n",
+               fmt::join(reports.unreported, ", "));
   }
-  if (!unreported.empty()) {
-    fmt::print("        no report from {}: none written here or sent to grid_sim, or one the summary cannot read "
-               "(see their logs)\n", fmt::join(unreported, ", "));
+  fmt::print("        wrote {}\n", (p.out / "summary.json").string());
+}
+
+}  // namespace
+
+int RunLaunch(const LaunchRequest& r) {
+  Scenario s = comm::LoadRunScenario(r.scenario);
+  if (s.has_train && !r.host.empty()) {
+    throw InputError(r.scenario + ": --host " + r.host +
+                     ": a scenario with a train section runs on one host");
   }
-  fmt::print("        wrote {}\n", (out / "summary.json").string());
+  if (s.has_train) return RunTrainingLaunch(r, s);
+  const LaunchPlan plan = CheckLaunch(r, std::move(s));
+  PrepareRunFolder(plan);
+  comm::InstallStopHandlers();
+  const std::vector<std::string> common = CommonArguments(r, plan);
+
+  LaunchTimes times;
+  times.launched = std::chrono::steady_clock::now();
+  times.launched_unix_s = process::UnixSeconds();
+  ProcessGroup group;
+  StartProcesses(r, plan, common, group);
+  ExitCodes codes;
+  const int grid_code = WaitForRun(plan, group, codes);
+  StopProcesses(group, codes);
+  times.wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - times.launched).count();
+  times.ended_unix_s = process::UnixSeconds();
+  RemoveStaleSharedMemory(plan.domain);
+  if (!plan.Here("grid_sim")) return HostEnded(*plan.host, codes);
+
+  Summarise(r, plan, codes, times);
   if (comm::StopRequested()) return 130;
   return grid_code < 0 ? 4 : grid_code;
 }
