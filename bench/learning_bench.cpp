@@ -17,7 +17,9 @@
 #include "core/control/structured_gain.hpp"
 #include "core/io/matrix_io.hpp"
 #include "core/learning/exact_design.hpp"
-#include "core/learning/training.hpp"
+#include "core/learning/training_objective.hpp"
+#include "core/learning/training_problem.hpp"
+#include "core/learning/training_scenario.hpp"
 #include "tests/vsc68_case.hpp"
 
 namespace wadc {

@@ -26,7 +26,10 @@
 #include "core/seeding.hpp"
 #include "core/analysis/simulation.hpp"
 #include "core/control/structured_gain.hpp"
-#include "core/learning/training.hpp"
+#include "core/learning/channel_statistics.hpp"
+#include "core/learning/statistics_file.hpp"
+#include "core/learning/training_problem.hpp"
+#include "core/learning/training_scenario.hpp"
 #include "process/permissions.hpp"
 
 namespace wadc::cli {

@@ -21,7 +21,7 @@
 #include "core/error.hpp"
 #include "core/experiments/sweep.hpp"
 #include "core/io/atomic_file.hpp"
-#include "core/learning/training.hpp"
+#include "core/learning/training_scenario.hpp"
 #include "core/seeding.hpp"
 #include "process/run_app.hpp"
 #include "scenario_worker/scenario_run_service.hpp"

@@ -24,7 +24,9 @@
 #include "core/error.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/matrix_io.hpp"
-#include "core/learning/training.hpp"
+#include "core/learning/training_objective.hpp"
+#include "core/learning/training_problem.hpp"
+#include "core/learning/training_scenario.hpp"
 #include "core/seeding.hpp"
 
 namespace wadc::cli::reproduce {

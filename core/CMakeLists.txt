@@ -13,6 +13,7 @@ add_library(wadc_core
   io/yaml_node.cpp
   io/matrix_io.cpp
   io/atomic_file.cpp
+  io/file_fingerprint.cpp
   models/network.cpp
   models/reduced_network.cpp
   models/machine_model.cpp
@@ -35,6 +36,17 @@ add_library(wadc_core
   control/rollout_kernel.cpp
   learning/lqr_cost.cpp
   learning/sgdmax.cpp
+  learning/training_scenario.cpp
+  learning/training_problem.cpp
+  learning/training_objective.cpp
+  learning/channel_statistics.cpp
+  learning/statistics_file.cpp
+  learning/gain_evaluation.cpp
+  learning/checkpoint.cpp
+  learning/training_curve.cpp
+  learning/design_metadata.cpp
+  learning/sgdmax_training.cpp
+  learning/exact_training.cpp
   learning/training.cpp
   learning/gap_statistics.cpp
   learning/exact_design.cpp

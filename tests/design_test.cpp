@@ -8,7 +8,10 @@
 #include "core/control/rollout.hpp"
 #include "core/learning/sgdmax.hpp"
 #include "core/control/structured_gain.hpp"
-#include "core/learning/training.hpp"
+#include "core/learning/channel_statistics.hpp"
+#include "core/learning/statistics_file.hpp"
+#include "core/learning/training_objective.hpp"
+#include "core/learning/training_problem.hpp"
 #include "tests/risk_by_definition.hpp"
 #include "tests/test_paths.hpp"
 

@@ -13,6 +13,7 @@
 #include "core/learning/sgdmax.hpp"
 #include "core/control/structured_gain.hpp"
 #include "core/learning/training.hpp"
+#include "core/learning/training_objective.hpp"
 #include "core/control/wams_channel.hpp"
 #include "tests/test_paths.hpp"
 

@@ -6,7 +6,8 @@
 #include "core/analysis/riccati.hpp"
 #include "core/io/scenario.hpp"
 #include "core/analysis/simulation.hpp"
-#include "core/learning/training.hpp"
+#include "core/learning/channel_statistics.hpp"
+#include "core/learning/training_problem.hpp"
 #include "tests/test_paths.hpp"
 
 namespace wadc {

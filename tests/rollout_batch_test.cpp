@@ -10,7 +10,8 @@
 #include "core/control/rollout.hpp"
 #include "core/control/structured_gain.hpp"
 #include "core/learning/sgdmax.hpp"
-#include "core/learning/training.hpp"
+#include "core/learning/training_objective.hpp"
+#include "core/learning/training_problem.hpp"
 #include "tests/test_paths.hpp"
 #include "tests/vsc68_case.hpp"
 

@@ -13,7 +13,8 @@
 
 #include "core/control/structured_gain.hpp"
 #include "core/learning/exact_design.hpp"
-#include "core/learning/training.hpp"
+#include "core/learning/gain_evaluation.hpp"
+#include "core/learning/training_problem.hpp"
 #include "tests/risk_by_definition.hpp"
 #include "tests/test_paths.hpp"
 

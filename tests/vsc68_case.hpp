@@ -6,7 +6,7 @@
 #include <string>
 
 #include "core/control/structured_gain.hpp"
-#include "core/learning/training.hpp"
+#include "core/learning/training_scenario.hpp"
 
 namespace wadc::test {
 

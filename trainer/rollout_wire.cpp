@@ -1,6 +1,7 @@
 #include "trainer/rollout_wire.hpp"
 
 #include "core/error.hpp"
+#include "core/io/file_fingerprint.hpp"
 
 namespace wadc::trainer {
 

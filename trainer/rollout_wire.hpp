@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "comm/endpoints.hpp"
-#include "core/learning/training.hpp"
+#include "core/learning/training_scenario.hpp"
 
 namespace wadc::trainer {
 

@@ -7,6 +7,8 @@
 #include "comm/stop_signal.hpp"
 #include "core/error.hpp"
 #include "core/analysis/small_signal.hpp"
+#include "core/learning/training_objective.hpp"
+#include "core/learning/training_problem.hpp"
 #include "process/permissions.hpp"
 #include "trainer/rollout_service.hpp"
 #include "trainer/rollout_wire.hpp"

@@ -15,6 +15,7 @@
 #include "core/io/atomic_file.hpp"
 #include "core/control/structured_gain.hpp"
 #include "core/learning/training.hpp"
+#include "core/learning/training_scenario.hpp"
 #include "process/process_options.hpp"
 #include "trainer/rollout_service.hpp"
 
