@@ -6,7 +6,8 @@
 #include "core/analysis/riccati.hpp"
 #include "core/simulation/scenario.hpp"
 #include "core/simulation/simulation.hpp"
-#include "core/learning/training.hpp"
+#include "core/learning/channel_statistics.hpp"
+#include "core/learning/training_problem.hpp"
 #include "core/analysis/power_flow.hpp"
 #include "tests/test_paths.hpp"
 
