@@ -3,6 +3,7 @@ add_library(wadc_commands STATIC
   grid_commands.cpp
   launch_command.cpp
   launch_training.cpp
+  margin_command.cpp
   plots.cpp
   process_group.cpp
   reproduce_command.cpp

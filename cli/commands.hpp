@@ -12,6 +12,7 @@ void AddLqrCommand(CLI::App& app);
 void AddSimulateCommand(CLI::App& app);
 void AddTrainCommand(CLI::App& app);
 void AddEvaluateCommand(CLI::App& app);
+void AddMarginCommand(CLI::App& app);
 void AddLaunchCommand(CLI::App& app);
 void AddShmCleanCommand(CLI::App& app);
 void AddReproduceCommand(CLI::App& app);

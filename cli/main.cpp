@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   wadc::cli::AddSimulateCommand(app);
   wadc::cli::AddTrainCommand(app);
   wadc::cli::AddEvaluateCommand(app);
+  wadc::cli::AddMarginCommand(app);
   wadc::cli::AddLaunchCommand(app);
   wadc::cli::AddShmCleanCommand(app);
   wadc::cli::AddReproduceCommand(app);

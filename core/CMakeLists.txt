@@ -2,11 +2,12 @@
 #   io/        the case, scenario and matrix files (parameter data apart from equations)
 #   models/    the network and machine models, the nonlinear plant, disturbances
 #   analysis/  power flow, linearization, small-signal and mode estimation, Riccati and
-#              Lyapunov equations, the simulation routine
+#              Lyapunov equations, the delay margin of a delayed loop, the simulation routine
 #   control/   the WAMS channel, the structured gain and its closed-loop rollouts, the delay
 #              compensator baseline
 #   learning/  the costs, the risk's statistics, SGDmax and the converged designs
-#   experiments/  the paper's Section V: test sets, runs of a design over them, measures
+#   experiments/  the paper's Section V: test sets, runs of a design over them, measures;
+#              a gain's delay margin on the 6th-order plant
 add_library(wadc_core
   io/case.cpp
   io/scenario.cpp
@@ -26,6 +27,7 @@ add_library(wadc_core
   analysis/mode_estimate.cpp
   analysis/riccati.cpp
   analysis/lyapunov.cpp
+  analysis/delay_margin.cpp
   analysis/simulation.cpp
   control/wams_attack.cpp
   control/wams_channel.cpp
@@ -42,6 +44,7 @@ add_library(wadc_core
   experiments/test_sets.cpp
   experiments/scenario_runs.cpp
   experiments/sweep.cpp
+  experiments/plant_delay_margin.cpp
 )
 # The batched rollouts' kernel gives the same bits on every instruction set it is built for
 # only without a * b + c fused into one rounding where the target has FMA (the baseline has not).

@@ -177,8 +177,8 @@ add_test(NAME launch.train
 set_tests_properties(launch.train PROPERTIES PASS_REGULAR_EXPRESSION "train launch checks passed"
   RESOURCE_LOCK dds TIMEOUT 900)
 
-# The design table's delay margins: the exact linear test against the delay-lifted system's
-# eigenvalues, and the delay system against wadc simulate of the linear plant.
+# The design table's delay margins: `wadc margin`'s linear test against the delay-lifted
+# system's eigenvalues (numpy), and the delay system against wadc simulate of the linear plant.
 add_test(NAME tools.delay_margin
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/design_table_checks.py $<TARGET_FILE:wadc>
           ${CMAKE_CURRENT_BINARY_DIR}/design_table_checks)
@@ -230,6 +230,15 @@ target_compile_definitions(wadc_design_risk_tests PRIVATE
   WADC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(wadc_design_risk_tests DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 300 PROCESSORS 2)
+
+# The linear delay margin (argument principle) against the delay-lifted system's eigenvalues:
+# a delayed integrator's closed form, a small system, and the 68-bus design model with the
+# shipped VSC gain (lifted matrices up to some 1400 states: a binary of its own).
+add_executable(wadc_delay_margin_tests delay_margin_test.cpp)
+target_link_libraries(wadc_delay_margin_tests PRIVATE wadc_core GTest::gtest_main)
+target_compile_definitions(wadc_delay_margin_tests PRIVATE
+  WADC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(wadc_delay_margin_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # DDS Security (docs/security.md): two folders of `wadc security init` for one scenario, the
 # same identities under two CAs (a fixture); participants of the other CA or without

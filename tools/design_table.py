@@ -22,10 +22,10 @@ VSC-Risk (scenarios/gains/{sg,sg-risk,vsc,vsc-risk}.csv). Columns:
   (0.3-0.85 Hz, damping < 0.5 in `wadc modes CASE`) is followed to the closed-loop mode
   in 0.2-1.0 Hz of most similar participation (cosine); every followed mode is listed in a
   second table.
-* Delay margins (tools/delay_margin.py): the largest fixed, equal delay on every WAMS link
-  the gain keeps stable, on the linear model (exact) and on the 6th-order plant
-  (`wadc simulate`; by the envelope test and by the stricter decay test), by bisection
-  over [0, 1 s] in 0.01 s steps.
+* Delay margins (`wadc margin`): the largest fixed, equal delay on every WAMS link the
+  gain keeps stable, on the linear model (exact) and on the 6th-order plant (by the
+  envelope test and by the stricter decay test), by bisection over [0, 1 s] in 0.01 s
+  steps.
 
 Usage: tools/design_table.py WADC OUT_DIR
 Writes OUT_DIR/table.json and OUT_DIR/table.md (and the zero gain, the DARE gains, the
@@ -41,16 +41,14 @@ import time
 
 import numpy as np
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-import delay_margin  # noqa: E402  (tools/delay_margin.py beside this file)
-
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 CASE = ROOT / "scenarios/cases/ieee68.yaml"
 GAINS = ROOT / "scenarios/gains"
 TRAIN = ROOT / "scenarios/train"
 WINDOW_STEPS = 2000       # T: the training window, 20 s of 0.01 s steps
 NUM_GENERATORS = 16
-MAX_DELAY_STEPS = 100     # delay margins searched over [0, 1.0 s]
+STEP_S = 0.01             # the design model's step
+MAX_DELAY_S = 1.0         # delay margins searched over [0, 1.0 s]
 # design, gain file (None: K = 0), its risk pair's training scenario, its DARE reference
 R_WEIGHT = 100.0  # R = 100 I, the shipped designs' (docs/training-format.md, "Weights")
 DESIGNS = [
@@ -74,6 +72,22 @@ def run_json(args):
     """The JSON a wadc subcommand prints."""
     return json.loads(subprocess.run([str(a) for a in args], check=True, capture_output=True,
                                      text=True).stdout)
+
+
+def load_linear_model(wadc, work_dir):
+    """Discrete A, B of the design model, from `wadc linearize CASE --out work_dir`."""
+    work_dir = pathlib.Path(work_dir)
+    subprocess.run([str(wadc), "linearize", str(CASE), "--out", str(work_dir)], check=True,
+                   capture_output=True, text=True)
+    return (np.loadtxt(work_dir / "A.csv", delimiter=","),
+            np.loadtxt(work_dir / "B.csv", delimiter=","))
+
+
+def delay_margins(wadc, gain_path, work_dir):
+    """`wadc margin`'s record of a gain: the linear and both 6th-order plant margins, with
+    every probe; its plant runs' scenarios kept in work_dir."""
+    return run_json([wadc, "margin", CASE, "--gain", gain_path, "--max-delay", MAX_DELAY_S,
+                     "--work", work_dir, "--json"])
 
 
 def load_gain(path):
@@ -225,8 +239,8 @@ def design_row(wadc, out, a, b, open_loop, dare, design):
     gain_path = GAINS / gain_file if gain_file else out / "zero_gain.csv"
     ev = run_json([wadc, "evaluate", CASE, "--gain", gain_path, "--json"])
     log(f"{name}: evaluated (R0 {ev['R0']:.6g}, Rc {ev['Rc']:.4g} +- {ev['Rc_standard_error']:.2g})")
-    margins = delay_margin.margins_of(wadc, CASE, gain_path, ("linear", "plant"), MAX_DELAY_STEPS,
-                                      out / "margins" / name.replace(" ", "-"))
+    margins = delay_margins(wadc, gain_path, out / "margins" / name.replace(" ", "-"))
+    del margins["gain"]
     log(f"{name}: delay margin linear {margins['linear']['text']}, 6th-order plant "
         f"{margins['plant_envelope']['text']} (decay test {margins['plant_decay']['text']})")
     return {"design": name,
@@ -288,7 +302,7 @@ def notes(dare, trace_sigma0):
         "Rc: `wadc evaluate` defaults (the gain's own statistics of xi', delays U[0, 0.1 s]). "
         "c: `risk: c:` of scenarios/train/{sg,vsc}-risk.yaml, '-' when absent.",
         "Delay margin: largest fixed delay on every WAMS link (own SG undelayed) kept stable, "
-        f"bisection over [0, {MAX_DELAY_STEPS * delay_margin.STEP_S:.1f} s] in 0.01 s steps. "
+        f"bisection over [0, {MAX_DELAY_S:.1f} s] in {STEP_S} s steps (`wadc margin`). "
         "Linear: exact (argument principle on det(z^{h+1} I - z^h A1 - A2)). 6th-order: "
         "`wadc simulate`, 30 s after a random speed impulse on every SG; stable when synchronism "
         "is kept and the bus-frequency deviation envelope of the last 5 s is below that of the "
@@ -310,7 +324,7 @@ def main():
     wadc, out = pathlib.Path(sys.argv[1]).resolve(), pathlib.Path(sys.argv[2]).resolve()
     out.mkdir(parents=True, exist_ok=True)
     write_zero_gain(out)
-    a, b = delay_margin.load_linear_model(wadc, CASE, out / "linear")
+    a, b = load_linear_model(wadc, out / "linear")
     dare = dare_references(wadc, out, a, b)
     open_loop = inter_area_modes(run_json([wadc, "modes", CASE, "--json"]))
     log(f"linear model, DARE references and {len(open_loop)} open-loop inter-area modes ready")

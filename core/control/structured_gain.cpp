@@ -73,6 +73,17 @@ std::vector<int> UsedLinks(const Eigen::Ref<const Eigen::RowVectorXd>& gain_row)
   return used;
 }
 
+Eigen::MatrixXd RemoteStateMask(const std::vector<ControlNode>& nodes, int num_states) {
+  Eigen::MatrixXd mask = Eigen::MatrixXd::Ones(static_cast<Eigen::Index>(nodes.size()), num_states);
+  for (std::size_t l = 0; l < nodes.size(); ++l) {
+    if (nodes[l].generator >= 0) {
+      mask.block(static_cast<Eigen::Index>(l), kWadcStatesPerGenerator * nodes[l].generator, 1,
+                 kWadcStatesPerGenerator).setZero();
+    }
+  }
+  return mask;
+}
+
 int FreeEntries(const Eigen::MatrixXd& pattern) {
   return static_cast<int>((pattern.array() != 0.0).count());
 }

@@ -39,6 +39,10 @@ void RequireWamsPattern(const Eigen::MatrixXd& k, const Case& c, const std::stri
 // WAMS links that control node depends on.
 std::vector<int> UsedLinks(const Eigen::Ref<const Eigen::RowVectorXd>& gain_row);
 
+// K's shape (a row per node, num_states columns): 0 on the 4 entries of each node's own SG,
+// whose state it reads undelayed, 1 on those that reach it through a WAMS link.
+Eigen::MatrixXd RemoteStateMask(const std::vector<ControlNode>& nodes, int num_states);
+
 // Number of free entries n_K of a pattern.
 int FreeEntries(const Eigen::MatrixXd& pattern);
 

@@ -14,18 +14,6 @@
 namespace wadc {
 namespace {
 
-// 0 where node l reads its own SG (its states arrive undelayed), 1 elsewhere.
-Eigen::MatrixXd OwnMask(const std::vector<ControlNode>& nodes, int num_states) {
-  Eigen::MatrixXd mask = Eigen::MatrixXd::Ones(static_cast<Eigen::Index>(nodes.size()), num_states);
-  for (std::size_t l = 0; l < nodes.size(); ++l) {
-    if (nodes[l].generator >= 0) {
-      mask.block(static_cast<Eigen::Index>(l), kWadcStatesPerGenerator * nodes[l].generator, 1,
-                 kWadcStatesPerGenerator).setZero();
-    }
-  }
-  return mask;
-}
-
 // Without losses the channel is a delay line per SG: every node holds x_i(t - d_i) of a
 // remote SG i (the operating point before its first sample arrives) and its own SG's current
 // state, so the held states need no per-node channel: X~ by blocks from a ring of past
@@ -75,7 +63,7 @@ void RolloutGaps(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const Eigen
   Eigen::MatrixXd x = b.leftCols(num_generators);  // x0 of impulse g: column g of B_V
   if (!per_node) {
     DelayLine line(model, Eigen::MatrixXd::Zero(n, num_generators));
-    const Eigen::MatrixXd k_own = k - k.cwiseProduct(OwnMask(nodes, n));
+    const Eigen::MatrixXd k_own = k - k.cwiseProduct(RemoteStateMask(nodes, n));
     for (int t = 0; t < steps; ++t) {
       const Eigen::MatrixXd& held = line.Publish(t, x);
       const Eigen::MatrixXd d = held - x;
@@ -130,7 +118,7 @@ GapPool BuildGapPool(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const E
   pool.per_node = o.loss > 0.0;
   pool.amplitude = o.amplitude;
   pool.factors = num_generators;
-  pool.own_mask = OwnMask(nodes, pool.num_states);
+  pool.own_mask = RemoteStateMask(nodes, pool.num_states);
   const int rows = pool.per_node ? pool.num_nodes * pool.num_states : pool.num_states;
   std::vector<std::vector<Eigen::MatrixXd>> kept(o.channel_draws);
   std::vector<std::vector<double>> keep_probabilities(o.channel_draws);
