@@ -304,7 +304,7 @@ def notes(dare, trace_sigma0):
         "Delay margin: largest fixed delay on every WAMS link (own SG undelayed) kept stable, "
         f"bisection over [0, {MAX_DELAY_S:.1f} s] in {STEP_S} s steps (`wadc margin`). "
         "Linear: exact (argument principle on det(z^{h+1} I - z^h A1 - A2)). 6th-order: "
-        "`wadc simulate`, 30 s after a random speed impulse on every SG; stable when synchronism "
+        "runs of 30 s after a random speed impulse on every SG; stable when synchronism "
         "is kept and the bus-frequency deviation envelope of the last 5 s is below that of the "
         "first 5 s after the impulse; the decay test asks besides that it be below that of the "
         "5 s before (the first 5 s hold the kick itself, so a slowly growing oscillation passes "
