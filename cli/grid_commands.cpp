@@ -5,6 +5,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <optional>
 
 #include "cli/commands.hpp"
 #include "core/io/atomic_file.hpp"
@@ -187,14 +188,14 @@ void RunModes(const std::string& case_path, const std::string& gain_path,
 }
 
 void RunLqr(const std::string& case_path, const std::string& out_path,
-            const std::vector<double>& q_weights, double r_weight, bool sg_only,
-            bool structured) {
+            const std::vector<double>& q_weights, double r_weight,
+            std::optional<double> r_vsc_weight, bool sg_only, bool structured) {
   const LinearizedCase s = Linearize(case_path, ModelOrder::kFourth);
   const int ng = s.model->num_generators();
   const Eigen::MatrixXd k =
       ReferenceLqrGain(s.grid, s.linear.a, s.linear.b,
                        Eigen::Map<const Eigen::Vector4d>(q_weights.data()), r_weight, !sg_only,
-                       structured);
+                       structured, r_vsc_weight);
   const int m = static_cast<int>(k.rows());
   const std::filesystem::path out(out_path);
   if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
@@ -212,6 +213,7 @@ void RunLqr(const std::string& case_path, const std::string& out_path,
       {"q_weights_per_generator", {{"delta", q_weights[0]}, {"omega", q_weights[1]},
                                    {"E", q_weights[2]}, {"Efd", q_weights[3]}}},
       {"r_weight", r_weight},
+      {"r_vsc_weight", sg_only ? json(nullptr) : json(r_vsc_weight.value_or(r_weight))},
       {"rows", inputs},
       {"columns", s.linear.state_names},
       {"units", UnitConventions()}};
@@ -230,16 +232,27 @@ void AddLqrCommand(CLI::App& app) {
   static std::string case_path, out_path;
   static std::vector<double> q_weights{1.0, 1.0, 1.0, 1.0};
   static double r_weight = 1.0;
+  static double r_vsc_weight = 1.0;
   static bool sg_only = false, structured = false;
   cmd->add_option("case", case_path, "case file (YAML)")->required();
   cmd->add_option("--out", out_path, "gain CSV to write (a .json of metadata beside it)")
       ->required();
   cmd->add_option("--q", q_weights, "state weights per generator: delta omega E Efd")
       ->expected(4);
-  cmd->add_option("--r", r_weight, "input weight (R = r I)")->check(CLI::PositiveNumber);
-  cmd->add_flag("--sg-only", sg_only, "exciter inputs only (16 rows), no VSCs");
+  cmd->add_option("--r", r_weight, "input weight (R = r I; the VSC inputs': --r-vsc)")
+      ->check(CLI::PositiveNumber);
+  auto* sg_only_flag =
+      cmd->add_flag("--sg-only", sg_only, "exciter inputs only (16 rows), no VSCs");
+  auto* r_vsc_option =
+      cmd->add_option("--r-vsc", r_vsc_weight, "the VSC inputs' weight in R instead of --r's")
+          ->check(CLI::PositiveNumber)
+          ->excludes(sg_only_flag);
   cmd->add_flag("--structured", structured, "project onto the WAMS pattern of the case");
-  cmd->callback([] { RunLqr(case_path, out_path, q_weights, r_weight, sg_only, structured); });
+  cmd->callback([r_vsc_option] {
+    RunLqr(case_path, out_path, q_weights, r_weight,
+           r_vsc_option->count() ? std::optional<double>(r_vsc_weight) : std::nullopt, sg_only,
+           structured);
+  });
 }
 
 void AddPowerFlowCommand(CLI::App& app) {

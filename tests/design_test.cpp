@@ -175,6 +175,27 @@ namespace {
 // The VSC-Risk gain this project shipped before its statistics followed the gain: trained
 // against W, M3, m4 frozen at its risk-neutral start, it meets its c = 6.93e-7 with those,
 // while the perturbation it makes itself gives an Rc orders of magnitude above c.
+TEST(ReferenceLqr, VscWeightIsTheVscRatingScale) {
+  // Scaling the VSC input columns by s and weighting those inputs by r is the design problem
+  // of the unscaled model with weight r / s^2 on them: the same inputs u = s u', so the
+  // scaled model's VSC rows are the other's divided by s and the SG rows are equal.
+  const Small s;
+  const int nv = static_cast<int>(s.lc.linear.b.cols()) - s.ng;
+  ASSERT_GT(nv, 0);
+  const double r = 10.0, scale = 3.0;
+  Eigen::MatrixXd b_scaled = s.lc.linear.b;
+  b_scaled.rightCols(nv) *= scale;
+  const Eigen::Vector4d q = Eigen::Vector4d::Ones();
+  const Eigen::MatrixXd k_scaled =
+      ReferenceLqrGain(s.c, s.lc.linear.a, b_scaled, q, r, true, false);
+  const Eigen::MatrixXd k_weighted =
+      ReferenceLqrGain(s.c, s.lc.linear.a, s.lc.linear.b, q, r, true, false, r / (scale * scale));
+  EXPECT_TRUE(k_scaled.topRows(s.ng).isApprox(k_weighted.topRows(s.ng), 1e-8));
+  EXPECT_TRUE((scale * k_scaled.bottomRows(nv)).isApprox(k_weighted.bottomRows(nv), 1e-8));
+  EXPECT_FALSE(k_weighted.isApprox(
+      ReferenceLqrGain(s.c, s.lc.linear.a, s.lc.linear.b, q, r, true, false), 1e-3));
+}
+
 TEST(GapStatistics, FrozenStatisticsPassADesignItsOwnFail) {
   const std::string dir = test::SourcePath("tests/data/frozen_design");
   const Case c = LoadCase(test::Ieee68());

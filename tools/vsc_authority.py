@@ -15,9 +15,9 @@ What: for the case scenarios/cases/ieee68.yaml (16 SG exciter inputs dV, 3 VSC i
      and, aside, to a larger weight on omega in Q;
   4. the same cost of the WAMS-structured projections of the DARE gains (`wadc lqr
      --structured [--sg-only] --r R`, R = 1 and 100) and of the gains in scenarios/gains.
-How: `wadc linearize` gives A, B, A_c, B_c; scipy solves the DARE and the Lyapunov equations;
-`wadc modes [--gain K.csv] --json` classifies the modes; `wadc lqr` (unstructured, R = I)
-cross-checks the DARE gains and costs computed here. Each open-loop inter-area mode is
+How: `wadc linearize` gives A, B, A_c, B_c; `wadc lqr --q ... --r 1 [--r-vsc R | --sg-only]`
+solves the DARE; scipy solves the Lyapunov equations of the gains' costs; `wadc modes
+[--gain K.csv] --json` classifies the modes. Each open-loop inter-area mode is
 followed into a closed loop by a one-to-one assignment of largest total cosine between the
 generator participations (the cosine is reported: a low one means the modes mixed).
 
@@ -123,10 +123,14 @@ def weights(model, r_vsc=1.0, q=(1.0, 1.0, 1.0, 1.0)):
     return np.diag(qd), np.diag([1.0] * NUM_SG + [r_vsc] * (m - NUM_SG))
 
 
-def dare_gain(a, b, q, r):
-    """The DARE solution P and the LQR gain K = (R + B'PB)^-1 B'PA."""
-    p = sla.solve_discrete_are(a, b, q, r)
-    return p, np.linalg.solve(r + b.T @ p @ b, b.T @ p @ a)
+def dare_gain(wadc, case, path, q_weights, r_vsc, sg_only):
+    """The LQR gain of the DARE (`wadc lqr`, written to path) for Q = diag(q_weights per
+    generator), R = diag(1 per exciter, r_vsc per VSC), over the exciters only if sg_only."""
+    inputs = ["--sg-only"] if sg_only else ["--r-vsc", r_vsc]
+    ok, _, err = run_wadc(wadc, ["lqr", case, "--q", *q_weights, "--r", 1, "--out", path] + inputs)
+    if not ok:
+        raise RuntimeError(f"wadc lqr {case}: {err}")
+    return np.loadtxt(path, delimiter=",", ndmin=2)
 
 
 def gain_cost(a, b, k, q, r, sigma0):
@@ -265,32 +269,13 @@ def dare_designs(wadc, case, model, areas, work, r_vsc=1.0, tag="base", follow=(
     """The DARE optimum with all 19 inputs and with the 16 exciters only (same Q, x0)."""
     q, r = weights(model, r_vsc, q_weights)
     out = {}
-    for name, m in (("with_vsc", model["B"].shape[1]), ("sg_only", NUM_SG)):
-        _, k = dare_gain(model["A"], model["B"][:, :m], q, r[:m, :m])
-        row = design_summary(model, k, q, r)
+    for name in ("with_vsc", "sg_only"):
         path = work / f"K_{tag}_{name}.csv"
+        k = dare_gain(wadc, case, path, q_weights, r_vsc, name == "sg_only")
+        row = design_summary(model, k, q, r)
         row.update(closed_loop_inter_area(wadc, case, model, k, areas, path, follow))
         out[name] = row
         out[name + "_gain"] = k
-    return out
-
-
-def cross_check(wadc, case, model, designs, work):
-    """`wadc lqr --r 1 [--sg-only]` against the DARE gains here: gain and cost differences."""
-    q, r = weights(model)
-    out = {}
-    for name, flags in (("with_vsc", []), ("sg_only", ["--sg-only"])):
-        path = work / f"wadc_lqr_{name}.csv"
-        ok, _, err = run_wadc(wadc, ["lqr", case, "--r", 1, "--out", path] + flags)
-        if not ok:
-            out[name] = {"error": err}
-            continue
-        k_w = np.loadtxt(path, delimiter=",", ndmin=2)
-        k_p = designs[name + "_gain"]
-        cost_w = design_summary(model, k_w, q, r)["cost"]
-        out[name] = {"gain_rel_diff": float(np.abs(k_w - k_p).max() / np.abs(k_p).max()),
-                     "wadc_cost": cost_w,
-                     "cost_rel_diff": abs(cost_w - designs[name]["cost"]) / designs[name]["cost"]}
     return out
 
 
@@ -451,17 +436,13 @@ def design_rows(res):
 
 
 def md_designs(res):
-    """Section 1: costs, damping, the cross-check, where the cost is paid, followed modes."""
+    """Section 1: costs, damping, where the cost is paid, followed modes."""
     ref = res["designs"]["with_vsc"]["changeable"]
     rows = [[label] + cost_cells(d, ref) +
             [f"{fmt(d.get('least_damping'), '.4f')} ({fmt(d.get('at_hz'), '.3f')})",
              fmt(d.get("vsc_input_cost_share"), ".3g"), fmt(d.get("vsc_row_norm"), ".3g"),
              fmt(d.get("sg_row_norm"), ".3g")] for label, d in design_rows(res)]
     g, ol = res["gain_from_vsc"], res["open_loop"]
-    checks = "; ".join(f"{n}: max |K diff| / max |K| = {c['gain_rel_diff']:.2e}, cost of wadc's gain "
-                       f"{c['wadc_cost']:.10g} (rel. diff {c['cost_rel_diff']:.2e})"
-                       if "error" not in c else f"{n}: failed ({c['error']})"
-                       for n, c in res["cross_check"].items())
     by = {n: res["designs"][n]["changeable_by_kind"] for n in ("sg_only", "with_vsc")}
     pct = {n: {k: 100 * v / res["designs"][n]["changeable"] for k, v in b.items()} for n, b in by.items()}
     shares = "; ".join(f"{n}: swings (delta + omega) {p['delta'] + p['omega']:.3g} %, Efd {p['Efd']:.3g} %, "
@@ -480,7 +461,6 @@ def md_designs(res):
              f"The VSCs lower the DARE cost by {g['cost_reduction']:.4g}: "
              f"{100 * g['cost_reduction_rel']:.3g} % of the cost, "
              f"{100 * g['changeable_reduction_rel']:.3g} % of the changeable part.", "",
-             f"Cross-check, `wadc lqr --r 1` against scipy's DARE gain: {checks}.", "",
              "Changeable part by where it is paid (states over t >= 1, inputs over t >= 0):", ""] +
             table(["DARE design", *STATE_KINDS, "inputs"],
                   [[n] + [f"{b[k]:.4g}" for k in STATE_KINDS + ("inputs",)] for n, b in by.items()]) +
@@ -646,7 +626,6 @@ def base_study(wadc, model, areas, work):
             "gain_from_vsc": {"cost_reduction": s["cost"] - w["cost"],
                               "cost_reduction_rel": (s["cost"] - w["cost"]) / s["cost"],
                               "changeable_reduction_rel": saved / s["changeable"]},
-            "cross_check": cross_check(wadc, CASE, model, designs, work),
             "structured": structured_designs(wadc, CASE, model, areas, work, ol_modes),
             "shipped": shipped_gains(wadc, CASE, model, areas, work, ol_modes),
             "controllability": modal_controllability(model, ol_modes),

@@ -90,12 +90,14 @@ int FreeEntries(const Eigen::MatrixXd& pattern) {
 
 Eigen::MatrixXd ReferenceLqrGain(const Case& c, const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
                                  const Eigen::Vector4d& q_per_generator, double r,
-                                 bool with_vscs, bool structured) {
+                                 bool with_vscs, bool structured,
+                                 std::optional<double> r_vsc) {
   const int ng = static_cast<int>(c.generators.size());
   const int m = with_vscs ? static_cast<int>(b.cols()) : ng;
   const Eigen::VectorXd q = q_per_generator.replicate(ng, 1);
-  Eigen::MatrixXd k =
-      LqrGain(a, b.leftCols(m), q.asDiagonal(), r * Eigen::MatrixXd::Identity(m, m));
+  Eigen::VectorXd r_per_input = Eigen::VectorXd::Constant(m, r);
+  r_per_input.tail(m - ng).setConstant(r_vsc.value_or(r));
+  Eigen::MatrixXd k = LqrGain(a, b.leftCols(m), q.asDiagonal(), r_per_input.asDiagonal());
   if (structured) k = k.cwiseProduct(CommunicationPattern(c, with_vscs));
   return k;
 }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -47,10 +48,12 @@ Eigen::MatrixXd RemoteStateMask(const std::vector<ControlNode>& nodes, int num_s
 int FreeEntries(const Eigen::MatrixXd& pattern);
 
 // The DARE-optimal gain of the discrete model (a, b) for Q = diag(q_per_generator repeated
-// over the SGs) and R = r I, over the SG inputs (and the VSC inputs `with_vscs`); with
-// `structured`, projected onto the WAMS pattern (not optimal then, but often stabilizing).
+// over the SGs) and R = diag(r on the SG inputs, r_vsc (default r) on the VSC inputs), over
+// the SG inputs (and the VSC inputs `with_vscs`); with `structured`, projected onto the WAMS
+// pattern (not optimal then, but often stabilizing).
 Eigen::MatrixXd ReferenceLqrGain(const Case& c, const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
                                  const Eigen::Vector4d& q_per_generator, double r,
-                                 bool with_vscs, bool structured);
+                                 bool with_vscs, bool structured,
+                                 std::optional<double> r_vsc = std::nullopt);
 
 }  // namespace wadc
