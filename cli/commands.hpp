@@ -9,6 +9,7 @@ void AddPowerFlowCommand(CLI::App& app);
 void AddLinearizeCommand(CLI::App& app);
 void AddModesCommand(CLI::App& app);
 void AddLqrCommand(CLI::App& app);
+void AddCostCommand(CLI::App& app);
 void AddSimulateCommand(CLI::App& app);
 void AddTrainCommand(CLI::App& app);
 void AddEvaluateCommand(CLI::App& app);

@@ -1,10 +1,14 @@
-// wadc powerflow | linearize | modes: the operating point and the small-signal model.
+// wadc powerflow | linearize | modes | lqr | cost: the operating point, the small-signal model,
+// its DARE gain and the expected cost of a gain on it.
 #include <fmt/format.h>
+
+#include <algorithm>
 
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <numeric>
 #include <optional>
 
 #include "cli/commands.hpp"
@@ -12,6 +16,7 @@
 #include "core/io/case.hpp"
 #include "core/error.hpp"
 #include "core/models/grid_ode.hpp"
+#include "core/analysis/gain_cost.hpp"
 #include "core/analysis/linear_model.hpp"
 #include "core/io/matrix_io.hpp"
 #include "core/analysis/power_flow.hpp"
@@ -225,7 +230,104 @@ void RunLqr(const std::string& case_path, const std::string& out_path,
                          k.rows(), k.cols()));
 }
 
+// R's diagonal for K's rows: r on the SG inputs, r_vsc on the VSC inputs.
+Eigen::VectorXd InputWeights(int rows, int num_generators, double r, double r_vsc) {
+  Eigen::VectorXd weights = Eigen::VectorXd::Constant(rows, r);
+  weights.tail(rows - num_generators).setConstant(r_vsc);
+  return weights;
+}
+
+// The state names of the largest entries of a participation vector, largest first.
+std::vector<std::string> LeadingStates(const Eigen::VectorXd& participation,
+                                       const std::vector<std::string>& names, int count) {
+  std::vector<int> order(participation.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(),
+            [&](int i, int j) { return participation(i) > participation(j); });
+  std::vector<std::string> out;
+  for (int i = 0; i < std::min<int>(count, order.size()); ++i) out.push_back(names[order[i]]);
+  return out;
+}
+
+json CostJson(const LinearizedCase& s, const Eigen::MatrixXd& k, const GainCost& cost) {
+  if (!cost.stable) {
+    return {{"stable", false}, {"cost", nullptr}, {"fixed_x0Qx0", cost.fixed_cost()},
+            {"unstable_growth_rate_per_s", cost.growth_rate_per_s},
+            {"unstable_mode_states",
+             LeadingStates(cost.unstable_participation, s.linear.state_names, 4)}};
+  }
+  const int ng = s.model->num_generators();
+  json energy = json::object();
+  for (int j = 0; j < k.rows(); ++j) energy[s.linear.input_names[j]] = cost.input_energy(j);
+  // The state cost over t >= 1 (the t = 0 term is x0'Q x0, which no gain changes) by kind
+  // of state: "G3.omega" is an omega.
+  json by_kind = json::object();
+  for (int i = 0; i < cost.state_cost.size(); ++i) {
+    const std::string& name = s.linear.state_names[i];
+    const std::string kind = name.substr(name.rfind('.') + 1);
+    by_kind[kind] = by_kind.value(kind, 0.0) + cost.state_cost(i) - cost.initial_state_cost(i);
+  }
+  const double inputs = cost.input_energy.sum();
+  by_kind["inputs"] = inputs;
+  return {{"stable", true}, {"cost", cost.total()}, {"changeable", cost.changeable()},
+          {"fixed_x0Qx0", cost.fixed_cost()}, {"input_cost", inputs}, {"input_energy", energy},
+          {"vsc_input_cost_share",
+           inputs > 0.0 ? cost.input_energy.tail(k.rows() - ng).sum() / inputs : 0.0},
+          {"changeable_by_kind", by_kind}};
+}
+
+void RunCost(const std::string& case_path, const std::string& gain_path,
+             const std::vector<double>& q_weights, double r_weight, double r_vsc_weight,
+             bool as_json) {
+  const LinearizedCase s = Linearize(case_path, ModelOrder::kFourth);
+  const int ng = s.model->num_generators();
+  const Eigen::MatrixXd k = LoadGain(gain_path, ng, static_cast<int>(s.grid.vscs.size()));
+  // x0 = B_V w, w ~ N(0, I) on the exciter inputs: the training's disturbance.
+  const Eigen::MatrixXd b_v = s.linear.b.leftCols(ng);
+  const Eigen::VectorXd q =
+      Eigen::Map<const Eigen::Vector4d>(q_weights.data()).replicate(ng, 1);
+  const GainCost cost =
+      InfiniteHorizonCost(s.linear.a, s.linear.b, k, b_v * b_v.transpose(), q,
+                          InputWeights(static_cast<int>(k.rows()), ng, r_weight, r_vsc_weight),
+                          s.linear.dt_s);
+  json out = CostJson(s, k, cost);
+  out["gain"] = gain_path;
+  if (as_json) {
+    std::cout << out.dump(2) << '\n';
+    return;
+  }
+  if (!cost.stable) {
+    fmt::print("{}: A - B K is unstable, its fastest mode grows at {:+.4f} 1/s\n", gain_path,
+               cost.growth_rate_per_s);
+    return;
+  }
+  fmt::print("{}: expected cost {:.6g} (changeable part {:.6g}, x0'Q x0 {:.6g}, inputs {:.6g})\n",
+             gain_path, cost.total(), cost.changeable(), cost.fixed_cost(),
+             out["input_cost"].get<double>());
+}
+
 }  // namespace
+
+void AddCostCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "cost", "expected infinite-horizon cost of u = -K x from x0 = B_V w on the design model");
+  static std::string case_path, gain_path;
+  static std::vector<double> q_weights{1.0, 1.0, 1.0, 1.0};
+  static double r_weight = 1.0, r_vsc_weight = 1.0;
+  static bool as_json = false;
+  cmd->add_option("case", case_path, "case file (YAML)")->required();
+  cmd->add_option("--gain", gain_path, "gain K.csv (inputs x 64 states)")->required();
+  cmd->add_option("--q", q_weights, "state weights per generator: delta omega E Efd")
+      ->expected(4);
+  cmd->add_option("--r", r_weight, "the SG inputs' weight in R")->check(CLI::PositiveNumber);
+  auto* r_vsc_option = cmd->add_option("--r-vsc", r_vsc_weight, "the VSC inputs' (default --r)")
+                           ->check(CLI::PositiveNumber);
+  cmd->add_flag("--json", as_json, "print JSON");
+  cmd->callback([r_vsc_option] {
+    RunCost(case_path, gain_path, q_weights, r_weight,
+            r_vsc_option->count() ? r_vsc_weight : r_weight, as_json);
+  });
+}
 
 void AddLqrCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("lqr", "the unstructured DARE-optimal gain (a reference)");

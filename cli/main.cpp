@@ -9,6 +9,7 @@ int main(int argc, char** argv) {
   wadc::cli::AddLinearizeCommand(app);
   wadc::cli::AddModesCommand(app);
   wadc::cli::AddLqrCommand(app);
+  wadc::cli::AddCostCommand(app);
   wadc::cli::AddSimulateCommand(app);
   wadc::cli::AddTrainCommand(app);
   wadc::cli::AddEvaluateCommand(app);

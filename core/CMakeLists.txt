@@ -2,7 +2,8 @@
 #   io/        the case, scenario and matrix files (parameter data apart from equations)
 #   models/    the network and machine models, the nonlinear plant, disturbances
 #   analysis/  power flow, linearization, small-signal and mode estimation, Riccati and
-#              Lyapunov equations, the delay margin of a delayed loop, the simulation routine
+#              Lyapunov equations (a gain's expected cost), the delay margin of a delayed loop,
+#              the simulation routine
 #   control/   the WAMS channel, the structured gain and its closed-loop rollouts, the delay
 #              compensator baseline
 #   learning/  the costs, the risk's statistics, SGDmax and the converged designs
@@ -28,6 +29,7 @@ add_library(wadc_core
   analysis/riccati.cpp
   analysis/lyapunov.cpp
   analysis/delay_margin.cpp
+  analysis/gain_cost.cpp
   analysis/simulation.cpp
   control/wams_attack.cpp
   control/wams_channel.cpp

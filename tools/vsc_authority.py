@@ -16,8 +16,9 @@ What: for the case scenarios/cases/ieee68.yaml (16 SG exciter inputs dV, 3 VSC i
   4. the same cost of the WAMS-structured projections of the DARE gains (`wadc lqr
      --structured [--sg-only] --r R`, R = 1 and 100) and of the gains in scenarios/gains.
 How: `wadc linearize` gives A, B, A_c, B_c; `wadc lqr --q ... --r 1 [--r-vsc R | --sg-only]`
-solves the DARE; scipy solves the Lyapunov equations of the gains' costs; `wadc modes
-[--gain K.csv] --json` classifies the modes. Each open-loop inter-area mode is
+solves the DARE; `wadc cost` gives a gain's expected cost (its Lyapunov equation); `wadc modes
+[--gain K.csv] --json` classifies the modes; numpy's eigenvectors give the participations and
+the modal controllability, scipy's linear_sum_assignment follows the modes. Each open-loop inter-area mode is
 followed into a closed loop by a one-to-one assignment of largest total cosine between the
 generator participations (the cosine is reported: a low one means the modes mixed).
 
@@ -37,7 +38,6 @@ import sys
 import time
 
 import numpy as np
-import scipy.linalg as sla
 from scipy.optimize import linear_sum_assignment
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
@@ -113,15 +113,7 @@ def write_gain(k, path):
     return str(path)
 
 
-# ---------------------------------------------------------------------------- LQR arithmetic
-
-def weights(model, r_vsc=1.0, q=(1.0, 1.0, 1.0, 1.0)):
-    """Q = diag(q per generator on delta, omega, E, Efd); R = diag(1 per exciter, r_vsc per VSC)."""
-    per_state = {"delta": q[0], "omega": q[1], "E": q[2], "Efd": q[3]}
-    qd = [per_state[name.split(".")[-1]] for name in model["states"]]
-    m = model["B"].shape[1]
-    return np.diag(qd), np.diag([1.0] * NUM_SG + [r_vsc] * (m - NUM_SG))
-
+# ---------------------------------------------------------------------------- gains and their costs
 
 def dare_gain(wadc, case, path, q_weights, r_vsc, sg_only):
     """The LQR gain of the DARE (`wadc lqr`, written to path) for Q = diag(q_weights per
@@ -133,47 +125,26 @@ def dare_gain(wadc, case, path, q_weights, r_vsc, sg_only):
     return np.loadtxt(path, delimiter=",", ndmin=2)
 
 
-def gain_cost(a, b, k, q, r, sigma0):
-    """Expected cost E sum_t (x'Qx + u'Ru) of u = -K x from x0 ~ (0, Sigma0), the state
-    second moment X = sum_t E x_t x_t' and the input costs r_j (K X K')_jj; (inf, None, None)
-    if A - B K is unstable."""
-    acl = a - b @ k
-    if max(abs(np.linalg.eigvals(acl))) >= 1.0:
-        return math.inf, None, None
-    x = sla.solve_discrete_lyapunov(acl, sigma0)
-    energies = np.diag(k @ x @ k.T) * np.diag(r)
-    return float(np.trace(q @ x) + energies.sum()), x, energies
-
-
-def initial_covariance(model):
-    """Sigma0 = B_V B_V': x0 = B_V w, w ~ N(0, I) on the 16 exciter inputs."""
-    bv = model["B"][:, :NUM_SG]
-    return bv @ bv.T
-
-
-def design_summary(model, k, q, r):
-    """Cost, changeable part (split into state kinds over t >= 1 and inputs over t >= 0), row
-    norms and the VSC share of the input cost of gain K (K's rows = the inputs it uses); for an
-    unstable A - B K its fastest growth rate max Re log(z) / dt instead."""
-    a, b, sigma0, states = model["A"], model["B"], initial_covariance(model), model["states"]
-    cost, x, energies = gain_cost(a, b[:, :k.shape[0]], k, q, r[:k.shape[0], :k.shape[0]], sigma0)
-    fixed = float(np.trace(q @ sigma0))
-    out = {"cost": cost, "changeable": cost - fixed, "fixed_x0Qx0": fixed,
+def design_summary(wadc, case, path, q_weights=(1.0, 1.0, 1.0, 1.0), r_vsc=1.0):
+    """`wadc cost` of the gain in path (Q = diag(q_weights per generator), R = diag(1 per
+    exciter, r_vsc per VSC), x0 = B_V w): cost, changeable part (split into state kinds over
+    t >= 1 and inputs over t >= 0), the VSC share of the input cost, and the gain's row
+    norms; for an unstable A - B K its fastest growth rate max Re log(z) / dt instead."""
+    k = np.loadtxt(path, delimiter=",", ndmin=2)
+    args = ["cost", case, "--gain", path, "--q", *q_weights, "--r", 1, "--r-vsc", r_vsc, "--json"]
+    ok, text, err = run_wadc(wadc, args)
+    if not ok:
+        raise RuntimeError(f"wadc cost {case} --gain {path}: {err}")
+    c = json.loads(text)
+    cost = c["cost"] if c["stable"] else math.inf
+    out = {"cost": cost, "changeable": cost - c["fixed_x0Qx0"], "fixed_x0Qx0": c["fixed_x0Qx0"],
            "sg_row_norm": float(np.linalg.norm(k[:NUM_SG])),
            "vsc_row_norm": float(np.linalg.norm(k[NUM_SG:])) if k.shape[0] > NUM_SG else 0.0}
-    if energies is None:
-        z, vr = np.linalg.eig(a - b[:, :k.shape[0]] @ k)
-        i = int(np.argmax(abs(z)))
-        part = abs(vr[:, i] * np.linalg.inv(vr)[i])
-        out["unstable_growth_rate_per_s"] = float(np.log(abs(z[i])) / model["dt"])
-        out["unstable_mode_states"] = [states[j] for j in np.argsort(-part)[:4]]
+    if not c["stable"]:
+        out["unstable_growth_rate_per_s"] = c["unstable_growth_rate_per_s"]
+        out["unstable_mode_states"] = c["unstable_mode_states"]
         return out
-    out["input_cost"] = float(energies.sum())
-    out["vsc_input_cost_share"] = float(energies[NUM_SG:].sum() / energies.sum())
-    diff = np.diag(q) * np.diag(x - sigma0)
-    out["changeable_by_kind"] = {kind: float(sum(d for d, s in zip(diff, states) if s.endswith("." + kind)))
-                                 for kind in STATE_KINDS}
-    out["changeable_by_kind"]["inputs"] = out["input_cost"]
+    out.update({key: c[key] for key in ("input_cost", "vsc_input_cost_share", "changeable_by_kind")})
     return out
 
 
@@ -267,12 +238,11 @@ def modal_controllability(model, ia_modes):
 def dare_designs(wadc, case, model, areas, work, r_vsc=1.0, tag="base", follow=(),
                  q_weights=(1.0, 1.0, 1.0, 1.0)):
     """The DARE optimum with all 19 inputs and with the 16 exciters only (same Q, x0)."""
-    q, r = weights(model, r_vsc, q_weights)
     out = {}
     for name in ("with_vsc", "sg_only"):
         path = work / f"K_{tag}_{name}.csv"
         k = dare_gain(wadc, case, path, q_weights, r_vsc, name == "sg_only")
-        row = design_summary(model, k, q, r)
+        row = design_summary(wadc, case, path, q_weights, r_vsc)
         row.update(closed_loop_inter_area(wadc, case, model, k, areas, path, follow))
         out[name] = row
         out[name + "_gain"] = k
@@ -281,9 +251,8 @@ def dare_designs(wadc, case, model, areas, work, r_vsc=1.0, tag="base", follow=(
 
 def evaluate_gain(wadc, case, model, areas, path, follow=()):
     """Q = R = I cost and closed-loop inter-area modes of a gain file (16 or 19 rows)."""
-    q, r = weights(model)
     k = np.loadtxt(path, delimiter=",", ndmin=2)
-    row = design_summary(model, k, q, r)
+    row = design_summary(wadc, case, path)
     row.update(closed_loop_inter_area(wadc, case, model, k, areas, path, follow))
     return row
 
@@ -315,10 +284,10 @@ def shipped_gains(wadc, case, model, areas, work, follow):
     return out
 
 
-def open_loop_summary(model):
+def open_loop_summary(wadc, model, work):
     """Cost of K = 0 (no WADC) from the same x0, and tr(Q Sigma0)."""
-    q, r = weights(model)
-    return design_summary(model, np.zeros((NUM_SG, model["A"].shape[0])), q, r)
+    path = write_gain(np.zeros((NUM_SG, model["A"].shape[0])), work / "K_zero.csv")
+    return design_summary(wadc, CASE, path)
 
 
 def sensitivity_row(designs):
@@ -620,7 +589,7 @@ def base_study(wadc, model, areas, work):
     saved = s["changeable"] - w["changeable"]
     worst = min(ol_modes, key=lambda m: m["damping"])
     return {"case": str(CASE.relative_to(ROOT)), "dt_s": model["dt"], "inputs": model["inputs"],
-            "open_loop": open_loop_summary(model), "open_loop_inter_area_modes": ol_modes,
+            "open_loop": open_loop_summary(wadc, model, work), "open_loop_inter_area_modes": ol_modes,
             "open_loop_least_damping": worst["damping"], "open_loop_least_at_hz": worst["freq_hz"],
             "designs": {k: v for k, v in designs.items() if not k.endswith("_gain")},
             "gain_from_vsc": {"cost_reduction": s["cost"] - w["cost"],
