@@ -67,12 +67,39 @@ def check_linearize(wadc, case, workdir):
         fail(f"linearize: A[delta1, omega1] = {a[0][1]}, expected about dt = 0.01")
 
 
+def check_lqr_cost(wadc, case, workdir):
+    """`wadc cost` and `wadc lqr --r-vsc` weigh alike: the DARE gain of R = diag(I, 0.5 I)
+    costs, at those weights, no more than the gain of R = I or than any other gain, for any
+    x0 covariance; K = 0 leaves the open loop's unstable modes."""
+    def gain(path, *weights):
+        run(wadc, "lqr", case, "--r", "1", *weights, "--out", path)
+        return path
+
+    def cost(path):
+        return json.loads(run(wadc, "cost", case, "--gain", path, "--r-vsc", "0.5", "--json"))
+
+    best = cost(gain(os.path.join(workdir, "lqr_r_vsc_0.5.csv"), "--r-vsc", "0.5"))
+    other = cost(gain(os.path.join(workdir, "lqr_r_vsc_1.csv")))
+    if not (best["stable"] and other["stable"]) or not best["cost"] < other["cost"]:
+        fail(f"cost: the r_vsc = 0.5 DARE gain costs {best['cost']} at its own weights, the "
+             f"R = I gain {other['cost']}")
+    if abs(best["changeable"] - (best["cost"] - best["fixed_x0Qx0"])) > 1e-9 * best["cost"]:
+        fail("cost: changeable is not the cost less x0'Q x0")
+    zero = os.path.join(workdir, "zero_gain.csv")
+    with open(zero, "w") as f:
+        f.write("\n".join([",".join(["0"] * 64)] * 16) + "\n")
+    open_loop = cost(zero)
+    if open_loop["stable"] or not open_loop["unstable_growth_rate_per_s"] > 0:
+        fail(f"cost: K = 0 gives {open_loop}")
+
+
 def main():
     wadc, case, workdir = sys.argv[1:4]
     os.makedirs(workdir, exist_ok=True)
     check_powerflow(wadc, case)
     check_modes(wadc, case)
     check_linearize(wadc, case, workdir)
+    check_lqr_cost(wadc, case, workdir)
     print("cli checks passed")
 
 
