@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <complex>
 
 #include <filesystem>
 #include <iostream>
@@ -18,6 +19,7 @@
 #include "core/models/grid_ode.hpp"
 #include "core/analysis/gain_cost.hpp"
 #include "core/analysis/linear_model.hpp"
+#include "core/analysis/modal_measures.hpp"
 #include "core/io/matrix_io.hpp"
 #include "core/analysis/power_flow.hpp"
 #include "core/analysis/riccati.hpp"
@@ -140,6 +142,25 @@ json ModeJson(const Case& c, const Mode& m) {
           {"against", b}};
 }
 
+// Each kind of state's share of a mode ("G3.omega" is an omega) and, with `b`, each input's
+// modal controllability |w' b_j|.
+json ShapeJson(const LinearModel& lin, const ModeShape& shape, const Eigen::MatrixXd* b) {
+  json kinds = json::object();
+  for (int i = 0; i < shape.state_participation.size(); ++i) {
+    const std::string& name = lin.state_names[i];
+    const std::string kind = name.substr(name.rfind('.') + 1);
+    kinds[kind] = kinds.value(kind, 0.0) + shape.state_participation(i);
+  }
+  json out = {{"state_kind_participation", kinds}};
+  if (b != nullptr) {
+    const Eigen::VectorXd c = ModalControllability(shape, *b);
+    json per_input = json::object();
+    for (int j = 0; j < c.size(); ++j) per_input[lin.input_names[j]] = c(j);
+    out["controllability"] = per_input;
+  }
+  return out;
+}
+
 void PrintModes(const Case& c, const std::vector<Mode>& modes, const std::string& title) {
   fmt::print("{}\n{:>22} {:>9} {:>8}  {:<34} {}\n", title, "eigenvalue", "freq_Hz", "damping",
              "generators swinging ... (areas)", "... against (areas)");
@@ -167,7 +188,10 @@ void RunModes(const std::string& case_path, const std::string& gain_path,
   const std::vector<Mode> modes = AnalyzeModes(a_c, *s.model);
   if (as_json) {
     json list = json::array();
-    for (const Mode& m : modes) list.push_back(ModeJson(s.grid, m));
+    for (const Mode& m : modes) {
+      list.push_back(ModeJson(s.grid, m));
+      list.back().update(ShapeJson(s.linear, ShapeOfMode(a_c, m.eigenvalue), &s.linear.bc));
+    }
     json out = {{"case", case_path},      {"model", order_name},
                 {"exciters", exciters},    {"units", UnitConventions()},
                 {"closed_loop", !gain_path.empty()}, {"modes", list}};
@@ -175,6 +199,8 @@ void RunModes(const std::string& case_path, const std::string& gain_path,
       json discrete = json::array();
       for (const Mode& m : AnalyzeDiscreteModes(a_d, s.linear.dt_s, *s.model)) {
         discrete.push_back(ModeJson(s.grid, m));
+        const std::complex<double> z = std::exp(m.eigenvalue * s.linear.dt_s);
+        discrete.back().update(ShapeJson(s.linear, ShapeOfMode(a_d, z), nullptr));
       }
       out["discrete_modes"] = discrete;
       out["gain"] = gain_path;

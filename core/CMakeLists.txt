@@ -30,6 +30,7 @@ add_library(wadc_core
   analysis/lyapunov.cpp
   analysis/delay_margin.cpp
   analysis/gain_cost.cpp
+  analysis/modal_measures.cpp
   analysis/simulation.cpp
   control/wams_attack.cpp
   control/wams_channel.cpp

@@ -5,6 +5,7 @@
 
 #include "core/models/grid_ode.hpp"
 #include "core/analysis/linear_model.hpp"
+#include "core/analysis/modal_measures.hpp"
 #include "core/analysis/small_signal.hpp"
 #include "tests/test_paths.hpp"
 
@@ -101,6 +102,34 @@ TEST(SmallSignal, SixthOrderModelReducesToTheFourthOrderOne) {
     for (const Mode& n : modes6) nearest = std::min(nearest, std::abs(n.eigenvalue - m.eigenvalue));
     EXPECT_LE(nearest, 1e-3 * std::abs(m.eigenvalue)) << m.freq_hz << " Hz";
   }
+}
+
+TEST(ModalMeasures, CascadeModeIsItsOwnStateAndReachedThroughTheOther) {
+  // x1' = -x1 + x2, x2' = -2 x2 + u: the mode at -1 lives in x1 alone (v = e1), and the left
+  // eigenvector w = (1, 1) (w' A = -w', w' v = 1) says u reaches it, through x2.
+  Eigen::MatrixXd a(2, 2), b(2, 1);
+  a << -1.0, 1.0, 0.0, -2.0;
+  b << 0.0, 1.0;
+  const ModeShape m = ShapeOfMode(a, -1.0);
+  EXPECT_NEAR(std::abs(m.right(0)), 1.0, 1e-9);
+  EXPECT_NEAR(std::abs(m.right(1)), 0.0, 1e-9);
+  EXPECT_NEAR(m.state_participation(0), 1.0, 1e-9);
+  EXPECT_NEAR(ModalControllability(m, b)(0), 1.0, 1e-9);
+}
+
+TEST(ModalMeasures, OscillatorSharesItsModeEquallyAndScalesWithTheInput) {
+  // A lightly damped oscillator: its complex mode sits in both states alike; an input column
+  // twice as large is twice as controllable, whatever the eigenvectors' scaling.
+  Eigen::MatrixXd a(2, 2), b(2, 2);
+  const double sigma = -0.1, omega = 2.0;
+  a << sigma, omega, -omega, sigma;
+  b << 1.0, 2.0, 0.0, 0.0;
+  const ModeShape m = ShapeOfMode(a, std::complex<double>(sigma, omega));
+  EXPECT_NEAR(m.state_participation(0), 0.5, 1e-9);
+  EXPECT_NEAR(m.state_participation(1), 0.5, 1e-9);
+  EXPECT_NEAR(m.left.cwiseProduct(m.right).sum().real(), 1.0, 1e-9);
+  const Eigen::VectorXd c = ModalControllability(m, b);
+  EXPECT_NEAR(c(1), 2.0 * c(0), 1e-9);
 }
 
 }  // namespace

@@ -17,10 +17,10 @@ What: for the case scenarios/cases/ieee68.yaml (16 SG exciter inputs dV, 3 VSC i
      --structured [--sg-only] --r R`, R = 1 and 100) and of the gains in scenarios/gains.
 How: `wadc linearize` gives A, B, A_c, B_c; `wadc lqr --q ... --r 1 [--r-vsc R | --sg-only]`
 solves the DARE; `wadc cost` gives a gain's expected cost (its Lyapunov equation); `wadc modes
-[--gain K.csv] --json` classifies the modes; numpy's eigenvectors give the participations and
-the modal controllability, scipy's linear_sum_assignment follows the modes. Each open-loop inter-area mode is
-followed into a closed loop by a one-to-one assignment of largest total cosine between the
-generator participations (the cosine is reported: a low one means the modes mixed).
+[--gain K.csv] --json` gives the modes with their participation by kind of state and the
+modal controllability. Each open-loop inter-area mode is followed into a closed loop by a
+one-to-one assignment of largest total cosine between the generator participations (scipy's
+linear_sum_assignment; the cosine is reported: a low one means the modes mixed).
 
 Inter-area mode: a mode of 0.1-1 Hz whose participation lies mostly (>= 50 %) in the delta
 and omega states and whose swinging and opposing generator groups (`wadc modes`) lie in
@@ -116,13 +116,12 @@ def write_gain(k, path):
 # ---------------------------------------------------------------------------- gains and their costs
 
 def dare_gain(wadc, case, path, q_weights, r_vsc, sg_only):
-    """The LQR gain of the DARE (`wadc lqr`, written to path) for Q = diag(q_weights per
+    """Writes to path the LQR gain of the DARE (`wadc lqr`) for Q = diag(q_weights per
     generator), R = diag(1 per exciter, r_vsc per VSC), over the exciters only if sg_only."""
     inputs = ["--sg-only"] if sg_only else ["--r-vsc", r_vsc]
     ok, _, err = run_wadc(wadc, ["lqr", case, "--q", *q_weights, "--r", 1, "--out", path] + inputs)
     if not ok:
         raise RuntimeError(f"wadc lqr {case}: {err}")
-    return np.loadtxt(path, delimiter=",", ndmin=2)
 
 
 def design_summary(wadc, case, path, q_weights=(1.0, 1.0, 1.0, 1.0), r_vsc=1.0):
@@ -150,19 +149,13 @@ def design_summary(wadc, case, path, q_weights=(1.0, 1.0, 1.0, 1.0), r_vsc=1.0):
 
 # ---------------------------------------------------------------------------- modes
 
-def electromechanical_share(mat, dt, states, eigenvalue):
-    """Participation share of the delta and omega states in the eigenvalue of mat nearest to
-    `eigenvalue` (continuous; mat is discrete when dt is given, its modes log(z) / dt)."""
-    z, vr = np.linalg.eig(mat)
-    lam = np.log(z.astype(complex)) / dt if dt else z
-    i = int(np.argmin(abs(lam - eigenvalue)))
-    wl = np.linalg.inv(vr)[i]
-    part = abs(vr[:, i] * wl)
-    mech = [j for j, s in enumerate(states) if s.endswith((".delta", ".omega"))]
-    return float(part[mech].sum() / part.sum())
+def electromechanical_share(mode):
+    """Participation share of the delta and omega states in a `wadc modes --json` mode."""
+    kinds = mode["state_kind_participation"]
+    return (kinds["delta"] + kinds["omega"]) / sum(kinds.values())
 
 
-def inter_area_modes(mode_list, areas, mat, dt, states):
+def inter_area_modes(mode_list, areas):
     """The inter-area modes (see the module docstring) of a `wadc modes` list, each with its
     swinging areas."""
     out = []
@@ -172,14 +165,15 @@ def inter_area_modes(mode_list, areas, mat, dt, states):
         a, b = {areas[g] for g in m["swings"]}, {areas[g] for g in m["against"]}
         if a & b:
             continue
-        share = electromechanical_share(mat, dt, states, complex(m["real"], m["imag"]))
+        share = electromechanical_share(m)
         if share < EM_SHARE_MIN:
             continue
         out.append({"freq_hz": m["freq_hz"], "damping": m["damping"], "real": m["real"],
                     "imag": m["imag"], "areas": f"{','.join(map(str, sorted(a)))} vs "
                                                 f"{','.join(map(str, sorted(b)))}",
                     "swings": m["swings"], "against": m["against"], "em_share": share,
-                    "participation": m["participation"]})
+                    "participation": m["participation"],
+                    "controllability": m.get("controllability")})
     return out
 
 
@@ -190,13 +184,12 @@ def cosine(a, b):
     return dot / math.sqrt(sum(v * v for v in a.values()) * sum(v * v for v in b.values()))
 
 
-def closed_loop_inter_area(wadc, case, model, k, areas, path, follow=()):
-    """Least damping ratio over the inter-area modes of A - B K (K written to path), and the
+def closed_loop_inter_area(wadc, case, areas, path, follow=()):
+    """Least damping ratio over the inter-area modes of A - B K (K in path), and the
     open-loop modes in `follow` matched one to one to closed-loop modes of FOLLOW_HZ by the
     largest total cosine of their generator participations."""
-    cl = modes(wadc, case, write_gain(k, path))
-    ia = inter_area_modes(cl, areas, model["A"] - model["B"][:, :k.shape[0]] @ k, model["dt"],
-                          model["states"])
+    cl = modes(wadc, case, path)
+    ia = inter_area_modes(cl, areas)
     worst = min(ia, key=lambda m: m["damping"]) if ia else None
     out = {"least_damping": worst["damping"] if worst else None,
            "at_hz": worst["freq_hz"] if worst else None, "inter_area_count": len(ia)}
@@ -211,16 +204,12 @@ def closed_loop_inter_area(wadc, case, model, k, areas, path, follow=()):
 
 
 def modal_controllability(model, ia_modes):
-    """|w_i' b_j| for each open-loop inter-area mode i and input j of the continuous model
-    (||v_i|| = 1, w_i' v_i = 1), with the exciters' best and median and the VSCs' best."""
-    ac, bc = model["Ac"], model["Bc"]
-    lam, vr = np.linalg.eig(ac)
-    vr = vr / np.linalg.norm(vr, axis=0)
-    wl = np.linalg.inv(vr)
+    """|w_i' b_j| (`wadc modes --json`: continuous A_c, B_c, ||v_i|| = 1, w_i' v_i = 1) for
+    each open-loop inter-area mode i and input j, with the exciters' best and median and the
+    VSCs' best."""
     rows = []
     for m in ia_modes:
-        i = int(np.argmin(abs(lam - complex(m["real"], m["imag"]))))
-        c = abs(wl[i] @ bc)
+        c = np.array([m["controllability"][name] for name in model["inputs"]])
         sg, vsc = c[:NUM_SG], c[NUM_SG:]
         rows.append({"freq_hz": m["freq_hz"], "damping": m["damping"], "areas": m["areas"],
                      "per_input": dict(zip(model["inputs"], map(float, c))),
@@ -235,29 +224,27 @@ def modal_controllability(model, ia_modes):
 
 # ---------------------------------------------------------------------------- studies
 
-def dare_designs(wadc, case, model, areas, work, r_vsc=1.0, tag="base", follow=(),
+def dare_designs(wadc, case, areas, work, r_vsc=1.0, tag="base", follow=(),
                  q_weights=(1.0, 1.0, 1.0, 1.0)):
     """The DARE optimum with all 19 inputs and with the 16 exciters only (same Q, x0)."""
     out = {}
     for name in ("with_vsc", "sg_only"):
         path = work / f"K_{tag}_{name}.csv"
-        k = dare_gain(wadc, case, path, q_weights, r_vsc, name == "sg_only")
+        dare_gain(wadc, case, path, q_weights, r_vsc, name == "sg_only")
         row = design_summary(wadc, case, path, q_weights, r_vsc)
-        row.update(closed_loop_inter_area(wadc, case, model, k, areas, path, follow))
+        row.update(closed_loop_inter_area(wadc, case, areas, path, follow))
         out[name] = row
-        out[name + "_gain"] = k
     return out
 
 
-def evaluate_gain(wadc, case, model, areas, path, follow=()):
+def evaluate_gain(wadc, case, areas, path, follow=()):
     """Q = R = I cost and closed-loop inter-area modes of a gain file (16 or 19 rows)."""
-    k = np.loadtxt(path, delimiter=",", ndmin=2)
     row = design_summary(wadc, case, path)
-    row.update(closed_loop_inter_area(wadc, case, model, k, areas, path, follow))
+    row.update(closed_loop_inter_area(wadc, case, areas, path, follow))
     return row
 
 
-def structured_designs(wadc, case, model, areas, work, follow):
+def structured_designs(wadc, case, areas, work, follow):
     """`wadc lqr --structured [--sg-only] --r R` for each R of STRUCTURED_R, evaluated at Q = R = I."""
     out = []
     for r_weight in STRUCTURED_R:
@@ -267,11 +254,11 @@ def structured_designs(wadc, case, model, areas, work, follow):
             ok, _, err = run_wadc(wadc, args)
             row = {"design": name, "r_weight": r_weight}
             out.append({**row, "error": err} if not ok else
-                       {**row, **evaluate_gain(wadc, case, model, areas, path, follow)})
+                       {**row, **evaluate_gain(wadc, case, areas, path, follow)})
     return out
 
 
-def shipped_gains(wadc, case, model, areas, work, follow):
+def shipped_gains(wadc, case, areas, work, follow):
     """The gains of SHIPPED found in scenarios/gains, evaluated at Q = R = I."""
     out = []
     for name in SHIPPED:
@@ -280,7 +267,7 @@ def shipped_gains(wadc, case, model, areas, work, follow):
             copy = work / f"shipped_{name}"
             copy.write_text(path.read_text())
             out.append({"gain": f"scenarios/gains/{name}",
-                        **evaluate_gain(wadc, case, model, areas, copy, follow)})
+                        **evaluate_gain(wadc, case, areas, copy, follow)})
     return out
 
 
@@ -304,22 +291,22 @@ def sensitivity_row(designs):
     return row
 
 
-def weight_sensitivity(wadc, case, model, areas, work, follow):
+def weight_sensitivity(wadc, case, areas, work, follow):
     """DARE designs for each r_vsc and each rating scale s (equivalent r_vsc = 1 / s^2)."""
     rows = []
     entries = [("r_vsc", r, r) for r in R_VSC] + [("rating_scale", s, 1.0 / s ** 2) for s in RATING_SCALE]
     for kind, value, r_vsc in entries:
-        d = dare_designs(wadc, case, model, areas, work, r_vsc, tag=f"{kind}_{value:g}", follow=follow)
+        d = dare_designs(wadc, case, areas, work, r_vsc, tag=f"{kind}_{value:g}", follow=follow)
         rows.append({"kind": kind, "value": value, "r_vsc": r_vsc, **sensitivity_row(d)})
     return rows
 
 
-def swing_weight_sensitivity(wadc, case, model, areas, work, follow):
+def swing_weight_sensitivity(wadc, case, areas, work, follow):
     """DARE designs with the omega weight raised (Q = diag(1, q_omega, 1, 1) per generator, R = I):
     whether the VSCs matter more when the cost prices the swings."""
     rows = []
     for q_omega in Q_OMEGA:
-        d = dare_designs(wadc, case, model, areas, work, tag=f"q_omega_{q_omega:g}", follow=follow,
+        d = dare_designs(wadc, case, areas, work, tag=f"q_omega_{q_omega:g}", follow=follow,
                          q_weights=(1.0, q_omega, 1.0, 1.0))
         rows.append({"q_omega": q_omega, **sensitivity_row(d)})
     return rows
@@ -340,8 +327,8 @@ def placement_sensitivity(wadc, case_text, areas, work):
             if "error" in model:
                 rows.append({**row, "error": model["error"]})
                 continue
-            follow = inter_area_modes(modes(wadc, case), areas, model["Ac"], None, model["states"])
-            d = dare_designs(wadc, case, model, areas, work, tag=tag, follow=follow)
+            follow = inter_area_modes(modes(wadc, case), areas)
+            d = dare_designs(wadc, case, areas, work, tag=tag, follow=follow)
             rows.append({**row, **sensitivity_row(d),
                          "open_loop_modes_hz": [m["freq_hz"] for m in follow]})
     return rows
@@ -583,20 +570,20 @@ def plot(res, path):
 
 def base_study(wadc, model, areas, work):
     """Items 1, 2 and 4 on the case as it is."""
-    ol_modes = inter_area_modes(modes(wadc, CASE), areas, model["Ac"], None, model["states"])
-    designs = dare_designs(wadc, CASE, model, areas, work, follow=ol_modes)
+    ol_modes = inter_area_modes(modes(wadc, CASE), areas)
+    designs = dare_designs(wadc, CASE, areas, work, follow=ol_modes)
     w, s = designs["with_vsc"], designs["sg_only"]
     saved = s["changeable"] - w["changeable"]
     worst = min(ol_modes, key=lambda m: m["damping"])
     return {"case": str(CASE.relative_to(ROOT)), "dt_s": model["dt"], "inputs": model["inputs"],
             "open_loop": open_loop_summary(wadc, model, work), "open_loop_inter_area_modes": ol_modes,
             "open_loop_least_damping": worst["damping"], "open_loop_least_at_hz": worst["freq_hz"],
-            "designs": {k: v for k, v in designs.items() if not k.endswith("_gain")},
+            "designs": designs,
             "gain_from_vsc": {"cost_reduction": s["cost"] - w["cost"],
                               "cost_reduction_rel": (s["cost"] - w["cost"]) / s["cost"],
                               "changeable_reduction_rel": saved / s["changeable"]},
-            "structured": structured_designs(wadc, CASE, model, areas, work, ol_modes),
-            "shipped": shipped_gains(wadc, CASE, model, areas, work, ol_modes),
+            "structured": structured_designs(wadc, CASE, areas, work, ol_modes),
+            "shipped": shipped_gains(wadc, CASE, areas, work, ol_modes),
             "controllability": modal_controllability(model, ol_modes),
             "input_columns": input_columns(model)}
 
@@ -614,9 +601,9 @@ def main():
     if "error" in model:
         sys.exit(f"wadc linearize {CASE}: {model['error']}")
     res = base_study(wadc, model, areas, work)
-    res["weight_sensitivity"] = weight_sensitivity(wadc, CASE, model, areas, work,
+    res["weight_sensitivity"] = weight_sensitivity(wadc, CASE, areas, work,
                                                    res["open_loop_inter_area_modes"])
-    res["swing_weight_sensitivity"] = swing_weight_sensitivity(wadc, CASE, model, areas, work,
+    res["swing_weight_sensitivity"] = swing_weight_sensitivity(wadc, CASE, areas, work,
                                                                res["open_loop_inter_area_modes"])
     res["placement"] = placement_sensitivity(wadc, case_text, areas, work)
     res["runtime_s"] = time.time() - start

@@ -11,9 +11,8 @@ namespace {
 
 constexpr double kParticipationShare = 0.1;  // of the largest, to count as taking part
 
-// Left eigenvector for eigenvalue lambda by inverse iteration on A^T. A matrix inverse of
-// the right eigenvectors would be ill-conditioned: with D = 0 the angle reference makes a
-// double zero eigenvalue with a single eigenvector.
+}  // namespace
+
 Eigen::VectorXcd LeftEigenvector(const Eigen::MatrixXcd& a_t, Complex lambda) {
   const int n = static_cast<int>(a_t.rows());
   const Complex shift = lambda + Complex(1e-10, 1e-10) * std::max(1.0, std::abs(lambda));
@@ -23,6 +22,8 @@ Eigen::VectorXcd LeftEigenvector(const Eigen::MatrixXcd& a_t, Complex lambda) {
   for (int it = 0; it < 3; ++it) w = lu.solve(w).normalized();
   return w;
 }
+
+namespace {
 
 }  // namespace
 

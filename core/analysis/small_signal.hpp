@@ -26,6 +26,12 @@ struct Mode {
 double FrequencyHz(std::complex<double> lambda);
 double DampingRatio(std::complex<double> lambda);
 
+// The left eigenvector (unit norm) of A for its eigenvalue lambda, by inverse iteration on
+// a_t = A^T (on A itself: the right one). A matrix inverse of the right eigenvectors would be
+// ill-conditioned: with D = 0 the angle reference makes a double zero eigenvalue with a
+// single eigenvector.
+Eigen::VectorXcd LeftEigenvector(const Eigen::MatrixXcd& a_t, std::complex<double> lambda);
+
 // Every eigenvalue of the continuous-time matrix a_c with imag >= 0, by frequency.
 std::vector<Mode> AnalyzeModes(const Eigen::MatrixXd& a_c, const MachineModel& layout);
 
