@@ -9,9 +9,11 @@ int main(int argc, char** argv) {
   wadc::cli::AddLinearizeCommand(app);
   wadc::cli::AddModesCommand(app);
   wadc::cli::AddLqrCommand(app);
+  wadc::cli::AddCostCommand(app);
   wadc::cli::AddSimulateCommand(app);
   wadc::cli::AddTrainCommand(app);
   wadc::cli::AddEvaluateCommand(app);
+  wadc::cli::AddMarginCommand(app);
   wadc::cli::AddLaunchCommand(app);
   wadc::cli::AddShmCleanCommand(app);
   wadc::cli::AddReproduceCommand(app);

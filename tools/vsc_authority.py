@@ -15,11 +15,12 @@ What: for the case scenarios/cases/ieee68.yaml (16 SG exciter inputs dV, 3 VSC i
      and, aside, to a larger weight on omega in Q;
   4. the same cost of the WAMS-structured projections of the DARE gains (`wadc lqr
      --structured [--sg-only] --r R`, R = 1 and 100) and of the gains in scenarios/gains.
-How: `wadc linearize` gives A, B, A_c, B_c; scipy solves the DARE and the Lyapunov equations;
-`wadc modes [--gain K.csv] --json` classifies the modes; `wadc lqr` (unstructured, R = I)
-cross-checks the DARE gains and costs computed here. Each open-loop inter-area mode is
-followed into a closed loop by a one-to-one assignment of largest total cosine between the
-generator participations (the cosine is reported: a low one means the modes mixed).
+How: `wadc linearize` gives A, B, A_c, B_c; `wadc lqr --q ... --r 1 [--r-vsc R | --sg-only]`
+solves the DARE; `wadc cost` gives a gain's expected cost (its Lyapunov equation); `wadc modes
+[--gain K.csv] --json` gives the modes with their participation by kind of state and the
+modal controllability. Each open-loop inter-area mode is followed into a closed loop by a
+one-to-one assignment of largest total cosine between the generator participations (scipy's
+linear_sum_assignment; the cosine is reported: a low one means the modes mixed).
 
 Inter-area mode: a mode of 0.1-1 Hz whose participation lies mostly (>= 50 %) in the delta
 and omega states and whose swinging and opposing generator groups (`wadc modes`) lie in
@@ -37,7 +38,6 @@ import sys
 import time
 
 import numpy as np
-import scipy.linalg as sla
 from scipy.optimize import linear_sum_assignment
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
@@ -113,81 +113,49 @@ def write_gain(k, path):
     return str(path)
 
 
-# ---------------------------------------------------------------------------- LQR arithmetic
+# ---------------------------------------------------------------------------- gains and their costs
 
-def weights(model, r_vsc=1.0, q=(1.0, 1.0, 1.0, 1.0)):
-    """Q = diag(q per generator on delta, omega, E, Efd); R = diag(1 per exciter, r_vsc per VSC)."""
-    per_state = {"delta": q[0], "omega": q[1], "E": q[2], "Efd": q[3]}
-    qd = [per_state[name.split(".")[-1]] for name in model["states"]]
-    m = model["B"].shape[1]
-    return np.diag(qd), np.diag([1.0] * NUM_SG + [r_vsc] * (m - NUM_SG))
-
-
-def dare_gain(a, b, q, r):
-    """The DARE solution P and the LQR gain K = (R + B'PB)^-1 B'PA."""
-    p = sla.solve_discrete_are(a, b, q, r)
-    return p, np.linalg.solve(r + b.T @ p @ b, b.T @ p @ a)
+def dare_gain(wadc, case, path, q_weights, r_vsc, sg_only):
+    """Writes to path the LQR gain of the DARE (`wadc lqr`) for Q = diag(q_weights per
+    generator), R = diag(1 per exciter, r_vsc per VSC), over the exciters only if sg_only."""
+    inputs = ["--sg-only"] if sg_only else ["--r-vsc", r_vsc]
+    ok, _, err = run_wadc(wadc, ["lqr", case, "--q", *q_weights, "--r", 1, "--out", path] + inputs)
+    if not ok:
+        raise RuntimeError(f"wadc lqr {case}: {err}")
 
 
-def gain_cost(a, b, k, q, r, sigma0):
-    """Expected cost E sum_t (x'Qx + u'Ru) of u = -K x from x0 ~ (0, Sigma0), the state
-    second moment X = sum_t E x_t x_t' and the input costs r_j (K X K')_jj; (inf, None, None)
-    if A - B K is unstable."""
-    acl = a - b @ k
-    if max(abs(np.linalg.eigvals(acl))) >= 1.0:
-        return math.inf, None, None
-    x = sla.solve_discrete_lyapunov(acl, sigma0)
-    energies = np.diag(k @ x @ k.T) * np.diag(r)
-    return float(np.trace(q @ x) + energies.sum()), x, energies
-
-
-def initial_covariance(model):
-    """Sigma0 = B_V B_V': x0 = B_V w, w ~ N(0, I) on the 16 exciter inputs."""
-    bv = model["B"][:, :NUM_SG]
-    return bv @ bv.T
-
-
-def design_summary(model, k, q, r):
-    """Cost, changeable part (split into state kinds over t >= 1 and inputs over t >= 0), row
-    norms and the VSC share of the input cost of gain K (K's rows = the inputs it uses); for an
-    unstable A - B K its fastest growth rate max Re log(z) / dt instead."""
-    a, b, sigma0, states = model["A"], model["B"], initial_covariance(model), model["states"]
-    cost, x, energies = gain_cost(a, b[:, :k.shape[0]], k, q, r[:k.shape[0], :k.shape[0]], sigma0)
-    fixed = float(np.trace(q @ sigma0))
-    out = {"cost": cost, "changeable": cost - fixed, "fixed_x0Qx0": fixed,
+def design_summary(wadc, case, path, q_weights=(1.0, 1.0, 1.0, 1.0), r_vsc=1.0):
+    """`wadc cost` of the gain in path (Q = diag(q_weights per generator), R = diag(1 per
+    exciter, r_vsc per VSC), x0 = B_V w): cost, changeable part (split into state kinds over
+    t >= 1 and inputs over t >= 0), the VSC share of the input cost, and the gain's row
+    norms; for an unstable A - B K its fastest growth rate max Re log(z) / dt instead."""
+    k = np.loadtxt(path, delimiter=",", ndmin=2)
+    args = ["cost", case, "--gain", path, "--q", *q_weights, "--r", 1, "--r-vsc", r_vsc, "--json"]
+    ok, text, err = run_wadc(wadc, args)
+    if not ok:
+        raise RuntimeError(f"wadc cost {case} --gain {path}: {err}")
+    c = json.loads(text)
+    cost = c["cost"] if c["stable"] else math.inf
+    out = {"cost": cost, "changeable": cost - c["fixed_x0Qx0"], "fixed_x0Qx0": c["fixed_x0Qx0"],
            "sg_row_norm": float(np.linalg.norm(k[:NUM_SG])),
            "vsc_row_norm": float(np.linalg.norm(k[NUM_SG:])) if k.shape[0] > NUM_SG else 0.0}
-    if energies is None:
-        z, vr = np.linalg.eig(a - b[:, :k.shape[0]] @ k)
-        i = int(np.argmax(abs(z)))
-        part = abs(vr[:, i] * np.linalg.inv(vr)[i])
-        out["unstable_growth_rate_per_s"] = float(np.log(abs(z[i])) / model["dt"])
-        out["unstable_mode_states"] = [states[j] for j in np.argsort(-part)[:4]]
+    if not c["stable"]:
+        out["unstable_growth_rate_per_s"] = c["unstable_growth_rate_per_s"]
+        out["unstable_mode_states"] = c["unstable_mode_states"]
         return out
-    out["input_cost"] = float(energies.sum())
-    out["vsc_input_cost_share"] = float(energies[NUM_SG:].sum() / energies.sum())
-    diff = np.diag(q) * np.diag(x - sigma0)
-    out["changeable_by_kind"] = {kind: float(sum(d for d, s in zip(diff, states) if s.endswith("." + kind)))
-                                 for kind in STATE_KINDS}
-    out["changeable_by_kind"]["inputs"] = out["input_cost"]
+    out.update({key: c[key] for key in ("input_cost", "vsc_input_cost_share", "changeable_by_kind")})
     return out
 
 
 # ---------------------------------------------------------------------------- modes
 
-def electromechanical_share(mat, dt, states, eigenvalue):
-    """Participation share of the delta and omega states in the eigenvalue of mat nearest to
-    `eigenvalue` (continuous; mat is discrete when dt is given, its modes log(z) / dt)."""
-    z, vr = np.linalg.eig(mat)
-    lam = np.log(z.astype(complex)) / dt if dt else z
-    i = int(np.argmin(abs(lam - eigenvalue)))
-    wl = np.linalg.inv(vr)[i]
-    part = abs(vr[:, i] * wl)
-    mech = [j for j, s in enumerate(states) if s.endswith((".delta", ".omega"))]
-    return float(part[mech].sum() / part.sum())
+def electromechanical_share(mode):
+    """Participation share of the delta and omega states in a `wadc modes --json` mode."""
+    kinds = mode["state_kind_participation"]
+    return (kinds["delta"] + kinds["omega"]) / sum(kinds.values())
 
 
-def inter_area_modes(mode_list, areas, mat, dt, states):
+def inter_area_modes(mode_list, areas):
     """The inter-area modes (see the module docstring) of a `wadc modes` list, each with its
     swinging areas."""
     out = []
@@ -197,14 +165,15 @@ def inter_area_modes(mode_list, areas, mat, dt, states):
         a, b = {areas[g] for g in m["swings"]}, {areas[g] for g in m["against"]}
         if a & b:
             continue
-        share = electromechanical_share(mat, dt, states, complex(m["real"], m["imag"]))
+        share = electromechanical_share(m)
         if share < EM_SHARE_MIN:
             continue
         out.append({"freq_hz": m["freq_hz"], "damping": m["damping"], "real": m["real"],
                     "imag": m["imag"], "areas": f"{','.join(map(str, sorted(a)))} vs "
                                                 f"{','.join(map(str, sorted(b)))}",
                     "swings": m["swings"], "against": m["against"], "em_share": share,
-                    "participation": m["participation"]})
+                    "participation": m["participation"],
+                    "controllability": m.get("controllability")})
     return out
 
 
@@ -215,13 +184,12 @@ def cosine(a, b):
     return dot / math.sqrt(sum(v * v for v in a.values()) * sum(v * v for v in b.values()))
 
 
-def closed_loop_inter_area(wadc, case, model, k, areas, path, follow=()):
-    """Least damping ratio over the inter-area modes of A - B K (K written to path), and the
+def closed_loop_inter_area(wadc, case, areas, path, follow=()):
+    """Least damping ratio over the inter-area modes of A - B K (K in path), and the
     open-loop modes in `follow` matched one to one to closed-loop modes of FOLLOW_HZ by the
     largest total cosine of their generator participations."""
-    cl = modes(wadc, case, write_gain(k, path))
-    ia = inter_area_modes(cl, areas, model["A"] - model["B"][:, :k.shape[0]] @ k, model["dt"],
-                          model["states"])
+    cl = modes(wadc, case, path)
+    ia = inter_area_modes(cl, areas)
     worst = min(ia, key=lambda m: m["damping"]) if ia else None
     out = {"least_damping": worst["damping"] if worst else None,
            "at_hz": worst["freq_hz"] if worst else None, "inter_area_count": len(ia)}
@@ -236,16 +204,12 @@ def closed_loop_inter_area(wadc, case, model, k, areas, path, follow=()):
 
 
 def modal_controllability(model, ia_modes):
-    """|w_i' b_j| for each open-loop inter-area mode i and input j of the continuous model
-    (||v_i|| = 1, w_i' v_i = 1), with the exciters' best and median and the VSCs' best."""
-    ac, bc = model["Ac"], model["Bc"]
-    lam, vr = np.linalg.eig(ac)
-    vr = vr / np.linalg.norm(vr, axis=0)
-    wl = np.linalg.inv(vr)
+    """|w_i' b_j| (`wadc modes --json`: continuous A_c, B_c, ||v_i|| = 1, w_i' v_i = 1) for
+    each open-loop inter-area mode i and input j, with the exciters' best and median and the
+    VSCs' best."""
     rows = []
     for m in ia_modes:
-        i = int(np.argmin(abs(lam - complex(m["real"], m["imag"]))))
-        c = abs(wl[i] @ bc)
+        c = np.array([m["controllability"][name] for name in model["inputs"]])
         sg, vsc = c[:NUM_SG], c[NUM_SG:]
         rows.append({"freq_hz": m["freq_hz"], "damping": m["damping"], "areas": m["areas"],
                      "per_input": dict(zip(model["inputs"], map(float, c))),
@@ -260,50 +224,27 @@ def modal_controllability(model, ia_modes):
 
 # ---------------------------------------------------------------------------- studies
 
-def dare_designs(wadc, case, model, areas, work, r_vsc=1.0, tag="base", follow=(),
+def dare_designs(wadc, case, areas, work, r_vsc=1.0, tag="base", follow=(),
                  q_weights=(1.0, 1.0, 1.0, 1.0)):
     """The DARE optimum with all 19 inputs and with the 16 exciters only (same Q, x0)."""
-    q, r = weights(model, r_vsc, q_weights)
     out = {}
-    for name, m in (("with_vsc", model["B"].shape[1]), ("sg_only", NUM_SG)):
-        _, k = dare_gain(model["A"], model["B"][:, :m], q, r[:m, :m])
-        row = design_summary(model, k, q, r)
+    for name in ("with_vsc", "sg_only"):
         path = work / f"K_{tag}_{name}.csv"
-        row.update(closed_loop_inter_area(wadc, case, model, k, areas, path, follow))
+        dare_gain(wadc, case, path, q_weights, r_vsc, name == "sg_only")
+        row = design_summary(wadc, case, path, q_weights, r_vsc)
+        row.update(closed_loop_inter_area(wadc, case, areas, path, follow))
         out[name] = row
-        out[name + "_gain"] = k
     return out
 
 
-def cross_check(wadc, case, model, designs, work):
-    """`wadc lqr --r 1 [--sg-only]` against the DARE gains here: gain and cost differences."""
-    q, r = weights(model)
-    out = {}
-    for name, flags in (("with_vsc", []), ("sg_only", ["--sg-only"])):
-        path = work / f"wadc_lqr_{name}.csv"
-        ok, _, err = run_wadc(wadc, ["lqr", case, "--r", 1, "--out", path] + flags)
-        if not ok:
-            out[name] = {"error": err}
-            continue
-        k_w = np.loadtxt(path, delimiter=",", ndmin=2)
-        k_p = designs[name + "_gain"]
-        cost_w = design_summary(model, k_w, q, r)["cost"]
-        out[name] = {"gain_rel_diff": float(np.abs(k_w - k_p).max() / np.abs(k_p).max()),
-                     "wadc_cost": cost_w,
-                     "cost_rel_diff": abs(cost_w - designs[name]["cost"]) / designs[name]["cost"]}
-    return out
-
-
-def evaluate_gain(wadc, case, model, areas, path, follow=()):
+def evaluate_gain(wadc, case, areas, path, follow=()):
     """Q = R = I cost and closed-loop inter-area modes of a gain file (16 or 19 rows)."""
-    q, r = weights(model)
-    k = np.loadtxt(path, delimiter=",", ndmin=2)
-    row = design_summary(model, k, q, r)
-    row.update(closed_loop_inter_area(wadc, case, model, k, areas, path, follow))
+    row = design_summary(wadc, case, path)
+    row.update(closed_loop_inter_area(wadc, case, areas, path, follow))
     return row
 
 
-def structured_designs(wadc, case, model, areas, work, follow):
+def structured_designs(wadc, case, areas, work, follow):
     """`wadc lqr --structured [--sg-only] --r R` for each R of STRUCTURED_R, evaluated at Q = R = I."""
     out = []
     for r_weight in STRUCTURED_R:
@@ -313,11 +254,11 @@ def structured_designs(wadc, case, model, areas, work, follow):
             ok, _, err = run_wadc(wadc, args)
             row = {"design": name, "r_weight": r_weight}
             out.append({**row, "error": err} if not ok else
-                       {**row, **evaluate_gain(wadc, case, model, areas, path, follow)})
+                       {**row, **evaluate_gain(wadc, case, areas, path, follow)})
     return out
 
 
-def shipped_gains(wadc, case, model, areas, work, follow):
+def shipped_gains(wadc, case, areas, work, follow):
     """The gains of SHIPPED found in scenarios/gains, evaluated at Q = R = I."""
     out = []
     for name in SHIPPED:
@@ -326,14 +267,14 @@ def shipped_gains(wadc, case, model, areas, work, follow):
             copy = work / f"shipped_{name}"
             copy.write_text(path.read_text())
             out.append({"gain": f"scenarios/gains/{name}",
-                        **evaluate_gain(wadc, case, model, areas, copy, follow)})
+                        **evaluate_gain(wadc, case, areas, copy, follow)})
     return out
 
 
-def open_loop_summary(model):
+def open_loop_summary(wadc, model, work):
     """Cost of K = 0 (no WADC) from the same x0, and tr(Q Sigma0)."""
-    q, r = weights(model)
-    return design_summary(model, np.zeros((NUM_SG, model["A"].shape[0])), q, r)
+    path = write_gain(np.zeros((NUM_SG, model["A"].shape[0])), work / "K_zero.csv")
+    return design_summary(wadc, CASE, path)
 
 
 def sensitivity_row(designs):
@@ -350,22 +291,22 @@ def sensitivity_row(designs):
     return row
 
 
-def weight_sensitivity(wadc, case, model, areas, work, follow):
+def weight_sensitivity(wadc, case, areas, work, follow):
     """DARE designs for each r_vsc and each rating scale s (equivalent r_vsc = 1 / s^2)."""
     rows = []
     entries = [("r_vsc", r, r) for r in R_VSC] + [("rating_scale", s, 1.0 / s ** 2) for s in RATING_SCALE]
     for kind, value, r_vsc in entries:
-        d = dare_designs(wadc, case, model, areas, work, r_vsc, tag=f"{kind}_{value:g}", follow=follow)
+        d = dare_designs(wadc, case, areas, work, r_vsc, tag=f"{kind}_{value:g}", follow=follow)
         rows.append({"kind": kind, "value": value, "r_vsc": r_vsc, **sensitivity_row(d)})
     return rows
 
 
-def swing_weight_sensitivity(wadc, case, model, areas, work, follow):
+def swing_weight_sensitivity(wadc, case, areas, work, follow):
     """DARE designs with the omega weight raised (Q = diag(1, q_omega, 1, 1) per generator, R = I):
     whether the VSCs matter more when the cost prices the swings."""
     rows = []
     for q_omega in Q_OMEGA:
-        d = dare_designs(wadc, case, model, areas, work, tag=f"q_omega_{q_omega:g}", follow=follow,
+        d = dare_designs(wadc, case, areas, work, tag=f"q_omega_{q_omega:g}", follow=follow,
                          q_weights=(1.0, q_omega, 1.0, 1.0))
         rows.append({"q_omega": q_omega, **sensitivity_row(d)})
     return rows
@@ -386,8 +327,8 @@ def placement_sensitivity(wadc, case_text, areas, work):
             if "error" in model:
                 rows.append({**row, "error": model["error"]})
                 continue
-            follow = inter_area_modes(modes(wadc, case), areas, model["Ac"], None, model["states"])
-            d = dare_designs(wadc, case, model, areas, work, tag=tag, follow=follow)
+            follow = inter_area_modes(modes(wadc, case), areas)
+            d = dare_designs(wadc, case, areas, work, tag=tag, follow=follow)
             rows.append({**row, **sensitivity_row(d),
                          "open_loop_modes_hz": [m["freq_hz"] for m in follow]})
     return rows
@@ -451,17 +392,13 @@ def design_rows(res):
 
 
 def md_designs(res):
-    """Section 1: costs, damping, the cross-check, where the cost is paid, followed modes."""
+    """Section 1: costs, damping, where the cost is paid, followed modes."""
     ref = res["designs"]["with_vsc"]["changeable"]
     rows = [[label] + cost_cells(d, ref) +
             [f"{fmt(d.get('least_damping'), '.4f')} ({fmt(d.get('at_hz'), '.3f')})",
              fmt(d.get("vsc_input_cost_share"), ".3g"), fmt(d.get("vsc_row_norm"), ".3g"),
              fmt(d.get("sg_row_norm"), ".3g")] for label, d in design_rows(res)]
     g, ol = res["gain_from_vsc"], res["open_loop"]
-    checks = "; ".join(f"{n}: max |K diff| / max |K| = {c['gain_rel_diff']:.2e}, cost of wadc's gain "
-                       f"{c['wadc_cost']:.10g} (rel. diff {c['cost_rel_diff']:.2e})"
-                       if "error" not in c else f"{n}: failed ({c['error']})"
-                       for n, c in res["cross_check"].items())
     by = {n: res["designs"][n]["changeable_by_kind"] for n in ("sg_only", "with_vsc")}
     pct = {n: {k: 100 * v / res["designs"][n]["changeable"] for k, v in b.items()} for n, b in by.items()}
     shares = "; ".join(f"{n}: swings (delta + omega) {p['delta'] + p['omega']:.3g} %, Efd {p['Efd']:.3g} %, "
@@ -480,7 +417,6 @@ def md_designs(res):
              f"The VSCs lower the DARE cost by {g['cost_reduction']:.4g}: "
              f"{100 * g['cost_reduction_rel']:.3g} % of the cost, "
              f"{100 * g['changeable_reduction_rel']:.3g} % of the changeable part.", "",
-             f"Cross-check, `wadc lqr --r 1` against scipy's DARE gain: {checks}.", "",
              "Changeable part by where it is paid (states over t >= 1, inputs over t >= 0):", ""] +
             table(["DARE design", *STATE_KINDS, "inputs"],
                   [[n] + [f"{b[k]:.4g}" for k in STATE_KINDS + ("inputs",)] for n, b in by.items()]) +
@@ -634,21 +570,20 @@ def plot(res, path):
 
 def base_study(wadc, model, areas, work):
     """Items 1, 2 and 4 on the case as it is."""
-    ol_modes = inter_area_modes(modes(wadc, CASE), areas, model["Ac"], None, model["states"])
-    designs = dare_designs(wadc, CASE, model, areas, work, follow=ol_modes)
+    ol_modes = inter_area_modes(modes(wadc, CASE), areas)
+    designs = dare_designs(wadc, CASE, areas, work, follow=ol_modes)
     w, s = designs["with_vsc"], designs["sg_only"]
     saved = s["changeable"] - w["changeable"]
     worst = min(ol_modes, key=lambda m: m["damping"])
     return {"case": str(CASE.relative_to(ROOT)), "dt_s": model["dt"], "inputs": model["inputs"],
-            "open_loop": open_loop_summary(model), "open_loop_inter_area_modes": ol_modes,
+            "open_loop": open_loop_summary(wadc, model, work), "open_loop_inter_area_modes": ol_modes,
             "open_loop_least_damping": worst["damping"], "open_loop_least_at_hz": worst["freq_hz"],
-            "designs": {k: v for k, v in designs.items() if not k.endswith("_gain")},
+            "designs": designs,
             "gain_from_vsc": {"cost_reduction": s["cost"] - w["cost"],
                               "cost_reduction_rel": (s["cost"] - w["cost"]) / s["cost"],
                               "changeable_reduction_rel": saved / s["changeable"]},
-            "cross_check": cross_check(wadc, CASE, model, designs, work),
-            "structured": structured_designs(wadc, CASE, model, areas, work, ol_modes),
-            "shipped": shipped_gains(wadc, CASE, model, areas, work, ol_modes),
+            "structured": structured_designs(wadc, CASE, areas, work, ol_modes),
+            "shipped": shipped_gains(wadc, CASE, areas, work, ol_modes),
             "controllability": modal_controllability(model, ol_modes),
             "input_columns": input_columns(model)}
 
@@ -666,9 +601,9 @@ def main():
     if "error" in model:
         sys.exit(f"wadc linearize {CASE}: {model['error']}")
     res = base_study(wadc, model, areas, work)
-    res["weight_sensitivity"] = weight_sensitivity(wadc, CASE, model, areas, work,
+    res["weight_sensitivity"] = weight_sensitivity(wadc, CASE, areas, work,
                                                    res["open_loop_inter_area_modes"])
-    res["swing_weight_sensitivity"] = swing_weight_sensitivity(wadc, CASE, model, areas, work,
+    res["swing_weight_sensitivity"] = swing_weight_sensitivity(wadc, CASE, areas, work,
                                                                res["open_loop_inter_area_modes"])
     res["placement"] = placement_sensitivity(wadc, case_text, areas, work)
     res["runtime_s"] = time.time() - start

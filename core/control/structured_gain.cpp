@@ -73,18 +73,31 @@ std::vector<int> UsedLinks(const Eigen::Ref<const Eigen::RowVectorXd>& gain_row)
   return used;
 }
 
+Eigen::MatrixXd RemoteStateMask(const std::vector<ControlNode>& nodes, int num_states) {
+  Eigen::MatrixXd mask = Eigen::MatrixXd::Ones(static_cast<Eigen::Index>(nodes.size()), num_states);
+  for (std::size_t l = 0; l < nodes.size(); ++l) {
+    if (nodes[l].generator >= 0) {
+      mask.block(static_cast<Eigen::Index>(l), kWadcStatesPerGenerator * nodes[l].generator, 1,
+                 kWadcStatesPerGenerator).setZero();
+    }
+  }
+  return mask;
+}
+
 int FreeEntries(const Eigen::MatrixXd& pattern) {
   return static_cast<int>((pattern.array() != 0.0).count());
 }
 
 Eigen::MatrixXd ReferenceLqrGain(const Case& c, const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
                                  const Eigen::Vector4d& q_per_generator, double r,
-                                 bool with_vscs, bool structured) {
+                                 bool with_vscs, bool structured,
+                                 std::optional<double> r_vsc) {
   const int ng = static_cast<int>(c.generators.size());
   const int m = with_vscs ? static_cast<int>(b.cols()) : ng;
   const Eigen::VectorXd q = q_per_generator.replicate(ng, 1);
-  Eigen::MatrixXd k =
-      LqrGain(a, b.leftCols(m), q.asDiagonal(), r * Eigen::MatrixXd::Identity(m, m));
+  Eigen::VectorXd r_per_input = Eigen::VectorXd::Constant(m, r);
+  r_per_input.tail(m - ng).setConstant(r_vsc.value_or(r));
+  Eigen::MatrixXd k = LqrGain(a, b.leftCols(m), q.asDiagonal(), r_per_input.asDiagonal());
   if (structured) k = k.cwiseProduct(CommunicationPattern(c, with_vscs));
   return k;
 }
