@@ -19,18 +19,15 @@
 #include "comm/wams_profiles.hpp"
 #include "core/error.hpp"
 #include "core/io/atomic_file.hpp"
+#include "core/stopwatch.hpp"
 #include "process/run_report.hpp"
 #include "process/step_profile.hpp"
 
 namespace wadc::agent {
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using Clock = SteadyClock;
 namespace topic = comm::topic;
-
-double SecondsSince(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 
 // The loop's phases, for the step profile (process/step_profile.hpp).
 enum Phase { kWaiting, kTaking, kPublishingPmu, kComputing, kWritingCommands };

@@ -25,12 +25,12 @@
 #include "core/analysis/riccati.hpp"
 #include "core/control/structured_gain.hpp"
 #include "core/analysis/small_signal.hpp"
+#include "core/control_step.hpp"
 
 namespace wadc::cli {
 namespace {
 
 using nlohmann::json;
-constexpr double kControlStepS = 0.01;  // the paper's sensing and control step
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
 json UnitConventions() {

@@ -56,10 +56,10 @@ json MarginJson(const DelayMargin& m, int max_steps) {
   json h = nullptr, h_s = nullptr;
   if (m.h_max_steps) {
     h = *m.h_max_steps;
-    h_s = std::round(*m.h_max_steps * kMarginStepS * 1e10) / 1e10;
+    h_s = std::round(*m.h_max_steps * kControlStepS * 1e10) / 1e10;
   }
   return {{"h_max_steps", h}, {"h_max_s", h_s}, {"status", StatusName(m.status)},
-          {"text", DescribeMargin(m, max_steps, kMarginStepS)}};
+          {"text", DescribeMargin(m, max_steps, kControlStepS)}};
 }
 
 json ProbeJson(const LinearProbe& p) {
@@ -91,14 +91,14 @@ void PrintProbe(const char* model, const json& record) {
                 : value.is_string()     ? value.get<std::string>()
                                         : value.dump());
   }
-  fmt::print(stderr, "  {} h = {:.2f} s: {}\n", model, record["h"].get<int>() * kMarginStepS,
+  fmt::print(stderr, "  {} h = {:.2f} s: {}\n", model, record["h"].get<int>() * kControlStepS,
              details);
 }
 
 json LinearMargins(const MarginRequest& r, int max_steps) {
   const Case c = LoadCase(r.case_path);
   const LinearizedCase lc =
-      LinearizeCase(c, ModelOrder::kFourth, ExciterChoice::kPaper, kMarginStepS);
+      LinearizeCase(c, ModelOrder::kFourth, ExciterChoice::kPaper, kControlStepS);
   const Eigen::MatrixXd k = LoadGain(r.gain_path, static_cast<int>(c.generators.size()),
                                      static_cast<int>(c.vscs.size()));
   const LinearDelayMargin m =
@@ -135,7 +135,7 @@ void RunMargin(const MarginRequest& r) {
   if (!(r.max_delay_s > 0.0 && r.max_delay_s <= 10.0)) {
     throw InputError("--max-delay: expected a delay in (0, 10] s");
   }
-  const int max_steps = static_cast<int>(std::lround(r.max_delay_s / kMarginStepS));
+  const int max_steps = static_cast<int>(std::lround(r.max_delay_s / kControlStepS));
   const WorkFolder work(r.work_dir);
   json result = {{"gain", r.gain_path}};
   for (const std::string& model : Models(r.models)) {

@@ -28,6 +28,8 @@
 #include "core/learning/training_problem.hpp"
 #include "core/learning/training_scenario.hpp"
 #include "core/seeding.hpp"
+#include "core/stopwatch.hpp"
+#include "core/control_step.hpp"
 
 namespace wadc::cli::reproduce {
 namespace fs = std::filesystem;
@@ -247,7 +249,7 @@ std::string RetrainDesigns(const Settings& s) {
     const Training& t = Trainings()[n];
     const fs::path run = runs / t.stem;
     if (!fs::exists(run / "K.csv")) {
-      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      const double elapsed = SecondsSince(start);
       spdlog::info("designs: training {} ({}/{}){}", t.stem, n + 1, Trainings().size(),
                    trained > 0 ? fmt::format(", about {:.0f} s left", elapsed / trained * (Trainings().size() - n)) : "");
       fs::remove_all(run);  // a training killed before its K starts again
@@ -299,7 +301,7 @@ void WriteTraces(const Settings& s, const std::map<std::string, DesignUnderTest>
 
 void WriteModes(const Settings& s, const std::map<std::string, DesignUnderTest>& designs) {
   const LinearizedCase lc =
-      LinearizeCase(LoadCase(s.case_file), ModelOrder::kFourth, ExciterChoice::kPaper, 0.01);
+      LinearizeCase(LoadCase(s.case_file), ModelOrder::kFourth, ExciterChoice::kPaper, kControlStepS);
   std::string csv = "design,real,imag,freq_hz,damping,inter_area\n";
   for (const std::string name : {"open-loop", "SG", "SG-Risk", "VSC", "VSC-Risk"}) {
     Eigen::MatrixXd k = Eigen::MatrixXd::Zero(lc.linear.b.cols(), lc.linear.a.rows());
@@ -409,7 +411,7 @@ void RunOverDds(const Settings& s, const std::map<std::string, DesignUnderTest>&
         const fs::path dir = fs::path(s.out) / "dds" / fmt::format("{}-{}-{}", name, scenario, realtime ? "realtime" : "lockstep");
         fs::create_directories(dir);
         if (!fs::exists(dir / "run" / "summary.json")) {
-          const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+          const double elapsed = SecondsSince(start);
           spdlog::info("dds: {} on delay-0.10/{} in {} (run {} of {}{})", name, scenario,
                        realtime ? "realtime" : "lockstep", done + 1, total,
                        ran > 0 ? fmt::format(", about {:.0f} s left", elapsed / ran * (total - done)) : "");

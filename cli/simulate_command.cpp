@@ -14,6 +14,7 @@
 #include "core/error.hpp"
 #include "core/simulation/simulation.hpp"
 #include "core/io/atomic_file.hpp"
+#include "core/stopwatch.hpp"
 #include "process/run_report.hpp"
 
 namespace wadc::cli {
@@ -28,7 +29,7 @@ void RunSimulate(const std::string& scenario_path, const std::string& out_dir, b
   const Trajectory traj = Simulate(s);
   const auto csv = (std::filesystem::path(out_dir) / "trajectory.csv").string();
   WriteTrajectoryCsv(csv, s, traj);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double wall = SecondsSince(t0);
   const double reached = traj.steps.back().time_s;
   nlohmann::json summary = {{"scenario", scenario_path},
                             {"case", s.case_file},

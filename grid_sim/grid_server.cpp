@@ -19,6 +19,7 @@
 #include "core/io/atomic_file.hpp"
 #include "core/percentile.hpp"
 #include "core/simulation/simulation.hpp"
+#include "core/stopwatch.hpp"
 #include "process/roles.hpp"
 #include "process/run_report.hpp"
 #include "process/step_profile.hpp"
@@ -32,15 +33,11 @@ using comm::MeasurementWriter;
 using comm::PolicyWriter;
 using comm::StatusReader;
 namespace topic = comm::topic;
-using WallClock = std::chrono::steady_clock;
+using WallClock = SteadyClock;
 
 // Progress (the run folder's progress file, the log, the pace in grid_sim.json) every so
 // many steps.
 constexpr long kProgressSteps = 100;
-
-double SecondsSince(WallClock::time_point t0) {
-  return std::chrono::duration<double>(WallClock::now() - t0).count();
-}
 
 // A step's command that did not come in time: the fail-safe input was applied instead.
 struct DeadlineMiss {

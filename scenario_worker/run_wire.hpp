@@ -9,14 +9,14 @@
 
 #include "comm/endpoints.hpp"
 #include "core/experiments/sweep.hpp"
+#include "core/stopwatch.hpp"
 
 namespace wadc::scenario_worker {
 
-using Clock = std::chrono::steady_clock;
+using Clock = SteadyClock;
 // How long a loop waits for data before it looks at its timeouts and the stop signal.
 inline constexpr auto kPoll = std::chrono::milliseconds(100);
 
-double SecondsSince(Clock::time_point t0);
 
 // The endpoints of either side on kScenarioTopics. The sweep also reads the statuses: its
 // workers' ready, done and failed. A worker reads none: with a status reader of its own, its

@@ -76,7 +76,7 @@ TEST(DelayMargin, ShippedGainOnTheDesignModelCountsTheLiftedRoots) {
   const std::string root = WADC_SOURCE_DIR;
   const Case c = LoadCase(root + "/scenarios/cases/ieee68.yaml");
   const LinearizedCase lc =
-      LinearizeCase(c, ModelOrder::kFourth, ExciterChoice::kPaper, kMarginStepS);
+      LinearizeCase(c, ModelOrder::kFourth, ExciterChoice::kPaper, kControlStepS);
   const Eigen::MatrixXd k = LoadGain(root + "/scenarios/gains/vsc.csv",
                                      static_cast<int>(c.generators.size()),
                                      static_cast<int>(c.vscs.size()));

@@ -5,10 +5,6 @@
 
 namespace wadc::trainer {
 
-double SecondsSince(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
 std::string TrainingFingerprint(const TrainingScenario& s) {
   return FileFnv1a64({s.file, s.case_file});
 }

@@ -9,16 +9,16 @@
 
 #include "comm/endpoints.hpp"
 #include "core/learning/training_scenario.hpp"
+#include "core/stopwatch.hpp"
 
 namespace wadc::trainer {
 
-using Clock = std::chrono::steady_clock;
+using Clock = SteadyClock;
 
 inline constexpr const char* kTrainerName = "trainer";
 // How long a loop waits for data before it looks at its timeouts and the stop signal.
 inline constexpr auto kPoll = std::chrono::milliseconds(100);
 
-double SecondsSince(Clock::time_point t0);
 
 // The wadc/train/* topics: the statistics of xi' (the setup), the rollouts' requests and
 // results.

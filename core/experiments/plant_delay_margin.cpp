@@ -66,7 +66,7 @@ DelaySystem GainDelaySystem(const LinearizedCase& design_model, const Eigen::Mat
 
 std::string PlantProbeScenarioYaml(const std::string& case_path, const std::string& gain_path,
                                    int h, int num_generators) {
-  const std::string delay = fmt::format("{:.2f}", h * kMarginStepS);
+  const std::string delay = fmt::format("{:.2f}", h * kControlStepS);
   std::string delays;
   for (int g = 0; g < num_generators; ++g) delays += (g ? ", " : "") + delay;
   return fmt::format(
@@ -81,7 +81,7 @@ std::string PlantProbeScenarioYaml(const std::string& case_path, const std::stri
       "disturbances:\n"
       "  - {{type: impulse, channel: speed, generators: all, amplitude: {:g}, random: true, "
       "start_s: {:g}}}\n",
-      delay, std::filesystem::absolute(case_path).string(), kHorizonS, kMarginStepS,
+      delay, std::filesystem::absolute(case_path).string(), kHorizonS, kControlStepS,
       std::filesystem::absolute(gain_path).string(), delays, kImpulseAmplitude, kImpulseStartS);
 }
 

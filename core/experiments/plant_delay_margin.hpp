@@ -17,11 +17,9 @@
 
 #include "core/analysis/delay_margin.hpp"
 #include "core/analysis/linear_model.hpp"
+#include "core/control_step.hpp"
 
 namespace wadc {
-
-// The step of the margins' delays: the design model's (`wadc linearize`) and the runs'.
-constexpr double kMarginStepS = 0.01;
 
 // The delay system of gain k (a row per control node: the SGs, then any VSCs) on the
 // design model: each SG row reads its own SG undelayed, everything else through the links.

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/seeding.hpp"
+#include "core/stopwatch.hpp"
 
 namespace wadc {
 
@@ -45,7 +46,7 @@ RunMeasures RunDesign(Scenario scenario, const DesignUnderTest& design, double r
   const std::vector<Mode> seen = InterAreaModesSeen(traj, LastDisturbanceEnd(scenario));
   out.seen_freq_hz = seen.empty() ? std::numeric_limits<double>::quiet_NaN() : seen[0].freq_hz;
   out.seen_damping = seen.empty() ? std::numeric_limits<double>::quiet_NaN() : seen[0].damping;
-  out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  out.wall_s = SecondsSince(start);
   if (trajectory) *trajectory = std::move(traj);
   return out;
 }

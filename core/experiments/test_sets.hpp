@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "core/io/case.hpp"
+#include "core/control_step.hpp"
 
 namespace wadc {
 
@@ -30,7 +31,7 @@ struct TestSetSpec {
   int count = 100;
   std::uint64_t seed = 1;
   double horizon_s = 20.0;
-  double step_s = 0.01;
+  double step_s = kControlStepS;
   double impulse_amplitude_pu = 1.0;
 };
 

@@ -1,4 +1,5 @@
 #include "core/learning/design_optimizer.hpp"
+#include "core/stopwatch.hpp"
 
 #include <LBFGS.h>
 
@@ -58,7 +59,7 @@ class FreeEntryObjective {
     }
     if (progress_) {
       progress_({(*count_)++, lambda_, c, grad.norm(),
-                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count()});
+                 SecondsSince(t0_)});
     }
     return value / scale_;
   }

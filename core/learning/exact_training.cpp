@@ -11,6 +11,7 @@
 #include "core/learning/exact_design.hpp"
 #include "core/learning/statistics_file.hpp"
 #include "core/learning/training_problem.hpp"
+#include "core/stopwatch.hpp"
 
 namespace wadc {
 
@@ -39,7 +40,7 @@ TrainingOutcome TrainExact(const TrainingScenario& s, const LinearizedCase& lc,
     if (progress && it.iteration % 50 == 0) {
       IterationRecord rec;
       rec.iteration = it.iteration;
-      rec.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      rec.seconds = SecondsSince(t0);
       rec.at_k.cost = {it.cost.state_cost, it.cost.input_cost, 0.0, false};
       rec.at_k.risk = it.cost.rc;
       rec.at_k.lagrangian = {it.cost.r0 + it.lambda * it.cost.rc, it.lambda};
@@ -80,7 +81,7 @@ TrainingOutcome TrainExact(const TrainingScenario& s, const LinearizedCase& lc,
   }
   TrainingOutcome out;
   out.k = k;
-  out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out.wall_s = SecondsSince(t0);
   curve_file.Commit();
   refreshes_file.Commit();
   WriteMatrixCsv((dir / "K.csv").string(), k);

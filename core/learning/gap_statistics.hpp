@@ -18,6 +18,7 @@
 
 #include "core/control/window_cost.hpp"
 #include "core/control/wams_channel.hpp"
+#include "core/control_step.hpp"
 
 namespace wadc {
 
@@ -59,7 +60,7 @@ struct GapPoolOptions {
   double loss = 0.0;
   int channel_draws = 16;
   int steps = 2000;            // the window
-  double step_s = 0.01;
+  double step_s = kControlStepS;
   double amplitude = 1.0;      // a of the impulse x0 = a B_V w
   int kept_per_draw = 64;      // importance thinning: expected fourth-moment samples of a draw
   int threads = 0;

@@ -1,6 +1,7 @@
 #include "core/seeding.hpp"
 #include "core/learning/sgdmax.hpp"
 #include "core/parallel.hpp"
+#include "core/stopwatch.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -73,7 +74,7 @@ IterationRecord SgdmaxIteration(Objective& objective, Eigen::MatrixXd& k,
   rec.expected = objective.EvaluateExpected(k);
   if (!std::isfinite(rec.at_k.lagrangian.value)) {  // no baseline to measure against
     rec.step_rejected = true;
-    rec.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    rec.seconds = SecondsSince(t0);
     return rec;
   }
   const Eigen::MatrixXd g =
@@ -88,7 +89,7 @@ IterationRecord SgdmaxIteration(Objective& objective, Eigen::MatrixXd& k,
   } else {
     rec.step_rejected = true;  // a diverging gain never becomes the iterate
   }
-  rec.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  rec.seconds = SecondsSince(t0);
   return rec;
 }
 

@@ -8,6 +8,7 @@
 #include "core/learning/checkpoint.hpp"
 #include "core/learning/design_metadata.hpp"
 #include "core/learning/training_curve.hpp"
+#include "core/stopwatch.hpp"
 
 namespace wadc {
 
@@ -38,7 +39,7 @@ TrainingOutcome TrainSgdmax(const TrainingScenario& s, const Eigen::MatrixXd& pa
       WriteCheckpoint(dir, j + 1, out.k);
     }
   }
-  out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out.wall_s = SecondsSince(t0);
   WriteMatrixCsv((dir / "K.csv").string(), out.k);
   nlohmann::json meta = DesignMetadata(s, pattern, out.wall_s, first);
   meta["optimizer"] = "sgdmax";

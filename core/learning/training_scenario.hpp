@@ -8,6 +8,7 @@
 
 #include "core/learning/design_optimizer.hpp"
 #include "core/learning/sgdmax.hpp"
+#include "core/control_step.hpp"
 
 namespace wadc {
 
@@ -17,7 +18,7 @@ struct TrainingScenario {
   std::string case_file;
   bool with_vscs = true;      // control nodes: the SGs, plus the VSCs
   double window_s = 20.0;
-  double step_s = 0.01;
+  double step_s = kControlStepS;
   // The training disturbance: x0 from one-step impulses of N(0, amplitude^2) pu on every
   // SG's exciter input (paper V-A: "random impulse inputs applied to all generators"),
   // `initial_states` of them per iteration, plus process noise xi_t ~ N(0, noise_std^2 I).

@@ -10,6 +10,7 @@
 #include "core/models/disturbance.hpp"
 #include "core/error.hpp"
 #include "core/models/grid_ode.hpp"
+#include "core/control_step.hpp"
 
 namespace wadc {
 
@@ -30,7 +31,7 @@ struct PlantOutputs {
 };
 
 struct PlantOptions {
-  double step_s = 0.01;
+  double step_s = kControlStepS;
   double relative_tolerance = 1e-6;
   double absolute_tolerance = 1e-8;
   // A generator whose speed leaves 60 Hz by more than this has lost synchronism: the run

@@ -13,6 +13,7 @@
 #include "core/control/structured_gain.hpp"
 #include "core/models/network.hpp"
 #include "core/analysis/power_flow.hpp"
+#include "core/control_step.hpp"
 
 namespace wadc {
 namespace {
@@ -447,7 +448,7 @@ Scenario LoadScenario(const std::string& path) {
     }
   }
   s.horizon_s = root.PositiveNumber("horizon_s");
-  s.step_s = root.Has("step_s") ? root.PositiveNumber("step_s") : 0.01;
+  s.step_s = root.Has("step_s") ? root.PositiveNumber("step_s") : kControlStepS;
   if (s.step_s < 1e-4 || s.step_s > 1.0) root.Fail("step_s", "expected a step in [1e-4, 1] s");
   const double steps = s.horizon_s / s.step_s;
   constexpr double kMaxSteps = 1e7;  // every step is kept in memory (~1 kB each)

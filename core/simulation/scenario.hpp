@@ -15,6 +15,7 @@
 #include "core/control/delay_compensator.hpp"
 #include "core/control/wams_channel.hpp"
 #include "core/io/yaml_node.hpp"
+#include "core/control_step.hpp"
 
 namespace wadc {
 
@@ -68,7 +69,7 @@ struct Scenario {
   bool linear_plant = false;  // the 4th-order model linearized (the design model) instead
   ExciterChoice exciters = ExciterChoice::kPaper;
   double horizon_s = 20.0;
-  double step_s = 0.01;
+  double step_s = kControlStepS;
   std::uint64_t seed = 1;
   std::string gain_file;                    // empty: no WADC (K = 0)
   Eigen::MatrixXd gain;                     // K, checked at load (0 rows without a gain)
