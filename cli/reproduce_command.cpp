@@ -22,7 +22,6 @@
 #include "core/experiments/sweep.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/learning/training_scenario.hpp"
-#include "core/seeding.hpp"
 #include "process/run_app.hpp"
 #include "scenario_worker/scenario_run_service.hpp"
 
@@ -64,11 +63,13 @@ Rows ReadRows(const std::string& csv) {
 namespace {
 
 // The sets of Section V: delays at three bounds; operating points and losses at 0.10 s.
+// Every set has the run's seed: common random numbers (core/experiments/test_sets.hpp), so
+// scenario n is the same draw at every level of every study and levels compare paired.
 std::vector<TestSetSpec> SetSpecs(const Settings& s) {
   std::vector<TestSetSpec> specs;
   const auto add = [&](TestSetSpec spec) {
     spec.count = s.profile.scenarios_per_set;
-    spec.seed = DeriveSeed(s.seed, specs.size());
+    spec.seed = s.seed;
     specs.push_back(spec);
   };
   for (double h : {0.02, 0.06, 0.10}) add({fmt::format("delay-{:.2f}", h), TestSetSpec::Kind::kDelay, h});
@@ -276,6 +277,7 @@ double Timed(const char* name, Stage stage) {
 // would mix two experiments in one folder.
 void ClaimFolder(const Settings& s) {
   const nlohmann::json made = {{"seed", s.seed},
+                               {"sets", "paired: one seed for every set"},
                                {"scenarios_per_set", s.profile.scenarios_per_set},
                                {"case", fs::absolute(s.case_file).string()},
                                {"retrain", s.profile.retrain},
@@ -307,6 +309,9 @@ void Run(Settings s) {
                              {"workers", s.workers},
                              {"plant", "6th-order, the paper's exciters, 20 s, step 0.01 s"},
                              {"disturbance", "one-step impulse N(0, 1 pu^2) on every SG's exciter reference"},
+                             {"pairing", "every set from the run's seed: scenario n has the same "
+                                         "impulse, link u_i (delay u_i h_max) and loss draws "
+                                         "at every level"},
                              {"packet_loss_models", {{"packet_loss", "per link and step (the project's)"},
                                                      {"packet_loss_slot", "one draw per step for all links (the paper's)"}}},
                              {"input_weight_r", kShippedInputWeight}};

@@ -193,6 +193,75 @@ TEST(TestSets, SeededAndReproducible) {
             TestScenarioYaml(spec, a.scenarios[0], "c.yaml"));
 }
 
+// Scenario t of `spec` as the written file loads it (its case the shipped IEEE 68-bus).
+Scenario LoadedScenario(const TestSetSpec& spec, const TestScenario& t) {
+  return LoadScenario(Temp(spec.name + "." + t.name + ".yaml",
+                           TestScenarioYaml(spec, t, test::Ieee68())));
+}
+
+// Common random numbers across the levels of a study: its sets share the seed.
+TEST(TestSets, DelayLevelsArePairedScenarioByScenario) {
+  const Case grid = LoadCase(test::Ieee68());
+  TestSetSpec low{"delay-0.06", TestSetSpec::Kind::kDelay, 0.06};
+  TestSetSpec high{"delay-0.30", TestSetSpec::Kind::kDelay, 0.30};
+  low.count = high.count = 10;
+  low.seed = high.seed = 7;
+  const TestSet a = GenerateTestSet(grid, low), b = GenerateTestSet(grid, high);
+  ASSERT_EQ(a.scenarios.size(), b.scenarios.size());
+  // d = round(u h / step) step, so |d / h - u| <= step / (2 h) at each level.
+  const double tolerance =
+      low.step_s / (2 * low.max_delay_s) + high.step_s / (2 * high.max_delay_s);
+  for (std::size_t n = 0; n < a.scenarios.size(); ++n) {
+    const TestScenario &x = a.scenarios[n], &y = b.scenarios[n];
+    EXPECT_EQ(x.name, y.name);
+    EXPECT_EQ(x.seed, y.seed) << x.name << ": the same disturbance";
+    EXPECT_EQ(x.delay_fractions, y.delay_fractions) << x.name;
+    ASSERT_EQ(x.delays_s.size(), 16u);
+    for (std::size_t i = 0; i < x.delays_s.size(); ++i) {
+      EXPECT_NEAR(x.delays_s[i] / low.max_delay_s, y.delays_s[i] / high.max_delay_s, tolerance)
+          << x.name << " link " << i;
+    }
+    const Scenario sx = LoadedScenario(low, x), sy = LoadedScenario(high, y);
+    ASSERT_EQ(sx.disturbances.pulses.size(), sy.disturbances.pulses.size());
+    for (std::size_t k = 0; k < sx.disturbances.pulses.size(); ++k) {
+      EXPECT_EQ(sx.disturbances.pulses[k].value_pu, sy.disturbances.pulses[k].value_pu);
+    }
+  }
+  EXPECT_NE(a.scenarios[0].seed, a.scenarios[1].seed) << "each scenario its own disturbance";
+}
+
+// Two loss levels: the same channel seed, so a packet lost at the smaller p is lost at the
+// larger (PacketLost thresholds one uniform number per link and step by p).
+TEST(TestSets, LossLevelsShareTheirDrawsMonotonically) {
+  const Case grid = LoadCase(test::Ieee68());
+  TestSetSpec small{"pl-2.5", TestSetSpec::Kind::kPacketLoss, 0.1};
+  TestSetSpec large{"pl-10", TestSetSpec::Kind::kPacketLoss, 0.1};
+  small.loss_probability = 0.025;
+  large.loss_probability = 0.10;
+  small.count = large.count = 3;
+  const TestSet a = GenerateTestSet(grid, small), b = GenerateTestSet(grid, large);
+  ASSERT_EQ(a.scenarios.size(), b.scenarios.size());
+  for (std::size_t n = 0; n < a.scenarios.size(); ++n) {
+    EXPECT_EQ(a.scenarios[n].delays_s, b.scenarios[n].delays_s);
+    const ChannelModel x = ScenarioLinks(LoadedScenario(small, a.scenarios[n]));
+    const ChannelModel y = ScenarioLinks(LoadedScenario(large, b.scenarios[n]));
+    EXPECT_EQ(x.seed, y.seed) << a.scenarios[n].name;
+    EXPECT_EQ(x.delay_steps, y.delay_steps);
+    long lost_small = 0, lost_large = 0;
+    for (long t = 0; t < 500; ++t) {
+      for (int node = 0; node < 19; ++node) {
+        for (int g = 0; g < 16; ++g) {
+          const bool at_small = PacketLost(x, node, g, t), at_large = PacketLost(y, node, g, t);
+          if (at_small) ASSERT_TRUE(at_large) << "node " << node << " link " << g << " step " << t;
+          lost_small += at_small;
+          lost_large += at_large;
+        }
+      }
+    }
+    EXPECT_GT(lost_large, lost_small) << "p = 0.10 loses packets p = 0.025 keeps";
+  }
+}
+
 TEST(TestSets, WrittenScenariosLoadWithTheirDraws) {
   const Case grid = LoadCase(test::Ieee68());
   TestSetSpec spec{"pl", TestSetSpec::Kind::kPacketLoss, 0.1};

@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """`wadc reproduce` end to end on a small profile (2 scenarios per set, no DDS): every
-output in place; a second run resumes and redoes nothing; a test scenario's file, rerun by
+output in place; the sets paired (sets/<set>/index.csv: scenario n the same draws in every
+set); a second run resumes and redoes nothing; a test scenario's file, rerun by
 `wadc simulate` with a design's gain, gives the costs the sweep recorded.
 With a DDS domain (1 scenario per set): the worst scenario's run over DDS in lockstep equals
 the in-process run, and the realtime run with the links emulated completes.
@@ -52,6 +53,35 @@ def check_outputs(out):
     assert not list(out.rglob("*.tmp")) and not list(out.rglob("*.partial")), "half-written files left"
 
 
+def numbers(cell):
+    return [float(x) for x in cell.split(";")] if cell else []
+
+
+def check_pairing(out):
+    """Common random numbers: scenario n of every set has the same disturbance seed and
+    links' u (index.csv), each delay u h_max on the step grid, and the operating-point
+    sets the same lines out and perturbations in proportion to their level."""
+    step = 0.01
+    sets = {d.name: {r["scenario"]: r for r in rows(d / "index.csv") if not r["excluded"]}
+            for d in (out / "sets").iterdir()}
+    first = sets["delay-0.02"]
+    assert first and all(len(numbers(r["delay_u"])) == 16 for r in first.values()), first
+    assert len({r["seed"] for r in first.values()}) == len(first), "one disturbance each"
+    for name, scenarios in sets.items():
+        for n, r in scenarios.items():
+            assert (r["seed"], r["delay_u"]) == (first[n]["seed"], first[n]["delay_u"]), \
+                f"{name}/{n} is not {n} of delay-0.02"
+            h = float(r["max_delay_s"])
+            for u, d in zip(numbers(r["delay_u"]), numbers(r["delays_s"])):
+                assert 0 <= u < 1 and abs(d - round(u * h / step) * step) < 1e-9, (name, n, u, d)
+    ops = {name: s for name, s in sets.items() if name.startswith("op-")}
+    for n in set.intersection(*(set(s) for s in ops.values())):
+        assert len({s[n]["branches_out"] for s in ops.values()}) == 1, f"lines out of {n}"
+        scaled = [[e / float(name[3:]) for e in numbers(s[n]["vsc_power_percent"])]
+                  for name, s in ops.items()]
+        assert all(abs(a - b) < 1e-5 for w in scaled for a, b in zip(w, scaled[0])), (n, scaled)
+
+
 def check_rerun(wadc, root, out):
     """The sweep's row of VSC on delay-0.10/s000 equals `wadc simulate` of the set's file."""
     row = next(r for r in rows(out / "results" / "delay.csv")
@@ -78,6 +108,7 @@ def main():
         return
     first = reproduce(wadc, out, "--scenarios", "2", "--no-dds")
     check_outputs(out)
+    check_pairing(out)
     assert sum(s.get("ran_now", 0) for s in first["sweeps"].values()) > 0
     second = reproduce(wadc, out, "--scenarios", "2", "--no-dds")
     redone = {k: s["ran_now"] for k, s in second["sweeps"].items() if s.get("ran_now")}

@@ -199,20 +199,30 @@ def write_design_table(path):
 
 
 def write_sets(run):
-    """sets/<set>/index.csv of every set of the results: a seed per scenario (no set shares
-    one), and for the operating-point sets the lines out (three in OP_LOST_SCENARIO of
-    level 10, one elsewhere)."""
+    """sets/<set>/index.csv of every set of the results, paired as `wadc reproduce` writes
+    them: scenario k has the same seed and links' u in every set; for the operating-point
+    sets the lines out (three in OP_LOST_SCENARIO of level 10, one elsewhere)."""
     names = sorted({r["set"] for f in (run / "results").glob("*.csv") for r in read_rows(f)})
-    for i, name in enumerate(names):
+    u = np.random.default_rng(3).random((SCENARIOS, 16))
+    for name in names:
         rows = []
         for k in range(SCENARIOS):
             out = ""
             if name.startswith("operating_point"):
                 out = "1-2-1;3-4-1;5-6-1" if (name, k) == ("operating_point-10",
                                                            OP_LOST_SCENARIO) else "1-2-1"
-            rows.append([k, f"s{k:03d}.yaml", 1000 * i + k, out, ""])
+            rows.append([k, f"s{k:03d}.yaml", 1000 + k, out, ";".join(map(repr, u[k])), ""])
         write_csv(run / f"sets/{name}/index.csv",
-                  ["scenario", "file", "seed", "branches_out", "excluded"], rows)
+                  ["scenario", "file", "seed", "branches_out", "delay_u", "excluded"], rows)
+
+
+def unpair(run, name, scenarios):
+    """Give `scenarios` of set `name` draws of their own (another seed and u)."""
+    def own(r):
+        if int(r["scenario"]) in scenarios:
+            r["seed"], r["delay_u"] = str(int(r["seed"]) + 7), "0.5;" + r["delay_u"]
+        return r
+    rewrite_rows(run / f"sets/{name}/index.csv", own)
 
 
 def make_run(run):
@@ -306,9 +316,11 @@ def break_verdicts(run):
 
 
 def break_reasons_changed(run):
-    """As break_for_reasons, and SG's R0 in rc.csv 8 % higher."""
+    """As break_for_reasons, SG's R0 in rc.csv 8 % higher, and scenarios 0 and 5 of
+    packet_loss-0.05 not paired with the other loss sets."""
     break_for_reasons(run)
     rewrite_rows(run / "rc.csv", lambda r: dict(r, R0="0.25") if r["design"] == "SG" else r)
+    unpair(run, "packet_loss-0.05", (0, 5))
 
 
 class Section5Report(unittest.TestCase):
@@ -436,10 +448,20 @@ class Section5Report(unittest.TestCase):
         # Claim 5: the delay margins of the design table, then its absence named.
         self.assertIn("smallest delay margin 0.19 s (SG-Risk, linear; design-table.json) = "
                       "1.9 x the largest h_max 0.1 s", one["5"]["reason"])
-        self.assertIn("disturbance seeds shared by delay-0.02 and delay-0.1: 0 of 8",
-                      one["5"]["reason"])
+        self.assertIn("delay-0.02 and delay-0.1 paired (same seed and delay_u): 8 of 8 "
+                      "scenarios", one["5"]["reason"])
         self.assertIn(f"(3) the test delays are well inside the designs' delay margins: not "
                       f"computed, {absent} absent", two["5"]["reason"])
+        # The pairing of the sets as their index.csv files say, two scenarios unpaired.
+        report = (second / "report.md").read_text()
+        self.assertIn("packet_loss-0.025 and packet_loss-0.05 paired (same seed and delay_u): "
+                      "6 of 8 scenarios", report)
+        self.assertIn("packet_loss-0.075 and packet_loss-0.1 paired (same seed and delay_u): "
+                      "8 of 8 scenarios", report)
+        # Claim evidence: paired differences with their interval and its method.
+        self.assertRegex(one["4"]["evidence"], r"Δ [-+][0-9.e+-]+, 95 % CI \[[-+][0-9.e+-]+, "
+                         r"[-+][0-9.e+-]+\] \(paired t, 8 pairs\)")
+        self.assertIn("(bootstrap, 8 pairs)", one["3"]["evidence"])
         # Claim 10: the risk design's costs and Rc's reduction against VSC-OP's.
         rc = {r["design"]: float(r["Rc"]) for r in read_rows(first / "rc.csv")}
         reduction = f"{100 * (rc['VSC-Risk'] / rc['VSC'] - 1):+.3g} %"

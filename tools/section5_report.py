@@ -13,8 +13,10 @@ Reads in RUN_DIR (every input may be absent; what depends on it then says "not r
   curves/no-wadc.json             and the no-WADC cost drawn as their baseline
   rc.csv                          each design's R0, Rc +- its standard error, c and lambda
   dds.csv                         scenarios rerun in-process, lockstep and realtime
-  sets/<set>/index.csv            each scenario's draws: its disturbance seed, the lines out
-                                  (branches_out, ';'-separated)
+  sets/<set>/index.csv            each scenario's draws: its disturbance seed, the links' u
+                                  (delay_u) and the lines out (branches_out), ';'-separated;
+                                  the sets share them scenario by scenario, so every
+                                  comparison is a paired difference with a 95 % CI
 and outside RUN_DIR, for the diagnostics of the claims that do not hold:
   the gain files manifest.json names ("designs" -> <design> -> "gain"): comma-separated
       numbers, no header, one row per control input (a relative path is taken from RUN_DIR,
@@ -40,6 +42,7 @@ error: a diagnostic that needs it says which file is missing.
 """
 import argparse
 import csv
+import functools
 import io
 import json
 import math
@@ -414,6 +417,7 @@ class Stats:
     runs: int
     lost: int
     incomplete: int  # neither completed nor lost synchronism
+    scenarios: tuple = ()  # of the completed runs, in the order of values: the pairing
 
     def _of(self, f):
         return float(f(self.values)) if self.values.size else math.nan
@@ -461,10 +465,11 @@ class Study:
         rows = self.groups.get((level, design))
         if rows is None:
             return None
-        done = [r[metric] for r in rows if r["completed"]]
+        done = [r for r in rows if r["completed"]]
         lost = sum(r["lost_synchronism"] for r in rows)
         incomplete = sum(not r["completed"] and not r["lost_synchronism"] for r in rows)
-        return Stats(np.array(done, dtype=float), len(rows), lost, incomplete)
+        return Stats(np.array([r[metric] for r in done], dtype=float), len(rows), lost,
+                     incomplete, tuple(r["scenario"] for r in done))
 
     def at(self, level, designs, metric):
         """{design: Stats} at one level; NotRun naming the first design absent."""
@@ -535,6 +540,89 @@ def versus(name, a, b):
     return f"{name} {fmt(a)} vs {fmt(b)} ({change(a, b)})"
 
 
+# ---------------------------------------------------------------------------------------
+# Paired differences: the sets of a run share their draws (core/experiments/test_sets.hpp),
+# so two designs, or two levels, compare scenario by scenario
+# ---------------------------------------------------------------------------------------
+
+BOOTSTRAP_RESAMPLES = 2000
+BOOTSTRAP_SEED = 20  # fixed: the same run gives the same intervals
+STATISTIC = {"mean": np.mean, "std": np.std, "worst": np.max, "min": np.min,
+             "range": np.ptp}
+INFINITE_WHEN_LOST = ("worst", "range")  # as Stats has them
+PAIRING_RULE = (
+    "Every comparison of two designs or two levels is paired by scenario (scenario n of "
+    "every set is the same draw: sets/<set>/index.csv): Δ = a - b over the scenarios both "
+    "completed, with a 95 % CI; for a mean, the mean signed paired difference and a paired "
+    "t interval; for a std, max or range, the difference of the statistic and a percentile "
+    f"bootstrap over scenarios ({BOOTSTRAP_RESAMPLES} resamples, seed {BOOTSTRAP_SEED}).")
+
+
+@functools.lru_cache(maxsize=None)
+def t_quantile(p, dof):
+    """The p-quantile (p >= 0.5) of Student's t with dof degrees of freedom. With
+    t = sqrt(dof) tan(theta) the density in theta is proportional to cos(theta)^(dof - 1)
+    on (-pi/2, pi/2), smooth and bounded: its integral, by the trapezoid rule, is inverted."""
+    theta = np.linspace(0.0, math.pi / 2, 100001)
+    density = np.cos(theta) ** (dof - 1)
+    cumulative = np.concatenate(
+        [[0.0], np.cumsum((density[1:] + density[:-1]) / 2 * np.diff(theta))])
+    at = np.interp((2 * p - 1) * cumulative[-1], cumulative, theta)
+    return math.sqrt(dof) * math.tan(at)
+
+
+def paired_values(a, b):
+    """The completed values of Stats a and b on the scenarios both completed, in a's order."""
+    of_b = dict(zip(b.scenarios, b.values))
+    common = [k for k, s in enumerate(a.scenarios) if s in of_b]
+    return a.values[common], np.array([of_b[a.scenarios[k]] for k in common], dtype=float)
+
+
+@dataclass
+class Delta:
+    """`stat` of a against b on their common completed scenarios."""
+    stat: str
+    a: float      # the statistic of a (inf for worst and range when a lost synchronism)
+    b: float
+    value: float  # stat(a) - stat(b) over the pairs
+    low: float    # the 95 % interval of value
+    high: float
+    pairs: int
+
+    def text(self):
+        method = "paired t" if self.stat == "mean" else "bootstrap"
+        return f"Δ {self.value:+.3g}, 95 % CI [{self.low:+.3g}, {self.high:+.3g}] " \
+               f"({method}, {self.pairs} pairs)"
+
+
+def confidence_interval(x, y, stat):
+    """95 % interval of stat(x) - stat(y) over paired samples (nan below two pairs)."""
+    n = x.size
+    if n < 2:
+        return math.nan, math.nan
+    if stat == "mean":
+        d = x - y
+        half = t_quantile(0.975, n - 1) * float(np.std(d, ddof=1)) / math.sqrt(n)
+        return float(d.mean()) - half, float(d.mean()) + half
+    f = STATISTIC[stat]
+    pick = np.random.default_rng(BOOTSTRAP_SEED).integers(0, n, size=(BOOTSTRAP_RESAMPLES, n))
+    boot = f(x[pick], axis=1) - f(y[pick], axis=1)
+    low, high = np.percentile(boot, [2.5, 97.5])
+    return float(low), float(high)
+
+
+def paired_delta(a, b, stat):
+    x, y = paired_values(a, b)
+    f = STATISTIC[stat]
+    sa, sb = (float(f(v)) if v.size else math.nan for v in (x, y))
+    low, high = confidence_interval(x, y, stat)
+    delta = Delta(stat, sa, sb, sa - sb, low, high, int(x.size))
+    if stat in INFINITE_WHEN_LOST:
+        delta.a = math.inf if a.lost else sa
+        delta.b = math.inf if b.lost else sb
+    return delta
+
+
 # Appended to the rule of each claim that compares designs' statistics over a set.
 LOST_RULE = " A run that lost synchronism is worse than any completed one: of two " \
     "designs, the one with fewer such runs is the better whatever the statistic."
@@ -542,26 +630,29 @@ LOST_RULE = " A run that lost synchronism is worse than any completed one: of tw
 
 def below(a, b, stat):
     """Stats a's `stat` clearly below b's: the lost-synchronism counts decide when they
-    differ, else the statistic over the completed runs, by at least NOISE."""
+    differ, else the statistic over the scenarios both completed, by at least NOISE."""
     if a.lost != b.lost:
         return a.lost < b.lost
-    return lower(getattr(a, stat), getattr(b, stat))
+    d = paired_delta(a, b, stat)
+    return lower(d.a, d.b)
 
 
 def contrast(a, b, stat):
-    """a's `stat` against b's in words, naming the lost counts when they decide."""
-    x, y = getattr(a, stat), getattr(b, stat)
+    """a's `stat` against b's in words, paired, naming the lost counts when they decide."""
+    d = paired_delta(a, b, stat)
     if a.lost != b.lost:
-        return f"{fmt(x)} vs {fmt(y)} (lost synchronism {a.lost}/{a.runs} vs " \
-               f"{b.lost}/{b.runs}, which decides)"
-    return f"{fmt(x)} vs {fmt(y)} ({change(x, y)})"
+        return f"{fmt(d.a)} vs {fmt(d.b)} (lost synchronism {a.lost}/{a.runs} vs " \
+               f"{b.lost}/{b.runs}, which decides), {d.text()}"
+    return f"{fmt(d.a)} vs {fmt(d.b)} ({change(d.a, d.b)}; {d.text()})"
 
 
 def steps(series, stat):
-    """The change of `stat` between consecutive Stats of series, in words."""
-    return ", ".join(f"lost {a.lost} -> {b.lost}" if a.lost != b.lost
-                     else change(getattr(b, stat), getattr(a, stat))
-                     for a, b in zip(series, series[1:]))
+    """The paired change of `stat` between consecutive Stats of series, in words."""
+    def step(a, b):
+        d = paired_delta(b, a, stat)
+        lost = f"lost {a.lost} -> {b.lost}" if a.lost != b.lost else change(d.a, d.b)
+        return f"{lost} ({d.text()})"
+    return ", ".join(step(a, b) for a, b in zip(series, series[1:]))
 
 
 def rises(series, stat):
@@ -982,10 +1073,12 @@ def risk_cuts_variance(inputs):
         for risk, twin in PAIRS:
             s = delay.at(h, (risk, twin), "objective")
             a, b = s[risk], s[twin]
-            ok = a.lost <= b.lost and abs(relative(a.mean, b.mean)) <= SLIGHT and \
+            mean, std, worst = (paired_delta(a, b, stat) for stat in ("mean", "std", "worst"))
+            ok = a.lost <= b.lost and abs(relative(mean.a, mean.b)) <= SLIGHT and \
                 below(a, b, "std") and below(a, b, "worst")
-            text = (f"h {fmt(h)} {risk}/{twin}: mean {change(a.mean, b.mean)}, std "
-                    f"{change(a.std, b.std)}, max {change(a.worst, b.worst)}, lost "
+            text = (f"h {fmt(h)} {risk}/{twin}: mean {change(mean.a, mean.b)} ({mean.text()}), "
+                    f"std {change(std.a, std.b)} ({std.text()}), max "
+                    f"{change(worst.a, worst.b)} ({worst.text()}), lost "
                     f"{a.lost}/{a.runs} vs {b.lost}/{b.runs}")
             cases.append(text + ("" if ok else " (fails)"))
             if not ok:
@@ -1457,16 +1550,23 @@ def tolerance_state_spread(inputs):
     return spread_vs_difference(groups, pair, "state_cost")
 
 
-def shared_seeds(inputs, set_a, set_b):
-    """'k of n' disturbance seeds (sets/<set>/index.csv) two sets share, or why unknown."""
+def paired_sets(inputs, set_a, set_b):
+    """'paired: k of n scenarios' of two sets with the same draws, scenario by scenario
+    (sets/<set>/index.csv: the disturbance seed and, where written, the links' u), or why
+    unknown."""
     tables = [(inputs.sets or {}).get(s) for s in (set_a, set_b)]
     for name, table in zip((set_a, set_b), tables):
         if table is None:
-            return f"not compared, sets/{name}/index.csv absent"
+            return f"pairing not checked, sets/{name}/index.csv absent"
         if "seed" not in table.columns:
-            return f"not compared, sets/{name}/index.csv has no column 'seed'"
-    a, b = ({r["seed"] for r in t.rows if r["seed"]} for t in tables)
-    return f"{len(a & b)} of {min(len(a), len(b))}"
+            return f"pairing not checked, sets/{name}/index.csv has no column 'seed'"
+    keys = [c for c in ("seed", "delay_u") if all(c in t.columns for t in tables)]
+    a, b = ({r["scenario"]: tuple(r[c] for c in keys) for r in t.rows if r["seed"]}
+            for t in tables)
+    common = [k for k in a if k in b]
+    same = sum(a[k] == b[k] for k in common)
+    return f"{set_a} and {set_b} paired (same {' and '.join(keys)}): {same} of " \
+           f"{len(common)} scenarios"
 
 
 def pooled_std(a, b):
@@ -1523,9 +1623,8 @@ def table_gains_text(inputs, designs):
 
 @diagnostic("3", "the test delays are well inside the designs' delay margins",
             f"smallest margin >= {MARGIN_RATIO} x the largest h_max, and the change of the "
-            "mean from the smallest to the largest h_max < one across-scenario std: the "
-            "delays hardly move the loop, and what each set's own disturbances give decides "
-            "the set's mean")
+            "mean from the smallest to the largest h_max (paired) < one across-scenario std: "
+            "the delays hardly move the loop against what the scenarios' disturbances give")
 def delay_margins(inputs):
     delay, h = highest_delay(inputs)
     designs = [d for d in TRAINED if d in delay.designs()]
@@ -1544,16 +1643,16 @@ def delay_margins(inputs):
         lo, hi = (delay.at(lv, ("VSC-Risk",), "objective")["VSC-Risk"]
                   for lv in (levels[0], levels[-1]))
         spread = pooled_std(lo, hi)
-        moved = abs(hi.mean - lo.mean) / spread if spread > 0 else math.inf
+        d = paired_delta(hi, lo, "mean")
+        moved = abs(d.value) / spread if spread > 0 else math.inf
         ok &= moved < 1
-        parts.append(f"VSC-Risk's mean objective {fmt(lo.mean)} at h_max {fmt(levels[0])} s "
-                     f"-> {fmt(hi.mean)} at {fmt(levels[-1])} s "
-                     f"({pct(relative(hi.mean, lo.mean), sign=True)}) = {fmt(moved)} x the "
-                     f"across-scenario std {fmt(spread)} (pooled, {lo.completed} and "
-                     f"{hi.completed} runs); disturbance seeds shared by "
-                     f"{level_set(delay, levels[0])} and {level_set(delay, levels[-1])}: "
-                     + shared_seeds(inputs, level_set(delay, levels[0]),
-                                    level_set(delay, levels[-1])))
+        parts.append(f"VSC-Risk's mean objective {fmt(d.b)} at h_max {fmt(levels[0])} s "
+                     f"-> {fmt(d.a)} at {fmt(levels[-1])} s "
+                     f"({pct(relative(d.a, d.b), sign=True)}; {d.text()}) = {fmt(moved)} x "
+                     f"the across-scenario std {fmt(spread)} (pooled, {lo.completed} and "
+                     f"{hi.completed} runs); "
+                     + paired_sets(inputs, level_set(delay, levels[0]),
+                                   level_set(delay, levels[-1])))
     return "; ".join(parts), ok
 
 
@@ -1706,10 +1805,10 @@ def lost_with_op(inputs):
     return "; ".join(parts), bool(lost_rows) and not outside and more
 
 
-@diagnostic("7", "each packet-loss set draws its own disturbances, and they move the mean MSFD "
-            "more than p does",
-            "every step of p where the mean MSFD does not rise by 1 % moves it by less than "
-            "one across-scenario std (|change| / pooled std < 1), with the lost counts equal")
+@diagnostic("7", "the scenarios' disturbances move the MSFD more than p does",
+            "every step of p where the mean MSFD does not rise by 1 % moves it (paired) by "
+            "less than one across-scenario std (|change| / pooled std < 1), with the lost "
+            "counts equal")
 def loss_levels_vs_draws(inputs):
     present = [n for n in ("packet_loss", "packet_loss_slot") if n in inputs.studies]
     if not present:
@@ -1719,8 +1818,7 @@ def loss_levels_vs_draws(inputs):
         st = inputs.studies[name]
         levels = st.levels()
         for lo, hi in zip(levels, levels[1:]):
-            seeds.append(f"{level_set(st, lo)}/{level_set(st, hi)} "
-                         + shared_seeds(inputs, level_set(st, lo), level_set(st, hi)))
+            seeds.append(paired_sets(inputs, level_set(st, lo), level_set(st, hi)))
         for design in ("VSC-PL", "VSC-Risk-PL"):
             series = [st.at(lv, (design,), "msfd_coi_hz2")[design] for lv in levels]
             for lv_a, lv_b, a, b in zip(levels, levels[1:], series, series[1:]):
@@ -1732,14 +1830,16 @@ def loss_levels_vs_draws(inputs):
                                    f"{a.lost} -> {b.lost}")
                     continue
                 spread = pooled_std(a, b)
-                moved = abs(b.mean - a.mean) / spread if spread > 0 else math.inf
+                d = paired_delta(b, a, "mean")
+                moved = abs(d.value) / spread if spread > 0 else math.inf
                 ok &= moved < 1
                 failing.append(f"{name} {design} p {fmt(lv_a)} -> {fmt(lv_b)}: "
-                               f"{pct(relative(b.mean, a.mean), True)}, {fmt(moved)} std")
+                               f"{pct(relative(d.a, d.b), True)} ({d.text()}), "
+                               f"{fmt(moved)} std")
+    pairing = "; " + ", ".join(seeds)
     if not failing:
-        return "the mean MSFD rises by 1 % at every step of p", False
-    return "steps that do not rise: " + "; ".join(failing) + \
-        "; disturbance seeds shared by consecutive sets: " + ", ".join(seeds), ok
+        return "the mean MSFD rises by 1 % at every step of p" + pairing, False
+    return "steps that do not rise: " + "; ".join(failing) + pairing, ok
 
 
 @diagnostic("8", "the worst peak is one scenario's first swing, the same for every design",
@@ -2016,8 +2116,8 @@ def report(run, inputs, figures, claims, diagnostics):
              settings_section(inputs),
              f"## Claims ({counts})\n\nholds: whether the run's numbers meet the claim's "
              "rule. A relative difference below 1 % is 'equal within 1 %' and supports no "
-             "'smaller' or 'larger'. reason: for a claim that does not hold, the "
-             "diagnostics of the next section that explain it.\n\n"
+             "'smaller' or 'larger'. " + PAIRING_RULE + " reason: for a claim that does not "
+             "hold, the diagnostics of the next section that explain it.\n\n"
              + md_table(CLAIM_HEADER, claims),
              diagnostics_section(diagnostics, claims),
              figure_section(by_name["fig3"]), rc_section(inputs), modes_section(inputs)]

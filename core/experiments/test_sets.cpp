@@ -20,11 +20,18 @@ namespace {
 constexpr int kMaxScenarioSeed = 1000000000;  // the scenario format's seed range
 constexpr int kMaxOutageDraws = 1000;         // per scenario, before the set is refused
 
-std::vector<double> DrawDelays(const Case& grid, const TestSetSpec& spec, std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> delay(0.0, spec.max_delay_s);
+// One uniform number per link, drawn before any level enters: the pairing across h_max.
+std::vector<double> DrawDelayFractions(const Case& grid, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<double> u;
+  for (std::size_t i = 0; i < grid.generators.size(); ++i) u.push_back(unit(rng));
+  return u;
+}
+
+std::vector<double> DelaysOnSteps(const std::vector<double>& u, const TestSetSpec& spec) {
   std::vector<double> out;
-  for (std::size_t i = 0; i < grid.generators.size(); ++i) {
-    out.push_back(std::round(delay(rng) / spec.step_s) * spec.step_s);  // whole steps
+  for (double u_i : u) {
+    out.push_back(std::round(u_i * spec.max_delay_s / spec.step_s) * spec.step_s);  // whole steps
   }
   return out;
 }
@@ -66,17 +73,20 @@ std::string PowerFlowFailure(Case grid, const TestScenario& t) {
 
 void DrawOperatingPoint(const Case& grid, const TestSetSpec& spec, std::mt19937_64& rng,
                         TestSet* set, TestScenario* t) {
-  std::uniform_real_distribution<double> percent(-spec.vsc_perturbation_percent,
-                                                 spec.vsc_perturbation_percent);
-  for (std::size_t v = 0; v < grid.vscs.size(); ++v) t->vsc_power_percent.push_back(percent(rng));
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (std::size_t v = 0; v < grid.vscs.size(); ++v) {  // the level scales a level-free draw
+    t->vsc_power_percent.push_back(spec.vsc_perturbation_percent * (2.0 * unit(rng) - 1.0));
+  }
   for (int k : DrawOutages(grid, rng, &set->islanding_redraws)) {
     t->branches_out.push_back(grid.branches[k]);
   }
 }
 
-std::string Join(const std::vector<double>& v) {
+// The numbers `separator`-separated at `digits` significant digits (index.csv's u_i at 17,
+// so sets compare exactly).
+std::string Listed(const std::vector<double>& v, const char* separator, int digits) {
   std::string out;
-  for (double x : v) out += (out.empty() ? "" : ", ") + fmt::format("{:.10g}", x);
+  for (double x : v) out += (out.empty() ? "" : separator) + fmt::format("{:.{}g}", x, digits);
   return out;
 }
 
@@ -109,7 +119,8 @@ TestSet GenerateTestSet(const Case& grid, const TestSetSpec& spec) {
     TestScenario t;
     t.name = fmt::format("s{:03d}", n);
     t.seed = static_cast<int>(DeriveSeed(spec.seed ^ 0x5ce7a110ULL, n) % kMaxScenarioSeed);
-    t.delays_s = DrawDelays(grid, spec, rng);
+    t.delay_fractions = DrawDelayFractions(grid, rng);
+    t.delays_s = DelaysOnSteps(t.delay_fractions, spec);
     if (spec.kind == TestSetSpec::Kind::kOperatingPoint) {
       DrawOperatingPoint(grid, spec, rng, &set, &t);
       const std::string failure = PowerFlowFailure(grid, t);
@@ -133,10 +144,12 @@ std::string TestScenarioYaml(const TestSetSpec& spec, const TestScenario& t,
                    case_path, spec.horizon_s, spec.step_s, t.seed);
   if (!t.vsc_power_percent.empty() || !t.branches_out.empty()) {
     y += "operating_point:\n";
-    if (!t.vsc_power_percent.empty()) y += "  vsc_power_percent: [" + Join(t.vsc_power_percent) + "]\n";
+    if (!t.vsc_power_percent.empty()) {
+      y += "  vsc_power_percent: [" + Listed(t.vsc_power_percent, ", ", 10) + "]\n";
+    }
     if (!t.branches_out.empty()) y += "  branches_out: [" + Outages(t.branches_out) + "]\n";
   }
-  y += "channel:\n  delays_s: [" + Join(t.delays_s) + "]\n";
+  y += "channel:\n  delays_s: [" + Listed(t.delays_s, ", ", 10) + "]\n";
   if (spec.loss_probability > 0.0) {
     y += fmt::format("  loss: {}\n  loss_model: {}\n", spec.loss_probability,
                      spec.slot_losses ? "slot" : "link");
@@ -153,7 +166,9 @@ void WriteTestSet(const TestSet& set, const std::string& case_file, const std::s
   const std::string case_path =
       std::filesystem::relative(std::filesystem::absolute(case_file), std::filesystem::absolute(dir))
           .string();
-  std::string index = "scenario,file,seed,max_delay_s,loss,vsc_power_percent,branches_out,delays_s,excluded\n";
+  std::string index =
+      "scenario,file,seed,max_delay_s,loss,vsc_power_percent,branches_out,delays_s,delay_u,"
+      "excluded\n";
   for (const TestScenario& t : set.scenarios) {
     const std::string file = t.name + ".yaml";
     WriteFileAtomically((std::filesystem::path(dir) / file).string(),
@@ -162,16 +177,15 @@ void WriteTestSet(const TestSet& set, const std::string& case_file, const std::s
     for (const Branch& b : t.branches_out) {
       outages += (outages.empty() ? "" : ";") + fmt::format("{}-{}-{}", b.from, b.to, b.circuit);
     }
-    std::string percent, delays;
-    for (double p : t.vsc_power_percent) percent += (percent.empty() ? "" : ";") + fmt::format("{:.6g}", p);
-    for (double h : t.delays_s) delays += (delays.empty() ? "" : ";") + fmt::format("{:.6g}", h);
-    index += fmt::format("{},{},{},{},{},{},{},{},\n", t.name, file, t.seed, set.spec.max_delay_s,
-                         set.spec.loss_probability, percent, outages, delays);
+    index += fmt::format("{},{},{},{},{},{},{},{},{},\n", t.name, file, t.seed,
+                         set.spec.max_delay_s, set.spec.loss_probability,
+                         Listed(t.vsc_power_percent, ";", 6), outages,
+                         Listed(t.delays_s, ";", 6), Listed(t.delay_fractions, ";", 17));
   }
   for (const std::string& why : set.not_converged) {
     std::string reason = why.substr(why.find(':') + 2);
     std::replace(reason.begin(), reason.end(), ',', ';');
-    index += fmt::format("{},,,,,,,,power flow did not converge: {}\n", why.substr(0, why.find(':')),
+    index += fmt::format("{},,,,,,,,,power flow did not converge: {}\n", why.substr(0, why.find(':')),
                          reason);
   }
   WriteFileAtomically((std::filesystem::path(dir) / "index.csv").string(), index);
