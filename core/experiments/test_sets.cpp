@@ -185,8 +185,8 @@ void WriteTestSet(const TestSet& set, const std::string& case_file, const std::s
   for (const std::string& why : set.not_converged) {
     std::string reason = why.substr(why.find(':') + 2);
     std::replace(reason.begin(), reason.end(), ',', ';');
-    index += fmt::format("{},,,,,,,,,power flow did not converge: {}\n", why.substr(0, why.find(':')),
-                         reason);
+    index += fmt::format("{},,,,,,,,,power flow did not converge: {}\n",
+                         why.substr(0, why.find(':')), reason);
   }
   WriteFileAtomically((std::filesystem::path(dir) / "index.csv").string(), index);
   const nlohmann::json summary = {{"name", set.spec.name},
