@@ -86,7 +86,8 @@ bool Actuator::Fresh(int i, long t) const {
 
 bool Actuator::Complete(long t, const std::vector<bool>& link_down) const {
   return std::all_of(used_.begin(), used_.end(), [&](int i) {
-    return link_down[i] || Fresh(i, t) || (delays_ == Delays::kInModel && channel_.WasSkipped(i, t));
+    return link_down[i] || Fresh(i, t) ||
+           (delays_ == Delays::kInModel && channel_.WasSkipped(i, t));
   });
 }
 

@@ -17,9 +17,9 @@
 #include <string>
 #include <vector>
 
-#include "core/models/machine_model.hpp"
 #include "core/control/structured_gain.hpp"
 #include "core/control/wams_channel.hpp"
+#include "core/models/machine_model.hpp"
 
 namespace wadc::agent {
 
@@ -34,10 +34,10 @@ struct Command {
 
 // What one link did at one actuator, for the run's summary.
 struct LinkRecord {
-  long used = 0;          // steps the actuator used this link's state
-  long down = 0;          // of those, steps it went on without this step's sample: the link
-                          // was down, the sample was skipped, or (realtime) half a step passed
-  long aged = 0;          // of those, steps with a received state (the ages below)
+  long used = 0;  // steps the actuator used this link's state
+  long down = 0;  // of those, steps it went on without this step's sample: the link
+                  // was down, the sample was skipped, or (realtime) half a step passed
+  long aged = 0;  // of those, steps with a received state (the ages below)
   double age_sum_s = 0.0;
   double age_min_s = std::numeric_limits<double>::infinity();
   double age_max_s = 0.0;
@@ -50,7 +50,8 @@ class Actuator {
   enum class Delays { kInModel, kInTransport };
 
   // `index`: the node's index in u's order (SGs, then VSCs).
-  Actuator(ControlNode node, int index, const ChannelModel& model, int num_generators, Delays delays);
+  Actuator(ControlNode node, int index, const ChannelModel& model, int num_generators,
+           Delays delays);
 
   // A PMU sample of SG `generator` taken at step `sent`; `valid` false (the PMU's quality
   // flag) drops it at its step like a lost one.
@@ -75,10 +76,12 @@ class Actuator {
 
   // Lockstep: the commands of every step up to `clock_step` whose samples are complete
   // (`link_down[i]`: SG i's link is not waited for).
-  std::vector<Command> CommandUpTo(long clock_step, double step_s, const std::vector<bool>& link_down);
+  std::vector<Command> CommandUpTo(long clock_step, double step_s,
+                                   const std::vector<bool>& link_down);
   // Realtime: the command of step t from the freshest states held, once its samples are in
   // or `force`; none when step t was commanded already.
-  std::vector<Command> CommandFreshest(long t, bool force, double step_s, const std::vector<bool>& link_down);
+  std::vector<Command> CommandFreshest(long t, bool force, double step_s,
+                                       const std::vector<bool>& link_down);
 
   // What keeps the next step's command back, for the log; empty when nothing does.
   std::string Blocker(long clock_step) const;

@@ -55,13 +55,16 @@ class Agent::Impl {
     waiter_.Attach(clock_);
     waiter_.Attach(policy_);
     waiter_.Attach(measurement_);
-    const auto frames = emulated_links_ ? PmuPublishers::Frames::kPerGenerator : PmuPublishers::Frames::kPerArea;
+    const auto frames =
+        emulated_links_ ? PmuPublishers::Frames::kPerGenerator : PmuPublishers::Frames::kPerArea;
     if (!spec.pmu_generators.empty()) {
-      pmu_publishers_ = std::make_unique<PmuPublishers>(participant_, s, spec.pmu_generators, frames);
+      pmu_publishers_ =
+          std::make_unique<PmuPublishers>(participant_, s, spec.pmu_generators, frames);
     }
     if (!spec.control_nodes.empty()) {
       OpenWamsReaders(frames);
-      command_ = std::make_unique<comm::CommandWriter>(participant_, topic::CommandOf(spec.name), topic::kCommand);
+      command_ = std::make_unique<comm::CommandWriter>(participant_, topic::CommandOf(spec.name),
+                                                       topic::kCommand);
       MakeActuators();
     }
   }
@@ -106,7 +109,8 @@ class Agent::Impl {
     if (GridSimExpects()) {  // a lone pmu_publisher's report has no reader
       // The writer only now: made with the others, its match with grid_sim's reader added
       // to every secure start-up's handshakes, and made it slower by a second in some runs.
-      writer = std::make_unique<comm::ReportWriter>(participant_, topic::ReportOf(spec_.name), topic::kReport);
+      writer = std::make_unique<comm::ReportWriter>(participant_, topic::ReportOf(spec_.name),
+                                                    topic::kReport);
       msg::AgentReport sample;
       sample.agent(spec_.name);
       sample.json(report);
@@ -134,7 +138,8 @@ class Agent::Impl {
     for (int area_id : process::WamsAreas(s_, spec_)) {
       WamsReader& r = wams_.emplace_back();
       r.area_id = area_id;
-      r.reader = std::make_unique<comm::PmuReader>(participant_, topic::PmuOfArea(area_id), comm::kWamsProfile);
+      r.reader = std::make_unique<comm::PmuReader>(participant_, topic::PmuOfArea(area_id),
+                                                   comm::kWamsProfile);
       r.source = "area-" + std::to_string(area_id) + " PMU";
       for (int g = 0; g < static_cast<int>(s_.grid.generators.size()); ++g) {
         r.streams += s_.grid.AreaOfGenerator(g) == area_id;
@@ -155,9 +160,11 @@ class Agent::Impl {
     const int ng = static_cast<int>(s_.grid.generators.size());
     // Links emulated in the transport deliver each sample when its delay has passed; the
     // wait time then holds on arrival, by this process's clock (OnPmuFrame), not in steps.
-    ChannelModel channel = ReceivingChannel(s_, emulated_links_ ? IdealChannel(ng) : ScenarioLinks(s_));
+    ChannelModel channel =
+        ReceivingChannel(s_, emulated_links_ ? IdealChannel(ng) : ScenarioLinks(s_));
     if (emulated_links_) channel.checks.wait_steps = SampleChecks::kNoWait;
-    const Actuator::Delays delays = emulated_links_ ? Actuator::Delays::kInTransport : Actuator::Delays::kInModel;
+    const Actuator::Delays delays =
+        emulated_links_ ? Actuator::Delays::kInTransport : Actuator::Delays::kInModel;
     for (int l : spec_.control_nodes) actuators_.emplace_back(nodes[l], l, channel, ng, delays);
   }
 
@@ -211,7 +218,8 @@ class Agent::Impl {
       profile_.Switch(kTaking);
     }
     if (!emulated_links_) return;
-    const Eigen::Map<const Eigen::VectorXd> x(m.wadc_state().data(), static_cast<Eigen::Index>(m.wadc_state().size()));
+    const Eigen::Map<const Eigen::VectorXd> x(m.wadc_state().data(),
+                                              static_cast<Eigen::Index>(m.wadc_state().size()));
     for (Actuator& a : actuators_) a.ReceiveOwn(t, x);
   }
 
@@ -225,7 +233,9 @@ class Agent::Impl {
                        s_.sample_checks.LateOnArrival(1e-3 * latency_ms, s_.step_s);
     for (std::size_t k = 0; k < f.generators().size(); ++k) {
       const int g = f.generators()[k];
-      if (g < 0 || g >= static_cast<int>(s_.grid.generators.size()) || 4 * (k + 1) > f.state().size()) continue;
+      if (g < 0 || g >= static_cast<int>(s_.grid.generators.size()) ||
+          4 * (k + 1) > f.state().size())
+        continue;
       const Eigen::Map<const Eigen::Vector4d> x(f.state().data() + 4 * k);
       const bool valid = k < f.valid().size() && f.valid()[k];
       for (Actuator& a : actuators_) {
@@ -243,12 +253,14 @@ class Agent::Impl {
   // Whether this agent is one of the run's, whose reports grid_sim gathers.
   bool GridSimExpects() const {
     const std::vector<process::AgentSpec> all = process::AllAgents(s_);
-    return std::any_of(all.begin(), all.end(), [this](const process::AgentSpec& a) { return a.name == spec_.name; });
+    return std::any_of(all.begin(), all.end(),
+                       [this](const process::AgentSpec& a) { return a.name == spec_.name; });
   }
 
   // Whether area `area_id`'s PMU frames come to this agent.
   bool Receives(int area_id) const {
-    return std::any_of(wams_.begin(), wams_.end(), [area_id](const WamsReader& r) { return r.area_id == area_id; });
+    return std::any_of(wams_.begin(), wams_.end(),
+                       [area_id](const WamsReader& r) { return r.area_id == area_id; });
   }
 
   // A gain row over DDS keeps to the WAMS graph: the agent receives no other area's frames.
@@ -257,7 +269,8 @@ class Agent::Impl {
       const int area_id = s_.grid.AreaOfGenerator(g);
       if (Receives(area_id)) continue;
       Refuse("the policy row of " + a.channel().node().id + " uses " + s_.grid.generators[g].id +
-             " of area " + std::to_string(area_id) + ", whose PMU frames do not reach " + spec_.name +
+             " of area " + std::to_string(area_id) + ", whose PMU frames do not reach " +
+             spec_.name +
              " (the case's WAMS graph): a gain over DDS keeps to the communication pattern");
     }
   }
@@ -318,8 +331,9 @@ class Agent::Impl {
     const bool pmus = !pmu_publishers_ || pmu_publishers_->Matched();
     // Both sides of every WAMS link: a writer that knows this reader before the reader knows
     // it sends samples the reader drops until discovery completes (seconds, not steps).
-    const bool links = std::all_of(wams_.begin(), wams_.end(),
-                                   [](const WamsReader& r) { return r.reader->matched() >= r.streams; });
+    const bool links = std::all_of(wams_.begin(), wams_.end(), [](const WamsReader& r) {
+      return r.reader->matched() >= r.streams;
+    });
     const bool commands = !command_ || command_->matched() >= 1;
     return policies && measurement_.matched() >= 1 && pmus && links && commands;
   }
@@ -328,11 +342,15 @@ class Agent::Impl {
   std::string Readiness() const {
     int policies = 0;
     for (const Actuator& a : actuators_) policies += a.has_policy();
-    std::string out = "policies " + std::to_string(policies) + "/" + std::to_string(actuators_.size());
+    std::string out =
+        "policies " + std::to_string(policies) + "/" + std::to_string(actuators_.size());
     out += ", measurement writer matched " + std::to_string(measurement_.matched());
-    if (pmu_publishers_) out += std::string(", PMU frames' readers ") + (pmu_publishers_->Matched() ? "matched" : "not all matched");
+    if (pmu_publishers_)
+      out += std::string(", PMU frames' readers ") +
+             (pmu_publishers_->Matched() ? "matched" : "not all matched");
     for (const WamsReader& r : wams_) {
-      out += ", " + r.source + " streams matched " + std::to_string(r.reader->matched()) + "/" + std::to_string(r.streams);
+      out += ", " + r.source + " streams matched " + std::to_string(r.reader->matched()) + "/" +
+             std::to_string(r.streams);
     }
     if (command_) out += ", command writer matched " + std::to_string(command_->matched());
     return out;
@@ -379,19 +397,22 @@ class Agent::Impl {
     }
     nlohmann::json pmus = nlohmann::json::array();
     for (int g : spec_.pmu_generators) pmus.push_back(s_.grid.generators[g].id);
-    const nlohmann::json report = {{"agent", spec_.name}, {"run_end", reason_},
-                                   {"pmus", pmus}, {"actuators", actuators},
-                                   {"pmu_to_actuator_latency_ms", latency_.Overall()},
-                                   {"links_received", latency_.PerLink(s_.grid, emulated_links_.get())},
-                                   {"pmu_deadline_misses", PmuDeadlineMisses()},
-                                   {"links_emulated_in_transport", emulated_links_ != nullptr},
-                                   {"wams_areas", process::WamsAreas(s_, spec_)},
-                                   {"step_profile", profile_.Json()},
-                                   {"loop_wakeups", wakeups_},
-                                   {"loop_wakeups_without_data", empty_wakeups_},
-                                   {"messages_written", participant_.traffic().written},
-                                   {"messages_taken", participant_.traffic().taken},
-                                   {"peak_rss_kib", comm::Participant::PeakRssKib()}};
+    const nlohmann::json report = {
+        {"agent", spec_.name},
+        {"run_end", reason_},
+        {"pmus", pmus},
+        {"actuators", actuators},
+        {"pmu_to_actuator_latency_ms", latency_.Overall()},
+        {"links_received", latency_.PerLink(s_.grid, emulated_links_.get())},
+        {"pmu_deadline_misses", PmuDeadlineMisses()},
+        {"links_emulated_in_transport", emulated_links_ != nullptr},
+        {"wams_areas", process::WamsAreas(s_, spec_)},
+        {"step_profile", profile_.Json()},
+        {"loop_wakeups", wakeups_},
+        {"loop_wakeups_without_data", empty_wakeups_},
+        {"messages_written", participant_.traffic().written},
+        {"messages_taken", participant_.traffic().taken},
+        {"peak_rss_kib", comm::Participant::PeakRssKib()}};
     return report;
   }
 

@@ -38,8 +38,10 @@ void LinkHealth::Check(Clock::time_point now) {
     const double behind_s = std::chrono::duration<double>(now - *behind_since_[g]).count();
     if (!down_[g] && behind_s > 0.5 * command_deadline_s_) {
       down_[g] = true;
-      spdlog::warn("{}: SG {}'s PMU is {:.2f} s behind the others: link down, holding its "
-                   "last state", name_, g, behind_s);
+      spdlog::warn(
+          "{}: SG {}'s PMU is {:.2f} s behind the others: link down, holding its "
+          "last state",
+          name_, g, behind_s);
     }
   }
 }

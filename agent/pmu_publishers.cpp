@@ -16,7 +16,8 @@ PmuPublishers::PmuPublishers(comm::Participant& participant, const Scenario& s,
   const comm::WamsProfiles profiles = comm::ReadWamsProfiles(comm::LinkProfileFile(s), s.grid);
   auto open = [&](int area_id, int16_t key, const std::string& profile) -> Stream& {
     Stream& stream = streams_.emplace_back();
-    stream.writer = std::make_unique<comm::PmuWriter>(participant, comm::topic::PmuOfArea(area_id), profile);
+    stream.writer =
+        std::make_unique<comm::PmuWriter>(participant, comm::topic::PmuOfArea(area_id), profile);
     stream.frame.stream(key);
     stream.frame.area(static_cast<int16_t>(area_id));
     stream.readers = process::WamsReaders(s, area_id);
@@ -25,11 +26,14 @@ PmuPublishers::PmuPublishers(comm::Participant& participant, const Scenario& s,
   for (int g : generators) {
     const int area_id = s.grid.AreaOfGenerator(g);
     if (frames == Frames::kPerGenerator) {
-      open(area_id, static_cast<int16_t>(g), profiles.profile_names[g]).frame.generators().push_back(static_cast<int16_t>(g));
+      open(area_id, static_cast<int16_t>(g), profiles.profile_names[g])
+          .frame.generators()
+          .push_back(static_cast<int16_t>(g));
       continue;
     }
     const auto key = static_cast<int16_t>(-area_id);
-    auto same = std::find_if(streams_.begin(), streams_.end(), [key](const Stream& st) { return st.frame.stream() == key; });
+    auto same = std::find_if(streams_.begin(), streams_.end(),
+                             [key](const Stream& st) { return st.frame.stream() == key; });
     Stream& stream = same != streams_.end() ? *same : open(area_id, key, comm::kWamsProfile);
     stream.frame.generators().push_back(static_cast<int16_t>(g));
   }

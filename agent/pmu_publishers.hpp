@@ -18,8 +18,8 @@ class PmuPublishers {
  public:
   enum class Frames { kPerArea, kPerGenerator };
 
-  PmuPublishers(comm::Participant& participant, const Scenario& s, const std::vector<int>& generators,
-                Frames frames);
+  PmuPublishers(comm::Participant& participant, const Scenario& s,
+                const std::vector<int>& generators, Frames frames);
 
   // The frames of measurement `m`; an SG with a non-finite state is flagged invalid.
   void Publish(const msg::PlantMeasurement& m);

@@ -9,10 +9,10 @@
 
 #include <cstdio>
 
-#include "core/models/grid_ode.hpp"
 #include "core/analysis/linear_model.hpp"
-#include "core/simulation/simulation.hpp"
 #include "core/analysis/power_flow.hpp"
+#include "core/models/grid_ode.hpp"
+#include "core/simulation/simulation.hpp"
 
 namespace wadc {
 namespace {
@@ -31,8 +31,7 @@ void BM_PowerFlowKronLinearizeDiscretize(benchmark::State& state) {
   for (auto _ : state) {
     const PowerFlowResult pf = SolvePowerFlow(c);
     const auto model = MakeMachineModel(c, pf, ModelOrder::kFourth, ExciterChoice::kPaper);
-    const LinearModel lin =
-        LinearizeFluxDecay(MakeGridOde(c, pf, model), NominalVscPower(c), 0.01);
+    const LinearModel lin = LinearizeFluxDecay(MakeGridOde(c, pf, model), NominalVscPower(c), 0.01);
     benchmark::DoNotOptimize(lin.a.data());
   }
 }

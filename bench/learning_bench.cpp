@@ -2,8 +2,9 @@
 //  - cost evaluations per second by rollout (a 20 s window, 2000 steps) and by the exact
 //    Lyapunov window cost (doubling);
 //  - one SGDmax iteration with ZOPG (M = 100, all cores; the rollout kernel /1 against the
-//    rollouts before it /0; without and with the paper's per-gain risk) and with the exact gradient;
-//    a paper-faithful design is J = 15000 of them (targets: 15 min with ZOPG, 1 min exact);
+//    rollouts before it /0; without and with the paper's per-gain risk) and with the exact
+//    gradient; a paper-faithful design is J = 15000 of them (targets: 15 min with ZOPG, 1 min
+//    exact);
 //  - one evaluation of the converged designs' L-BFGS (L and its exact gradient with the
 //    statistics following the gain) on the gap pools of VSC-Risk and VSC-Risk-PL (per link
 //    losses: one pool per control node).
@@ -42,7 +43,8 @@ void BM_EvaluateByRollout(benchmark::State& state) {
   TrainingObjective objective(v.lc.linear, 16, Scenario(false), nullptr);
   objective.BeginIteration(1, 0);
   for (auto _ : state) benchmark::DoNotOptimize(objective.Evaluate(v.k).cost.state_cost);
-  state.counters["evaluations_per_s"] = benchmark::Counter(1, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["evaluations_per_s"] =
+      benchmark::Counter(1, benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_EvaluateByRollout)->Unit(benchmark::kMillisecond);
 
@@ -50,7 +52,8 @@ void BM_EvaluateByLyapunov(benchmark::State& state) {
   const Vsc68& v = Case68();
   TrainingObjective objective(v.lc.linear, 16, Scenario(true), nullptr);
   for (auto _ : state) benchmark::DoNotOptimize(objective.Evaluate(v.k).cost.state_cost);
-  state.counters["evaluations_per_s"] = benchmark::Counter(1, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["evaluations_per_s"] =
+      benchmark::Counter(1, benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_EvaluateByLyapunov)->Unit(benchmark::kMillisecond);
 
@@ -75,7 +78,12 @@ void BM_SgdmaxIterationZopg(benchmark::State& state) {
   objective.set_rollouts(RolloutsOf(state));
   Run(state, objective, v.k, v.pattern, s.sgdmax);
 }
-BENCHMARK(BM_SgdmaxIterationZopg)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
+BENCHMARK(BM_SgdmaxIterationZopg)
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
 
 // The same for the paper's VSC-Risk training: each gain's risk term from its own statistics
 // on the gap pool (PerturbationAt and the stationary risk per gain besides the rollouts).
@@ -86,9 +94,15 @@ void BM_SgdmaxIterationZopgRisk(benchmark::State& state) {
   static const GapPool pool = ScenarioGapPool(s, lc, StatisticsReferenceGain(s, lc));
   TrainingObjective objective(lc.linear, 16, s, nullptr, &pool);
   objective.set_rollouts(RolloutsOf(state));
-  Run(state, objective, StatisticsReferenceGain(s, lc), CommunicationPattern(lc.grid, true), s.sgdmax);
+  Run(state, objective, StatisticsReferenceGain(s, lc), CommunicationPattern(lc.grid, true),
+      s.sgdmax);
 }
-BENCHMARK(BM_SgdmaxIterationZopgRisk)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
+BENCHMARK(BM_SgdmaxIterationZopgRisk)
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
 
 void BM_SgdmaxIterationExact(benchmark::State& state) {
   const Vsc68& v = Case68();
@@ -101,7 +115,8 @@ BENCHMARK(BM_SgdmaxIterationExact)->Unit(benchmark::kMillisecond)->UseRealTime()
 // A shipped risk design's scenario with its pool built at the shipped gain.
 struct RiskDesign68 {
   explicit RiskDesign68(const std::string& design)
-      : s(LoadTrainingScenario(std::string(WADC_SOURCE_DIR) + "/scenarios/train/" + design + ".yaml")),
+      : s(LoadTrainingScenario(std::string(WADC_SOURCE_DIR) + "/scenarios/train/" + design +
+                               ".yaml")),
         lc(DesignModel(s)),
         k(ReadMatrixCsv(std::string(WADC_SOURCE_DIR) + "/scenarios/gains/" +
                         std::filesystem::path(design).filename().string() + ".csv")),
@@ -118,14 +133,18 @@ void EvaluateDesign(benchmark::State& state, const std::string& design) {
   if (!d) d = std::make_unique<RiskDesign68>(design);
   const DesignProblem p =
       ScenarioProblem(d->s, d->lc.linear, static_cast<int>(d->lc.grid.generators.size()), &d->pool);
-  for (auto _ : state) benchmark::DoNotOptimize(ExactDesignCost(p, d->k, 700.0, true, false).gradient);
-  state.counters["evaluations_per_s"] = benchmark::Counter(1, benchmark::Counter::kIsIterationInvariantRate);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(ExactDesignCost(p, d->k, 700.0, true, false).gradient);
+  state.counters["evaluations_per_s"] =
+      benchmark::Counter(1, benchmark::Counter::kIsIterationInvariantRate);
 }
 
 void BM_DesignEvaluationVscRisk(benchmark::State& state) { EvaluateDesign(state, "vsc-risk"); }
 BENCHMARK(BM_DesignEvaluationVscRisk)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-void BM_DesignEvaluationVscRiskPl(benchmark::State& state) { EvaluateDesign(state, "extra/vsc-risk-pl"); }
+void BM_DesignEvaluationVscRiskPl(benchmark::State& state) {
+  EvaluateDesign(state, "extra/vsc-risk-pl");
+}
 BENCHMARK(BM_DesignEvaluationVscRiskPl)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

@@ -13,19 +13,19 @@
 #include <optional>
 
 #include "cli/commands.hpp"
-#include "core/io/atomic_file.hpp"
-#include "core/io/case.hpp"
-#include "core/error.hpp"
-#include "core/models/grid_ode.hpp"
 #include "core/analysis/gain_cost.hpp"
 #include "core/analysis/linear_model.hpp"
 #include "core/analysis/modal_measures.hpp"
-#include "core/io/matrix_io.hpp"
 #include "core/analysis/power_flow.hpp"
 #include "core/analysis/riccati.hpp"
-#include "core/control/structured_gain.hpp"
 #include "core/analysis/small_signal.hpp"
+#include "core/control/structured_gain.hpp"
 #include "core/control_step.hpp"
+#include "core/error.hpp"
+#include "core/io/atomic_file.hpp"
+#include "core/io/case.hpp"
+#include "core/io/matrix_io.hpp"
+#include "core/models/grid_ode.hpp"
 
 namespace wadc::cli {
 namespace {
@@ -49,23 +49,29 @@ void RunPowerFlow(const std::string& case_path, bool as_json) {
   if (as_json) {
     json buses = json::array();
     for (int i = 0; i < static_cast<int>(c.buses.size()); ++i) {
-      buses.push_back({{"bus", c.buses[i].id}, {"vm", pf.vm(i)},
-                       {"va_deg", pf.va_rad(i) * kRadToDeg}, {"p_gen", pf.p_gen(i)},
-                       {"q_gen", pf.q_gen(i)}, {"p_load", pf.p_load(i)},
-                       {"q_load", pf.q_load(i)}, {"p_vsc", pf.p_vsc(i)},
+      buses.push_back({{"bus", c.buses[i].id},
+                       {"vm", pf.vm(i)},
+                       {"va_deg", pf.va_rad(i) * kRadToDeg},
+                       {"p_gen", pf.p_gen(i)},
+                       {"q_gen", pf.q_gen(i)},
+                       {"p_load", pf.p_load(i)},
+                       {"q_load", pf.q_load(i)},
+                       {"p_vsc", pf.p_vsc(i)},
                        {"q_vsc", pf.q_vsc(i)}});
     }
-    std::cout << json{{"converged", true}, {"iterations", pf.iterations},
-                      {"max_mismatch", pf.max_mismatch_pu}, {"base_mva", c.base_mva},
+    std::cout << json{{"converged", true},
+                      {"iterations", pf.iterations},
+                      {"max_mismatch", pf.max_mismatch_pu},
+                      {"base_mva", c.base_mva},
                       {"buses", buses}}
                      .dump(2)
               << '\n';
     return;
   }
-  fmt::print("{}: converged in {} iterations, max mismatch {:.2e} pu (base {} MVA)\n",
-             c.name, pf.iterations, pf.max_mismatch_pu, c.base_mva);
-  fmt::print("{:>5} {:>8} {:>9} {:>9} {:>9} {:>9} {:>9} {:>7}\n", "bus", "vm", "va_deg",
-             "p_gen", "q_gen", "p_load", "q_load", "p_vsc");
+  fmt::print("{}: converged in {} iterations, max mismatch {:.2e} pu (base {} MVA)\n", c.name,
+             pf.iterations, pf.max_mismatch_pu, c.base_mva);
+  fmt::print("{:>5} {:>8} {:>9} {:>9} {:>9} {:>9} {:>9} {:>7}\n", "bus", "vm", "va_deg", "p_gen",
+             "q_gen", "p_load", "q_load", "p_vsc");
   for (int i = 0; i < static_cast<int>(c.buses.size()); ++i) {
     fmt::print("{:>5} {:>8.4f} {:>9.3f} {:>9.4f} {:>9.4f} {:>9.4f} {:>9.4f} {:>7.3f}\n",
                c.buses[i].id, pf.vm(i), pf.va_rad(i) * kRadToDeg, pf.p_gen(i), pf.q_gen(i),
@@ -89,7 +95,9 @@ LinearizedCase Linearize(const std::string& case_path, ModelOrder order,
 void RunLinearize(const std::string& case_path, const std::string& out_dir) {
   const LinearizedCase s = Linearize(case_path, ModelOrder::kFourth);
   std::filesystem::create_directories(out_dir);
-  const auto path = [&](const char* name) { return (std::filesystem::path(out_dir) / name).string(); };
+  const auto path = [&](const char* name) {
+    return (std::filesystem::path(out_dir) / name).string();
+  };
   WriteMatrixCsv(path("A.csv"), s.linear.a);
   WriteMatrixCsv(path("B.csv"), s.linear.b);
   WriteMatrixCsv(path("Ac.csv"), s.linear.ac);
@@ -137,8 +145,12 @@ json ModeJson(const Case& c, const Mode& m) {
   json a = json::array(), b = json::array();
   for (int g : m.group_a) a.push_back(c.generators[g].id);
   for (int g : m.group_b) b.push_back(c.generators[g].id);
-  return {{"real", m.eigenvalue.real()}, {"imag", m.eigenvalue.imag()}, {"freq_hz", m.freq_hz},
-          {"damping", m.damping},        {"participation", part},       {"swings", a},
+  return {{"real", m.eigenvalue.real()},
+          {"imag", m.eigenvalue.imag()},
+          {"freq_hz", m.freq_hz},
+          {"damping", m.damping},
+          {"participation", part},
+          {"swings", a},
           {"against", b}};
 }
 
@@ -173,15 +185,14 @@ void PrintModes(const Case& c, const std::vector<Mode>& modes, const std::string
 }
 
 void RunModes(const std::string& case_path, const std::string& gain_path,
-              const std::string& order_name, const std::string& exciters, bool as_json,
-              bool all) {
+              const std::string& order_name, const std::string& exciters, bool as_json, bool all) {
   const LinearizedCase s = Linearize(case_path, ParseOrder(order_name), ParseExciters(exciters));
   Eigen::MatrixXd a_c = s.linear.ac, a_d = s.linear.a;
   if (!gain_path.empty()) {
     const int ng = s.model->num_generators();
-    const ClosedLoop closed = CloseLoop(
-        s.linear, LoadGain(gain_path, ng, static_cast<int>(s.grid.vscs.size())),
-        WadcStateMap(*s.model));
+    const ClosedLoop closed =
+        CloseLoop(s.linear, LoadGain(gain_path, ng, static_cast<int>(s.grid.vscs.size())),
+                  WadcStateMap(*s.model));
     a_c = closed.ac;
     a_d = closed.a;
   }
@@ -192,9 +203,12 @@ void RunModes(const std::string& case_path, const std::string& gain_path,
       list.push_back(ModeJson(s.grid, m));
       list.back().update(ShapeJson(s.linear, ShapeOfMode(a_c, m.eigenvalue), &s.linear.bc));
     }
-    json out = {{"case", case_path},      {"model", order_name},
-                {"exciters", exciters},    {"units", UnitConventions()},
-                {"closed_loop", !gain_path.empty()}, {"modes", list}};
+    json out = {{"case", case_path},
+                {"model", order_name},
+                {"exciters", exciters},
+                {"units", UnitConventions()},
+                {"closed_loop", !gain_path.empty()},
+                {"modes", list}};
     if (!gain_path.empty()) {
       json discrete = json::array();
       for (const Mode& m : AnalyzeDiscreteModes(a_d, s.linear.dt_s, *s.model)) {
@@ -209,9 +223,9 @@ void RunModes(const std::string& case_path, const std::string& gain_path,
     return;
   }
   const std::string loop = gain_path.empty() ? "open loop" : "closed loop A_c - B_c K";
-  PrintModes(s.grid, all ? modes : ModesInBand(modes, 0.1, 2.0),
-             fmt::format("{} model, {}, {}:", order_name, loop,
-                         all ? "every mode" : "modes in 0.1-2 Hz"));
+  PrintModes(
+      s.grid, all ? modes : ModesInBand(modes, 0.1, 2.0),
+      fmt::format("{} model, {}, {}:", order_name, loop, all ? "every mode" : "modes in 0.1-2 Hz"));
   if (!gain_path.empty()) {
     PrintModes(s.grid, ModesInBand(AnalyzeDiscreteModes(a_d, s.linear.dt_s, *s.model), 0.1, 2.0),
                "discrete A - B K, equivalent continuous eigenvalues log(z)/dt:");
@@ -223,10 +237,9 @@ void RunLqr(const std::string& case_path, const std::string& out_path,
             std::optional<double> r_vsc_weight, bool sg_only, bool structured) {
   const LinearizedCase s = Linearize(case_path, ModelOrder::kFourth);
   const int ng = s.model->num_generators();
-  const Eigen::MatrixXd k =
-      ReferenceLqrGain(s.grid, s.linear.a, s.linear.b,
-                       Eigen::Map<const Eigen::Vector4d>(q_weights.data()), r_weight, !sg_only,
-                       structured, r_vsc_weight);
+  const Eigen::MatrixXd k = ReferenceLqrGain(s.grid, s.linear.a, s.linear.b,
+                                             Eigen::Map<const Eigen::Vector4d>(q_weights.data()),
+                                             r_weight, !sg_only, structured, r_vsc_weight);
   const int m = static_cast<int>(k.rows());
   const std::filesystem::path out(out_path);
   if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
@@ -241,8 +254,11 @@ void RunLqr(const std::string& case_path, const std::string& out_path,
                                    "WADC model: a reference, not a WAMS-structured gain"},
       {"case", case_path},
       {"dt_s", s.linear.dt_s},
-      {"q_weights_per_generator", {{"delta", q_weights[0]}, {"omega", q_weights[1]},
-                                   {"E", q_weights[2]}, {"Efd", q_weights[3]}}},
+      {"q_weights_per_generator",
+       {{"delta", q_weights[0]},
+        {"omega", q_weights[1]},
+        {"E", q_weights[2]},
+        {"Efd", q_weights[3]}}},
       {"r_weight", r_weight},
       {"r_vsc_weight", sg_only ? json(nullptr) : json(r_vsc_weight.value_or(r_weight))},
       {"rows", inputs},
@@ -250,8 +266,7 @@ void RunLqr(const std::string& case_path, const std::string& out_path,
       {"units", UnitConventions()}};
   WriteFileAtomically(out.string() + ".json", meta.dump(2) + "\n");
   const ClosedLoop closed = CloseLoop(s.linear, k, Eigen::MatrixXd::Identity(4 * ng, 4 * ng));
-  PrintModes(s.grid,
-             ModesInBand(AnalyzeDiscreteModes(closed.a, s.linear.dt_s, *s.model), 0.1, 2.0),
+  PrintModes(s.grid, ModesInBand(AnalyzeDiscreteModes(closed.a, s.linear.dt_s, *s.model), 0.1, 2.0),
              fmt::format("wrote {} ({}x{}); closed-loop modes of A - B K in 0.1-2 Hz:", out_path,
                          k.rows(), k.cols()));
 }
@@ -277,7 +292,9 @@ std::vector<std::string> LeadingStates(const Eigen::VectorXd& participation,
 
 json CostJson(const LinearizedCase& s, const Eigen::MatrixXd& k, const GainCost& cost) {
   if (!cost.stable) {
-    return {{"stable", false}, {"cost", nullptr}, {"fixed_x0Qx0", cost.fixed_cost()},
+    return {{"stable", false},
+            {"cost", nullptr},
+            {"fixed_x0Qx0", cost.fixed_cost()},
             {"unstable_growth_rate_per_s", cost.growth_rate_per_s},
             {"unstable_mode_states",
              LeadingStates(cost.unstable_participation, s.linear.state_names, 4)}};
@@ -295,8 +312,12 @@ json CostJson(const LinearizedCase& s, const Eigen::MatrixXd& k, const GainCost&
   }
   const double inputs = cost.input_energy.sum();
   by_kind["inputs"] = inputs;
-  return {{"stable", true}, {"cost", cost.total()}, {"changeable", cost.changeable()},
-          {"fixed_x0Qx0", cost.fixed_cost()}, {"input_cost", inputs}, {"input_energy", energy},
+  return {{"stable", true},
+          {"cost", cost.total()},
+          {"changeable", cost.changeable()},
+          {"fixed_x0Qx0", cost.fixed_cost()},
+          {"input_cost", inputs},
+          {"input_energy", energy},
           {"vsc_input_cost_share",
            inputs > 0.0 ? cost.input_energy.tail(k.rows() - ng).sum() / inputs : 0.0},
           {"changeable_by_kind", by_kind}};
@@ -310,12 +331,10 @@ void RunCost(const std::string& case_path, const std::string& gain_path,
   const Eigen::MatrixXd k = LoadGain(gain_path, ng, static_cast<int>(s.grid.vscs.size()));
   // x0 = B_V w, w ~ N(0, I) on the exciter inputs: the training's disturbance.
   const Eigen::MatrixXd b_v = s.linear.b.leftCols(ng);
-  const Eigen::VectorXd q =
-      Eigen::Map<const Eigen::Vector4d>(q_weights.data()).replicate(ng, 1);
-  const GainCost cost =
-      InfiniteHorizonCost(s.linear.a, s.linear.b, k, b_v * b_v.transpose(), q,
-                          InputWeights(static_cast<int>(k.rows()), ng, r_weight, r_vsc_weight),
-                          s.linear.dt_s);
+  const Eigen::VectorXd q = Eigen::Map<const Eigen::Vector4d>(q_weights.data()).replicate(ng, 1);
+  const GainCost cost = InfiniteHorizonCost(
+      s.linear.a, s.linear.b, k, b_v * b_v.transpose(), q,
+      InputWeights(static_cast<int>(k.rows()), ng, r_weight, r_vsc_weight), s.linear.dt_s);
   json out = CostJson(s, k, cost);
   out["gain"] = gain_path;
   if (as_json) {
@@ -343,8 +362,7 @@ void AddCostCommand(CLI::App& app) {
   static bool as_json = false;
   cmd->add_option("case", case_path, "case file (YAML)")->required();
   cmd->add_option("--gain", gain_path, "gain K.csv (inputs x 64 states)")->required();
-  cmd->add_option("--q", q_weights, "state weights per generator: delta omega E Efd")
-      ->expected(4);
+  cmd->add_option("--q", q_weights, "state weights per generator: delta omega E Efd")->expected(4);
   cmd->add_option("--r", r_weight, "the SG inputs' weight in R")->check(CLI::PositiveNumber);
   auto* r_vsc_option = cmd->add_option("--r-vsc", r_vsc_weight, "the VSC inputs' (default --r)")
                            ->check(CLI::PositiveNumber);
@@ -365,8 +383,7 @@ void AddLqrCommand(CLI::App& app) {
   cmd->add_option("case", case_path, "case file (YAML)")->required();
   cmd->add_option("--out", out_path, "gain CSV to write (a .json of metadata beside it)")
       ->required();
-  cmd->add_option("--q", q_weights, "state weights per generator: delta omega E Efd")
-      ->expected(4);
+  cmd->add_option("--q", q_weights, "state weights per generator: delta omega E Efd")->expected(4);
   cmd->add_option("--r", r_weight, "input weight (R = r I; the VSC inputs': --r-vsc)")
       ->check(CLI::PositiveNumber);
   auto* sg_only_flag =

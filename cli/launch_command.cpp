@@ -20,16 +20,16 @@
 #include "cli/process_group.hpp"
 #include "cli/run_summary.hpp"
 #include "cli/shared_memory.hpp"
-#include "comm/participant.hpp"
 #include "comm/host_profile.hpp"
 #include "comm/link_emulation.hpp"
+#include "comm/participant.hpp"
 #include "comm/security.hpp"
 #include "comm/stop_signal.hpp"
 #include "comm/wams_profiles.hpp"
-#include "core/simulation/simulation.hpp"
 #include "core/control/structured_gain.hpp"
 #include "core/error.hpp"
 #include "core/io/atomic_file.hpp"
+#include "core/simulation/simulation.hpp"
 #include "process/roles.hpp"
 #include "process/run_app.hpp"
 #include "process/run_report.hpp"
@@ -76,10 +76,11 @@ class ProgressLine {
 // `--participant` for the processes of `host`: its profile (comm/host_profile.hpp), written
 // into the run folder, with the links emulated in the transport where the scenario's
 // participant profile asks for it (`emulate`).
-std::vector<std::string> HostParticipant(const Scenario& s, const LaunchHost& host, const fs::path& out,
-                                         bool emulate) {
+std::vector<std::string> HostParticipant(const Scenario& s, const LaunchHost& host,
+                                         const fs::path& out, bool emulate) {
   const fs::path profile = out / ("participant-" + host.name + ".xml");
-  WriteFileAtomically(profile.string(), comm::HostParticipantProfile(s.launch.hosts, host, emulate));
+  WriteFileAtomically(profile.string(),
+                      comm::HostParticipantProfile(s.launch.hosts, host, emulate));
   return {"--participant", fs::absolute(profile).string()};
 }
 
@@ -102,7 +103,8 @@ int HostEnded(const LaunchHost& host, const std::map<std::string, int>& codes) {
 std::string ProgramPath(const std::string& program) {
   const fs::path self = fs::read_symlink("/proc/self/exe");
   const fs::path path = self.parent_path() / program;
-  if (!fs::exists(path)) throw std::runtime_error("launch: " + path.string() + " is missing (build it)");
+  if (!fs::exists(path))
+    throw std::runtime_error("launch: " + path.string() + " is missing (build it)");
   return path.string();
 }
 
@@ -234,8 +236,10 @@ int WaitForRun(const LaunchPlan& p, ProcessGroup& group, ExitCodes& codes) {
   while (grid_here ? grid_code < 0 : group.running() > 0) {
     for (const ProcessGroup::Exit& e : group.Reap()) {
       codes[e.name] = e.code;
-      if (e.name == "grid_sim") grid_code = e.code;
-      else if (e.code != 0) spdlog::warn("launch: {} ended with {} (see its log)", e.name, e.code);
+      if (e.name == "grid_sim")
+        grid_code = e.code;
+      else if (e.code != 0)
+        spdlog::warn("launch: {} ended with {} (see its log)", e.name, e.code);
     }
     if (comm::StopRequested()) {
       spdlog::warn("launch: interrupted: stopping every process");
@@ -340,27 +344,28 @@ void PrintGridSimLines(const LaunchPlan& p, const RunReports& reports,
   if (const std::string wams = process::TamperingLine(WamsTotals(reports.agents)); !wams.empty()) {
     fmt::print("        {}\n", wams);
   }
-  fmt::print("        {:.2f} s outside the steps (start, discovery, ready, stop); {:.1f} "
-             "deliveries a step\n",
-             summary["outside_steps_s"].get<double>(),
-             summary["deliveries_per_step"].get<double>());
+  fmt::print(
+      "        {:.2f} s outside the steps (start, discovery, ready, stop); {:.1f} "
+      "deliveries a step\n",
+      summary["outside_steps_s"].get<double>(), summary["deliveries_per_step"].get<double>());
   if (!summary["timeline_s"].empty()) {
     const nlohmann::json& tl = summary["timeline_s"];
-    fmt::print("        start-up: grid_sim up {:.2f} s, agents ready {:.2f} s, first step {:.2f} s "
-               "after the launch; the last process ended {:.2f} s after the last step\n",
-               tl["grid_sim_up"].get<double>(), tl["agents_ready"].get<double>(),
-               tl["steps_began"].get<double>(), tl["stop"].get<double>());
+    fmt::print(
+        "        start-up: grid_sim up {:.2f} s, agents ready {:.2f} s, first step {:.2f} s "
+        "after the launch; the last process ended {:.2f} s after the last step\n",
+        tl["grid_sim_up"].get<double>(), tl["agents_ready"].get<double>(),
+        tl["steps_began"].get<double>(), tl["stop"].get<double>());
   }
   if (grid.contains("step_profile")) {
     fmt::print("        grid_sim: {}\n", process::ProfileLine(grid["step_profile"]));
     fmt::print("        agents (mean): {}\n", process::ProfileLine(summary["agents_step_profile"]));
     const nlohmann::json& cpu = summary["cpu"];
-    fmt::print("        CPU: {:.3f} ms a step in all processes (grid_sim {:.3f}, agents {:.3f}), "
-               "{:.1f} context switches a step: on {} cores no step can take less than {:.3f} ms\n",
-               cpu["all_ms_per_step"].get<double>(), cpu["grid_sim_ms_per_step"].get<double>(),
-               cpu["agents_ms_per_step"].get<double>(),
-               cpu["context_switches_per_step"].get<double>(), cpu["cores"].get<unsigned>(),
-               cpu["least_wall_ms_per_step"].get<double>());
+    fmt::print(
+        "        CPU: {:.3f} ms a step in all processes (grid_sim {:.3f}, agents {:.3f}), "
+        "{:.1f} context switches a step: on {} cores no step can take less than {:.3f} ms\n",
+        cpu["all_ms_per_step"].get<double>(), cpu["grid_sim_ms_per_step"].get<double>(),
+        cpu["agents_ms_per_step"].get<double>(), cpu["context_switches_per_step"].get<double>(),
+        cpu["cores"].get<unsigned>(), cpu["least_wall_ms_per_step"].get<double>());
   }
   if (!grid["failure"].get<std::string>().empty()) {
     fmt::print("        ended early: {}\n", grid["failure"].get<std::string>());
@@ -379,9 +384,10 @@ void Summarise(const LaunchRequest& r, const LaunchPlan& p, const ExitCodes& cod
   }
   if (reports.grid.is_object()) PrintGridSimLines(p, reports, summary);
   if (!reports.unreported.empty()) {
-    fmt::print("        no report from {}: none written here or sent to grid_sim, or one the "
-               "summary cannot read (see their logs)\n",
-               fmt::join(reports.unreported, ", "));
+    fmt::print(
+        "        no report from {}: none written here or sent to grid_sim, or one the "
+        "summary cannot read (see their logs)\n",
+        fmt::join(reports.unreported, ", "));
   }
   fmt::print("        wrote {}\n", (p.out / "summary.json").string());
 }
@@ -428,12 +434,16 @@ void AddShmCleanCommand(CLI::App& app) {
 }
 
 void AddLaunchCommand(CLI::App& app) {
-  auto* cmd = app.add_subcommand("launch", "run a scenario as DDS processes (grid_sim, area and VSC agents)");
+  auto* cmd = app.add_subcommand("launch",
+                                 "run a scenario as DDS processes (grid_sim, area and VSC agents)");
   static LaunchRequest request;
   static bool no_plot = false;
-  cmd->add_option("scenario", request.scenario, "scenario file (YAML)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("scenario", request.scenario, "scenario file (YAML)")
+      ->required()
+      ->check(CLI::ExistingFile);
   cmd->add_option("--out", request.out, "run folder")->required();
-  cmd->add_option("--domain", request.domain, "DDS domain id (default: the scenario's launch.domain)")
+  cmd->add_option("--domain", request.domain,
+                  "DDS domain id (default: the scenario's launch.domain)")
       ->check(CLI::Range(0, 232));
   cmd->add_flag("--no-plot", no_plot, "skip frequency.png");
   cmd->add_option("--secure", request.secure,

@@ -21,15 +21,15 @@
 #include "cli/process_group.hpp"
 #include "cli/worker_processes.hpp"
 #include "comm/stop_signal.hpp"
+#include "core/control/structured_gain.hpp"
 #include "core/error.hpp"
 #include "core/io/atomic_file.hpp"
-#include "core/seeding.hpp"
-#include "core/simulation/simulation.hpp"
-#include "core/control/structured_gain.hpp"
 #include "core/learning/channel_statistics.hpp"
 #include "core/learning/statistics_file.hpp"
 #include "core/learning/training_problem.hpp"
 #include "core/learning/training_scenario.hpp"
+#include "core/seeding.hpp"
+#include "core/simulation/simulation.hpp"
 #include "process/permissions.hpp"
 
 namespace wadc::cli {
@@ -48,14 +48,16 @@ YAML::Node AbsoluteScenario(const Scenario& s) {
   if (!s.launch.participant_file.empty()) {
     n["launch"]["participant"] = fs::absolute(s.launch.participant_file).string();
   }
-  if (!s.launch.topics_file.empty()) n["launch"]["topics"] = fs::absolute(s.launch.topics_file).string();
+  if (!s.launch.topics_file.empty())
+    n["launch"]["topics"] = fs::absolute(s.launch.topics_file).string();
   return n;
 }
 
 std::string WriteScenario(const YAML::Node& n, const fs::path& path) {
   fs::create_directories(path.parent_path());
-  WriteFileAtomically(path.string(), "# Written by wadc launch (train section) from the scenario it ran.\n" +
-                                         YAML::Dump(n) + "\n");
+  WriteFileAtomically(path.string(),
+                      "# Written by wadc launch (train section) from the scenario it ran.\n" +
+                          YAML::Dump(n) + "\n");
   return path.string();
 }
 
@@ -70,7 +72,8 @@ std::string RolloutScenario(const YAML::Node& base, const TrainingScenario& t,
   r["horizon_s"] = t.window_s;
   r["step_s"] = t.step_s;
   // A scenario's seed is in [0, 1e9]: the rollout's own stream, apart from the training's.
-  r["seed"] = static_cast<int>(DeriveSeed(t.sgdmax.seed, kStatisticsSalt + static_cast<std::uint64_t>(n)) % 1000000000);
+  r["seed"] = static_cast<int>(
+      DeriveSeed(t.sgdmax.seed, kStatisticsSalt + static_cast<std::uint64_t>(n)) % 1000000000);
   r["gain"] = fs::absolute(gain).string();
   YAML::Node impulse;
   impulse["type"] = "impulse";
@@ -98,15 +101,19 @@ int RunTrainer(const Scenario& s, int domain, const fs::path& dir, const fs::pat
     dds.insert(dds.end(), {"--participant", fs::absolute(s.launch.participant_file).string()});
   }
   const std::string trainer = ProgramPath("trainer");
-  StartWorkers(group, s.train.workers, [&](const std::string& name) {
-    std::vector<std::string> argv = {trainer, "worker", s.train.scenario_file, "--name", name};
-    argv.insert(argv.end(), dds.begin(), dds.end());
-    return argv;
-  }, (dir / "logs").string());
-  std::vector<std::string> argv = {trainer, s.train.scenario_file, "--out", dir.string(),
-                                   "--workers", std::to_string(s.train.workers), "--statistics",
-                                   statistics.string()};
-  if (s.train.iterations > 0) argv.insert(argv.end(), {"--iterations", std::to_string(s.train.iterations)});
+  StartWorkers(
+      group, s.train.workers,
+      [&](const std::string& name) {
+        std::vector<std::string> argv = {trainer, "worker", s.train.scenario_file, "--name", name};
+        argv.insert(argv.end(), dds.begin(), dds.end());
+        return argv;
+      },
+      (dir / "logs").string());
+  std::vector<std::string> argv = {
+      trainer,     s.train.scenario_file,           "--out",        dir.string(),
+      "--workers", std::to_string(s.train.workers), "--statistics", statistics.string()};
+  if (s.train.iterations > 0)
+    argv.insert(argv.end(), {"--iterations", std::to_string(s.train.iterations)});
   argv.insert(argv.end(), dds.begin(), dds.end());
   group.Start("trainer", argv, (dir / "logs" / "trainer.log").string());
   int code = -1;
@@ -141,8 +148,7 @@ int RunTrainingLaunch(const LaunchRequest& r, const Scenario& s) {
   const fs::path out = r.out, dir = out / "train";
   fs::create_directories(dir / "logs");
   const YAML::Node base = AbsoluteScenario(s);
-  const LinearizedCase lc =
-      DesignModel(t);
+  const LinearizedCase lc = DesignModel(t);
   const Eigen::MatrixXd k = LoadGain(gain, static_cast<int>(lc.grid.generators.size()),
                                      static_cast<int>(lc.grid.vscs.size()));
 
@@ -152,8 +158,8 @@ int RunTrainingLaunch(const LaunchRequest& r, const Scenario& s) {
                s.train.statistics_runs, t.window_s);
     std::fflush(stdout);
     const fs::path run = dir / fmt::format("rollout-{}", n);
-    const int code =
-        RunLaunch({RolloutScenario(base, t, gain, n, dir), run.string(), domain, false, r.secure, ""});
+    const int code = RunLaunch(
+        {RolloutScenario(base, t, gain, n, dir), run.string(), domain, false, r.secure, ""});
     if (code != 0) return code;
     // From t = 1: the impulse of step 0 is the disturbance, not the channel's doing.
     runs.push_back(PerturbationSamples(
@@ -166,15 +172,16 @@ int RunTrainingLaunch(const LaunchRequest& r, const Scenario& s) {
 
   const int code = RunTrainer(s, domain, dir, statistics, r.secure);
   if (code != 0) {
-    spdlog::error("launch: the trainer exited with {} (its log: {})", code, (dir / "logs" / "trainer.log").string());
+    spdlog::error("launch: the trainer exited with {} (its log: {})", code,
+                  (dir / "logs" / "trainer.log").string());
     return code;
   }
   YAML::Node evaluation = YAML::Clone(base);
   evaluation["gain"] = fs::absolute(dir / "K.csv").string();
   fmt::print("train: trained {} into {}; the run with it:\n", t.design, (dir / "K.csv").string());
   std::fflush(stdout);
-  return RunLaunch(
-      {WriteScenario(evaluation, out / "evaluation.yaml"), out.string(), domain, r.plot, r.secure, ""});
+  return RunLaunch({WriteScenario(evaluation, out / "evaluation.yaml"), out.string(), domain,
+                    r.plot, r.secure, ""});
 }
 
 }  // namespace wadc::cli

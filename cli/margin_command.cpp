@@ -2,13 +2,13 @@
 // on the design model, core/experiments/plant_delay_margin.hpp on the 6th-order plant).
 #include <fmt/format.h>
 
+#include <unistd.h>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <sstream>
-#include <unistd.h>
 
 #include "cli/commands.hpp"
 #include "core/analysis/linear_model.hpp"
@@ -58,7 +58,9 @@ json MarginJson(const DelayMargin& m, int max_steps) {
     h = *m.h_max_steps;
     h_s = std::round(*m.h_max_steps * kControlStepS * 1e10) / 1e10;
   }
-  return {{"h_max_steps", h}, {"h_max_s", h_s}, {"status", StatusName(m.status)},
+  return {{"h_max_steps", h},
+          {"h_max_s", h_s},
+          {"status", StatusName(m.status)},
           {"text", DescribeMargin(m, max_steps, kControlStepS)}};
 }
 
@@ -67,8 +69,11 @@ json ProbeJson(const LinearProbe& p) {
 }
 
 json ProbeJson(const PlantProbe& p) {
-  return {{"h", p.h}, {"envelope", p.envelope()}, {"decay", p.decay()},
-          {"completed", p.completed}, {"failure", p.failure},
+  return {{"h", p.h},
+          {"envelope", p.envelope()},
+          {"decay", p.decay()},
+          {"completed", p.completed},
+          {"failure", p.failure},
           {"envelope_first_hz", p.envelopes.first_hz},
           {"envelope_previous_hz", p.envelopes.previous_hz},
           {"envelope_last_hz", p.envelopes.last_hz}};
@@ -99,8 +104,8 @@ json LinearMargins(const MarginRequest& r, int max_steps) {
   const Case c = LoadCase(r.case_path);
   const LinearizedCase lc =
       LinearizeCase(c, ModelOrder::kFourth, ExciterChoice::kPaper, kControlStepS);
-  const Eigen::MatrixXd k = LoadGain(r.gain_path, static_cast<int>(c.generators.size()),
-                                     static_cast<int>(c.vscs.size()));
+  const Eigen::MatrixXd k =
+      LoadGain(r.gain_path, static_cast<int>(c.generators.size()), static_cast<int>(c.vscs.size()));
   const LinearDelayMargin m =
       LinearMargin(GainDelaySystem(lc, k), max_steps,
                    [](const LinearProbe& p) { PrintProbe("linear", ProbeJson(p)); });

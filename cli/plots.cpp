@@ -16,10 +16,9 @@ std::string Quoted(const std::string& s) {
 }  // namespace
 
 void PlotFrequencies(const std::string& csv, const std::string& png, const std::string& title) {
-  const std::string command = "/usr/bin/python3 " + Quoted(std::string(WADC_TOOLS_DIR) +
-                                                           "/plot_frequencies.py") +
-                              " " + Quoted(csv) + " " + Quoted(png) + " --title " +
-                              Quoted(title);
+  const std::string command = "/usr/bin/python3 " +
+                              Quoted(std::string(WADC_TOOLS_DIR) + "/plot_frequencies.py") + " " +
+                              Quoted(csv) + " " + Quoted(png) + " --title " + Quoted(title);
   if (std::system(command.c_str()) != 0) {
     spdlog::warn("no plot: '{}' failed (is python3-matplotlib installed?)", command);
   }

@@ -69,8 +69,8 @@ bool ProcessGroup::Running(const std::string& name) const {
 }
 
 int ProcessGroup::running() const {
-  return static_cast<int>(std::count_if(children_.begin(), children_.end(),
-                                        [](const Child& c) { return c.running; }));
+  return static_cast<int>(
+      std::count_if(children_.begin(), children_.end(), [](const Child& c) { return c.running; }));
 }
 
 void ProcessGroup::StopAll(double grace_s) {

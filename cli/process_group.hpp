@@ -13,7 +13,7 @@ class ProcessGroup {
  public:
   struct Exit {
     std::string name;
-    int code = 0;        // exit code, or 128 + signal
+    int code = 0;  // exit code, or 128 + signal
     bool signaled = false;
   };
 

@@ -13,9 +13,9 @@
 namespace wadc::cli::reproduce {
 
 struct Profile {
-  std::string name;            // quick | paper
+  std::string name;  // quick | paper
   int scenarios_per_set = 10;
-  bool retrain = false;        // train every design first instead of the shipped gains
+  bool retrain = false;                  // train every design first instead of the shipped gains
   int dds_worst_per_design = 1;          // worst scenarios at 0.10 s run over DDS ...
   std::vector<std::string> dds_designs;  // ... for these designs
 };

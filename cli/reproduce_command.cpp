@@ -14,9 +14,9 @@
 
 #include "cli/commands.hpp"
 #include "cli/launch.hpp"
+#include "cli/reproduce.hpp"
 #include "cli/shared_memory.hpp"
 #include "cli/worker_processes.hpp"
-#include "cli/reproduce.hpp"
 #include "core/control/structured_gain.hpp"
 #include "core/error.hpp"
 #include "core/experiments/sweep.hpp"
@@ -72,7 +72,8 @@ std::vector<TestSetSpec> SetSpecs(const Settings& s) {
     spec.seed = s.seed;
     specs.push_back(spec);
   };
-  for (double h : {0.02, 0.06, 0.10}) add({fmt::format("delay-{:.2f}", h), TestSetSpec::Kind::kDelay, h});
+  for (double h : {0.02, 0.06, 0.10})
+    add({fmt::format("delay-{:.2f}", h), TestSetSpec::Kind::kDelay, h});
   for (double pct : {1.0, 5.0, 10.0}) {
     TestSetSpec spec{fmt::format("op-{:g}", pct), TestSetSpec::Kind::kOperatingPoint, 0.10};
     spec.vsc_perturbation_percent = pct;
@@ -92,21 +93,30 @@ std::vector<TestSetSpec> SetSpecs(const Settings& s) {
 
 struct Study {
   std::string name;
-  std::vector<std::pair<std::string, double>> sets;  // set and its level
+  std::vector<std::pair<std::string, double>> sets;     // set and its level
   std::vector<std::pair<std::string, double>> designs;  // design and, for tolerance, its level
 };
 
 std::vector<Study> Studies() {
   const double nan = std::nan("");
   return {
-      {"delay", {{"delay-0.02", 0.02}, {"delay-0.06", 0.06}, {"delay-0.10", 0.10}},
-       {{"no-WADC", nan}, {"SG", nan}, {"SG-Risk", nan}, {"VSC", nan}, {"VSC-Risk", nan},
-        {"DC-15", nan}, {"DC-30", nan}}},
-      {"tolerance", {{"delay-0.10", nan}},
+      {"delay",
+       {{"delay-0.02", 0.02}, {"delay-0.06", 0.06}, {"delay-0.10", 0.10}},
+       {{"no-WADC", nan},
+        {"SG", nan},
+        {"SG-Risk", nan},
+        {"VSC", nan},
+        {"VSC-Risk", nan},
+        {"DC-15", nan},
+        {"DC-30", nan}}},
+      {"tolerance",
+       {{"delay-0.10", nan}},
        {{"VSC-Risk-c0.4", 0.4}, {"VSC-Risk", 0.6}, {"VSC-Risk-c0.8", 0.8}}},
-      {"operating_point", {{"op-1", 1.0}, {"op-5", 5.0}, {"op-10", 10.0}},
+      {"operating_point",
+       {{"op-1", 1.0}, {"op-5", 5.0}, {"op-10", 10.0}},
        {{"VSC-OP", nan}, {"VSC-Risk-OP", nan}}},
-      {"packet_loss", {{"pl-2.5", 0.025}, {"pl-5", 0.05}, {"pl-7.5", 0.075}, {"pl-10", 0.10}},
+      {"packet_loss",
+       {{"pl-2.5", 0.025}, {"pl-5", 0.05}, {"pl-7.5", 0.075}, {"pl-10", 0.10}},
        {{"VSC-PL", nan}, {"VSC-Risk-PL", nan}}},
       {"packet_loss_slot",
        {{"pl-slot-2.5", 0.025}, {"pl-slot-5", 0.05}, {"pl-slot-7.5", 0.075}, {"pl-slot-10", 0.10}},
@@ -137,7 +147,8 @@ std::vector<SweepJob> JobsOf(const Settings& s, const Study& study,
         const int d = static_cast<int>(std::find(design_order.begin(), design_order.end(), design) -
                                        design_order.begin());
         jobs.push_back({study.name, set, std::isnan(design_level) ? set_level : design_level,
-                        row.at("scenario"), (fs::path(SetDir(s, set)) / row.at("file")).string(), d});
+                        row.at("scenario"), (fs::path(SetDir(s, set)) / row.at("file")).string(),
+                        d});
       }
     }
   }
@@ -171,7 +182,9 @@ class SweepRuns {
     EndWorkers(group_, 10.0);
     bool killed = false;
     for (const ProcessGroup::Exit& e : group_.exits()) {
-      if (e.code != 0) spdlog::warn("sweep: {} ended with {} (its log: {}/workers/{}.log)", e.name, e.code, s_.out, e.name);
+      if (e.code != 0)
+        spdlog::warn("sweep: {} ended with {} (its log: {}/workers/{}.log)", e.name, e.code, s_.out,
+                     e.name);
       killed = killed || e.signaled;
     }
     try {
@@ -194,12 +207,21 @@ class SweepRuns {
   void Start() {
     const std::string program = ProgramPath("scenario_worker");
     const fs::path dir = fs::path(s_.out) / "workers";
-    StartWorkers(group_, s_.workers, [&](const std::string& name) {
-      std::vector<std::string> argv = {program, "--name", name, "--domain", std::to_string(s_.domain),
-                                       "--run-dir", (dir / name).string()};
-      if (!s_.participant.empty()) argv.insert(argv.end(), {"--participant", fs::absolute(s_.participant).string()});
-      return argv;
-    }, dir.string());
+    StartWorkers(
+        group_, s_.workers,
+        [&](const std::string& name) {
+          std::vector<std::string> argv = {program,
+                                           "--name",
+                                           name,
+                                           "--domain",
+                                           std::to_string(s_.domain),
+                                           "--run-dir",
+                                           (dir / name).string()};
+          if (!s_.participant.empty())
+            argv.insert(argv.end(), {"--participant", fs::absolute(s_.participant).string()});
+          return argv;
+        },
+        dir.string());
     scenario_worker::ScenarioServiceOptions options;
     options.domain_id = s_.domain;
     options.profile_files = scenario_worker::ScenarioServiceProfileFiles(s_.participant);
@@ -212,7 +234,8 @@ class SweepRuns {
   std::unique_ptr<scenario_worker::SweepOverDds> client_;
 };
 
-nlohmann::json RunStudies(const Settings& s, const std::map<std::string, DesignUnderTest>& designs) {
+nlohmann::json RunStudies(const Settings& s,
+                          const std::map<std::string, DesignUnderTest>& designs) {
   SweepRuns where(s);
   std::vector<std::string> order;
   std::vector<DesignUnderTest> list;
@@ -248,7 +271,9 @@ nlohmann::json RunStudies(const Settings& s, const std::map<std::string, DesignU
     // finds the table done reports it, not its own zero.
     const fs::path pace = fs::path(s.out) / "results" / (study.name + ".json");
     if (ran > 0 || !fs::exists(pace)) {
-      const nlohmann::json measured = {{"runs", jobs.size()}, {"ran", ran}, {"wall_s", wall},
+      const nlohmann::json measured = {{"runs", jobs.size()},
+                                       {"ran", ran},
+                                       {"wall_s", wall},
                                        {"runs_per_s", ran > 0 ? ran / wall : 0.0}};
       WriteFileAtomically(pace.string(), measured.dump(2) + "\n");
     }
@@ -276,12 +301,13 @@ double Timed(const char* name, Stage stage) {
 // What the folder's sets and results were made with: a resumed run must use the same, or it
 // would mix two experiments in one folder.
 void ClaimFolder(const Settings& s) {
-  const nlohmann::json made = {{"seed", s.seed},
-                               {"sets", "paired: one seed for every set"},
-                               {"scenarios_per_set", s.profile.scenarios_per_set},
-                               {"case", fs::absolute(s.case_file).string()},
-                               {"retrain", s.profile.retrain},
-                               {"gains", s.profile.retrain ? "retrained" : fs::absolute(s.gains_dir).string()}};
+  const nlohmann::json made = {
+      {"seed", s.seed},
+      {"sets", "paired: one seed for every set"},
+      {"scenarios_per_set", s.profile.scenarios_per_set},
+      {"case", fs::absolute(s.case_file).string()},
+      {"retrain", s.profile.retrain},
+      {"gains", s.profile.retrain ? "retrained" : fs::absolute(s.gains_dir).string()}};
   const fs::path file = fs::path(s.out) / "settings.json";
   if (fs::exists(file)) {
     const nlohmann::json before = nlohmann::json::parse(std::ifstream(file));
@@ -300,29 +326,34 @@ void Run(Settings s) {
   ClaimFolder(s);
   double retrain_s = 0.0;
   if (s.profile.retrain) retrain_s = Timed("designs", [&] { s.gains_dir = RetrainDesigns(s); });
-  nlohmann::json manifest = {{"profile", s.profile.name},
-                             {"scenarios_per_set", s.profile.scenarios_per_set},
-                             {"seed", s.seed},
-                             {"case", s.case_file},
-                             {"gains", s.gains_dir},
-                             {"threads", s.threads > 0 ? s.threads : static_cast<int>(std::thread::hardware_concurrency())},
-                             {"workers", s.workers},
-                             {"plant", "6th-order, the paper's exciters, 20 s, step 0.01 s"},
-                             {"disturbance", "one-step impulse N(0, 1 pu^2) on every SG's exciter reference"},
-                             {"pairing", "every set from the run's seed: scenario n has the same "
-                                         "impulse, link u_i (delay u_i h_max) and loss draws "
-                                         "at every level"},
-                             {"packet_loss_models", {{"packet_loss", "per link and step (the project's)"},
-                                                     {"packet_loss_slot", "one draw per step for all links (the paper's)"}}},
-                             {"input_weight_r", kShippedInputWeight}};
+  nlohmann::json manifest = {
+      {"profile", s.profile.name},
+      {"scenarios_per_set", s.profile.scenarios_per_set},
+      {"seed", s.seed},
+      {"case", s.case_file},
+      {"gains", s.gains_dir},
+      {"threads",
+       s.threads > 0 ? s.threads : static_cast<int>(std::thread::hardware_concurrency())},
+      {"workers", s.workers},
+      {"plant", "6th-order, the paper's exciters, 20 s, step 0.01 s"},
+      {"disturbance", "one-step impulse N(0, 1 pu^2) on every SG's exciter reference"},
+      {"pairing",
+       "every set from the run's seed: scenario n has the same "
+       "impulse, link u_i (delay u_i h_max) and loss draws "
+       "at every level"},
+      {"packet_loss_models",
+       {{"packet_loss", "per link and step (the project's)"},
+        {"packet_loss_slot", "one draw per step for all links (the paper's)"}}},
+      {"input_weight_r", kShippedInputWeight}};
   nlohmann::json stages = nlohmann::json::object();
   if (s.profile.retrain) stages["designs"] = retrain_s;
   stages["sets"] = Timed("sets", [&] { manifest["sets"] = WriteSets(s); });
   const std::map<std::string, DesignUnderTest> designs = LoadDesigns(s);
   nlohmann::json gains = nlohmann::json::object();
   for (const auto& [name, d] : designs) {
-    gains[name] = {{"gain", d.gain_file.empty() ? "none (no WADC)" : d.gain_file},
-                   {"delay_compensator_max_error", d.compensator ? d.compensator->max_relative_error : 0.0}};
+    gains[name] = {
+        {"gain", d.gain_file.empty() ? "none (no WADC)" : d.gain_file},
+        {"delay_compensator_max_error", d.compensator ? d.compensator->max_relative_error : 0.0}};
   }
   manifest["designs"] = gains;
   stages["sweeps"] = Timed("sweeps", [&] { manifest["sweeps"] = RunStudies(s, designs); });
@@ -347,21 +378,29 @@ void Run(Settings s) {
 namespace wadc::cli {
 
 void AddReproduceCommand(CLI::App& app) {
-  auto* cmd = app.add_subcommand("reproduce", "the paper's Section V: test sets, sweeps, figures, report");
+  auto* cmd =
+      app.add_subcommand("reproduce", "the paper's Section V: test sets, sweeps, figures, report");
   static std::string profile = "quick";
   // The shipped case and gains wherever the command runs from.
-  static reproduce::Settings s{{}, "", std::string(WADC_SOURCE_DIR) + "/scenarios/cases/ieee68.yaml",
+  static reproduce::Settings s{{},
+                               "",
+                               std::string(WADC_SOURCE_DIR) + "/scenarios/cases/ieee68.yaml",
                                std::string(WADC_SOURCE_DIR) + "/scenarios/gains"};
   static bool no_dds = false, no_report = false, retrain = false, no_retrain = false;
   static int scenarios = 0;
-  cmd->add_option("--profile", profile, "quick (10 scenarios per set) or paper (100)")->capture_default_str();
+  cmd->add_option("--profile", profile, "quick (10 scenarios per set) or paper (100)")
+      ->capture_default_str();
   cmd->add_option("--out", s.out, "run folder (a second run resumes it)")->required();
   cmd->add_option("--case", s.case_file, "case file")->capture_default_str();
-  cmd->add_option("--gains", s.gains_dir, "folder of the designs' gains and evaluations")->capture_default_str();
-  cmd->add_option("--scenarios", scenarios, "scenarios per set instead of the profile's")->check(CLI::PositiveNumber);
+  cmd->add_option("--gains", s.gains_dir, "folder of the designs' gains and evaluations")
+      ->capture_default_str();
+  cmd->add_option("--scenarios", scenarios, "scenarios per set instead of the profile's")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--seed", s.seed, "seed of the test sets")->capture_default_str();
-  cmd->add_option("--threads", s.threads, "threads of the sweeps (0: every core)")->check(CLI::NonNegativeNumber);
-  cmd->add_option("--domain", s.domain, "DDS domain of the distributed runs and the workers")->check(CLI::Range(0, 232));
+  cmd->add_option("--threads", s.threads, "threads of the sweeps (0: every core)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--domain", s.domain, "DDS domain of the distributed runs and the workers")
+      ->check(CLI::Range(0, 232));
   cmd->add_option("--workers", s.workers,
                   "run the sweeps on this many scenario_worker processes over DDS (and the SGDmax "
                   "trainings' rollouts on as many trainer workers); 0: in this process")

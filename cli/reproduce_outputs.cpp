@@ -5,22 +5,23 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
-#include <cstdlib>
+#include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
-#include <chrono>
 #include <set>
 
 #include "cli/launch.hpp"
-#include "cli/worker_processes.hpp"
 #include "cli/reproduce.hpp"
+#include "cli/worker_processes.hpp"
 #include "comm/wams_profiles.hpp"
 #include "core/analysis/linear_model.hpp"
 #include "core/analysis/small_signal.hpp"
 #include "core/control/structured_gain.hpp"
+#include "core/control_step.hpp"
 #include "core/error.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/matrix_io.hpp"
@@ -29,7 +30,6 @@
 #include "core/learning/training_scenario.hpp"
 #include "core/seeding.hpp"
 #include "core/stopwatch.hpp"
-#include "core/control_step.hpp"
 
 namespace wadc::cli::reproduce {
 namespace fs = std::filesystem;
@@ -57,7 +57,8 @@ Rows StudyRows(const Settings& s, const std::string& study) {
 }
 
 // The scenario of `set` whose worst run among `designs` is the worst.
-std::string WorstScenario(const Rows& rows, const std::string& set, const std::vector<std::string>& designs) {
+std::string WorstScenario(const Rows& rows, const std::string& set,
+                          const std::vector<std::string>& designs) {
   std::map<std::string, double> worst;
   for (const auto& row : rows) {
     if (row.at("set") != set) continue;
@@ -81,7 +82,8 @@ struct Curve {
 };
 
 void WriteTrace(const Settings& s, const std::map<std::string, DesignUnderTest>& designs,
-                const std::string& figure, const std::string& title, const std::vector<Curve>& curves) {
+                const std::string& figure, const std::string& title,
+                const std::vector<Curve>& curves) {
   std::vector<Eigen::VectorXd> series;
   Eigen::VectorXd time;
   json described = json::object();
@@ -102,7 +104,8 @@ void WriteTrace(const Settings& s, const std::map<std::string, DesignUnderTest>&
   csv += "\n";
   for (int t = 0; t < time.size(); ++t) {
     csv += Number(time(t));
-    for (const Eigen::VectorXd& f : series) csv += "," + (t < f.size() ? Number(f(t)) : std::string());
+    for (const Eigen::VectorXd& f : series)
+      csv += "," + (t < f.size() ? Number(f(t)) : std::string());
     csv += "\n";
   }
   const fs::path dir = fs::path(s.out) / "traces";
@@ -117,7 +120,8 @@ void WriteTrace(const Settings& s, const std::map<std::string, DesignUnderTest>&
 }
 
 // The same scenario for every design: the worst of the set among them.
-std::vector<Curve> Compared(const Rows& rows, const std::string& set, const std::vector<std::string>& designs) {
+std::vector<Curve> Compared(const Rows& rows, const std::string& set,
+                            const std::vector<std::string>& designs) {
   const std::string scenario = WorstScenario(rows, set, designs);
   std::vector<Curve> curves;
   for (const std::string& d : designs) curves.push_back({d, set, scenario, d});
@@ -139,12 +143,18 @@ bool InterArea(const Mode& mode, const Case& grid) {
 
 // Gain files of the designs, and each design's evaluation beside it.
 const std::map<std::string, std::string>& GainFiles() {
-  static const std::map<std::string, std::string> files = {
-      {"SG", "sg"},           {"SG-Risk", "sg-risk"},   {"VSC", "vsc"},
-      {"VSC-Risk", "vsc-risk"}, {"DC-15", "vsc"},       {"DC-30", "vsc"},
-      {"VSC-Risk-c0.4", "vsc-risk-c0.4"}, {"VSC-Risk-c0.8", "vsc-risk-c0.8"},
-      {"VSC-OP", "vsc"},      {"VSC-Risk-OP", "vsc-risk"}, {"VSC-PL", "vsc"},
-      {"VSC-Risk-PL", "vsc-risk-pl"}};
+  static const std::map<std::string, std::string> files = {{"SG", "sg"},
+                                                           {"SG-Risk", "sg-risk"},
+                                                           {"VSC", "vsc"},
+                                                           {"VSC-Risk", "vsc-risk"},
+                                                           {"DC-15", "vsc"},
+                                                           {"DC-30", "vsc"},
+                                                           {"VSC-Risk-c0.4", "vsc-risk-c0.4"},
+                                                           {"VSC-Risk-c0.8", "vsc-risk-c0.8"},
+                                                           {"VSC-OP", "vsc"},
+                                                           {"VSC-Risk-OP", "vsc-risk"},
+                                                           {"VSC-PL", "vsc"},
+                                                           {"VSC-Risk-PL", "vsc-risk-pl"}};
   return files;
 }
 
@@ -158,7 +168,8 @@ std::map<std::string, DesignUnderTest> LoadDesigns(const Settings& s) {
   for (const auto& [name, stem] : GainFiles()) {
     const std::string file = (fs::path(s.gains_dir) / (stem + ".csv")).string();
     if (!fs::exists(file)) {  // the studies that need it are not run (the report says so)
-      spdlog::warn("{}: the gain of design {} is missing (scripts/ship-designs.sh trains it)", file, name);
+      spdlog::warn("{}: the gain of design {} is missing (scripts/ship-designs.sh trains it)", file,
+                   name);
       continue;
     }
     designs[name] = {name, file, LoadGain(file, ng, nv), std::nullopt};
@@ -208,21 +219,27 @@ void RunOrThrow(const std::string& command, const fs::path& out, const fs::path&
 // `wadc train SCENARIO --out RUN`. An SGDmax training's rollouts go to --workers rollout
 // workers started here (`wadc train --workers N` waits for them); an L-BFGS design has no
 // rollouts to spread: its gradient is exact, computed in the one process.
-void TrainDesign(const Settings& s, const std::string& scenario, const fs::path& run, const fs::path& log) {
-  const std::string command = fmt::format("'{}' train '{}' --out '{}'", ProgramPath("wadc"), scenario, run.string());
+void TrainDesign(const Settings& s, const std::string& scenario, const fs::path& run,
+                 const fs::path& log) {
+  const std::string command =
+      fmt::format("'{}' train '{}' --out '{}'", ProgramPath("wadc"), scenario, run.string());
   if (s.workers == 0 || LoadTrainingScenario(scenario).exact_design) {
     RunOrThrow(command, log, log);
     return;
   }
   std::vector<std::string> dds = {"--domain", std::to_string(s.domain)};
-  if (!s.participant.empty()) dds.insert(dds.end(), {"--participant", fs::absolute(s.participant).string()});
+  if (!s.participant.empty())
+    dds.insert(dds.end(), {"--participant", fs::absolute(s.participant).string()});
   ProcessGroup group;
   const std::string trainer = ProgramPath("trainer");
-  StartWorkers(group, s.workers, [&](const std::string& name) {
-    std::vector<std::string> argv = {trainer, "worker", scenario, "--name", name};
-    argv.insert(argv.end(), dds.begin(), dds.end());
-    return argv;
-  }, run.string() + "-workers");
+  StartWorkers(
+      group, s.workers,
+      [&](const std::string& name) {
+        std::vector<std::string> argv = {trainer, "worker", scenario, "--name", name};
+        argv.insert(argv.end(), dds.begin(), dds.end());
+        return argv;
+      },
+      run.string() + "-workers");
   std::string distributed = command + fmt::format(" --workers {}", s.workers);
   for (const std::string& a : dds) distributed += " '" + a + "'";
   RunOrThrow(distributed, log, log);
@@ -251,7 +268,9 @@ std::string RetrainDesigns(const Settings& s) {
     if (!fs::exists(run / "K.csv")) {
       const double elapsed = SecondsSince(start);
       spdlog::info("designs: training {} ({}/{}){}", t.stem, n + 1, Trainings().size(),
-                   trained > 0 ? fmt::format(", about {:.0f} s left", elapsed / trained * (Trainings().size() - n)) : "");
+                   trained > 0 ? fmt::format(", about {:.0f} s left",
+                                             elapsed / trained * (Trainings().size() - n))
+                               : "");
       fs::remove_all(run);  // a training killed before its K starts again
       TrainDesign(s, train + t.scenario, run, runs / (t.stem + ".log"));
       ++trained;
@@ -274,14 +293,16 @@ std::string RetrainDesigns(const Settings& s) {
 
 void WriteTraces(const Settings& s, const std::map<std::string, DesignUnderTest>& designs) {
   const Rows delay = StudyRows(s, "delay");
-  WriteTrace(s, designs, "fig4", "VSC-Risk vs the delay-compensated DC-15 and DC-30, the worst 0.10 s scenario",
+  WriteTrace(s, designs, "fig4",
+             "VSC-Risk vs the delay-compensated DC-15 and DC-30, the worst 0.10 s scenario",
              Compared(delay, "delay-0.10", {"VSC-Risk", "DC-15", "DC-30"}));
   std::vector<Curve> by_delay;
   for (const char* set : {"delay-0.02", "delay-0.06", "delay-0.10"}) {
     const std::string h = std::string(set).substr(6);
     by_delay.push_back({"h_max=" + h, set, WorstScenario(delay, set, {"VSC-Risk"}), "VSC-Risk"});
   }
-  WriteTrace(s, designs, "fig5", "VSC-Risk at three delay bounds, each its worst scenario", by_delay);
+  WriteTrace(s, designs, "fig5", "VSC-Risk at three delay bounds, each its worst scenario",
+             by_delay);
   WriteTrace(s, designs, "fig6", "VSC vs VSC-Risk, the worst 0.10 s scenario",
              Compared(delay, "delay-0.10", {"VSC", "VSC-Risk"}));
   WriteTrace(s, designs, "fig7", "SG-Risk vs VSC-Risk, the worst 0.10 s scenario",
@@ -290,7 +311,8 @@ void WriteTraces(const Settings& s, const std::map<std::string, DesignUnderTest>
     return fs::exists(fs::path(s.out) / "results" / (study + ".csv"));
   };
   if (ran("operating_point")) {
-    WriteTrace(s, designs, "fig11", "VSC-OP vs VSC-Risk-OP at a 5 % operating-point perturbation with line outages",
+    WriteTrace(s, designs, "fig11",
+               "VSC-OP vs VSC-Risk-OP at a 5 % operating-point perturbation with line outages",
                Compared(StudyRows(s, "operating_point"), "op-5", {"VSC-OP", "VSC-Risk-OP"}));
   }
   if (ran("packet_loss")) {
@@ -300,14 +322,15 @@ void WriteTraces(const Settings& s, const std::map<std::string, DesignUnderTest>
 }
 
 void WriteModes(const Settings& s, const std::map<std::string, DesignUnderTest>& designs) {
-  const LinearizedCase lc =
-      LinearizeCase(LoadCase(s.case_file), ModelOrder::kFourth, ExciterChoice::kPaper, kControlStepS);
+  const LinearizedCase lc = LinearizeCase(LoadCase(s.case_file), ModelOrder::kFourth,
+                                          ExciterChoice::kPaper, kControlStepS);
   std::string csv = "design,real,imag,freq_hz,damping,inter_area\n";
   for (const std::string name : {"open-loop", "SG", "SG-Risk", "VSC", "VSC-Risk"}) {
     Eigen::MatrixXd k = Eigen::MatrixXd::Zero(lc.linear.b.cols(), lc.linear.a.rows());
     if (name != "open-loop") k.topRows(designs.at(name).gain.rows()) = designs.at(name).gain;
     const Eigen::MatrixXd a = lc.linear.a - lc.linear.b * k;
-    for (const Mode& m : ModesInBand(AnalyzeDiscreteModes(a, lc.linear.dt_s, *lc.model), 0.1, 2.0)) {
+    for (const Mode& m :
+         ModesInBand(AnalyzeDiscreteModes(a, lc.linear.dt_s, *lc.model), 0.1, 2.0)) {
       csv += fmt::format("{},{},{},{},{},{:d}\n", name, Number(m.eigenvalue.real()),
                          Number(m.eigenvalue.imag()), Number(m.freq_hz), Number(m.damping),
                          InterArea(m, lc.grid));
@@ -320,7 +343,8 @@ void WriteCurvesAndRisk(const Settings& s) {
   const fs::path curves = fs::path(s.out) / "curves";
   fs::create_directories(curves);
   for (const std::string name : {"SG", "SG-Risk", "VSC", "VSC-Risk"}) {
-    CopyFile(fs::path(s.gains_dir) / (GainFiles().at(name) + ".curve.csv"), curves / (name + ".curve.csv"));
+    CopyFile(fs::path(s.gains_dir) / (GainFiles().at(name) + ".curve.csv"),
+             curves / (name + ".curve.csv"));
   }
   // The no-WADC cost on the training's terms: the design model, the training disturbance.
   TrainingScenario t;
@@ -329,18 +353,24 @@ void WriteCurvesAndRisk(const Settings& s) {
   const LinearizedCase lc = DesignModel(t);
   const int ng = static_cast<int>(lc.grid.generators.size());
   const TrainingObjective objective(lc.linear, ng, t, nullptr, nullptr);
-  const double r0 = objective.EvaluateExpected(Eigen::MatrixXd::Zero(lc.linear.b.cols(), 4 * ng)).cost.r0();
+  const double r0 =
+      objective.EvaluateExpected(Eigen::MatrixXd::Zero(lc.linear.b.cols(), 4 * ng)).cost.r0();
   WriteFileAtomically((curves / "no-wadc.json").string(), json{{"R0", r0}}.dump(2) + "\n");
   std::string rc = "design,R0,Rc,Rc_standard_error,c,lambda\n";
-  for (const std::string name : {"SG", "SG-Risk", "VSC", "VSC-Risk", "VSC-Risk-c0.4", "VSC-Risk-c0.8", "VSC-Risk-PL"}) {
+  for (const std::string name :
+       {"SG", "SG-Risk", "VSC", "VSC-Risk", "VSC-Risk-c0.4", "VSC-Risk-c0.8", "VSC-Risk-PL"}) {
     const fs::path file = fs::path(s.gains_dir) / (GainFiles().at(name) + ".evaluation.json");
     if (!fs::exists(file)) {
-      spdlog::warn("{}: no evaluation of {} (wadc evaluate ... --json writes it); left out of rc.csv", file.string(), name);
+      spdlog::warn(
+          "{}: no evaluation of {} (wadc evaluate ... --json writes it); left out of rc.csv",
+          file.string(), name);
       continue;
     }
     const json e = json::parse(std::ifstream(file));
-    rc += fmt::format("{},{},{},{},{},{}\n", name, Number(e.at("R0").get<double>()), Number(e.at("Rc").get<double>()),
-                      Number(e.at("Rc_standard_error").get<double>()), Number(e.at("c").get<double>()), Number(e.at("lambda").get<double>()));
+    rc += fmt::format("{},{},{},{},{},{}\n", name, Number(e.at("R0").get<double>()),
+                      Number(e.at("Rc").get<double>()),
+                      Number(e.at("Rc_standard_error").get<double>()),
+                      Number(e.at("c").get<double>()), Number(e.at("lambda").get<double>()));
   }
   WriteFileAtomically((fs::path(s.out) / "rc.csv").string(), rc);
 }
@@ -356,22 +386,27 @@ std::string LaunchScenario(const Settings& s, const std::string& set, const std:
   std::vector<double> delays;
   for (int h : ScenarioLinks(test).delay_steps) delays.push_back(h * test.step_s);
   const std::string qos = std::string(WADC_SOURCE_DIR) + "/scenarios/qos/";
-  const std::string links = fs::absolute(dir / "links.xml").string();  // the scenario names it from its own folder
-  comm::WriteFixedDelayProfiles(qos + (realtime ? "wams-h100ms-best-effort.xml" : "wams-h100ms.xml"),
-                                test.grid, delays, links);
+  const std::string links =
+      fs::absolute(dir / "links.xml").string();  // the scenario names it from its own folder
+  comm::WriteFixedDelayProfiles(
+      qos + (realtime ? "wams-h100ms-best-effort.xml" : "wams-h100ms.xml"), test.grid, delays,
+      links);
   std::string yaml = fmt::format(
       "# {}/{} with {} over DDS ({}), written by wadc reproduce\n"
       "case: {}\nplant: {{model: 6th, exciters: paper}}\nhorizon_s: {}\nstep_s: {}\nseed: {}\n"
       "gain: {}\nchannel: {{qos: {}}}\n",
-      set, scenario, design.name, realtime ? "realtime, links emulated in the transport" : "lockstep",
+      set, scenario, design.name,
+      realtime ? "realtime, links emulated in the transport" : "lockstep",
       fs::absolute(s.case_file).string(), test.horizon_s, test.step_s, test.seed,
       fs::absolute(design.gain_file).string(), links);
-  yaml += realtime ? fmt::format("launch: {{mode: realtime, fail_safe: hold_last, command_deadline_s: 0.5, "
-                                 "domain: {}, participant: {}participant-emulated-links.xml}}\n",
-                                 s.domain, qos)
+  yaml += realtime ? fmt::format(
+                         "launch: {{mode: realtime, fail_safe: hold_last, command_deadline_s: 0.5, "
+                         "domain: {}, participant: {}participant-emulated-links.xml}}\n",
+                         s.domain, qos)
                    : fmt::format("launch: {{mode: lockstep, domain: {}}}\n", s.domain);
-  yaml += "disturbances:\n  - {type: impulse, channel: exciter, generators: all, amplitude: 1.0, "
-          "random: true, start_s: 0}\n";
+  yaml +=
+      "disturbances:\n  - {type: impulse, channel: exciter, generators: all, amplitude: 1.0, "
+      "random: true, start_s: 0}\n";
   const std::string file = (dir / "scenario.yaml").string();
   WriteFileAtomically(file, yaml);
   return file;
@@ -392,29 +427,35 @@ void RunOverDds(const Settings& s, const std::map<std::string, DesignUnderTest>&
   std::string csv =
       "design,scenario,run,msfd_coi_hz2,peak_bus3_hz,seen_freq_hz,seen_damping,completed,"
       "tick_lateness_ms_p99,command_age_steps_p99\n";
-  const int total = 2 * s.profile.dds_worst_per_design * static_cast<int>(s.profile.dds_designs.size());
+  const int total =
+      2 * s.profile.dds_worst_per_design * static_cast<int>(s.profile.dds_designs.size());
   int done = 0, ran = 0;  // ran: this time, not found done before (the pace of the estimate)
   const auto start = std::chrono::steady_clock::now();
   for (const std::string& name : s.profile.dds_designs) {
     std::vector<std::pair<double, const std::map<std::string, std::string>*>> ranked;
     for (const auto& row : delay) {
-      if (row.at("set") == "delay-0.10" && row.at("design") == name) ranked.push_back({Severity(row), &row});
+      if (row.at("set") == "delay-0.10" && row.at("design") == name)
+        ranked.push_back({Severity(row), &row});
     }
-    std::sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    std::sort(ranked.begin(), ranked.end(),
+              [](const auto& a, const auto& b) { return a.first > b.first; });
     ranked.resize(std::min<std::size_t>(ranked.size(), s.profile.dds_worst_per_design));
     for (const auto& [severity, row] : ranked) {
       const std::string& scenario = row->at("scenario");
-      csv += fmt::format("{},{},in-process,{},{},{},{},{},,\n", name, scenario, row->at("msfd_coi_hz2"),
-                         row->at("peak_bus3_hz"), row->at("seen_freq_hz"), row->at("seen_damping"),
-                         row->at("completed"));
+      csv += fmt::format("{},{},in-process,{},{},{},{},{},,\n", name, scenario,
+                         row->at("msfd_coi_hz2"), row->at("peak_bus3_hz"), row->at("seen_freq_hz"),
+                         row->at("seen_damping"), row->at("completed"));
       for (const bool realtime : {false, true}) {
-        const fs::path dir = fs::path(s.out) / "dds" / fmt::format("{}-{}-{}", name, scenario, realtime ? "realtime" : "lockstep");
+        const fs::path dir =
+            fs::path(s.out) / "dds" /
+            fmt::format("{}-{}-{}", name, scenario, realtime ? "realtime" : "lockstep");
         fs::create_directories(dir);
         if (!fs::exists(dir / "run" / "summary.json")) {
           const double elapsed = SecondsSince(start);
-          spdlog::info("dds: {} on delay-0.10/{} in {} (run {} of {}{})", name, scenario,
-                       realtime ? "realtime" : "lockstep", done + 1, total,
-                       ran > 0 ? fmt::format(", about {:.0f} s left", elapsed / ran * (total - done)) : "");
+          spdlog::info(
+              "dds: {} on delay-0.10/{} in {} (run {} of {}{})", name, scenario,
+              realtime ? "realtime" : "lockstep", done + 1, total,
+              ran > 0 ? fmt::format(", about {:.0f} s left", elapsed / ran * (total - done)) : "");
           // A process of its own per run: Fast DDS keeps the XML profiles a process loaded.
           const std::string command = fmt::format(
               "'{}' launch '{}' --out '{}' --no-plot > '{}' 2>&1", ProgramPath("wadc"),
@@ -422,9 +463,12 @@ void RunOverDds(const Settings& s, const std::map<std::string, DesignUnderTest>&
               (dir / "run").string(), (dir / "launch.log").string());
           const int code = std::system(command.c_str());
           ++ran;
-          if (code != 0) spdlog::warn("dds: the run in {} ended with status {} (launch.log says why)", dir.string(), code);
+          if (code != 0)
+            spdlog::warn("dds: the run in {} ended with status {} (launch.log says why)",
+                         dir.string(), code);
           if (!fs::exists(dir / "run" / "summary.json")) {
-            throw SolverError(fmt::format("dds: {} wrote no summary.json; see {}", command, (dir / "launch.log").string()));
+            throw SolverError(fmt::format("dds: {} wrote no summary.json; see {}", command,
+                                          (dir / "launch.log").string()));
           }
         }
         ++done;
@@ -434,10 +478,13 @@ void RunOverDds(const Settings& s, const std::map<std::string, DesignUnderTest>&
         const json& seen = m.at("inter_area_modes_seen");
         const json& pace = grid.at("realtime");
         const auto percentile = [&](const char* key) {
-          return realtime && pace.at(key).is_number() ? Number(pace.at(key).get<double>()) : std::string();
+          return realtime && pace.at(key).is_number() ? Number(pace.at(key).get<double>())
+                                                      : std::string();
         };
-        csv += fmt::format("{},{},{},{},{},{},{},{:d},{},{}\n", name, scenario, realtime ? "realtime" : "lockstep",
-                           Number(m.at("msfd_coi_hz2").get<double>()), Number(PeakBus3(dir / "run" / "trajectory.csv", nominal_hz)),
+        csv += fmt::format("{},{},{},{},{},{},{},{:d},{},{}\n", name, scenario,
+                           realtime ? "realtime" : "lockstep",
+                           Number(m.at("msfd_coi_hz2").get<double>()),
+                           Number(PeakBus3(dir / "run" / "trajectory.csv", nominal_hz)),
                            seen.empty() ? "" : Number(seen[0].at("freq_hz").get<double>()),
                            seen.empty() ? "" : Number(seen[0].at("damping").get<double>()),
                            grid.at("failure").get<std::string>().empty(),

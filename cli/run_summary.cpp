@@ -10,7 +10,11 @@
 namespace wadc::cli {
 
 nlohmann::json LinkSummary(const std::vector<nlohmann::json>& agents) {
-  struct Link { double delay_min = 1e9, delay_max = 0; long lost = 0, used = 0; double age_max = 0; };
+  struct Link {
+    double delay_min = 1e9, delay_max = 0;
+    long lost = 0, used = 0;
+    double age_max = 0;
+  };
   std::map<std::string, Link> links;
   for (const nlohmann::json& a : agents) {
     if (!a.is_object()) continue;  // an agent that died (or still runs, started by hand)
@@ -29,7 +33,8 @@ nlohmann::json LinkSummary(const std::vector<nlohmann::json>& agents) {
   }
   nlohmann::json out = nlohmann::json::object();
   for (const auto& [g, s] : links) {
-    out[g] = {{"delay_s_min", s.delay_min}, {"delay_s_max", s.delay_max},
+    out[g] = {{"delay_s_min", s.delay_min},
+              {"delay_s_max", s.delay_max},
               {"loss_rate", s.used > 0 ? static_cast<double>(s.lost) / s.used : 0.0},
               {"max_sample_age_s", s.age_max}};
   }
@@ -42,7 +47,8 @@ std::string LinkLine(const nlohmann::json& links, const Case& c) {
     if (!links.contains(g.id)) continue;
     const nlohmann::json& l = links[g.id];
     const double lo = l["delay_s_min"], hi = l["delay_s_max"];
-    const std::string delay = lo == hi ? fmt::format("{:.2f}", lo) : fmt::format("{:.2f}-{:.2f}", lo, hi);
+    const std::string delay =
+        lo == hi ? fmt::format("{:.2f}", lo) : fmt::format("{:.2f}-{:.2f}", lo, hi);
     parts.push_back(fmt::format("{} {} {:.1f}", g.id, delay, 100.0 * l["loss_rate"].get<double>()));
   }
   return fmt::format("{}", fmt::join(parts, ", "));
@@ -61,7 +67,9 @@ nlohmann::json Timeline(const nlohmann::json& grid, double launched_unix_s, doub
 }
 
 nlohmann::json MeanProfile(const std::vector<nlohmann::json>& reports) {
-  nlohmann::json mean = {{"steps", 0L}, {"ms_per_step", nlohmann::json::object()}, {"arrival_ms", nlohmann::json::object()}};
+  nlohmann::json mean = {{"steps", 0L},
+                         {"ms_per_step", nlohmann::json::object()},
+                         {"arrival_ms", nlohmann::json::object()}};
   std::map<std::string, int> arrivals;
   int n = 0;
   for (const nlohmann::json& r : reports) {
@@ -75,7 +83,8 @@ nlohmann::json MeanProfile(const std::vector<nlohmann::json>& reports) {
     for (const auto& [source, a] : p.at("arrival_ms").items()) {
       nlohmann::json& sum = mean["arrival_ms"][source];
       if (arrivals[source]++ == 0) sum = {{"p50", 0.0}, {"p99", 0.0}, {"max", 0.0}};
-      for (const char* q : {"p50", "p99", "max"}) sum[q] = sum[q].get<double>() + a.at(q).get<double>();
+      for (const char* q : {"p50", "p99", "max"})
+        sum[q] = sum[q].get<double>() + a.at(q).get<double>();
     }
   }
   for (auto& [phase, ms] : mean["ms_per_step"].items()) ms = ms.get<double>() / std::max(n, 1);
@@ -93,14 +102,18 @@ nlohmann::json CpuPerStep(const nlohmann::json& grid, const std::vector<nlohmann
     const nlohmann::json& p = r.at("step_profile");
     if (!p.contains("cpu_ms_per_step")) return;
     *ms += p.at("cpu_ms_per_step").get<double>();
-    for (const auto& [kind, n] : p.at("context_switches_per_step").items()) switches += n.get<double>();
+    for (const auto& [kind, n] : p.at("context_switches_per_step").items())
+      switches += n.get<double>();
   };
   add(grid, &grid_ms);
   for (const nlohmann::json& r : reports) add(r, &agents_ms);
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-  return {{"grid_sim_ms_per_step", grid_ms}, {"agents_ms_per_step", agents_ms},
-          {"all_ms_per_step", grid_ms + agents_ms}, {"context_switches_per_step", switches},
-          {"cores", cores}, {"least_wall_ms_per_step", (grid_ms + agents_ms) / cores}};
+  return {{"grid_sim_ms_per_step", grid_ms},
+          {"agents_ms_per_step", agents_ms},
+          {"all_ms_per_step", grid_ms + agents_ms},
+          {"context_switches_per_step", switches},
+          {"cores", cores},
+          {"least_wall_ms_per_step", (grid_ms + agents_ms) / cores}};
 }
 
 LinkTampering WamsTotals(const std::vector<nlohmann::json>& reports) {

@@ -38,7 +38,8 @@ void Openssl(const std::vector<std::string>& args, const fs::path& log) {
   argv.insert(argv.end(), args.begin(), args.end());
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0600);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(),
+                                   O_WRONLY | O_CREAT | O_APPEND, 0600);
   posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
   std::vector<char*> raw;
   for (std::string& a : argv) raw.push_back(a.data());
@@ -46,7 +47,9 @@ void Openssl(const std::vector<std::string>& args, const fs::path& log) {
   pid_t pid = -1;
   const int error = posix_spawn(&pid, kOpenssl, &actions, nullptr, raw.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
-  if (error != 0) throw std::runtime_error(std::string("could not start ") + kOpenssl + ": " + std::strerror(error));
+  if (error != 0)
+    throw std::runtime_error(std::string("could not start ") + kOpenssl + ": " +
+                             std::strerror(error));
   int status = 0;
   waitpid(pid, &status, 0);
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
@@ -57,35 +60,58 @@ void Openssl(const std::vector<std::string>& args, const fs::path& log) {
 
 void NewKey(const fs::path& key, const fs::path& log) {
   // ECDSA P-256: a signature algorithm PKI-DH accepts, and quick to make and to use.
-  Openssl({"genpkey", "-algorithm", "EC", "-pkeyopt", "ec_paramgen_curve:P-256", "-out", key.string()}, log);
+  Openssl(
+      {"genpkey", "-algorithm", "EC", "-pkeyopt", "ec_paramgen_curve:P-256", "-out", key.string()},
+      log);
   fs::permissions(key, fs::perms::owner_read | fs::perms::owner_write);
 }
 
 void MakeCa(const comm::SecurityFiles& f, const fs::path& ca_key, const fs::path& log) {
   NewKey(ca_key, log);
-  Openssl({"req", "-x509", "-new", "-key", ca_key.string(), "-subj", fmt::format("/O={}/CN={} CA", kOrganization, kOrganization),
-           "-days", std::to_string(kValidDays), "-sha256", "-addext", "basicConstraints=critical,CA:TRUE",
-           "-out", f.ca_certificate}, log);
+  Openssl({"req", "-x509", "-new", "-key", ca_key.string(), "-subj",
+           fmt::format("/O={}/CN={} CA", kOrganization, kOrganization), "-days",
+           std::to_string(kValidDays), "-sha256", "-addext", "basicConstraints=critical,CA:TRUE",
+           "-out", f.ca_certificate},
+          log);
 }
 
 void MakeIdentity(const comm::SecurityFiles& f, const std::string& identity, int serial,
                   const fs::path& ca_key, const fs::path& log) {
   fs::create_directories(fs::path(f.certificate).parent_path());
   NewKey(f.private_key, log);
-  Openssl({"req", "-new", "-x509", "-key", f.private_key, "-subj", fmt::format("/O={}/CN={}", kOrganization, identity),
-           "-CA", f.ca_certificate, "-CAkey", ca_key.string(), "-set_serial", std::to_string(serial),
-           "-days", std::to_string(kValidDays), "-sha256", "-addext", "basicConstraints=critical,CA:FALSE",
-           "-out", f.certificate}, log);
+  Openssl({"req",
+           "-new",
+           "-x509",
+           "-key",
+           f.private_key,
+           "-subj",
+           fmt::format("/O={}/CN={}", kOrganization, identity),
+           "-CA",
+           f.ca_certificate,
+           "-CAkey",
+           ca_key.string(),
+           "-set_serial",
+           std::to_string(serial),
+           "-days",
+           std::to_string(kValidDays),
+           "-sha256",
+           "-addext",
+           "basicConstraints=critical,CA:FALSE",
+           "-out",
+           f.certificate},
+          log);
 }
 
 // S/MIME as Fast DDS reads it: the document as signed text, the CA's certificate enclosed.
 void Sign(const fs::path& xml, const std::string& signed_file, const comm::SecurityFiles& f,
           const fs::path& ca_key, const fs::path& log) {
   Openssl({"smime", "-sign", "-text", "-in", xml.string(), "-out", signed_file, "-signer",
-           f.ca_certificate, "-inkey", ca_key.string()}, log);
+           f.ca_certificate, "-inkey", ca_key.string()},
+          log);
 }
 
-constexpr const char* kDomains = "<domains><id_range><min>0</min><max>232</max></id_range></domains>";
+constexpr const char* kDomains =
+    "<domains><id_range><min>0</min><max>232</max></id_range></domains>";
 
 // Every topic's samples encrypted: PMU states and commands tell an eavesdropper the grid's
 // operating point and its controller, and AES-GCM authenticates what it encrypts. Every
@@ -165,8 +191,8 @@ std::string PermissionsXml(const process::IdentityGrant& g, const std::string& s
   </permissions>
 </dds>
 )",
-                     g.identity, subject, UtcTime(now - 86400), UtcTime(now + 86400L * kValidDays), kDomains,
-                     TopicList(g.topics.publish), TopicList(g.topics.subscribe));
+                     g.identity, subject, UtcTime(now - 86400), UtcTime(now + 86400L * kValidDays),
+                     kDomains, TopicList(g.topics.publish), TopicList(g.topics.subscribe));
 }
 
 void WriteText(const fs::path& file, const std::string& text) {
@@ -181,7 +207,8 @@ void RunSecurityInit(const std::string& scenario, const fs::path& dir, int worke
   const std::vector<process::IdentityGrant> grants = process::SecureIdentities(s, count);
   const comm::SecurityFiles folder = comm::SecurityFilesOf(dir.string(), "");
   if (fs::exists(folder.ca_certificate)) {
-    throw InputError(dir.string() + ": already holds a CA (ca.cert.pem): a new one would void "
+    throw InputError(dir.string() +
+                     ": already holds a CA (ca.cert.pem): a new one would void "
                      "its identities; remove the folder or choose another");
   }
   fs::create_directories(dir / "identities");
@@ -198,10 +225,11 @@ void RunSecurityInit(const std::string& scenario, const fs::path& dir, int worke
     Sign(xml, f.permissions, f, ca_key, log);
     comm::CheckSecurityFiles(f);
   }
-  fmt::print("security init: a CA, {} identities (grid_sim, {} agents, the trainer, the sweep, {} "
-             "workers of each) with their permissions, and the governance in {}\n"
-             "        the CA's key {} signs nothing at run time: keep it off the hosts\n",
-             grants.size(), grants.size() - 3 - 2 * count, count, dir.string(), ca_key.string());
+  fmt::print(
+      "security init: a CA, {} identities (grid_sim, {} agents, the trainer, the sweep, {} "
+      "workers of each) with their permissions, and the governance in {}\n"
+      "        the CA's key {} signs nothing at run time: keep it off the hosts\n",
+      grants.size(), grants.size() - 3 - 2 * count, count, dir.string(), ca_key.string());
 }
 
 }  // namespace
@@ -209,8 +237,9 @@ void RunSecurityInit(const std::string& scenario, const fs::path& dir, int worke
 void AddSecurityCommand(CLI::App& app) {
   auto* security = app.add_subcommand("security", "DDS Security for the processes of a run");
   security->require_subcommand(1);
-  auto* init = security->add_subcommand(
-      "init", "a CA, an identity per process of the scenario's roles, the signed governance and permissions");
+  auto* init = security->add_subcommand("init",
+                                        "a CA, an identity per process of the scenario's roles, "
+                                        "the signed governance and permissions");
   static std::string scenario, out;
   static int workers = 4;
   init->add_option("scenario", scenario, "scenario file (YAML): its case decides the agents")

@@ -71,7 +71,8 @@ int RemoveZombies() {
   }
   for (const fs::path& lock : locks) {
     if (HeldByALiveProcess(lock)) continue;
-    const std::string owner = lock.filename().string().substr(0, lock.filename().string().size() - 3);
+    const std::string owner =
+        lock.filename().string().substr(0, lock.filename().string().size() - 3);
     for (const std::string& f : {owner, lock.filename().string(), "sem." + owner + "_mutex"}) {
       if (fs::remove(fs::path("/dev/shm") / f, ec)) ++removed;
     }

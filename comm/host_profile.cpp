@@ -10,16 +10,19 @@ std::string HostParticipantProfile(const std::vector<LaunchHost>& hosts, const L
                                    bool emulate_links) {
   std::string peers;
   for (const LaunchHost& h : hosts) {
-    peers += fmt::format("            <locator><udpv4><address>{}</address></udpv4></locator>\n", h.address);
+    peers += fmt::format("            <locator><udpv4><address>{}</address></udpv4></locator>\n",
+                         h.address);
   }
-  const std::string library =
-      emulate_links ? "  <library_settings><intraprocess_delivery>OFF</intraprocess_delivery></library_settings>\n"
-                    : "";
+  const std::string library = emulate_links ? "  "
+                                              "<library_settings><intraprocess_delivery>OFF</"
+                                              "intraprocess_delivery></library_settings>\n"
+                                            : "";
   const std::string emulation =
-      emulate_links ? fmt::format("        <propertiesPolicy><properties>\n"
-                                  "          <property><name>{}</name><value>receive</value></property>\n"
-                                  "        </properties></propertiesPolicy>\n",
-                                  kLinkEmulationProperty)
+      emulate_links ? fmt::format(
+                          "        <propertiesPolicy><properties>\n"
+                          "          <property><name>{}</name><value>receive</value></property>\n"
+                          "        </properties></propertiesPolicy>\n",
+                          kLinkEmulationProperty)
                     : "";
   return fmt::format(R"(<?xml version="1.0" encoding="UTF-8" ?>
 <!-- Written by wadc launch --host {name} from the scenario's launch.hosts. -->
@@ -50,8 +53,9 @@ std::string HostParticipantProfile(const std::vector<LaunchHost>& hosts, const L
   </profiles>
 </dds>
 )",
-                     fmt::arg("name", host.name), fmt::arg("library", library), fmt::arg("address", host.address),
-                     fmt::arg("emulation", emulation), fmt::arg("peers", peers));
+                     fmt::arg("name", host.name), fmt::arg("library", library),
+                     fmt::arg("address", host.address), fmt::arg("emulation", emulation),
+                     fmt::arg("peers", peers));
 }
 
 }  // namespace wadc::comm

@@ -21,7 +21,7 @@ using eprosima::fastrtps::rtps::Locator_t;
 using eprosima::fastrtps::rtps::octet;
 
 // RTPS 2.x wire layout (OMG DDSI-RTPS 2.5, 8.3.3 and 9.4.5).
-constexpr std::uint32_t kHeaderBytes = 20;       // "RTPS", version, vendor, guidPrefix
+constexpr std::uint32_t kHeaderBytes = 20;  // "RTPS", version, vendor, guidPrefix
 constexpr std::uint8_t kHeartbeat = 0x07;
 constexpr std::uint8_t kGap = 0x08;
 constexpr std::uint8_t kInfoSource = 0x0c;
@@ -43,8 +43,9 @@ LinkEmulation::LinkEmulation(const ChannelModel& channel, double step_s)
   for (int h : channel.delay_steps) delay_s_.push_back(h * step_s);
 }
 
-void LinkEmulation::on_subscription_matched(eprosima::fastdds::dds::DataReader* /*reader*/,
-                                            const eprosima::fastdds::dds::SubscriptionMatchedStatus& info) {
+void LinkEmulation::on_subscription_matched(
+    eprosima::fastdds::dds::DataReader* /*reader*/,
+    const eprosima::fastdds::dds::SubscriptionMatchedStatus& info) {
   const GUID_t writer = eprosima::fastrtps::rtps::iHandle2GUID(info.last_publication_handle);
   const std::lock_guard<std::mutex> lock(mutex_);
   if (info.current_count_change > 0) pmu_writers_.insert(writer);
@@ -166,7 +167,8 @@ class LinkEmulationTransport final : public rtps::ChainingTransport {
                          std::chrono::duration<double>(*hold));
     {
       const std::lock_guard<std::mutex> lock(mutex_);
-      queue_.push(Held{due, sequence_++, std::vector<octet>(buffer, buffer + size), next, local, remote});
+      queue_.push(
+          Held{due, sequence_++, std::vector<octet>(buffer, buffer + size), next, local, remote});
     }
     wake_.notify_one();
   }
@@ -216,8 +218,8 @@ class LinkEmulationTransport final : public rtps::ChainingTransport {
       const Held h = queue_.top();  // still due: CloseInputChannel did not take it
       queue_.pop();
       lock.unlock();
-      h.next->OnDataReceived(h.datagram.data(), static_cast<uint32_t>(h.datagram.size()),
-                             h.local, h.remote);
+      h.next->OnDataReceived(h.datagram.data(), static_cast<uint32_t>(h.datagram.size()), h.local,
+                             h.remote);
     }
   }
 
@@ -239,15 +241,18 @@ rtps::TransportInterface* LinkEmulationDescriptor::create_transport() const {
 }  // namespace
 
 std::shared_ptr<rtps::TransportDescriptorInterface> WithLinkEmulation(
-    std::shared_ptr<rtps::TransportDescriptorInterface> low, std::shared_ptr<LinkEmulation> emulation) {
+    std::shared_ptr<rtps::TransportDescriptorInterface> low,
+    std::shared_ptr<LinkEmulation> emulation) {
   return std::make_shared<LinkEmulationDescriptor>(std::move(low), std::move(emulation));
 }
 
 std::shared_ptr<LinkEmulation> TransportLinks(const Scenario& s) {
   if (!ProfileEmulatesLinks(RunProfileFiles(s))) return nullptr;
   if (s.launch.mode != LaunchOptions::TimeMode::kRealtime) {
-    throw InputError(s.file + ": launch.mode: the participant profile emulates the links in the "
-                     "transport (" + std::string(kLinkEmulationProperty) +
+    throw InputError(s.file +
+                     ": launch.mode: the participant profile emulates the links in the "
+                     "transport (" +
+                     std::string(kLinkEmulationProperty) +
                      "), which needs realtime; lockstep delays in simulation time");
   }
   return std::make_shared<LinkEmulation>(ScenarioLinks(s), s.step_s);

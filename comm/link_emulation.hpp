@@ -11,9 +11,9 @@
 // receivers expect one thread per input channel).
 #pragma once
 
-#include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/rtps/transport/ChainingTransportDescriptor.h>
 #include <fastrtps/rtps/common/Guid.h>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
 
 #include <cstdint>
 #include <map>
@@ -24,8 +24,8 @@
 #include <set>
 #include <vector>
 
-#include "core/simulation/scenario.hpp"
 #include "core/control/wams_channel.hpp"
+#include "core/simulation/scenario.hpp"
 
 namespace wadc::comm {
 
@@ -42,8 +42,9 @@ class LinkEmulation final : public eprosima::fastdds::dds::DataReaderListener {
   LinkEmulation(const ChannelModel& channel, double step_s);
 
   // The PMU reader's matched writers: whose DATA are PMU samples.
-  void on_subscription_matched(eprosima::fastdds::dds::DataReader* reader,
-                               const eprosima::fastdds::dds::SubscriptionMatchedStatus& info) override;
+  void on_subscription_matched(
+      eprosima::fastdds::dds::DataReader* reader,
+      const eprosima::fastdds::dds::SubscriptionMatchedStatus& info) override;
 
   // How long to hold a received datagram (0 when it carries no PMU sample), or none to drop.
   std::optional<double> HoldFor(const std::uint8_t* datagram, std::uint32_t size);

@@ -1,11 +1,11 @@
 #include "comm/participant.hpp"
 
-#include <fastdds/dds/core/condition/GuardCondition.hpp>
-#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
-#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/rtps/transport/UDPTransportDescriptor.h>
 #include <fastrtps/rtps/attributes/PropertyPolicy.h>
 #include <fastrtps/xmlparser/XMLProfileManager.h>
+#include <fastdds/dds/core/condition/GuardCondition.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 
 #include <spdlog/spdlog.h>
 #include <sys/resource.h>
@@ -24,9 +24,13 @@ namespace wadc::comm {
 
 namespace dds = eprosima::fastdds::dds;
 
-std::string topic::PmuOfArea(int area_id) { return std::string(kPmu) + "/area-" + std::to_string(area_id); }
+std::string topic::PmuOfArea(int area_id) {
+  return std::string(kPmu) + "/area-" + std::to_string(area_id);
+}
 
-std::string topic::CommandOf(const std::string& agent) { return std::string(kCommand) + "/" + agent; }
+std::string topic::CommandOf(const std::string& agent) {
+  return std::string(kCommand) + "/" + agent;
+}
 
 std::string topic::ReportOf(const std::string& agent) { return std::string(kReport) + "/" + agent; }
 
@@ -39,8 +43,9 @@ void LoadProfiles(const std::string& xml_file) {
   if (loaded.count(xml_file) != 0) return;
   if (dds::DomainParticipantFactory::get_instance()->load_XML_profiles_file(xml_file) !=
       ReturnCode_t::RETCODE_OK) {
-    throw InputError(xml_file + ": Fast DDS could not load these XML profiles (its message "
-                                "above says where)");
+    throw InputError(xml_file +
+                     ": Fast DDS could not load these XML profiles (its message "
+                     "above says where)");
   }
   loaded.insert(xml_file);
 }
@@ -54,13 +59,15 @@ constexpr const char* kSecureParticipantProfile = "wadc/participant/secure";
 // file's leaves shared memory out: docs/security.md), else the participant profile.
 const char* ProfileFor(bool secure) {
   eprosima::fastrtps::ParticipantAttributes unused;
-  const bool has_secure = secure && eprosima::fastrtps::xmlparser::XMLProfileManager::fillParticipantAttributes(
-                                        kSecureParticipantProfile, unused, false) ==
-                                        eprosima::fastrtps::xmlparser::XMLP_ret::XML_OK;
+  const bool has_secure =
+      secure && eprosima::fastrtps::xmlparser::XMLProfileManager::fillParticipantAttributes(
+                    kSecureParticipantProfile, unused, false) ==
+                    eprosima::fastrtps::xmlparser::XMLP_ret::XML_OK;
   return has_secure ? kSecureParticipantProfile : kParticipantProfile;
 }
 
-dds::DomainParticipantQos ParticipantQos(const std::vector<std::string>& profile_files, bool secure = false) {
+dds::DomainParticipantQos ParticipantQos(const std::vector<std::string>& profile_files,
+                                         bool secure = false) {
   for (const std::string& f : profile_files) LoadProfiles(f);
   dds::DomainParticipantQos qos;
   if (dds::DomainParticipantFactory::get_instance()->get_participant_qos_from_profile(
@@ -89,7 +96,8 @@ bool ProfileEmulatesLinks(const std::vector<std::string>& profile_files) {
   const bool udp_only =
       !transports.empty() && !qos.transport().use_builtin_transports &&
       std::all_of(transports.begin(), transports.end(), [](const auto& t) {
-        return std::dynamic_pointer_cast<eprosima::fastdds::rtps::UDPTransportDescriptor>(t) != nullptr;
+        return std::dynamic_pointer_cast<eprosima::fastdds::rtps::UDPTransportDescriptor>(t) !=
+               nullptr;
       });
   if (!udp_only) {
     throw InputError(profile_files.front() + ": participant 'wadc/participant': property " +
@@ -105,11 +113,14 @@ void RequireTopicProfiles(const std::vector<std::string>& topics, const std::str
   for (const std::string& t : topics) {
     eprosima::fastrtps::PublisherAttributes writer;
     eprosima::fastrtps::SubscriberAttributes reader;
-    const bool has_writer = xml::XMLProfileManager::fillPublisherAttributes(t, writer, false) == xml::XMLP_ret::XML_OK;
-    const bool has_reader = xml::XMLProfileManager::fillSubscriberAttributes(t, reader, false) == xml::XMLP_ret::XML_OK;
+    const bool has_writer =
+        xml::XMLProfileManager::fillPublisherAttributes(t, writer, false) == xml::XMLP_ret::XML_OK;
+    const bool has_reader =
+        xml::XMLProfileManager::fillSubscriberAttributes(t, reader, false) == xml::XMLP_ret::XML_OK;
     if (!has_writer || !has_reader) {
       throw InputError(file + ": no " + (has_writer ? "data_reader" : "data_writer") +
-                       " profile '" + t + "' (each topic needs a data_writer and a data_reader "
+                       " profile '" + t +
+                       "' (each topic needs a data_writer and a data_reader "
                        "profile named as the topic)");
     }
   }
@@ -119,7 +130,8 @@ namespace {
 
 // The security properties join the profile's QoS here, in code, rather than in a profile:
 // they name one identity's files, while a profile is shared by every process of a host.
-void AddSecurity(const std::string& name, const SecureIdentity& security, dds::DomainParticipantQos& qos) {
+void AddSecurity(const std::string& name, const SecureIdentity& security,
+                 dds::DomainParticipantQos& qos) {
   const SecurityFiles files =
       SecurityFilesOf(security.dir, security.identity.empty() ? name : security.identity);
   CheckSecurityFiles(files);
@@ -147,10 +159,12 @@ Participant::Participant(const std::string& name, int domain_id,
   if (security.enabled()) AddSecurity(name, security, qos);
   participant_ = factory->create_participant(domain_id, qos);
   if (participant_ == nullptr && security.enabled()) {
-    throw InputError(name + ": Fast DDS refused the security files of " + security.dir +
-                     " (its message above says which; e.g. permissions that grant another subject)");
+    throw InputError(
+        name + ": Fast DDS refused the security files of " + security.dir +
+        " (its message above says which; e.g. permissions that grant another subject)");
   }
-  if (participant_ == nullptr) throw std::runtime_error(name + ": could not create the participant");
+  if (participant_ == nullptr)
+    throw std::runtime_error(name + ": could not create the participant");
   if (security.enabled()) {
     spdlog::info("{}: DDS Security on, as identity '{}' of {}", name,
                  security.identity.empty() ? name : security.identity, security.dir);
@@ -252,8 +266,8 @@ void HistoryRelease::BeforeWrite() {
   }
   total_readers_ = status.total_count;
   readers_ = status.current_count;
-  if (!release_pending_ ||
-      writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(0, 0)) != ReturnCode_t::RETCODE_OK) {
+  if (!release_pending_ || writer_->wait_for_acknowledgments(
+                               eprosima::fastrtps::Duration_t(0, 0)) != ReturnCode_t::RETCODE_OK) {
     return;
   }
   std::size_t removed = 0;
@@ -274,8 +288,9 @@ void AwaitDeliveryOf(dds::DataWriter& writer, std::chrono::milliseconds timeout)
   }
   const auto left = std::chrono::duration_cast<std::chrono::nanoseconds>(
       std::max(deadline - std::chrono::steady_clock::now(), std::chrono::steady_clock::duration{}));
-  writer.wait_for_acknowledgments(eprosima::fastrtps::Duration_t(
-      static_cast<int32_t>(left.count() / 1000000000), static_cast<uint32_t>(left.count() % 1000000000)));
+  writer.wait_for_acknowledgments(
+      eprosima::fastrtps::Duration_t(static_cast<int32_t>(left.count() / 1000000000),
+                                     static_cast<uint32_t>(left.count() % 1000000000)));
 }
 
 }  // namespace wadc::comm

@@ -62,8 +62,9 @@ class LinkEmulation;
 
 // The topics every run's processes use (the WAMS links have profiles of their own).
 inline const std::vector<std::string>& RunTopics() {
-  static const std::vector<std::string> topics = {topic::kMeasurement, topic::kCommand, topic::kPolicy,
-                                                  topic::kClock, topic::kStatus, topic::kReport};
+  static const std::vector<std::string> topics = {topic::kMeasurement, topic::kCommand,
+                                                  topic::kPolicy,      topic::kClock,
+                                                  topic::kStatus,      topic::kReport};
   return topics;
 }
 
@@ -195,7 +196,9 @@ class DataWaiter {
   DataWaiter& operator=(const DataWaiter&) = delete;
 
   template <class M, class P>
-  void Attach(const Reader<M, P>& reader) { Attach(reader.get()); }
+  void Attach(const Reader<M, P>& reader) {
+    Attach(reader.get());
+  }
   // False on timeout; true once a stop is requested, at every call.
   bool Wait(std::chrono::microseconds timeout);
 

@@ -76,7 +76,8 @@ void CheckSignedDocument(const std::string& file, X509* ca) {
   X509_STORE_add_cert(store.get(), ca);
   const Bio out(BIO_new(BIO_s_mem()));
   if (PKCS7_verify(p7.get(), nullptr, store.get(), content, out.get(), PKCS7_TEXT) != 1) {
-    Reject(file, "expected a document signed by the CA of this folder (the signature does not verify)");
+    Reject(file,
+           "expected a document signed by the CA of this folder (the signature does not verify)");
   }
 }
 
@@ -103,7 +104,8 @@ std::string SubjectName(const std::string& certificate_file) {
   const Certificate c(PEM_read_bio_X509(bio.get(), nullptr, nullptr, nullptr));
   if (!c) Reject(certificate_file, "expected a PEM X.509 certificate");
   const Bio out(BIO_new(BIO_s_mem()));
-  X509_NAME_print_ex(out.get(), X509_get_subject_name(c.get()), 0, XN_FLAG_RFC2253 & ~ASN1_STRFLGS_ESC_MSB);
+  X509_NAME_print_ex(out.get(), X509_get_subject_name(c.get()), 0,
+                     XN_FLAG_RFC2253 & ~ASN1_STRFLGS_ESC_MSB);
   char* text = nullptr;
   const long length = BIO_get_mem_data(out.get(), &text);
   return std::string(text, static_cast<std::size_t>(length));

@@ -1,7 +1,7 @@
 #include "comm/stop_signal.hpp"
 
-#include <fastdds/dds/core/condition/GuardCondition.hpp>
 #include <semaphore.h>
+#include <fastdds/dds/core/condition/GuardCondition.hpp>
 
 #include <atomic>
 #include <cerrno>

@@ -24,8 +24,9 @@ namespace xml = eprosima::fastrtps::xmlparser;
 std::map<std::string, PublisherAttributes> WriterProfiles(const std::string& file) {
   xml::up_base_node_t root;
   if (xml::XMLParser::loadXML(file, root) != xml::XMLP_ret::XML_OK || !root) {
-    throw InputError(file + ": not a Fast DDS XML profile file that parses (Fast DDS says why "
-                            "above)");
+    throw InputError(file +
+                     ": not a Fast DDS XML profile file that parses (Fast DDS says why "
+                     "above)");
   }
   std::map<std::string, PublisherAttributes> profiles;
   const auto visit = [&profiles](auto&& self, xml::BaseNode* node) -> void {
@@ -197,21 +198,28 @@ void WriteFixedDelayProfiles(const std::string& base, const Case& c,
   }
   tinyxml2::XMLDocument doc;
   if (doc.LoadFile(base.c_str()) != tinyxml2::XML_SUCCESS) throw InputError(base + ": not XML");
-  tinyxml2::XMLElement* profiles = doc.RootElement() ? doc.RootElement()->FirstChildElement("profiles") : nullptr;
+  tinyxml2::XMLElement* profiles =
+      doc.RootElement() ? doc.RootElement()->FirstChildElement("profiles") : nullptr;
   tinyxml2::XMLElement* writer = profiles ? profiles->FirstChildElement("data_writer") : nullptr;
-  while (writer && std::string(writer->Attribute("profile_name") ? writer->Attribute("profile_name") : "") != kWamsProfile) {
+  while (writer && std::string(writer->Attribute("profile_name") ? writer->Attribute("profile_name")
+                                                                 : "") != kWamsProfile) {
     writer = writer->NextSiblingElement("data_writer");
   }
-  if (!writer) throw InputError(base + ": no data_writer profile '" + std::string(kWamsProfile) + "'");
+  if (!writer)
+    throw InputError(base + ": no data_writer profile '" + std::string(kWamsProfile) + "'");
   for (std::size_t i = 0; i < delays_s.size(); ++i) {
     auto* link = writer->DeepClone(&doc)->ToElement();
-    link->SetAttribute("profile_name", (std::string(kWamsProfile) + "/" + c.generators[i].id).c_str());
-    tinyxml2::XMLElement* duration = link->FirstChildElement("qos")
-                                         ? link->FirstChildElement("qos")->FirstChildElement("latencyBudget")
-                                         : nullptr;
+    link->SetAttribute("profile_name",
+                       (std::string(kWamsProfile) + "/" + c.generators[i].id).c_str());
+    tinyxml2::XMLElement* duration =
+        link->FirstChildElement("qos")
+            ? link->FirstChildElement("qos")->FirstChildElement("latencyBudget")
+            : nullptr;
     duration = duration ? duration->FirstChildElement("duration") : nullptr;
-    if (!duration || !duration->FirstChildElement("sec") || !duration->FirstChildElement("nanosec")) {
-      throw InputError(base + ": profile '" + std::string(kWamsProfile) + "' has no latencyBudget duration");
+    if (!duration || !duration->FirstChildElement("sec") ||
+        !duration->FirstChildElement("nanosec")) {
+      throw InputError(base + ": profile '" + std::string(kWamsProfile) +
+                       "' has no latencyBudget duration");
     }
     const double whole = std::floor(delays_s[i]);
     duration->FirstChildElement("sec")->SetText(static_cast<long>(whole));
@@ -222,7 +230,8 @@ void WriteFixedDelayProfiles(const std::string& base, const Case& c,
          p = p->NextSiblingElement("property")) {
       const tinyxml2::XMLElement* name = p->FirstChildElement("name");
       tinyxml2::XMLElement* value = p->FirstChildElement("value");
-      if (name && value && name->GetText() && std::string(name->GetText()) == "wadc.channel.delay") {
+      if (name && value && name->GetText() &&
+          std::string(name->GetText()) == "wadc.channel.delay") {
         value->SetText("fixed");
       }
     }

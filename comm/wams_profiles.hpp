@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
+#include "core/control/wams_channel.hpp"
 #include "core/io/case.hpp"
 #include "core/simulation/scenario.hpp"
-#include "core/control/wams_channel.hpp"
 
 namespace wadc::comm {
 

@@ -42,19 +42,13 @@ class Decoding final : public Generated {
 // struct of idl/wadc.idl is in this list. A new type goes at the end: an input picks its
 // type by its first byte modulo the count, so a regression input (fuzz/regressions/) whose
 // first byte is the count or more must then be given its type's index instead.
-using WireTypes = std::tuple<
-    Decoding<msg::PlantMeasurementPubSubType>,
-    Decoding<msg::PmuFramePubSubType>,
-    Decoding<msg::CommandFramePubSubType>,
-    Decoding<msg::PolicyPubSubType>,
-    Decoding<msg::SimClockPubSubType>,
-    Decoding<msg::AgentStatusPubSubType>,
-    Decoding<msg::TrainingSetupPubSubType>,
-    Decoding<msg::RolloutRequestPubSubType>,
-    Decoding<msg::RolloutResultPubSubType>,
-    Decoding<msg::ScenarioRunRequestPubSubType>,
-    Decoding<msg::ScenarioRunResultPubSubType>,
-    Decoding<msg::AgentReportPubSubType>,
-    Decoding<msg::SweepCasePubSubType>>;
+using WireTypes =
+    std::tuple<Decoding<msg::PlantMeasurementPubSubType>, Decoding<msg::PmuFramePubSubType>,
+               Decoding<msg::CommandFramePubSubType>, Decoding<msg::PolicyPubSubType>,
+               Decoding<msg::SimClockPubSubType>, Decoding<msg::AgentStatusPubSubType>,
+               Decoding<msg::TrainingSetupPubSubType>, Decoding<msg::RolloutRequestPubSubType>,
+               Decoding<msg::RolloutResultPubSubType>, Decoding<msg::ScenarioRunRequestPubSubType>,
+               Decoding<msg::ScenarioRunResultPubSubType>, Decoding<msg::AgentReportPubSubType>,
+               Decoding<msg::SweepCasePubSubType>>;
 
 }  // namespace wadc::comm

@@ -10,8 +10,8 @@ namespace wadc {
 template <typename F>
 Eigen::MatrixXd CentralDifferences(F&& f, const Eigen::VectorXd& x0, double step,
                                    const std::vector<int>& coordinates = {}) {
-  const int n = coordinates.empty() ? static_cast<int>(x0.size())
-                                    : static_cast<int>(coordinates.size());
+  const int n =
+      coordinates.empty() ? static_cast<int>(x0.size()) : static_cast<int>(coordinates.size());
   Eigen::MatrixXd jac;
   for (int k = 0; k < n; ++k) {
     const int j = coordinates.empty() ? k : coordinates[k];

@@ -15,7 +15,8 @@ inline Estimate MeanOf(const std::vector<double>& v) {
   for (double x : v) e.mean += x / static_cast<double>(v.size());
   double ss = 0.0;
   for (double x : v) ss += (x - e.mean) * (x - e.mean);
-  e.standard_error = v.size() > 1 ? std::sqrt(ss / (v.size() - 1.0) / static_cast<double>(v.size())) : 0.0;
+  e.standard_error =
+      v.size() > 1 ? std::sqrt(ss / (v.size() - 1.0) / static_cast<double>(v.size())) : 0.0;
   return e;
 }
 

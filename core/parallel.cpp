@@ -10,9 +10,9 @@
 namespace wadc {
 
 void ParallelFor(int n, int threads, const std::function<void(int)>& fn) {
-  const int workers =
-      std::max(1, std::min(n, threads > 0 ? threads
-                                          : static_cast<int>(std::thread::hardware_concurrency())));
+  const int workers = std::max(
+      1,
+      std::min(n, threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency())));
   if (workers == 1) {
     for (int i = 0; i < n; ++i) fn(i);
     return;

@@ -5,6 +5,7 @@
 // the input.
 #pragma once
 
+#include <unistd.h>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -13,7 +14,6 @@
 #include <fstream>
 #include <string>
 #include <typeinfo>
-#include <unistd.h>
 
 #include "core/analysis/power_flow.hpp"
 #include "core/error.hpp"
@@ -59,7 +59,8 @@ inline const std::filesystem::path& ScratchDir() {
 }
 
 // The loaders read files: the input goes to `path` first.
-inline void WriteInput(const std::filesystem::path& path, const std::uint8_t* data, std::size_t size) {
+inline void WriteInput(const std::filesystem::path& path, const std::uint8_t* data,
+                       std::size_t size) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   if (!out) Finding("cannot write the input to " + path.string());

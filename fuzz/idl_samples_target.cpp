@@ -67,8 +67,10 @@ void DecodeAs(const std::uint8_t* data, std::size_t size) {
 }
 
 template <std::size_t... I>
-void DecodeAsType(std::size_t index, const std::uint8_t* data, std::size_t size, std::index_sequence<I...>) {
-  ((index == I ? DecodeAs<std::tuple_element_t<I, wadc::comm::WireTypes>>(data, size) : void()), ...);
+void DecodeAsType(std::size_t index, const std::uint8_t* data, std::size_t size,
+                  std::index_sequence<I...>) {
+  ((index == I ? DecodeAs<std::tuple_element_t<I, wadc::comm::WireTypes>>(data, size) : void()),
+   ...);
 }
 
 template <std::size_t... I>
@@ -83,7 +85,8 @@ void RequireEveryIdlStructListed() {
   if (idl.empty()) Finding(std::string(WADC_IDL_FILE) + ": cannot read the IDL");
   const std::set<std::string> listed = ListedNames(std::make_index_sequence<kTypes>());
   const std::regex structure(R"(\bstruct\s+(\w+))");
-  for (auto it = std::sregex_iterator(idl.begin(), idl.end(), structure); it != std::sregex_iterator(); ++it) {
+  for (auto it = std::sregex_iterator(idl.begin(), idl.end(), structure);
+       it != std::sregex_iterator(); ++it) {
     const std::string name = "wadc::msg::" + (*it)[1].str();
     if (listed.count(name) == 0) {
       Finding(name + " of " + WADC_IDL_FILE + " is not in comm::WireTypes (comm/wire_types.hpp)");

@@ -25,13 +25,15 @@ using Bytes = std::vector<std::uint8_t>;
 void Write(const fs::path& file, const Bytes& bytes) {
   fs::create_directories(file.parent_path());
   std::ofstream out(file, std::ios::binary | std::ios::trunc);
-  out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  out.write(reinterpret_cast<const char*>(bytes.data()),
+            static_cast<std::streamsize>(bytes.size()));
   if (!out) throw std::runtime_error(file.string() + ": cannot write");
 }
 
 // Samples with their sequences and strings filled, where the type has any, so that the
 // mutations start from lengths and contents a receiver really sees.
-template <class Sample> void Fill(Sample&) {}
+template <class Sample>
+void Fill(Sample&) {}
 void Fill(wadc::msg::PlantMeasurement& m) {
   m.step(12);
   m.wadc_state(std::vector<double>(64, 0.25));
@@ -54,8 +56,14 @@ void Fill(wadc::msg::CommandFrame& m) {
 }
 void Fill(wadc::msg::Policy& m) { m.gain_row(std::vector<double>(64, -0.5)); }
 void Fill(wadc::msg::SimClock& m) { m.reason("horizon reached"); }
-void Fill(wadc::msg::AgentStatus& m) { m.agent("area-1"); m.message("ready"); }
-void Fill(wadc::msg::AgentReport& m) { m.agent("area-1"); m.json(R"({"agent": "area-1", "actuators": []})"); }
+void Fill(wadc::msg::AgentStatus& m) {
+  m.agent("area-1");
+  m.message("ready");
+}
+void Fill(wadc::msg::AgentReport& m) {
+  m.agent("area-1");
+  m.json(R"({"agent": "area-1", "actuators": []})");
+}
 void Fill(wadc::msg::TrainingSetup& m) {
   m.trainer("trainer");
   m.states(2);
@@ -63,8 +71,15 @@ void Fill(wadc::msg::TrainingSetup& m) {
   m.xi_w({1, 0, 0, 1});
   m.xi_m3({0.0, 0.0});
 }
-void Fill(wadc::msg::RolloutRequest& m) { m.worker("worker-1"); m.rows(1); m.gain({1, 2, 3, 4}); }
-void Fill(wadc::msg::RolloutResult& m) { m.worker("worker-1"); m.diverged(true); }
+void Fill(wadc::msg::RolloutRequest& m) {
+  m.worker("worker-1");
+  m.rows(1);
+  m.gain({1, 2, 3, 4});
+}
+void Fill(wadc::msg::RolloutResult& m) {
+  m.worker("worker-1");
+  m.diverged(true);
+}
 void Fill(wadc::msg::ScenarioRunRequest& m) {
   m.worker("worker-1");
   m.scenario_yaml("case: c.yaml\nhorizon_s: 1\n");
@@ -72,8 +87,14 @@ void Fill(wadc::msg::ScenarioRunRequest& m) {
   m.gain_rows(1);
   m.gain({0.5, 0.5, 0.5, 0.5});
 }
-void Fill(wadc::msg::SweepCase& m) { m.case_id(1); m.case_yaml("name: x\n"); }
-void Fill(wadc::msg::ScenarioRunResult& m) { m.worker("worker-1"); m.error("none"); }
+void Fill(wadc::msg::SweepCase& m) {
+  m.case_id(1);
+  m.case_yaml("name: x\n");
+}
+void Fill(wadc::msg::ScenarioRunResult& m) {
+  m.worker("worker-1");
+  m.error("none");
+}
 
 template <class Type>
 Bytes Encoded() {
@@ -81,7 +102,8 @@ Bytes Encoded() {
   auto* sample = static_cast<typename Type::type*>(type.createData());
   Fill(*sample);
   SerializedPayload_t payload(type.getSerializedSizeProvider(sample)());
-  if (!type.serialize(sample, &payload)) throw std::runtime_error(type.getName() + std::string(": not encoded"));
+  if (!type.serialize(sample, &payload))
+    throw std::runtime_error(type.getName() + std::string(": not encoded"));
   type.deleteData(sample);
   return Bytes(payload.data, payload.data + payload.length);
 }
@@ -114,17 +136,21 @@ Bytes PmuPayload(short generator, bool big_endian) {
 void WriteRtpsSeeds(const fs::path& dir) {
   namespace w = wadc::fuzz::rtps;
   const Bytes g5 = PmuPayload(4, false);
-  Write(dir / "data.bin", w::Message(w::kFirstWriter, {w::InfoTimestamp(), w::Data(w::kFirstWriter, g5, false)}));
+  Write(dir / "data.bin",
+        w::Message(w::kFirstWriter, {w::InfoTimestamp(), w::Data(w::kFirstWriter, g5, false)}));
   Write(dir / "data-inline-qos.bin",
         w::Message(w::kFirstWriter, {w::InfoTimestamp(), w::Data(w::kFirstWriter, g5, true)}));
-  Write(dir / "data-big-endian.bin",
-        w::Message(w::kFirstWriter, {w::Data(w::kFirstWriter, PmuPayload(11, true), false, false)}));
+  Write(
+      dir / "data-big-endian.bin",
+      w::Message(w::kFirstWriter, {w::Data(w::kFirstWriter, PmuPayload(11, true), false, false)}));
   Write(dir / "data-then-heartbeat.bin",
-        w::Message(w::kFirstWriter, {w::Data(w::kFirstWriter, g5, false), w::Heartbeat(w::kFirstWriter)}));
+        w::Message(w::kFirstWriter,
+                   {w::Data(w::kFirstWriter, g5, false), w::Heartbeat(w::kFirstWriter)}));
   Write(dir / "heartbeat.bin", w::Message(w::kFirstWriter, {w::Heartbeat(w::kFirstWriter)}));
   Write(dir / "gap.bin", w::Message(w::kFirstWriter, {w::Gap(w::kFirstWriter)}));
   Write(dir / "info-source-data.bin",
-        w::Message(w::kForeignWriter, {w::InfoSource(w::kSecondWriter), w::Data(w::kSecondWriter, PmuPayload(15, false), true)}));
+        w::Message(w::kForeignWriter, {w::InfoSource(w::kSecondWriter),
+                                       w::Data(w::kSecondWriter, PmuPayload(15, false), true)}));
   Write(dir / "foreign-writer.bin",
         w::Message(w::kForeignWriter, {w::Data(w::kForeignWriter, g5, false)}));
 }
@@ -137,7 +163,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    WriteIdlSeeds(fs::path(argv[1]) / "idl_samples", std::make_index_sequence<std::tuple_size_v<wadc::comm::WireTypes>>());
+    WriteIdlSeeds(fs::path(argv[1]) / "idl_samples",
+                  std::make_index_sequence<std::tuple_size_v<wadc::comm::WireTypes>>());
     WriteRtpsSeeds(fs::path(argv[1]) / "rtps_datagram");
   } catch (const std::exception& e) {
     std::cerr << argv[0] << ": " << e.what() << "\n";

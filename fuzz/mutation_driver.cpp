@@ -12,6 +12,8 @@
 // mutants. A crash (a signal, a sanitizer's report) or an execution longer than T seconds
 // saves the input as DIR/crash-<target>-<n> (or hang-) and exits non-zero; rerun that file
 // alone (`TARGET FILE --runs 0`) to see it again.
+#include <fcntl.h>
+#include <unistd.h>
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -20,7 +22,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fcntl.h>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -28,7 +29,6 @@
 #include <random>
 #include <string>
 #include <thread>
-#include <unistd.h>
 #include <vector>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size);
@@ -64,14 +64,22 @@ Options Parse(int argc, char** argv) {
       if (i + 1 >= argc) Usage(argv[0], a + " needs a value");
       return argv[++i];
     };
-    if (a == "--runs") o.runs = std::stol(value());
-    else if (a == "--seed") o.seed = std::stoull(value());
-    else if (a == "--max-len") o.max_len = std::stoul(value());
-    else if (a == "--timeout-s") o.timeout_s = std::stod(value());
-    else if (a == "--dict") o.dict = value();
-    else if (a == "--crash-dir") o.crash_dir = value();
-    else if (a.rfind("--", 0) == 0) Usage(argv[0], "unknown option " + a);
-    else o.corpus.push_back(a);
+    if (a == "--runs")
+      o.runs = std::stol(value());
+    else if (a == "--seed")
+      o.seed = std::stoull(value());
+    else if (a == "--max-len")
+      o.max_len = std::stoul(value());
+    else if (a == "--timeout-s")
+      o.timeout_s = std::stod(value());
+    else if (a == "--dict")
+      o.dict = value();
+    else if (a == "--crash-dir")
+      o.crash_dir = value();
+    else if (a.rfind("--", 0) == 0)
+      Usage(argv[0], "unknown option " + a);
+    else
+      o.corpus.push_back(a);
   }
   if (o.corpus.empty()) Usage(argv[0], "no corpus given");
   return o;
@@ -131,8 +139,8 @@ std::vector<Bytes> LoadDictionary(const std::string& file) {
 
 class Mutator {
  public:
-  Mutator(std::uint64_t seed, const std::vector<Bytes>& corpus, const std::vector<Bytes>& dictionary,
-          std::size_t max_len)
+  Mutator(std::uint64_t seed, const std::vector<Bytes>& corpus,
+          const std::vector<Bytes>& dictionary, std::size_t max_len)
       : rng_(seed), corpus_(corpus), dictionary_(dictionary), max_len_(max_len) {}
 
   Bytes Mutant() {
@@ -144,22 +152,46 @@ class Mutator {
   }
 
  private:
-  std::size_t Below(std::size_t n) { return n == 0 ? 0 : std::uniform_int_distribution<std::size_t>(0, n - 1)(rng_); }
+  std::size_t Below(std::size_t n) {
+    return n == 0 ? 0 : std::uniform_int_distribution<std::size_t>(0, n - 1)(rng_);
+  }
   std::uint8_t AnyByte() { return static_cast<std::uint8_t>(Below(256)); }
 
   void MutateOnce(Bytes* b) {
     switch (Below(b->empty() ? 2 : 11)) {
-      case 0: Insert(b, Bytes(1 + Below(8), AnyByte())); break;
-      case 1: if (!dictionary_.empty()) Insert(b, dictionary_[Below(dictionary_.size())]); break;
-      case 2: Erase(b); break;
-      case 3: (*b)[Below(b->size())] = AnyByte(); break;
-      case 4: (*b)[Below(b->size())] ^= static_cast<std::uint8_t>(1u << Below(8)); break;
-      case 5: EdgeInteger(b); break;
-      case 6: AsciiDigit(b); break;
-      case 7: CopyPart(b); break;
-      case 8: CrossOver(b); break;
-      case 9: if (!dictionary_.empty()) Overwrite(b, dictionary_[Below(dictionary_.size())]); break;
-      default: Insert(b, Bytes{AnyByte()}); break;
+      case 0:
+        Insert(b, Bytes(1 + Below(8), AnyByte()));
+        break;
+      case 1:
+        if (!dictionary_.empty()) Insert(b, dictionary_[Below(dictionary_.size())]);
+        break;
+      case 2:
+        Erase(b);
+        break;
+      case 3:
+        (*b)[Below(b->size())] = AnyByte();
+        break;
+      case 4:
+        (*b)[Below(b->size())] ^= static_cast<std::uint8_t>(1u << Below(8));
+        break;
+      case 5:
+        EdgeInteger(b);
+        break;
+      case 6:
+        AsciiDigit(b);
+        break;
+      case 7:
+        CopyPart(b);
+        break;
+      case 8:
+        CrossOver(b);
+        break;
+      case 9:
+        if (!dictionary_.empty()) Overwrite(b, dictionary_[Below(dictionary_.size())]);
+        break;
+      default:
+        Insert(b, Bytes{AnyByte()});
+        break;
     }
   }
 
@@ -177,9 +209,19 @@ class Mutator {
   }
   // A 1, 2, 4 or 8-byte integer of either byte order set to a value parsers trip over.
   void EdgeInteger(Bytes* b) {
-    static const std::uint64_t kEdges[] = {0, 1, 0x7f, 0x80, 0xff, 0x7fff, 0x8000, 0xffff,
-                                           0x7fffffff, 0x80000000, 0xffffffff,
-                                           0xffffffffffffffffull, 0x7fffffffffffffffull};
+    static const std::uint64_t kEdges[] = {0,
+                                           1,
+                                           0x7f,
+                                           0x80,
+                                           0xff,
+                                           0x7fff,
+                                           0x8000,
+                                           0xffff,
+                                           0x7fffffff,
+                                           0x80000000,
+                                           0xffffffff,
+                                           0xffffffffffffffffull,
+                                           0x7fffffffffffffffull};
     const std::size_t width = std::size_t{1} << Below(4);
     if (b->size() < width) return;
     const std::size_t at = Below(b->size() - width + 1);
@@ -192,8 +234,8 @@ class Mutator {
   }
   // A digit of a text number changed, or a text number replaced by an edge value.
   void AsciiDigit(Bytes* b) {
-    static const char* kNumbers[] = {"0", "-1", "1e308", "-1e308", "4294967296", "1e-320",
-                                     ".nan", ".inf", "-0", "99999999999"};
+    static const char* kNumbers[] = {"0",      "-1",   "1e308", "-1e308", "4294967296",
+                                     "1e-320", ".nan", ".inf",  "-0",     "99999999999"};
     const std::size_t at = Below(b->size());
     for (std::size_t i = at; i < b->size(); ++i) {
       if ((*b)[i] >= '0' && (*b)[i] <= '9') {
@@ -211,15 +253,20 @@ class Mutator {
   void CopyPart(Bytes* b) {
     const std::size_t from = Below(b->size());
     const std::size_t n = 1 + Below(std::min<std::size_t>(b->size() - from, 128));
-    const Bytes part(b->begin() + static_cast<long>(from), b->begin() + static_cast<long>(from + n));
-    if (Below(2) == 0) Insert(b, part); else Overwrite(b, part);
+    const Bytes part(b->begin() + static_cast<long>(from),
+                     b->begin() + static_cast<long>(from + n));
+    if (Below(2) == 0)
+      Insert(b, part);
+    else
+      Overwrite(b, part);
   }
   void CrossOver(Bytes* b) {
     const Bytes& other = corpus_[Below(corpus_.size())];
     if (other.empty()) return;
     const std::size_t from = Below(other.size());
     const std::size_t n = 1 + Below(std::min<std::size_t>(other.size() - from, 256));
-    Insert(b, Bytes(other.begin() + static_cast<long>(from), other.begin() + static_cast<long>(from + n)));
+    Insert(b, Bytes(other.begin() + static_cast<long>(from),
+                    other.begin() + static_cast<long>(from + n)));
   }
 
   std::mt19937_64 rng_;
@@ -260,7 +307,8 @@ void OnSanitizerDeath() { SaveInput(g_crash_file); }
 
 long NowMs() {
   return std::chrono::duration_cast<std::chrono::milliseconds>(
-             std::chrono::steady_clock::now().time_since_epoch()).count();
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
 }
 
 // An execution that takes longer than the timeout is a hang: saved, and the campaign fails.
@@ -315,10 +363,13 @@ int main(int argc, char** argv) {
   long executions = 0;
   for (const Bytes& seed : corpus) RunOne(seed, executions++, o.crash_dir, target);
   Mutator mutator(o.seed, corpus, dictionary, max_len);
-  for (long i = 0; i < o.runs && !corpus.empty(); ++i) RunOne(mutator.Mutant(), executions++, o.crash_dir, target);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("%s: %ld executions (%zu seeds, %ld mutants, seed %llu) in %.1f s: no crash, no hang\n",
-              target.c_str(), executions, corpus.size(), o.runs, static_cast<unsigned long long>(o.seed),
-              seconds);
+  for (long i = 0; i < o.runs && !corpus.empty(); ++i)
+    RunOne(mutator.Mutant(), executions++, o.crash_dir, target);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf(
+      "%s: %ld executions (%zu seeds, %ld mutants, seed %llu) in %.1f s: no crash, no hang\n",
+      target.c_str(), executions, corpus.size(), o.runs, static_cast<unsigned long long>(o.seed),
+      seconds);
   return 0;
 }

@@ -3,8 +3,8 @@
 // comm/participant.cpp loads it (LoadProfiles, the participant profile, the topics'
 // profiles). An input is links with finite delays and losses in range, or an InputError
 // naming the file. Seeds: scenarios/qos/*.xml.
-#include <fastdds/dds/log/Log.hpp>
 #include <fastrtps/xmlparser/XMLProfileManager.h>
+#include <fastdds/dds/log/Log.hpp>
 
 #include <filesystem>
 
@@ -16,12 +16,14 @@
 namespace {
 
 const wadc::Case& Ieee68() {
-  static const wadc::Case c = wadc::LoadCase(std::string(WADC_SCENARIOS_DIR) + "/cases/ieee68.yaml");
+  static const wadc::Case c =
+      wadc::LoadCase(std::string(WADC_SCENARIOS_DIR) + "/cases/ieee68.yaml");
   return c;
 }
 
 void RequireLinksInRange(const wadc::comm::WamsProfiles& p) {
-  if (p.links.size() != Ieee68().generators.size()) wadc::fuzz::Finding("not one link per generator");
+  if (p.links.size() != Ieee68().generators.size())
+    wadc::fuzz::Finding("not one link per generator");
   for (const wadc::LinkSpec& l : p.links) {
     if (!(l.min_delay_s >= 0 && l.min_delay_s <= l.max_delay_s && l.max_delay_s <= 10)) {
       wadc::fuzz::Finding("a link's delays out of [0, 10] s after a successful load");
@@ -44,10 +46,12 @@ extern "C" int LLVMFuzzerInitialize(int* /*argc*/, char*** /*argv*/) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   // A file name of its own each time: LoadProfiles loads a file once per process.
   static long n = 0;
-  const std::string file = (wadc::fuzz::ScratchDir() / ("qos-" + std::to_string(n++) + ".xml")).string();
+  const std::string file =
+      (wadc::fuzz::ScratchDir() / ("qos-" + std::to_string(n++) + ".xml")).string();
   wadc::fuzz::WriteInput(file, data, size);
   wadc::comm::WamsProfiles links;
-  if (wadc::fuzz::LoadsOrRejects(file, false, [&] { links = wadc::comm::ReadWamsProfiles(file, Ieee68()); })) {
+  if (wadc::fuzz::LoadsOrRejects(file, false,
+                                 [&] { links = wadc::comm::ReadWamsProfiles(file, Ieee68()); })) {
     RequireLinksInRange(links);
   }
   wadc::fuzz::LoadsOrRejects(file, false, [&] {

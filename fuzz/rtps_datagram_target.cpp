@@ -58,6 +58,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     Finding("a hold that is neither 0 nor a link's delay: " + std::to_string(*hold));
   }
   if (counted > 1 || counted < 0) Finding("one datagram counted on several links");
-  if ((!hold || *hold > 0.0) && counted != 1) Finding("a held or dropped datagram counted on no link");
+  if ((!hold || *hold > 0.0) && counted != 1)
+    Finding("a held or dropped datagram counted on no link");
   return 0;
 }

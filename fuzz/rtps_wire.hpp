@@ -22,12 +22,15 @@ struct Guid {
 };
 
 // Two matched PMU writers (the second reached through INFO_SRC) and one that is not.
-inline constexpr Guid kFirstWriter{{0x01, 0x0f, 0x4e, 0x11, 0x20, 0x00, 0x00, 0x00, 0x01, 0x00, 0x00, 0x00},
-                                   {0x00, 0x00, 0x01, 0x02}};
-inline constexpr Guid kSecondWriter{{0x01, 0x0f, 0x4e, 0x11, 0x21, 0x00, 0x00, 0x00, 0x01, 0x00, 0x00, 0x00},
-                                    {0x00, 0x00, 0x02, 0x02}};
-inline constexpr Guid kForeignWriter{{0x01, 0x0f, 0x77, 0x77, 0x77, 0x00, 0x00, 0x00, 0x01, 0x00, 0x00, 0x00},
-                                     {0x00, 0x00, 0x01, 0x02}};
+inline constexpr Guid kFirstWriter{
+    {0x01, 0x0f, 0x4e, 0x11, 0x20, 0x00, 0x00, 0x00, 0x01, 0x00, 0x00, 0x00},
+    {0x00, 0x00, 0x01, 0x02}};
+inline constexpr Guid kSecondWriter{
+    {0x01, 0x0f, 0x4e, 0x11, 0x21, 0x00, 0x00, 0x00, 0x01, 0x00, 0x00, 0x00},
+    {0x00, 0x00, 0x02, 0x02}};
+inline constexpr Guid kForeignWriter{
+    {0x01, 0x0f, 0x77, 0x77, 0x77, 0x00, 0x00, 0x00, 0x01, 0x00, 0x00, 0x00},
+    {0x00, 0x00, 0x01, 0x02}};
 
 // Tells `e` that its PMU reader matched `writer`, as Fast DDS's listener call does.
 inline void MatchWriter(comm::LinkEmulation* e, const Guid& writer) {
@@ -40,8 +43,12 @@ inline void MatchWriter(comm::LinkEmulation* e, const Guid& writer) {
   e->on_subscription_matched(nullptr, status);
 }
 
-inline void Append(Bytes* to, const std::uint8_t* from, std::size_t n) { to->insert(to->end(), from, from + n); }
-inline void Append(Bytes* to, const Bytes& from) { to->insert(to->end(), from.begin(), from.end()); }
+inline void Append(Bytes* to, const std::uint8_t* from, std::size_t n) {
+  to->insert(to->end(), from, from + n);
+}
+inline void Append(Bytes* to, const Bytes& from) {
+  to->insert(to->end(), from.begin(), from.end());
+}
 inline void AppendU16(Bytes* to, std::uint16_t v, bool little) {
   const std::uint8_t lo = static_cast<std::uint8_t>(v), hi = static_cast<std::uint8_t>(v >> 8);
   Append(to, little ? Bytes{lo, hi} : Bytes{hi, lo});
@@ -65,7 +72,9 @@ inline Bytes Message(const Guid& sender, const std::vector<Bytes>& submessages) 
   return out;
 }
 
-inline Bytes InfoTimestamp() { return Submessage(0x09, 0x01, Bytes{0x10, 0x27, 0, 0, 0, 0, 0, 0x40}); }
+inline Bytes InfoTimestamp() {
+  return Submessage(0x09, 0x01, Bytes{0x10, 0x27, 0, 0, 0, 0, 0, 0x40});
+}
 
 inline Bytes InfoSource(const Guid& writer) {
   Bytes body{0, 0, 0, 0, 2, 3, 0x01, 0x0f};
@@ -77,20 +86,22 @@ inline Bytes InfoSource(const Guid& writer) {
 // and the sentinel before it.
 inline Bytes Data(const Guid& writer, const Bytes& payload, bool inline_qos, bool little = true) {
   Bytes body;
-  AppendZeros(&body, 2);                 // extraFlags
-  AppendU16(&body, 16, little);          // octetsToInlineQos
-  AppendZeros(&body, 4);                 // readerId: unknown
+  AppendZeros(&body, 2);         // extraFlags
+  AppendU16(&body, 16, little);  // octetsToInlineQos
+  AppendZeros(&body, 4);         // readerId: unknown
   Append(&body, writer.entity.data(), writer.entity.size());
-  Append(&body, little ? Bytes{0, 0, 0, 0, 7, 0, 0, 0} : Bytes{0, 0, 0, 0, 0, 0, 0, 7});  // writerSN
+  Append(&body,
+         little ? Bytes{0, 0, 0, 0, 7, 0, 0, 0} : Bytes{0, 0, 0, 0, 0, 0, 0, 7});  // writerSN
   if (inline_qos) {
-    AppendU16(&body, 0x0070, little);    // PID_KEY_HASH
+    AppendU16(&body, 0x0070, little);  // PID_KEY_HASH
     AppendU16(&body, 16, little);
     AppendZeros(&body, 16);
-    AppendU16(&body, 0x0001, little);    // PID_SENTINEL
+    AppendU16(&body, 0x0001, little);  // PID_SENTINEL
     AppendU16(&body, 0, little);
   }
   Append(&body, payload);
-  const std::uint8_t flags = static_cast<std::uint8_t>((little ? 0x01 : 0) | 0x04 | (inline_qos ? 0x02 : 0));
+  const std::uint8_t flags =
+      static_cast<std::uint8_t>((little ? 0x01 : 0) | 0x04 | (inline_qos ? 0x02 : 0));
   return Submessage(0x15, flags, body);
 }
 

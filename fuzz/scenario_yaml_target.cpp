@@ -18,7 +18,8 @@ std::string InputFile() {
   static const std::string file = [] {
     const fs::path root = wadc::fuzz::ScratchDir();
     for (const char* shipped : {"cases", "gains", "qos", "train"}) {
-      if (!fs::exists(root / shipped)) fs::create_directory_symlink(fs::path(WADC_SCENARIOS_DIR) / shipped, root / shipped);
+      if (!fs::exists(root / shipped))
+        fs::create_directory_symlink(fs::path(WADC_SCENARIOS_DIR) / shipped, root / shipped);
     }
     fs::create_directories(root / "in");
     return (root / "in" / "scenario.yaml").string();
@@ -30,13 +31,15 @@ void RequireFinite(const wadc::Scenario& s) {
   wadc::fuzz::RequireFinite(s.horizon_s, "horizon_s");
   wadc::fuzz::RequireFinite(s.step_s, "step_s");
   wadc::fuzz::RequireFinite(s.power_flow);
-  if (!s.gain.allFinite()) wadc::fuzz::Finding("the gain has a non-finite entry after a successful load");
+  if (!s.gain.allFinite())
+    wadc::fuzz::Finding("the gain has a non-finite entry after a successful load");
   const wadc::ChannelModel links = wadc::ScenarioLinks(s);
   for (double p : links.loss_probability) wadc::fuzz::RequireFinite(p, "a link's loss");
   for (int h : links.delay_steps) {
     if (h < 0) wadc::fuzz::Finding("a negative link delay after a successful load");
   }
-  for (double v : s.vsc_power_percent) wadc::fuzz::RequireFinite(v, "operating_point.vsc_power_percent");
+  for (double v : s.vsc_power_percent)
+    wadc::fuzz::RequireFinite(v, "operating_point.vsc_power_percent");
 }
 
 }  // namespace
@@ -45,6 +48,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string file = InputFile();
   wadc::fuzz::WriteInput(file, data, size);
   wadc::Scenario s;
-  if (wadc::fuzz::LoadsOrRejects(file, true, [&] { s = wadc::comm::LoadRunScenario(file); })) RequireFinite(s);
+  if (wadc::fuzz::LoadsOrRejects(file, true, [&] { s = wadc::comm::LoadRunScenario(file); }))
+    RequireFinite(s);
   return 0;
 }

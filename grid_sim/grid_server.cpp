@@ -76,19 +76,22 @@ class GridServer::Impl {
         pending_(num_nodes_),
         present_(num_nodes_, true),
         u_(Eigen::VectorXd::Zero(num_nodes_)),
-        profile_({"other", "writing the measurement", "waiting for commands", "taking commands", "plant"}) {
+        profile_({"other", "writing the measurement", "waiting for commands", "taking commands",
+                  "plant"}) {
     RequireWamsPattern(k_, s.grid, s.gain_file.empty() ? s.file : s.gain_file);
     waiter_.Attach(status_);
     for (const process::AgentSpec& a : process::AllAgents(s)) {
       expected_agents_.insert(a.name);
       ReportSource& r = reports_.emplace_back();
       r.agent = a.name;
-      r.reader = std::make_unique<comm::ReportReader>(participant_, topic::ReportOf(a.name), topic::kReport);
+      r.reader = std::make_unique<comm::ReportReader>(participant_, topic::ReportOf(a.name),
+                                                      topic::kReport);
       waiter_.Attach(*r.reader);
       if (a.control_nodes.empty()) continue;
       CommandSource& c = commands_.emplace_back();
       c.agent = a.name;
-      c.reader = std::make_unique<CommandReader>(participant_, topic::CommandOf(a.name), topic::kCommand);
+      c.reader =
+          std::make_unique<CommandReader>(participant_, topic::CommandOf(a.name), topic::kCommand);
       waiter_.Attach(*c.reader);
     }
   }
@@ -170,7 +173,8 @@ class GridServer::Impl {
     msg::PlantMeasurement m;
     m.step(t);
     m.time_s(o.time_s);
-    m.wadc_state(std::vector<double>(o.wadc_state.data(), o.wadc_state.data() + o.wadc_state.size()));
+    m.wadc_state(
+        std::vector<double>(o.wadc_state.data(), o.wadc_state.data() + o.wadc_state.size()));
     m.bus_frequency_hz(std::vector<double>(o.bus_frequency_hz.data(),
                                            o.bus_frequency_hz.data() + o.bus_frequency_hz.size()));
     measurement_.Write(m);
@@ -187,10 +191,13 @@ class GridServer::Impl {
       }
       const bool agents = std::includes(ready.begin(), ready.end(), expected_agents_.begin(),
                                         expected_agents_.end());
-      const bool commands = std::all_of(commands_.begin(), commands_.end(),
-                                        [](const CommandSource& c) { return c.reader->matched() >= 1; });
-      if (agents && measurement_.matched() >= static_cast<int>(expected_agents_.size()) && commands) {
-        spdlog::info("grid_sim: {} agents ready after {:.2f} s", ready.size(), SecondsSince(started));
+      const bool commands =
+          std::all_of(commands_.begin(), commands_.end(),
+                      [](const CommandSource& c) { return c.reader->matched() >= 1; });
+      if (agents && measurement_.matched() >= static_cast<int>(expected_agents_.size()) &&
+          commands) {
+        spdlog::info("grid_sim: {} agents ready after {:.2f} s", ready.size(),
+                     SecondsSince(started));
         return;
       }
       if (SecondsSince(started) > s_.launch.startup_timeout_s) {
@@ -199,8 +206,8 @@ class GridServer::Impl {
           if (ready.count(a) == 0) missing += (missing.empty() ? "" : ", ") + a;
         }
         Abort("agents not ready within startup_timeout_s = " +
-              std::to_string(s_.launch.startup_timeout_s) + " s: " +
-              (missing.empty() ? "endpoints not matched" : missing));
+              std::to_string(s_.launch.startup_timeout_s) +
+              " s: " + (missing.empty() ? "endpoints not matched" : missing));
       }
       if (comm::StopRequested()) Abort("stopped by a signal before the run started");
       waiter_.Wait(std::chrono::milliseconds(100));
@@ -214,7 +221,8 @@ class GridServer::Impl {
     while (true) {
       Drain(t);
       bool complete = true;
-      for (int l = 0; l < num_nodes_; ++l) complete = complete && (!present_[l] || pending_[l].count(t));
+      for (int l = 0; l < num_nodes_; ++l)
+        complete = complete && (!present_[l] || pending_[l].count(t));
       if (complete) break;
       const double left_s = s_.launch.command_deadline_s - SecondsSince(started);
       if (left_s <= 0.0 || comm::StopRequested()) break;  // the run ends at this step
@@ -231,9 +239,12 @@ class GridServer::Impl {
       if (s_.launch.fail_safe == LaunchOptions::FailSafe::kZero) u_(l) = 0.0;
       misses_.push_back({t, l});
       if (present_[l]) {
-        spdlog::warn("grid_sim: no command of {} for step {} within {} s: {}; not waiting for it "
-                     "until it sends again", node_id(l), t, s_.launch.command_deadline_s,
-                     s_.launch.fail_safe == LaunchOptions::FailSafe::kZero ? "zero input" : "holding the last");
+        spdlog::warn(
+            "grid_sim: no command of {} for step {} within {} s: {}; not waiting for it "
+            "until it sends again",
+            node_id(l), t, s_.launch.command_deadline_s,
+            s_.launch.fail_safe == LaunchOptions::FailSafe::kZero ? "zero input"
+                                                                  : "holding the last");
         present_[l] = false;
       }
     }
@@ -254,10 +265,13 @@ class GridServer::Impl {
     if (status.alive_count_change == 0 && status.not_alive_count_change == 0) return;
     // A writer whose participant's lease ran out is removed: alive drops without not_alive.
     if (status.not_alive_count_change > 0 || status.alive_count_change < 0) {
-      spdlog::warn("grid_sim: step {}: a command writer lost its liveliness (an agent died?): "
-                   "{} alive, {} not alive", t, status.alive_count, status.not_alive_count);
+      spdlog::warn(
+          "grid_sim: step {}: a command writer lost its liveliness (an agent died?): "
+          "{} alive, {} not alive",
+          t, status.alive_count, status.not_alive_count);
     }
-    liveliness_.push_back({{"step", t}, {"alive", status.alive_count}, {"not_alive", status.not_alive_count}});
+    liveliness_.push_back(
+        {{"step", t}, {"alive", status.alive_count}, {"not_alive", status.not_alive_count}});
   }
 
   // Realtime: the wall clock paces the loop at step_s. Until step t's tick ends, keep the
@@ -299,8 +313,9 @@ class GridServer::Impl {
       for (const msg::CommandFrame& f : source.reader->Take()) {
         const std::size_t n = f.control_node().size();
         if (f.step().size() != n || f.value().size() != n) {
-          spdlog::error("grid_sim: a command frame of {} has {} nodes, {} steps and {} values: dropped",
-                        source.agent, n, f.step().size(), f.value().size());
+          spdlog::error(
+              "grid_sim: a command frame of {} has {} nodes, {} steps and {} values: dropped",
+              source.agent, n, f.step().size(), f.value().size());
           continue;
         }
         if (n > 0) profile_.Arrived(source.agent, static_cast<long>(f.step().back()));
@@ -315,7 +330,8 @@ class GridServer::Impl {
 
   bool Valid(const std::string& agent, int l, long long step, double value) const {
     if (l < 0 || l >= num_nodes_) {
-      spdlog::error("grid_sim: {} commanded control node {}, which the case does not have: dropped", agent, l);
+      spdlog::error("grid_sim: {} commanded control node {}, which the case does not have: dropped",
+                    agent, l);
       return false;
     }
     if (std::isfinite(value)) return true;
@@ -333,7 +349,8 @@ class GridServer::Impl {
       pending_[l][step] = value;
     });
     for (const msg::AgentStatus& st : status_.Take()) {
-      if (st.state() == msg::kAgentFailed) spdlog::error("grid_sim: {} failed: {}", st.agent(), st.message());
+      if (st.state() == msg::kAgentFailed)
+        spdlog::error("grid_sim: {} failed: {}", st.agent(), st.message());
     }
   }
 
@@ -359,11 +376,13 @@ class GridServer::Impl {
     for (const std::string& a : expected_agents_) {
       if (ended.count(a) == 0) missing += " " + a;
     }
-    spdlog::info("grid_sim: {} of {} agents done after {:.2f} s{}", ended.size(), expected_agents_.size(),
-                 SecondsSince(started), missing.empty() ? "" : "; not heard of:" + missing);
+    spdlog::info("grid_sim: {} of {} agents done after {:.2f} s{}", ended.size(),
+                 expected_agents_.size(), SecondsSince(started),
+                 missing.empty() ? "" : "; not heard of:" + missing);
     if (!kept_over_dds_.empty()) {
-      spdlog::info("grid_sim: kept the reports of {} sent over DDS (their run folders are not this one)",
-                   fmt::join(kept_over_dds_, ", "));
+      spdlog::info(
+          "grid_sim: kept the reports of {} sent over DDS (their run folders are not this one)",
+          fmt::join(kept_over_dds_, ", "));
     }
   }
 
@@ -374,14 +393,17 @@ class GridServer::Impl {
     for (const ReportSource& source : reports_) {
       for (const msg::AgentReport& r : source.reader->Take()) {
         if (!IsReportOf(r, source.agent)) {
-          spdlog::warn("grid_sim: a report on {}'s topic is not {}'s JSON report of at most {} bytes: dropped",
-                       source.agent, source.agent, kMaxReportBytes);
+          spdlog::warn(
+              "grid_sim: a report on {}'s topic is not {}'s JSON report of at most {} bytes: "
+              "dropped",
+              source.agent, source.agent, kMaxReportBytes);
           continue;
         }
         reported->insert(source.agent);
         const std::string path = process::AgentReportPath(run_dir_, source.agent);
         std::ifstream in(path);
-        if (in && std::string(std::istreambuf_iterator<char>(in), {}) == r.json()) continue;  // the agent's
+        if (in && std::string(std::istreambuf_iterator<char>(in), {}) == r.json())
+          continue;  // the agent's
         WriteFileAtomically(path, r.json());
         kept_over_dds_.push_back(source.agent);
       }
@@ -412,7 +434,8 @@ class GridServer::Impl {
   void WriteResults() {
     WriteTrajectoryCsv(run_dir_ + "/trajectory.csv", s_, traj_);
     nlohmann::json misses = nlohmann::json::array();
-    for (const DeadlineMiss& m : misses_) misses.push_back({{"step", m.step}, {"node", node_id(m.node)}});
+    for (const DeadlineMiss& m : misses_)
+      misses.push_back({{"step", m.step}, {"node", node_id(m.node)}});
     const long steps = static_cast<long>(traj_.inputs.size());
     const nlohmann::json report = {
         {"scenario", s_.file},
@@ -424,13 +447,14 @@ class GridServer::Impl {
         {"pace", {{"every_steps", kProgressSteps}, {"wall_s", wall_s_at_progress_}}},
         {"fail_safe", s_.launch.fail_safe == LaunchOptions::FailSafe::kZero ? "zero" : "hold_last"},
         {"measures", process::MetricsJson(Measure(traj_, s_.grid),
-                                      InterAreaModesSeen(traj_, LastDisturbanceEnd(s_)))},
+                                          InterAreaModesSeen(traj_, LastDisturbanceEnd(s_)))},
         {"deadline_misses", misses},
         {"command_liveliness_changes", liveliness_},
-        {"realtime", {{"tick_lateness_ms_p50", Percentile(lateness_ms_, 0.5)},
-                      {"tick_lateness_ms_p99", Percentile(lateness_ms_, 0.99)},
-                      {"command_age_steps_p50", Percentile(command_age_steps_, 0.5)},
-                      {"command_age_steps_p99", Percentile(command_age_steps_, 0.99)}}},
+        {"realtime",
+         {{"tick_lateness_ms_p50", Percentile(lateness_ms_, 0.5)},
+          {"tick_lateness_ms_p99", Percentile(lateness_ms_, 0.99)},
+          {"command_age_steps_p50", Percentile(command_age_steps_, 0.5)},
+          {"command_age_steps_p99", Percentile(command_age_steps_, 0.99)}}},
         {"step_profile", profile_.Json()},
         {"timeline_unix_s", timeline_},
         {"messages_written", participant_.traffic().written},
@@ -466,7 +490,7 @@ class GridServer::Impl {
   nlohmann::json liveliness_ = nlohmann::json::array();
   std::vector<double> freshest_ = std::vector<double>(num_nodes_, 0.0);  // realtime
   std::vector<long> freshest_step_ = std::vector<long>(num_nodes_, -1);
-  std::vector<double> lateness_ms_;      // per tick: how late the loop woke
+  std::vector<double> lateness_ms_;  // per tick: how late the loop woke
   std::vector<double> command_age_steps_;
   double wall_s_ = 0.0;
   std::vector<double> wall_s_at_progress_;  // after steps 100, 200, ...: the run's pace

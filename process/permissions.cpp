@@ -26,7 +26,8 @@ const std::string kAnyReport = std::string(topic::kReport) + "/*";
 const std::map<std::string, TopicGrant>& RoleTable() {
   static const std::map<std::string, TopicGrant> table = {
       {"grid_sim",
-       {{topic::kMeasurement, topic::kClock, topic::kPolicy}, {kAnyCommand, topic::kStatus, kAnyReport}}},
+       {{topic::kMeasurement, topic::kClock, topic::kPolicy},
+        {kAnyCommand, topic::kStatus, kAnyReport}}},
       {"area agent",
        {{kOwnPmu, kOwnCommand, topic::kStatus, kOwnReport},
         {topic::kMeasurement, topic::kClock, topic::kPolicy, kAnyPmu}}},
@@ -79,7 +80,8 @@ std::vector<IdentityGrant> SecureIdentities(const Scenario& s, int workers) {
   }
   all.push_back(GrantOf("sweep", "sweep"));
   for (int w = 1; w <= workers; ++w) {
-    all.push_back(GrantOf("scenario worker", ScenarioWorkerIdentity("worker-" + std::to_string(w))));
+    all.push_back(
+        GrantOf("scenario worker", ScenarioWorkerIdentity("worker-" + std::to_string(w))));
   }
   return all;
 }

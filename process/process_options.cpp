@@ -18,7 +18,8 @@ void AddProcessOptions(CLI::App& app, ProcessOptions* options) {
       ->check(CLI::ExistingFile);
   app.add_option("--run-dir", options->run_dir, "folder for this process's results and logs")
       ->capture_default_str();
-  app.add_option("--domain", options->domain, "DDS domain id (default: the scenario's launch.domain)")
+  app.add_option("--domain", options->domain,
+                 "DDS domain id (default: the scenario's launch.domain)")
       ->check(CLI::Range(0, 232));
   app.add_option("--participant", options->participant,
                  "Fast DDS participant profile file for this host (default: the scenario's "
@@ -49,9 +50,10 @@ void ApplyScheduling(const LaunchOptions& launch, const std::string& process_nam
   sched_param param{};
   param.sched_priority = launch.fifo_priority;
   if (sched_setscheduler(0, SCHED_FIFO, &param) == 0) return;
-  spdlog::warn("{}: launch.scheduling: SCHED_FIFO at priority {} refused ({}): running under the "
-               "default scheduler (it needs CAP_SYS_NICE or an rtprio limit)",
-               process_name, launch.fifo_priority, std::strerror(errno));
+  spdlog::warn(
+      "{}: launch.scheduling: SCHED_FIFO at priority {} refused ({}): running under the "
+      "default scheduler (it needs CAP_SYS_NICE or an rtprio limit)",
+      process_name, launch.fifo_priority, std::strerror(errno));
 }
 
 }  // namespace wadc::process

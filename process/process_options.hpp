@@ -13,7 +13,7 @@ namespace wadc::process {
 struct ProcessOptions {
   std::string scenario;
   std::string run_dir = ".";
-  int domain = -1;  // -1: the scenario's launch.domain
+  int domain = -1;          // -1: the scenario's launch.domain
   std::string participant;  // empty: the scenario's launch.participant
   std::string secure;       // empty: no DDS Security
 };

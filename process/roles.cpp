@@ -18,10 +18,11 @@ AgentSpec AreaAgentSpec(const Scenario& s, int area_id) {
   if (area == s.grid.areas.end()) {
     std::string ids;
     for (const Area& a : s.grid.areas) ids += (ids.empty() ? "" : ", ") + std::to_string(a.id);
-    throw InputError(s.case_file + ": no area " + std::to_string(area_id) + " (areas: " + ids + ")");
+    throw InputError(s.case_file + ": no area " + std::to_string(area_id) + " (areas: " + ids +
+                     ")");
   }
-  AgentSpec spec{"area-" + std::to_string(area_id), {}, {},
-                 {"area_agent", "--area", std::to_string(area_id)}};
+  AgentSpec spec{
+      "area-" + std::to_string(area_id), {}, {}, {"area_agent", "--area", std::to_string(area_id)}};
   for (int g = 0; g < static_cast<int>(s.grid.generators.size()); ++g) {
     if (s.grid.AreaOfGenerator(g) != area_id) continue;
     spec.pmu_generators.push_back(g);
@@ -33,7 +34,9 @@ AgentSpec AreaAgentSpec(const Scenario& s, int area_id) {
 AgentSpec VscAgentSpec(const Scenario& s, const std::string& vsc_id) {
   const int v = s.grid.VscIndex(vsc_id);
   if (v < 0) throw InputError(s.case_file + ": no VSC '" + vsc_id + "'");
-  return {"vsc-" + vsc_id, {}, {static_cast<int>(s.grid.generators.size()) + v},
+  return {"vsc-" + vsc_id,
+          {},
+          {static_cast<int>(s.grid.generators.size()) + v},
           {"vsc_agent", "--vsc", vsc_id}};
 }
 
@@ -54,8 +57,9 @@ std::vector<int> WamsAreas(const Scenario& s, const AgentSpec& agent) {
   const std::vector<ControlNode> nodes = ControlNodes(s.grid, true);
   std::vector<int> areas;
   for (const Area& a : s.grid.areas) {
-    const bool used = std::any_of(agent.control_nodes.begin(), agent.control_nodes.end(),
-                                  [&](int l) { return s.grid.AreasCommunicate(nodes[l].area, a.id); });
+    const bool used =
+        std::any_of(agent.control_nodes.begin(), agent.control_nodes.end(),
+                    [&](int l) { return s.grid.AreasCommunicate(nodes[l].area, a.id); });
     if (used) areas.push_back(a.id);
   }
   return areas;
@@ -87,7 +91,8 @@ void RequireHostsCoverRun(const Scenario& s) {
       const std::string field =
           s.file + ": launch.hosts[" + std::to_string(h) + "].processes[" + std::to_string(p) + "]";
       if (std::find(run.begin(), run.end(), name) == run.end()) {
-        throw InputError(fmt::format("{}: unknown process '{}' (the run's: {})", field, name, fmt::join(run, ", ")));
+        throw InputError(fmt::format("{}: unknown process '{}' (the run's: {})", field, name,
+                                     fmt::join(run, ", ")));
       }
       if (host_of.count(name) > 0) {
         throw InputError(field + ": '" + name + "' is on host " + host_of[name] + " already");
@@ -100,8 +105,9 @@ void RequireHostsCoverRun(const Scenario& s) {
     if (host_of.count(name) == 0) nowhere.push_back(name);
   }
   if (!nowhere.empty()) {
-    throw InputError(fmt::format("{}: launch.hosts: no host runs {} (every process of the run is on one host)",
-                                 s.file, fmt::join(nowhere, ", ")));
+    throw InputError(
+        fmt::format("{}: launch.hosts: no host runs {} (every process of the run is on one host)",
+                    s.file, fmt::join(nowhere, ", ")));
   }
 }
 
@@ -111,8 +117,11 @@ const LaunchHost& HostNamed(const Scenario& s, const std::string& name) {
     if (h.name == name) return h;
     names.push_back(h.name);
   }
-  if (names.empty()) throw InputError(s.file + ": launch.hosts: no host '" + name + "' (the scenario has no hosts section)");
-  throw InputError(fmt::format("{}: launch.hosts: no host '{}' (hosts: {})", s.file, name, fmt::join(names, ", ")));
+  if (names.empty())
+    throw InputError(s.file + ": launch.hosts: no host '" + name +
+                     "' (the scenario has no hosts section)");
+  throw InputError(fmt::format("{}: launch.hosts: no host '{}' (hosts: {})", s.file, name,
+                               fmt::join(names, ", ")));
 }
 
 }  // namespace wadc::process

@@ -12,10 +12,10 @@
 namespace wadc::process {
 
 struct AgentSpec {
-  std::string name;                 // "area-1", "vsc-V2", "pmu-G5": its status key and file names
-  std::vector<int> pmu_generators;  // SGs whose PMU this process hosts
-  std::vector<int> control_nodes;   // its control nodes, indices in u's order
-  std::vector<std::string> command; // how it starts: program and selector ("area_agent --area 1")
+  std::string name;                  // "area-1", "vsc-V2", "pmu-G5": its status key and file names
+  std::vector<int> pmu_generators;   // SGs whose PMU this process hosts
+  std::vector<int> control_nodes;    // its control nodes, indices in u's order
+  std::vector<std::string> command;  // how it starts: program and selector ("area_agent --area 1")
 };
 
 // Throw InputError naming the id and the case's ids when the id is unknown.

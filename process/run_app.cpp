@@ -38,8 +38,10 @@ int RunApp(CLI::App& app, int argc, char** argv) {
 void BoundTeardown(const std::string& process_name, std::chrono::seconds limit) {
   std::thread([process_name, limit] {
     std::this_thread::sleep_for(limit);
-    spdlog::warn("{}: the DDS teardown did not end within {} s (a Fast DDS deadlock); exiting with "
-                 "the results written", process_name, limit.count());
+    spdlog::warn(
+        "{}: the DDS teardown did not end within {} s (a Fast DDS deadlock); exiting with "
+        "the results written",
+        process_name, limit.count());
     std::_Exit(0);
   }).detach();
 }

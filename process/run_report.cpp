@@ -21,9 +21,12 @@ nlohmann::json MetricsJson(const TrajectoryMetrics& m, const std::vector<Mode>& 
 
 std::string ModeSeenLine(const nlohmann::json& measures) {
   const nlohmann::json& seen = measures["inter_area_modes_seen"];
-  if (seen.empty()) return "inter-area mode seen: none (run shorter than 5 s after the disturbance, or failed)";
-  return fmt::format("inter-area mode seen: {:.3f} Hz, damping {:.3f} (Prony, bus frequencies after the disturbance)",
-                     seen[0]["freq_hz"].get<double>(), seen[0]["damping"].get<double>());
+  if (seen.empty())
+    return "inter-area mode seen: none (run shorter than 5 s after the disturbance, or failed)";
+  return fmt::format(
+      "inter-area mode seen: {:.3f} Hz, damping {:.3f} (Prony, bus frequencies after the "
+      "disturbance)",
+      seen[0]["freq_hz"].get<double>(), seen[0]["damping"].get<double>());
 }
 
 std::string AgentReportPath(const std::string& run_dir, const std::string& agent) {
@@ -32,13 +35,14 @@ std::string AgentReportPath(const std::string& run_dir, const std::string& agent
 
 nlohmann::json TamperingJson(const LinkTampering& t) {
   return {{"samples_attacked", t.attacked},
-          {"samples_refused", {{"out_of_bounds", t.out_of_bounds}, {"too_fast", t.too_fast}, {"stale", t.stale}}}};
+          {"samples_refused",
+           {{"out_of_bounds", t.out_of_bounds}, {"too_fast", t.too_fast}, {"stale", t.stale}}}};
 }
 
 std::string TamperingLine(const LinkTampering& t) {
   if (t.attacked + t.out_of_bounds + t.too_fast + t.stale == 0) return "";
-  return fmt::format("WAMS: {} samples attacked; refused {} out of bounds, {} too fast, {} stale", t.attacked,
-                     t.out_of_bounds, t.too_fast, t.stale);
+  return fmt::format("WAMS: {} samples attacked; refused {} out of bounds, {} too fast, {} stale",
+                     t.attacked, t.out_of_bounds, t.too_fast, t.stale);
 }
 
 }  // namespace wadc::process

@@ -11,7 +11,9 @@ namespace {
 // Arrival times kept per input: a bounded report (2 minutes of 10 ms steps).
 constexpr std::size_t kMaxArrivals = 12000;
 
-double Ms(StepProfile::Clock::duration d) { return std::chrono::duration<double, std::milli>(d).count(); }
+double Ms(StepProfile::Clock::duration d) {
+  return std::chrono::duration<double, std::milli>(d).count();
+}
 
 double PerSpan(long count, double spans) { return static_cast<double>(count) / spans; }
 
@@ -22,7 +24,9 @@ double UnixSeconds() {
 }
 
 StepProfile::StepProfile(std::vector<std::string> phases)
-    : names_(std::move(phases)), spent_(names_.size(), Clock::duration::zero()), since_(Clock::now()) {}
+    : names_(std::move(phases)),
+      spent_(names_.size(), Clock::duration::zero()),
+      since_(Clock::now()) {}
 
 void StepProfile::Switch(int phase) {
   const Clock::time_point now = Clock::now();
@@ -65,13 +69,15 @@ nlohmann::json StepProfile::Json() const {
   nlohmann::json arrivals = nlohmann::json::object();
   for (const auto& [source, ms] : arrival_ms_) {
     if (ms.empty()) continue;
-    arrivals[source] = {{"p50", Percentile(ms, 0.5)}, {"p99", Percentile(ms, 0.99)},
-                        {"max", Percentile(ms, 1.0)}};
+    arrivals[source] = {
+        {"p50", Percentile(ms, 0.5)}, {"p99", Percentile(ms, 0.99)}, {"max", Percentile(ms, 1.0)}};
   }
   const double spans = steps_ > 1 ? static_cast<double>(steps_ - 1) : 1.0;
   const Usage& a = first_step_usage_;
   const Usage& b = steps_ > 1 ? last_step_usage_ : first_step_usage_;
-  return {{"steps", steps_}, {"ms_per_step", per_step}, {"arrival_ms", arrivals},
+  return {{"steps", steps_},
+          {"ms_per_step", per_step},
+          {"arrival_ms", arrivals},
           {"cpu_ms_per_step", 1e3 * (b.cpu_s - a.cpu_s) / spans},
           {"context_switches_per_step",
            {{"voluntary", PerSpan(b.voluntary_switches - a.voluntary_switches, spans)},

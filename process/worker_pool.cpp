@@ -146,8 +146,8 @@ void WorkerPool::Drop(const std::string& worker, const std::string& how) {
   }
   queue_.insert(queue_.begin(), back.begin(), back.end());
   if (!pending_.empty() && serving_.empty()) ThrowNoneLeft(worker + " " + how);
-  spdlog::warn("{}: {} {} {}; its {} request(s) under way go to {}", options_.client,
-               options_.kind, worker, how, back.size(), fmt::join(Serving(), ", "));
+  spdlog::warn("{}: {} {} {}; its {} request(s) under way go to {}", options_.client, options_.kind,
+               worker, how, back.size(), fmt::join(Serving(), ", "));
 }
 
 std::set<std::string> WorkerPool::WorkersWithPending() const {
@@ -164,10 +164,9 @@ void WorkerPool::ThrowNoneLeft(const std::string& why) const {
 }
 
 void WorkerPool::ThrowUnanswered() const {
-  throw comm::CommunicationError(fmt::format("{}: {} request(s) unanswered for {} s by {}(s) {}",
-                                             options_.client, pending_.size(),
-                                             options_.result_timeout_s, options_.kind,
-                                             fmt::join(WorkersWithPending(), ", ")));
+  throw comm::CommunicationError(fmt::format(
+      "{}: {} request(s) unanswered for {} s by {}(s) {}", options_.client, pending_.size(),
+      options_.result_timeout_s, options_.kind, fmt::join(WorkersWithPending(), ", ")));
 }
 
 }  // namespace wadc::process

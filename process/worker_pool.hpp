@@ -40,8 +40,8 @@ class WorkerLink {
 
 struct WorkerPoolOptions {
   using Clock = std::chrono::steady_clock;
-  std::string client;  // "trainer", "sweep": the log lines' and errors' first word
-  std::string kind;    // "rollout worker", "scenario worker"
+  std::string client;        // "trainer", "sweep": the log lines' and errors' first word
+  std::string kind;          // "rollout worker", "scenario worker"
   std::string how_to_start;  // the hint of the error when too few come
   int workers = 1;           // AwaitWorkers waits for this many
   // Requests under way per worker; 0: a batch goes out at once, spread in turn.
@@ -100,9 +100,9 @@ class WorkerPool {
   [[noreturn]] void ThrowUnanswered() const;
 
   WorkerPoolOptions options_;
-  std::map<std::string, Worker> serving_;  // by name: the order requests go out in
-  std::set<std::string> dropped_;          // taken for gone
-  std::set<std::string> joining_;          // ready, not yet matched
+  std::map<std::string, Worker> serving_;     // by name: the order requests go out in
+  std::set<std::string> dropped_;             // taken for gone
+  std::set<std::string> joining_;             // ready, not yet matched
   std::map<std::uint64_t, Pending> pending_;  // by request number
   std::deque<std::uint64_t> queue_;           // pending, to send, in request order
   std::uint64_t next_request_ = 0;

@@ -17,7 +17,6 @@ using Clock = SteadyClock;
 // How long a loop waits for data before it looks at its timeouts and the stop signal.
 inline constexpr auto kPoll = std::chrono::milliseconds(100);
 
-
 // The endpoints of either side on kScenarioTopics. The sweep also reads the statuses: its
 // workers' ready, done and failed. A worker reads none: with a status reader of its own, its
 // status writer would match that reader, and a last status would count as delivered before

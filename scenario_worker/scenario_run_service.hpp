@@ -22,9 +22,9 @@ struct ScenarioServiceOptions {
   int domain_id = 0;
   std::vector<std::string> profile_files;  // participant and topics
   std::string security_dir;                // DDS Security (--secure); empty: none
-  int workers = 1;                  // the sweep waits for this many before its first run
-  double startup_timeout_s = 60.0;  // wall clock: workers ready, or a worker's sweep found
-  double result_timeout_s = 120.0;  // wall clock: the longest the sweep waits for any result
+  int workers = 1;                         // the sweep waits for this many before its first run
+  double startup_timeout_s = 60.0;         // wall clock: workers ready, or a worker's sweep found
+  double result_timeout_s = 120.0;         // wall clock: the longest the sweep waits for any result
 };
 
 // The participant (default: loopback and shared memory) and topic profiles of both sides.

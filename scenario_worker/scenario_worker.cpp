@@ -21,7 +21,8 @@ using comm::StopRequested;
 
 class ScenarioWorker {
  public:
-  ScenarioWorker(const std::string& name, const std::string& scratch_dir, const ScenarioServiceOptions& options)
+  ScenarioWorker(const std::string& name, const std::string& scratch_dir,
+                 const ScenarioServiceOptions& options)
       : name_(name),
         scratch_(scratch_dir),
         options_(options),
@@ -87,8 +88,8 @@ class ScenarioWorker {
         const msg::ScenarioRunRequest& r = waiting.front();
         msg::ScenarioRunResult result = Answer(r, case_files_.at(r.case_id()));
         dds_.results.Write(result);
-        spdlog::info("{}: run {} ({}) in {:.2f} s{}", name_, r.request(), r.label(), result.wall_s(),
-                     result.error().empty() ? "" : ": " + result.error());
+        spdlog::info("{}: run {} ({}) in {:.2f} s{}", name_, r.request(), r.label(),
+                     result.wall_s(), result.error().empty() ? "" : ": " + result.error());
         waiting.pop_front();
         ++served;
       }
@@ -109,7 +110,9 @@ class ScenarioWorker {
     try {
       const fs::path file = scratch_ / "scenario.yaml";
       WriteFileAtomically(file.string(), WithCase(r.scenario_yaml(), case_file));
-      return ResultOf(r, name_, RunDesign(LoadScenario(file.string()), DesignOf(r), r.r(), r.watched_generator()));
+      return ResultOf(
+          r, name_,
+          RunDesign(LoadScenario(file.string()), DesignOf(r), r.r(), r.watched_generator()));
     } catch (const InputError& e) {
       return FailureOf(r, name_, e.what(), true);
     } catch (const std::exception& e) {

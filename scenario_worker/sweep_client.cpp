@@ -102,9 +102,7 @@ class SweepOverDds::Client final : public process::WorkerLink {
     }
   }
 
-  int Matched() const override {
-    return std::min(dds_.requests.matched(), dds_.results.matched());
-  }
+  int Matched() const override { return std::min(dds_.requests.matched(), dds_.results.matched()); }
 
  private:
   struct Batch {
@@ -136,17 +134,18 @@ class SweepOverDds::Client final : public process::WorkerLink {
 };
 
 std::vector<std::string> ScenarioServiceProfileFiles(const std::string& participant_file) {
-  return {comm::ProfileFileOr(participant_file, "participant-loopback.xml"), comm::ProfileFileOr("", "topics.xml")};
+  return {comm::ProfileFileOr(participant_file, "participant-loopback.xml"),
+          comm::ProfileFileOr("", "topics.xml")};
 }
 
-SweepOverDds::SweepOverDds(const ScenarioServiceOptions& options) : client_(std::make_unique<Client>(options)) {}
+SweepOverDds::SweepOverDds(const ScenarioServiceOptions& options)
+    : client_(std::make_unique<Client>(options)) {}
 SweepOverDds::~SweepOverDds() = default;
 
 RunsFn SweepOverDds::Runs() {
   Client* client = client_.get();
-  return [client](const std::vector<SweepRun>& runs, double r, int watched_generator, const RunDone& done) {
-    client->RunAll(runs, r, watched_generator, done);
-  };
+  return [client](const std::vector<SweepRun>& runs, double r, int watched_generator,
+                  const RunDone& done) { client->RunAll(runs, r, watched_generator, done); };
 }
 
 }  // namespace wadc::scenario_worker

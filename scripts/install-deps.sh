@@ -6,9 +6,9 @@ if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 export DEBIAN_FRONTEND=noninteractive
 $SUDO apt-get update
 $SUDO apt-get install -y --no-install-recommends \
-  build-essential cmake \
-  libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools \
+  build-essential cmake clang-format \
+  libfastrtps-dev libfastcdr-dev fastddsgen \
   libeigen3-dev liblbfgspp-dev libtinyxml2-dev libsundials-dev libyaml-cpp-dev \
   googletest libgtest-dev libbenchmark-dev \
-  libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev libtbb-dev libssl-dev openssl \
+  libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev libssl-dev openssl \
   python3 python3-matplotlib python3-numpy python3-scipy

@@ -22,6 +22,12 @@ target_compile_definitions(wadc_core_tests PRIVATE
   WADC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(wadc_core_tests DISCOVERY_TIMEOUT 60)
 
+# style.clang_format: the tree formatted as .clang-format says (Debian's clang-format).
+find_program(CLANG_FORMAT NAMES clang-format clang-format-14 REQUIRED)
+add_test(NAME style.clang_format
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DCLANG_FORMAT=${CLANG_FORMAT}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_format.cmake)
+
 # core.layers: one header of each layer included from every layer; it builds where the
 # layer is built on the header's layer (core/CMakeLists.txt) and fails elsewhere.
 set(WADC_LAYER_HEADER_base core/error.hpp)

@@ -8,8 +8,8 @@
 
 #include "agent/actuator.hpp"
 #include "agent/link_health.hpp"
-#include "core/error.hpp"
 #include "core/control/wams_channel.hpp"
+#include "core/error.hpp"
 
 namespace wadc::agent {
 namespace {

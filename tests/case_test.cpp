@@ -1,17 +1,17 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "core/io/case.hpp"
 #include "core/error.hpp"
+#include "core/io/case.hpp"
 #include "tests/test_paths.hpp"
 
 namespace wadc {
 namespace {
 
-using ::testing::AllOf;
-using ::testing::HasSubstr;
 using test::ReadFile;
 using test::WriteTemp;
+using ::testing::AllOf;
+using ::testing::HasSubstr;
 
 TEST(Case, Ieee68HasThePapersSystem) {
   const Case c = LoadCase(test::Ieee68());
@@ -57,7 +57,8 @@ void ExpectRejected(const std::string& from, const std::string& to,
 TEST(Case, RejectsBadInputNamingFileAndField) {
   ExpectRejected("{from: 4, to: 5,", "{from: 4, to: 55,", {"branches[1].to", "unknown bus 55"});
   ExpectRejected("{id: 5, area: 1,", "{id: 4, area: 1,", {"buses[4] (4).id", "duplicate"});
-  ExpectRejected("xd_prime: 0.1198", "xd_prime: -0.1198", {"generators[1] (G2).xd_prime", "positive"});
+  ExpectRejected("xd_prime: 0.1198", "xd_prime: -0.1198",
+                 {"generators[1] (G2).xd_prime", "positive"});
   ExpectRejected("h_s: 6.4,", "h_s: 0,", {"generators[1] (G2).h_s", "positive"});
   ExpectRejected("td0_prime_s: 6.0,", "", {"generators[1] (G2).td0_prime_s", "missing"});
   ExpectRejected("{id: G2, bus: 2,", "{id: G1, bus: 2,", {"generators[1] (G1).id", "duplicate"});
@@ -68,7 +69,8 @@ TEST(Case, RejectsBadInputNamingFileAndField) {
   ExpectRejected("{id: V1, bus: 8,", "{id: V1, bus: 80,", {"vscs[0] (V1).bus", "unknown bus"});
   ExpectRejected("x: 0.0625}", "x: abc}", {"branches[7].x", "expected a number"});
   // Found by the fuzz target case_yaml: a list as a key escaped as yaml-cpp's exception.
-  ExpectRejected("base_mva: 100", "? [1, 2]\n: 3\nbase_mva: 100", {"(top level)", "a key that is no field name"});
+  ExpectRejected("base_mva: 100", "? [1, 2]\n: 3\nbase_mva: 100",
+                 {"(top level)", "a key that is no field name"});
 }
 
 TEST(Case, RejectsMalformedYamlAndMissingFile) {

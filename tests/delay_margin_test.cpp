@@ -77,9 +77,9 @@ TEST(DelayMargin, ShippedGainOnTheDesignModelCountsTheLiftedRoots) {
   const Case c = LoadCase(root + "/scenarios/cases/ieee68.yaml");
   const LinearizedCase lc =
       LinearizeCase(c, ModelOrder::kFourth, ExciterChoice::kPaper, kControlStepS);
-  const Eigen::MatrixXd k = LoadGain(root + "/scenarios/gains/vsc.csv",
-                                     static_cast<int>(c.generators.size()),
-                                     static_cast<int>(c.vscs.size()));
+  const Eigen::MatrixXd k =
+      LoadGain(root + "/scenarios/gains/vsc.csv", static_cast<int>(c.generators.size()),
+               static_cast<int>(c.vscs.size()));
   const DelaySystem s = GainDelaySystem(lc, k);
   const LinearDelayMargin m = LinearMargin(s, 40);
   ASSERT_EQ(m.margin.status, DelayMargin::Status::kOk);

@@ -1,14 +1,15 @@
-// The risk whose statistics follow the gain (core/learning/gap_statistics, core/learning/exact_design) and the
-// converged designs (core/learning/design_optimizer), on the 3-machine case: the gradients match
-// finite differences, the quadratic form matches Rc by its definition, the pool's W is the
-// perturbation the channel makes, and a constrained optimum is no better than the free one.
+// The risk whose statistics follow the gain (core/learning/gap_statistics,
+// core/learning/exact_design) and the converged designs (core/learning/design_optimizer), on the
+// 3-machine case: the gradients match finite differences, the quadratic form matches Rc by its
+// definition, the pool's W is the perturbation the channel makes, and a constrained optimum is no
+// better than the free one.
 #include <gtest/gtest.h>
 
-#include "core/learning/design_optimizer.hpp"
 #include "core/control/rollout.hpp"
-#include "core/learning/sgdmax.hpp"
 #include "core/control/structured_gain.hpp"
 #include "core/learning/channel_statistics.hpp"
+#include "core/learning/design_optimizer.hpp"
+#include "core/learning/sgdmax.hpp"
 #include "core/learning/statistics_file.hpp"
 #include "core/learning/training_objective.hpp"
 #include "core/learning/training_problem.hpp"
@@ -25,8 +26,8 @@ struct Small {
   LinearizedCase lc = LinearizeCase(c, ModelOrder::kFourth, ExciterChoice::kPaper, 0.01);
   int ng = static_cast<int>(c.generators.size());
   Eigen::MatrixXd pattern = CommunicationPattern(c, true);
-  Eigen::MatrixXd k0 = ReferenceLqrGain(c, lc.linear.a, lc.linear.b, Eigen::Vector4d::Ones(), 10.0,
-                                        true, true);
+  Eigen::MatrixXd k0 =
+      ReferenceLqrGain(c, lc.linear.a, lc.linear.b, Eigen::Vector4d::Ones(), 10.0, true, true);
   double amplitude = 0.1;
 
   GapPool Pool(const Eigen::MatrixXd& k, double loss, int draws, int kept) const {
@@ -71,7 +72,8 @@ void ExpectGradientMatchesFiniteDifferences(const GapPool& pool, double lambda) 
   for (std::uint64_t seed : {3u, 4u, 5u}) {
     const Eigen::MatrixXd dir = SampleDirection(s.pattern, seed);
     const double h = 1e-5;
-    const double fd = (Lagrangian(p, s.k0 + h * dir, lambda) - Lagrangian(p, s.k0 - h * dir, lambda)) / (2 * h);
+    const double fd =
+        (Lagrangian(p, s.k0 + h * dir, lambda) - Lagrangian(p, s.k0 - h * dir, lambda)) / (2 * h);
     const double analytic = (c.gradient.array() * dir.array()).sum();
     EXPECT_NEAR(analytic, fd, 1e-5 * c.gradient.norm() + 1e-6 * std::abs(fd)) << "seed " << seed;
   }

@@ -9,14 +9,14 @@
 #include <set>
 #include <string>
 
-#include "core/simulation/simulation.hpp"
 #include "core/control/delay_compensator.hpp"
 #include "core/error.hpp"
 #include "core/experiments/scenario_runs.hpp"
 #include "core/experiments/sweep.hpp"
 #include "core/experiments/test_sets.hpp"
-#include "core/simulation/scenario.hpp"
 #include "core/models/network.hpp"
+#include "core/simulation/scenario.hpp"
+#include "core/simulation/simulation.hpp"
 #include "tests/test_paths.hpp"
 
 namespace wadc {
@@ -41,15 +41,19 @@ void ExpectRejected(const std::string& path, const std::string& message) {
 // The VSC design on the linear design model through links of up to 0.1 s, with the delay
 // compensator of the given estimation error.
 std::string CompensatedLinearScenario(double max_relative_error) {
-  return Temp("dc.yaml", "case: " + test::Ieee68() + "\n" +
-                             "plant: {model: linear}\nhorizon_s: 3\nseed: 5\n"
-                             "gain: " + test::SourcePath("scenarios/gains/vsc.csv") + "\n"
-                             "channel: {max_delay_s: 0.1, seed: 9}\n"
-                             "delay_compensator: {max_relative_error: " +
-                             std::to_string(max_relative_error) + ", seed: 4}\n"
-                             "disturbances:\n"
-                             "  - {type: impulse, channel: exciter, generators: all, amplitude: 1.0, "
-                             "random: true}\n");
+  return Temp("dc.yaml",
+              "case: " + test::Ieee68() + "\n" +
+                  "plant: {model: linear}\nhorizon_s: 3\nseed: 5\n"
+                  "gain: " +
+                  test::SourcePath("scenarios/gains/vsc.csv") +
+                  "\n"
+                  "channel: {max_delay_s: 0.1, seed: 9}\n"
+                  "delay_compensator: {max_relative_error: " +
+                  std::to_string(max_relative_error) +
+                  ", seed: 4}\n"
+                  "disturbances:\n"
+                  "  - {type: impulse, channel: exciter, generators: all, amplitude: 1.0, "
+                  "random: true}\n");
 }
 
 // The largest delay of any link, in steps: a bound on every node's prediction horizon.
@@ -106,8 +110,9 @@ TEST(DelayCompensator, EstimatesStayWithinTheRelativeError) {
 }
 
 TEST(DelayCompensator, RequiresAChannelWithDelays) {
-  const std::string path = Temp("nochannel.yaml", "case: " + test::Ieee68() +
-                                                      "\nhorizon_s: 1\ndelay_compensator: {max_relative_error: 0.15}\n");
+  const std::string path =
+      Temp("nochannel.yaml", "case: " + test::Ieee68() +
+                                 "\nhorizon_s: 1\ndelay_compensator: {max_relative_error: 0.15}\n");
   ExpectRejected(path, "nochannel.yaml: delay_compensator");
 }
 
@@ -147,17 +152,18 @@ TEST(OperatingPoint, AnOutageThatSplitsTheGridIsRefused) {
     branches += (branches.empty() ? "" : ", ") + std::string("{from: ") + std::to_string(b.from) +
                 ", to: " + std::to_string(b.to) + ", circuit: " + std::to_string(b.circuit) + "}";
   }
-  const std::string path = Temp("island.yaml", "case: " + test::Ieee68() +
-                                                   "\nhorizon_s: 1\noperating_point:\n  branches_out: [" +
-                                                   branches + "]\n");
+  const std::string path = Temp(
+      "island.yaml", "case: " + test::Ieee68() +
+                         "\nhorizon_s: 1\noperating_point:\n  branches_out: [" + branches + "]\n");
   ExpectRejected(path, "island.yaml: operating_point.branches_out: the outage splits");
 }
 
 TEST(OperatingPoint, TheEquilibriumAfterAnOutageStaysPut) {
-  const std::string path = Temp("outage.yaml", "case: " + test::Ieee68() +
-                                                   "\nhorizon_s: 2\noperating_point:\n"
-                                                   "  vsc_power_percent: [5, -5, 3]\n"
-                                                   "  branches_out: [{from: 61, to: 36, circuit: 1}, {from: 53, to: 47}]\n");
+  const std::string path = Temp(
+      "outage.yaml", "case: " + test::Ieee68() +
+                         "\nhorizon_s: 2\noperating_point:\n"
+                         "  vsc_power_percent: [5, -5, 3]\n"
+                         "  branches_out: [{from: 61, to: 36, circuit: 1}, {from: 53, to: 47}]\n");
   const Scenario s = LoadScenario(path);
   EXPECT_EQ(s.branches_out.size(), 2u);
   EXPECT_EQ(s.grid.branches.size() + 2, LoadCase(test::Ieee68()).branches.size());
@@ -165,7 +171,8 @@ TEST(OperatingPoint, TheEquilibriumAfterAnOutageStaysPut) {
   const Trajectory traj = Simulate(s);
   ASSERT_TRUE(traj.failure.empty());
   double drift = 0.0;
-  for (const PlantOutputs& o : traj.steps) drift = std::max(drift, o.wadc_state.cwiseAbs().maxCoeff());
+  for (const PlantOutputs& o : traj.steps)
+    drift = std::max(drift, o.wadc_state.cwiseAbs().maxCoeff());
   EXPECT_LT(drift, 1e-6) << "the re-solved power flow is the plant's equilibrium";
 }
 
@@ -179,7 +186,8 @@ TEST(TestSets, SeededAndReproducible) {
   ASSERT_EQ(a.scenarios.size(), 20u);
   std::set<int> seeds;
   for (std::size_t n = 0; n < a.scenarios.size(); ++n) {
-    EXPECT_EQ(TestScenarioYaml(spec, a.scenarios[n], "c.yaml"), TestScenarioYaml(spec, b.scenarios[n], "c.yaml"));
+    EXPECT_EQ(TestScenarioYaml(spec, a.scenarios[n], "c.yaml"),
+              TestScenarioYaml(spec, b.scenarios[n], "c.yaml"));
     seeds.insert(a.scenarios[n].seed);
     for (double h : a.scenarios[n].delays_s) {
       EXPECT_GE(h, 0.0);
@@ -195,8 +203,8 @@ TEST(TestSets, SeededAndReproducible) {
 
 // Scenario t of `spec` as the written file loads it (its case the shipped IEEE 68-bus).
 Scenario LoadedScenario(const TestSetSpec& spec, const TestScenario& t) {
-  return LoadScenario(Temp(spec.name + "." + t.name + ".yaml",
-                           TestScenarioYaml(spec, t, test::Ieee68())));
+  return LoadScenario(
+      Temp(spec.name + "." + t.name + ".yaml", TestScenarioYaml(spec, t, test::Ieee68())));
 }
 
 // Common random numbers across the levels of a study: its sets share the seed.
@@ -311,15 +319,18 @@ TEST(Sweep, AKilledRunResumesWithoutRedoingFinishedRuns) {
   std::vector<SweepJob> jobs;
   for (int n = 0; n < 3; ++n) {
     const std::string file = (dir / ("s" + std::to_string(n) + ".yaml")).string();
-    std::ofstream(file) << "case: " << test::Ieee68() << "\nplant: {model: linear}\nhorizon_s: 0.5\nseed: "
-                        << n + 1 << "\ndisturbances:\n  - {type: impulse, channel: exciter, generators: all, "
-                        << "amplitude: 1.0, random: true}\n";
-    for (int d = 0; d < 2; ++d) jobs.push_back({"delay", "set", 0.1, "s" + std::to_string(n), file, d});
+    std::ofstream(file)
+        << "case: " << test::Ieee68() << "\nplant: {model: linear}\nhorizon_s: 0.5\nseed: " << n + 1
+        << "\ndisturbances:\n  - {type: impulse, channel: exciter, generators: all, "
+        << "amplitude: 1.0, random: true}\n";
+    for (int d = 0; d < 2; ++d)
+      jobs.push_back({"delay", "set", 0.1, "s" + std::to_string(n), file, d});
   }
   const Case grid = LoadCase(test::Ieee68());
   const std::vector<DesignUnderTest> designs = {
       {"no-WADC", "", Eigen::MatrixXd(), std::nullopt},
-      {"VSC", "vsc.csv", LoadGain(test::SourcePath("scenarios/gains/vsc.csv"), 16, 3), std::nullopt}};
+      {"VSC", "vsc.csv", LoadGain(test::SourcePath("scenarios/gains/vsc.csv"), 16, 3),
+       std::nullopt}};
   const std::string csv = (dir / "delay.csv").string();
   // What a kill leaves: one finished row (marked by its wall time) and one torn mid-line.
   std::ofstream(csv + ".partial") << "delay,set,0.1,s0,no-WADC,1,0,0.5,1,0,1,0,0,0,0,,,12345.000\n"
@@ -331,7 +342,8 @@ TEST(Sweep, AKilledRunResumesWithoutRedoingFinishedRuns) {
   const std::string table = test::ReadFile(csv);
   EXPECT_THAT(table, HasSubstr("delay,set,0.1,s0,no-WADC,1,0,0.5,1,0,1,0,0,0,0,,,12345.000\n"));
   EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 7);  // header + 6 runs
-  EXPECT_THAT(table, HasSubstr("delay,set,0.1,s0,VSC,1,0,0.5,")) << "the torn run redone, to the end";
+  EXPECT_THAT(table, HasSubstr("delay,set,0.1,s0,VSC,1,0,0.5,"))
+      << "the torn run redone, to the end";
   EXPECT_EQ(RunSweep(jobs, designs, options, csv), 0) << "a finished table is not redone";
   std::filesystem::remove_all(dir);
 }
@@ -343,20 +355,24 @@ TEST(Sweep, RunsFinishedInAnyOrderGiveTheTableOfInProcessRuns) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   const std::string file = (dir / "s0.yaml").string();
-  std::ofstream(file) << "case: " << test::Ieee68() << "\nplant: {model: linear}\nhorizon_s: 0.3\nseed: 7\n"
-                      << "disturbances:\n  - {type: impulse, channel: exciter, generators: all, amplitude: 1.0, "
-                      << "random: true}\n";
+  std::ofstream(file)
+      << "case: " << test::Ieee68() << "\nplant: {model: linear}\nhorizon_s: 0.3\nseed: 7\n"
+      << "disturbances:\n  - {type: impulse, channel: exciter, generators: all, amplitude: 1.0, "
+      << "random: true}\n";
   const std::vector<DesignUnderTest> designs = {
       {"no-WADC", "", Eigen::MatrixXd(), std::nullopt},
-      {"VSC", "vsc.csv", LoadGain(test::SourcePath("scenarios/gains/vsc.csv"), 16, 3), std::nullopt}};
-  const std::vector<SweepJob> jobs = {{"delay", "set", 0.1, "s0", file, 0}, {"delay", "set", 0.1, "s0", file, 1}};
+      {"VSC", "vsc.csv", LoadGain(test::SourcePath("scenarios/gains/vsc.csv"), 16, 3),
+       std::nullopt}};
+  const std::vector<SweepJob> jobs = {{"delay", "set", 0.1, "s0", file, 0},
+                                      {"delay", "set", 0.1, "s0", file, 1}};
   SweepOptions options;
   const auto without_wall = [](std::string table) {
     return std::regex_replace(table, std::regex(",[0-9.]+\n"), "\n");
   };
   RunSweep(jobs, designs, options, (dir / "in_order.csv").string());
   std::vector<int> order;
-  options.runs = [&](const std::vector<SweepRun>& runs, double r, int watched, const RunDone& done) {
+  options.runs = [&](const std::vector<SweepRun>& runs, double r, int watched,
+                     const RunDone& done) {
     for (int n = static_cast<int>(runs.size()) - 1; n >= 0; --n) {
       order.push_back(n);
       done(n, RunDesign(LoadScenario(runs[n].scenario_file), *runs[n].design, r, watched));
@@ -381,7 +397,8 @@ TEST(Measures, MsfdOfTheSystemFrequencyOfAKnownSignal) {
     PlantOutputs o;
     o.time_s = 0.01 * t;
     o.wadc_state = Eigen::VectorXd::Zero(64);
-    for (int g = 0; g < 16; ++g) o.wadc_state(4 * g + 1) = 2 * M_PI * 0.01 * std::sin(2 * M_PI * o.time_s);
+    for (int g = 0; g < 16; ++g)
+      o.wadc_state(4 * g + 1) = 2 * M_PI * 0.01 * std::sin(2 * M_PI * o.time_s);
     o.bus_frequency_hz = Eigen::VectorXd::Constant(16, grid.frequency_hz);
     traj.steps.push_back(o);
     if (t < kSteps) traj.inputs.push_back(Eigen::VectorXd::Zero(19));

@@ -4,17 +4,17 @@
 #include <filesystem>
 #include <random>
 
-#include "core/error.hpp"
-#include "core/control/window_cost.hpp"
 #include "core/analysis/lyapunov.hpp"
 #include "core/analysis/riccati.hpp"
-#include "core/io/matrix_io.hpp"
 #include "core/control/rollout.hpp"
-#include "core/learning/sgdmax.hpp"
 #include "core/control/structured_gain.hpp"
+#include "core/control/wams_channel.hpp"
+#include "core/control/window_cost.hpp"
+#include "core/error.hpp"
+#include "core/io/matrix_io.hpp"
+#include "core/learning/sgdmax.hpp"
 #include "core/learning/training.hpp"
 #include "core/learning/training_objective.hpp"
-#include "core/control/wams_channel.hpp"
 #include "tests/test_paths.hpp"
 
 namespace wadc {
@@ -30,11 +30,11 @@ TEST(StructuredGain, PatternFollowsThePapersAreaGraph) {
     EXPECT_TRUE(sees(9, g)) << "G10 (area 2) sees every area";
     EXPECT_EQ(sees(0, g), g < 13) << "G1 (area 1) sees areas 1 and 2 only";
   }
-  EXPECT_FALSE(sees(13, 0));   // G14 (area 3) does not see area 1
-  EXPECT_TRUE(sees(13, 14));   // ... but sees area 4 (G15)
-  EXPECT_FALSE(sees(13, 15));  // ... and not area 5 (G16)
-  EXPECT_TRUE(sees(17, 15));   // V2 at bus 42 (area 4) sees area 5
-  EXPECT_FALSE(sees(16, 14));  // V1 at bus 20 (area 1) does not see area 4
+  EXPECT_FALSE(sees(13, 0));      // G14 (area 3) does not see area 1
+  EXPECT_TRUE(sees(13, 14));      // ... but sees area 4 (G15)
+  EXPECT_FALSE(sees(13, 15));     // ... and not area 5 (G16)
+  EXPECT_TRUE(sees(17, 15));      // V2 at bus 42 (area 4) sees area 5
+  EXPECT_FALSE(sees(16, 14));     // V1 at bus 20 (area 1) does not see area 4
   for (int l = 0; l < 19; ++l) {  // whole 4-state blocks
     for (int g = 0; g < 16; ++g) EXPECT_EQ(p.block(l, 4 * g, 1, 4).sum(), 4.0 * sees(l, g));
   }
@@ -200,8 +200,8 @@ TEST(Zopg, AverageMatchesTheDirectionalDerivative) {
   o.samples = 20000;
   int diverged = 0;
   const Evaluation at_k = objective.Evaluate(k);
-  const Eigen::MatrixXd g = ZeroOrderGradient(objective, k, Eigen::MatrixXd::Ones(k.rows(), k.cols()),
-                                              at_k, o, 99, &diverged);
+  const Eigen::MatrixXd g = ZeroOrderGradient(
+      objective, k, Eigen::MatrixXd::Ones(k.rows(), k.cols()), at_k, o, 99, &diverged);
   EXPECT_EQ(diverged, 0);
   // The whole estimate against central differences of every entry: with M = 20000 the
   // sampling error is about sqrt(n_K / M) ~ 5 % of |grad|, and r = 1e-3 makes the smoothing
@@ -213,8 +213,9 @@ TEST(Zopg, AverageMatchesTheDirectionalDerivative) {
       Eigen::MatrixXd plus = k, minus = k;
       plus(i, j) += h;
       minus(i, j) -= h;
-      fd(i, j) = (objective.Evaluate(plus).lagrangian.value -
-                  objective.Evaluate(minus).lagrangian.value) / (2 * h);
+      fd(i, j) =
+          (objective.Evaluate(plus).lagrangian.value - objective.Evaluate(minus).lagrangian.value) /
+          (2 * h);
     }
   }
   EXPECT_LE((g - fd).norm(), 0.2 * fd.norm());
@@ -224,8 +225,8 @@ TEST(Zopg, AverageMatchesTheDirectionalDerivative) {
 // out, so the exact (infinite-horizon Lyapunov) gradient is the window cost's gradient.
 TEST(Zopg, ApproachesTheExactGradientAsSamplesGrow) {
   const Small sm = MakeSmall();
-  const TrainingScenario ts = LoadTrainingScenario(SmallTraining(
-      "zopg_m.yaml", "window_s: 60\nsgdmax: {evaluator: lyapunov, iterations: 1}\n"));
+  const TrainingScenario ts = LoadTrainingScenario(
+      SmallTraining("zopg_m.yaml", "window_s: 60\nsgdmax: {evaluator: lyapunov, iterations: 1}\n"));
   TrainingObjective objective(sm.lc.linear, 3, ts, nullptr);
   objective.BeginIteration(1, 0);
   const Eigen::MatrixXd k = ReferenceLqrGain(sm.c, sm.lc.linear.a, sm.lc.linear.b,
@@ -252,23 +253,21 @@ TEST(Zopg, ApproachesTheExactGradientAsSamplesGrow) {
 TEST(Sgdmax, KeepsThePatternAndResumesToTheSameGain) {
   const Small sm = MakeSmall();
   const std::string k0 = test::WriteTemp("k0.csv", "");
-  WriteMatrixCsv(k0, ReferenceLqrGain(sm.c, sm.lc.linear.a, sm.lc.linear.b,
-                                      Eigen::Vector4d::Ones(), 10.0, true, true));
+  WriteMatrixCsv(k0, ReferenceLqrGain(sm.c, sm.lc.linear.a, sm.lc.linear.b, Eigen::Vector4d::Ones(),
+                                      10.0, true, true));
   const std::string opts = "initial_gain: " + k0 +
                            "\nsgdmax: {samples: 8, step: 1e-5, iterations: 6, "
                            "checkpoint_every: 3, threads: 2}\n";
   const auto dir = std::filesystem::temp_directory_path() / "wadc_tests";
-  const TrainingOutcome full =
-      Train(LoadTrainingScenario(SmallTraining("full.yaml", opts)), (dir / "full").string(),
-            false, nullptr);
+  const TrainingOutcome full = Train(LoadTrainingScenario(SmallTraining("full.yaml", opts)),
+                                     (dir / "full").string(), false, nullptr);
   // Killed after 3 iterations, then resumed.
   std::string half_opts = opts;
   half_opts.replace(half_opts.find("iterations: 6"), 13, "iterations: 3");
-  Train(LoadTrainingScenario(SmallTraining("half.yaml", half_opts)), (dir / "half").string(),
-        false, nullptr);
-  const TrainingOutcome resumed =
-      Train(LoadTrainingScenario(SmallTraining("full.yaml", opts)), (dir / "half").string(), true,
-            nullptr);
+  Train(LoadTrainingScenario(SmallTraining("half.yaml", half_opts)), (dir / "half").string(), false,
+        nullptr);
+  const TrainingOutcome resumed = Train(LoadTrainingScenario(SmallTraining("full.yaml", opts)),
+                                        (dir / "half").string(), true, nullptr);
   EXPECT_EQ(resumed.first_iteration, 3);
   EXPECT_TRUE((resumed.k.array() == full.k.array()).all()) << "resumed run differs";
   EXPECT_TRUE((full.k.array() != 0.0 && sm.pattern.array() == 0.0).count() == 0);
@@ -276,8 +275,9 @@ TEST(Sgdmax, KeepsThePatternAndResumesToTheSameGain) {
   // And the thread count does not change the result.
   std::string one_thread = opts;
   one_thread.replace(one_thread.find("threads: 2"), 10, "threads: 1");
-  const TrainingOutcome serial = Train(LoadTrainingScenario(SmallTraining("serial.yaml", one_thread)),
-                                       (dir / "serial").string(), false, nullptr);
+  const TrainingOutcome serial =
+      Train(LoadTrainingScenario(SmallTraining("serial.yaml", one_thread)),
+            (dir / "serial").string(), false, nullptr);
   EXPECT_TRUE((serial.k.array() == full.k.array()).all());
 }
 
@@ -288,8 +288,8 @@ TEST(Sgdmax, TrainingKeepsTheWamsPatternOf68Bus) {
   const Eigen::MatrixXd pattern = CommunicationPattern(c, true);
   ASSERT_EQ(FreeEntries(pattern), 932);
   const std::string k0 = test::WriteTemp("k68.csv", "");
-  WriteMatrixCsv(k0, ReferenceLqrGain(c, lc.linear.a, lc.linear.b, Eigen::Vector4d::Ones(),
-                                      100.0, true, true));
+  WriteMatrixCsv(k0, ReferenceLqrGain(c, lc.linear.a, lc.linear.b, Eigen::Vector4d::Ones(), 100.0,
+                                      true, true));
   const std::string path = test::WriteTemp(
       "train68.yaml", "design: test\ncase: " + test::Ieee68() + "\ninitial_gain: " + k0 +
                           "\nwindow_s: 2\nsgdmax: {samples: 4, step: 1e-3, iterations: 2}\n");
@@ -322,7 +322,8 @@ TEST(Lyapunov, WindowGramianIsTheSumItStandsFor) {
   for (long steps : {1L, 2L, 7L, 100L, 2000L}) {
     Eigen::MatrixXd sum = Eigen::MatrixXd::Zero(3, 3), power = Eigen::MatrixXd::Identity(3, 3);
     for (long t = 0; t < steps; ++t, power = a * power) sum += power.transpose() * m * power;
-    EXPECT_LE((WindowGramian(a, m, steps) - sum).cwiseAbs().maxCoeff(), 1e-10 * sum.norm()) << steps;
+    EXPECT_LE((WindowGramian(a, m, steps) - sum).cwiseAbs().maxCoeff(), 1e-10 * sum.norm())
+        << steps;
   }
 }
 
@@ -333,10 +334,9 @@ TEST(Lyapunov, ExpectedWindowCostEqualsTheMeanOfRollouts) {
   TrainingObjective objective(sm.lc.linear, 3, ts, nullptr);
   const Eigen::MatrixXd k = ReferenceLqrGain(sm.c, sm.lc.linear.a, sm.lc.linear.b,
                                              Eigen::Vector4d::Ones(), 10.0, true, true);
-  const ExactWindowCost exact =
-      ExpectedWindowCost(sm.lc.linear.a, sm.lc.linear.b, k, objective.initial_covariance(),
-                         objective.spec().weights.q, objective.spec().weights.r, nullptr,
-                         objective.spec().steps);
+  const ExactWindowCost exact = ExpectedWindowCost(
+      sm.lc.linear.a, sm.lc.linear.b, k, objective.initial_covariance(), objective.spec().weights.q,
+      objective.spec().weights.r, nullptr, objective.spec().steps);
   const int n = 2000;
   double sum = 0.0, sum2 = 0.0;
   for (int i = 0; i < n; ++i) {
@@ -359,7 +359,8 @@ TEST(Lyapunov, ExactGradientMatchesFiniteDifferences) {
   auto cost = [&](const Eigen::MatrixXd& kk) {
     const Eigen::MatrixXd a_k = a - b * kk;
     return (DiscreteLyapunov(a_k, Eigen::MatrixXd(q.asDiagonal()) + kk.transpose() * kk) * sigma0)
-               .trace() / 500.0;
+               .trace() /
+           500.0;
   };
   const Eigen::MatrixXd g = ExactPolicyGradient(a, b, k, sigma0, q.asDiagonal(), r, 500);
   for (std::uint64_t seed : {4u, 5u}) {
@@ -379,17 +380,18 @@ TEST(Sgdmax, ReachesTheRiccatiOptimumWithAFullGain) {
   const Eigen::MatrixXd& b = sm.lc.linear.b;
   const std::string k0 = test::WriteTemp("dare_k0.csv", "");
   WriteMatrixCsv(k0, ReferenceLqrGain(sm.c, a, b, Eigen::Vector4d::Ones(), 30.0, true, false));
-  const TrainingScenario ts = LoadTrainingScenario(SmallTraining(
-      "dare.yaml", "initial_gain: " + k0 +
-                       "\nsgdmax: {gradient: exact, evaluator: lyapunov, step: 150, "
-                       "iterations: 6000, checkpoint_every: 6000}\n"));
+  const TrainingScenario ts = LoadTrainingScenario(
+      SmallTraining("dare.yaml", "initial_gain: " + k0 +
+                                     "\nsgdmax: {gradient: exact, evaluator: lyapunov, step: 150, "
+                                     "iterations: 6000, checkpoint_every: 6000}\n"));
   const auto dir = std::filesystem::temp_directory_path() / "wadc_tests" / "dare";
   const TrainingOutcome out = Train(ts, dir.string(), false, nullptr);
   TrainingObjective objective(sm.lc.linear, 3, ts, nullptr);
   const Eigen::VectorXd q = Eigen::VectorXd::Ones(12);
   auto infinite_cost = [&](const Eigen::MatrixXd& k) {
     return (DiscreteLyapunov(a - b * k, Eigen::MatrixXd(q.asDiagonal()) + k.transpose() * k) *
-            objective.initial_covariance()).trace();
+            objective.initial_covariance())
+        .trace();
   };
   const Eigen::MatrixXd k_dare = LqrGain(a, b, q.asDiagonal(), Eigen::MatrixXd::Identity(4, 4));
   EXPECT_LE(infinite_cost(out.k), 1.01 * infinite_cost(k_dare));

@@ -2,9 +2,9 @@
 
 #include <unsupported/Eigen/MatrixFunctions>
 
-#include "core/models/grid_ode.hpp"
 #include "core/analysis/linear_model.hpp"
 #include "core/analysis/power_flow.hpp"
+#include "core/models/grid_ode.hpp"
 #include "core/models/reduced_network.hpp"
 #include "tests/test_paths.hpp"
 
@@ -51,8 +51,8 @@ TEST(Kron, PreservesPowerFlowInjections68Bus) { ExpectKronPreservesInjections(te
 TEST(Kron, PreservesPowerFlowInjectionsSmallCase) { ExpectKronPreservesInjections(test::Wscc9()); }
 
 // Row-scaled comparison: every entry within tol of the largest entry of its row.
-void ExpectRowsClose(const Eigen::MatrixXd& analytic, const Eigen::MatrixXd& numeric,
-                     double tol, const char* what) {
+void ExpectRowsClose(const Eigen::MatrixXd& analytic, const Eigen::MatrixXd& numeric, double tol,
+                     const char* what) {
   ASSERT_EQ(analytic.rows(), numeric.rows());
   ASSERT_EQ(analytic.cols(), numeric.cols());
   for (int r = 0; r < analytic.rows(); ++r) {

@@ -42,7 +42,8 @@ std::optional<double> Hold(wadc::comm::LinkEmulation& e, const w::Bytes& datagra
 TEST(LinkEmulation, AMatchedPmuWriterKeepsToItsLinksDelay) {
   wadc::comm::LinkEmulation e(Links(), kStepS);
   w::MatchWriter(&e, w::kFirstWriter);
-  const w::Bytes data = w::Message(w::kFirstWriter, {w::InfoTimestamp(), w::Data(w::kFirstWriter, PmuPayload(4), true)});
+  const w::Bytes data = w::Message(
+      w::kFirstWriter, {w::InfoTimestamp(), w::Data(w::kFirstWriter, PmuPayload(4), true)});
   EXPECT_EQ(Hold(e, data), e.delay_s(4));
   EXPECT_EQ(Hold(e, w::Message(w::kFirstWriter, {w::Heartbeat(w::kFirstWriter)})), e.delay_s(4));
   EXPECT_EQ(Hold(e, w::Message(w::kFirstWriter, {w::Gap(w::kFirstWriter)})), e.delay_s(4));
@@ -52,10 +53,14 @@ TEST(LinkEmulation, AMatchedPmuWriterKeepsToItsLinksDelay) {
 TEST(LinkEmulation, OtherWritersAndBrokenMessagesPassAtOnce) {
   wadc::comm::LinkEmulation e(Links(), kStepS);
   w::MatchWriter(&e, w::kFirstWriter);
-  EXPECT_EQ(Hold(e, w::Message(w::kForeignWriter, {w::Data(w::kForeignWriter, PmuPayload(4), false)})), 0.0);
-  EXPECT_EQ(Hold(e, w::Message(w::kFirstWriter, {w::Data(w::kFirstWriter, PmuPayload(16), false)})), 0.0)
+  EXPECT_EQ(
+      Hold(e, w::Message(w::kForeignWriter, {w::Data(w::kForeignWriter, PmuPayload(4), false)})),
+      0.0);
+  EXPECT_EQ(Hold(e, w::Message(w::kFirstWriter, {w::Data(w::kFirstWriter, PmuPayload(16), false)})),
+            0.0)
       << "a generator the case does not have";
-  const w::Bytes data = w::Message(w::kFirstWriter, {w::Data(w::kFirstWriter, PmuPayload(7), true)});
+  const w::Bytes data =
+      w::Message(w::kFirstWriter, {w::Data(w::kFirstWriter, PmuPayload(7), true)});
   for (std::size_t size = 0; size < data.size(); ++size) {
     const w::Bytes cut(data.begin(), data.begin() + static_cast<long>(size));
     const std::optional<double> hold = Hold(e, cut);

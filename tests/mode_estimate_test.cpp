@@ -24,7 +24,8 @@ Eigen::MatrixXd TwoModeRingDown(double dt, int samples) {
       y(k, j) = 0.0;
       for (int i = 0; i < 2; ++i) {
         const double wn = 2 * kPi * f[i] / std::sqrt(1 - zeta[i] * zeta[i]);
-        y(k, j) += (1.0 + j + 2 * i) * std::exp(-zeta[i] * wn * t) * std::cos(2 * kPi * f[i] * t + 0.7 * j + i);
+        y(k, j) += (1.0 + j + 2 * i) * std::exp(-zeta[i] * wn * t) *
+                   std::cos(2 * kPi * f[i] * t + 0.7 * j + i);
       }
     }
   }
@@ -72,7 +73,8 @@ TEST(ModeEstimate, RingDownOfTheLinearModelShowsItsEigenvalues) {
   const auto modes = ModesInBand(AnalyzeDiscreteModes(lc.linear.a, 0.01, *lc.model), 0.1, 2.0);
   for (int i = 0; i < 2; ++i) {  // the two that carry the most of the response
     double nearest = 1e9;
-    for (const Mode& m : modes) nearest = std::min(nearest, std::abs(m.eigenvalue - seen[i].eigenvalue));
+    for (const Mode& m : modes)
+      nearest = std::min(nearest, std::abs(m.eigenvalue - seen[i].eigenvalue));
     EXPECT_LT(nearest, 1e-2 * std::abs(seen[i].eigenvalue))
         << seen[i].freq_hz << " Hz, damping " << seen[i].damping;
   }

@@ -1,14 +1,14 @@
 #include <gtest/gtest.h>
 
-#include "core/models/grid_ode.hpp"
 #include "core/analysis/linear_model.hpp"
-#include "core/models/plant.hpp"
+#include "core/analysis/power_flow.hpp"
 #include "core/analysis/riccati.hpp"
-#include "core/simulation/scenario.hpp"
-#include "core/simulation/simulation.hpp"
 #include "core/learning/channel_statistics.hpp"
 #include "core/learning/training_problem.hpp"
-#include "core/analysis/power_flow.hpp"
+#include "core/models/grid_ode.hpp"
+#include "core/models/plant.hpp"
+#include "core/simulation/scenario.hpp"
+#include "core/simulation/simulation.hpp"
 #include "tests/test_paths.hpp"
 
 namespace wadc {
@@ -37,8 +37,8 @@ void ExpectFlatStart(ModelOrder order, ExciterChoice exciters) {
   for (int k = 1; k <= 2000; ++k) {
     plant.Step(u);
     drift = std::max(drift, (plant.outputs().state - model->equilibrium()).cwiseAbs().maxCoeff());
-    frequency_error = std::max(
-        frequency_error, (plant.outputs().bus_frequency_hz.array() - 60.0).abs().maxCoeff());
+    frequency_error = std::max(frequency_error,
+                               (plant.outputs().bus_frequency_hz.array() - 60.0).abs().maxCoeff());
   }
   EXPECT_NEAR(plant.time_s(), 20.0, 1e-12);
   EXPECT_LE(drift, 1e-8);
@@ -131,15 +131,16 @@ TEST(Plant, LinearModelMatchesNonlinearPlantInClosedLoop) {
 // The linear plant under the VSC gain, no channel, a 0.1 pu impulse on every exciter at t = 0.
 Scenario LinearImpulseScenario(const std::string& name, int horizon_s) {
   return LoadScenario(test::WriteTemp(
-      name + ".yaml", "case: " + test::Ieee68() + "\nplant: {model: linear}\nhorizon_s: " +
-                          std::to_string(horizon_s) + "\ngain: " +
-                          test::SourcePath("scenarios/gains/vsc.csv") +
+      name + ".yaml", "case: " + test::Ieee68() +
+                          "\nplant: {model: linear}\nhorizon_s: " + std::to_string(horizon_s) +
+                          "\ngain: " + test::SourcePath("scenarios/gains/vsc.csv") +
                           "\ndisturbances:\n  - {type: impulse, channel: exciter, generators: all, "
                           "amplitude: 0.1}\n"));
 }
 
 LinearModel DesignModel68() {
-  return LinearizeCase(LoadCase(test::Ieee68()), ModelOrder::kFourth, ExciterChoice::kPaper, 0.01).linear;
+  return LinearizeCase(LoadCase(test::Ieee68()), ModelOrder::kFourth, ExciterChoice::kPaper, 0.01)
+      .linear;
 }
 
 TEST(Plant, LinearPlantScenarioIsTheDesignModel) {
@@ -182,14 +183,16 @@ TEST(Plant, IdealChannelLeavesNoPerturbation) {
 
 TEST(Plant, LinearPlantRefusesANetworkEvent) {
   const std::string path = test::WriteTemp(
-      "linear_fault.yaml", "case: " + test::Ieee68() +
-                               "\nplant: {model: linear}\nhorizon_s: 1\ndisturbances:\n  - {type: fault, "
-                               "bus: 29, start_s: 0.1, clear_s: 0.15, reactance_pu: 0.0001}\n");
+      "linear_fault.yaml",
+      "case: " + test::Ieee68() +
+          "\nplant: {model: linear}\nhorizon_s: 1\ndisturbances:\n  - {type: fault, "
+          "bus: 29, start_s: 0.1, clear_s: 0.15, reactance_pu: 0.0001}\n");
   try {
     Simulate(LoadScenario(path));
     FAIL() << "a fault on the linear plant ran";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("linear_fault.yaml: plant.model: linear: the linear plant has no network"),
+    EXPECT_NE(std::string(e.what()).find(
+                  "linear_fault.yaml: plant.model: linear: the linear plant has no network"),
               std::string::npos)
         << e.what();
   }

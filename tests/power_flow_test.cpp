@@ -3,10 +3,10 @@
 
 #include <complex>
 
-#include "core/io/case.hpp"
-#include "core/error.hpp"
-#include "core/models/network.hpp"
 #include "core/analysis/power_flow.hpp"
+#include "core/error.hpp"
+#include "core/io/case.hpp"
+#include "core/models/network.hpp"
 #include "tests/test_paths.hpp"
 
 namespace wadc {

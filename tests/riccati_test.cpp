@@ -2,9 +2,9 @@
 
 #include <cmath>
 
-#include "core/error.hpp"
 #include "core/analysis/gain_cost.hpp"
 #include "core/analysis/riccati.hpp"
+#include "core/error.hpp"
 
 namespace wadc {
 namespace {
@@ -14,10 +14,9 @@ TEST(Riccati, ScalarDareHasItsClosedForm) {
   const double a = 1.2, b = 0.5, q = 2.0, r = 3.0;
   const double bb = b * b, lin = r - a * a * r - q * bb;
   const double p = (-lin + std::sqrt(lin * lin + 4.0 * bb * q * r)) / (2.0 * bb);
-  const Eigen::MatrixXd pm = SolveDare(Eigen::MatrixXd::Constant(1, 1, a),
-                                       Eigen::MatrixXd::Constant(1, 1, b),
-                                       Eigen::MatrixXd::Constant(1, 1, q),
-                                       Eigen::MatrixXd::Constant(1, 1, r));
+  const Eigen::MatrixXd pm =
+      SolveDare(Eigen::MatrixXd::Constant(1, 1, a), Eigen::MatrixXd::Constant(1, 1, b),
+                Eigen::MatrixXd::Constant(1, 1, q), Eigen::MatrixXd::Constant(1, 1, r));
   EXPECT_NEAR(pm(0, 0), p, 1e-10 * p);
 }
 
@@ -32,7 +31,8 @@ TEST(Riccati, SolutionSatisfiesTheEquationAndStabilizes) {
       a.transpose() * p * b * (r + b.transpose() * p * b).inverse() * b.transpose() * p * a + q - p;
   EXPECT_LE(residual.cwiseAbs().maxCoeff(), 1e-9 * p.norm());
   const Eigen::MatrixXd k = LqrGain(a, b, q, r);
-  EXPECT_LT(Eigen::EigenSolver<Eigen::MatrixXd>(a - b * k).eigenvalues().cwiseAbs().maxCoeff(), 1.0);
+  EXPECT_LT(Eigen::EigenSolver<Eigen::MatrixXd>(a - b * k).eigenvalues().cwiseAbs().maxCoeff(),
+            1.0);
 }
 
 TEST(Riccati, UnstabilizableSystemIsAnError) {
@@ -63,8 +63,8 @@ TEST(GainCost, ScalarLoopHasItsClosedForm) {
 
 TEST(GainCost, UnstableLoopGivesItsGrowthRate) {
   const auto m = [](double v) { return Eigen::MatrixXd::Constant(1, 1, v); };
-  const GainCost c = InfiniteHorizonCost(m(1.05), m(0.5), m(0.02), m(1.0),
-                                         Eigen::VectorXd::Ones(1), Eigen::VectorXd::Ones(1), 0.01);
+  const GainCost c = InfiniteHorizonCost(m(1.05), m(0.5), m(0.02), m(1.0), Eigen::VectorXd::Ones(1),
+                                         Eigen::VectorXd::Ones(1), 0.01);
   EXPECT_FALSE(c.stable);
   EXPECT_NEAR(c.growth_rate_per_s, std::log(1.05 - 0.5 * 0.02) / 0.01, 1e-9);
   EXPECT_NEAR(c.unstable_participation(0), 1.0, 1e-12);

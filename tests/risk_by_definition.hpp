@@ -17,18 +17,18 @@
 #include "core/learning/exact_design.hpp"
 #include "core/learning/sgdmax.hpp"
 #include "core/mean_estimate.hpp"
-#include "core/seeding.hpp"
 #include "core/parallel.hpp"
+#include "core/seeding.hpp"
 
 namespace wadc::test {
 
 struct DefinitionOptions {
-  int runs = 128;         // independent runs (the standard error is over them)
+  int runs = 128;  // independent runs (the standard error is over them)
   // x0 of a run, carried side by side through the same perturbations (each path is one of
   // the model's; sharing the draws makes the starts, whose x0 carries most of a run's
   // variance, cheap to average).
   int starts = 16;
-  int inner = 16;         // draws of x_{t+1} given x_t per step, shared by the starts
+  int inner = 16;  // draws of x_{t+1} given x_t per step, shared by the starts
   // The burn-in, the perturbation alone before the window, lasts until rho(A_K)^(2 L) is
   // below this: the stationary covariance reached to within it.
   double burn_in_residual = 1e-2;
@@ -46,17 +46,20 @@ struct DefinitionOptions {
 // from r = (p + p tau_s / tau) / 2, tau_s = E[y'Hy | s] = tr(Y_s'HY_s), tau = E_p tau_s, and
 // weighted by p / r <= 2.
 struct GapInputs {
-  Eigen::MatrixXd y;            // Y_s side by side (inputs x factors * samples)
+  Eigen::MatrixXd y;  // Y_s side by side (inputs x factors * samples)
   int factors = 0;
-  std::vector<double> measure;  // p: the pool's weights, normalized
-  std::vector<double> proposal; // r
-  std::vector<double> ratio;    // p / r
+  std::vector<double> measure;   // p: the pool's weights, normalized
+  std::vector<double> proposal;  // r
+  std::vector<double> ratio;     // p / r
 
   auto Sample(int s) const { return y.middleCols(static_cast<Eigen::Index>(s) * factors, factors); }
 
   GapInputs(const GapPool& pool, const Eigen::MatrixXd& k, const Eigen::MatrixXd& h)
-      : y(pool.amplitude * k.cwiseProduct(pool.own_mask) * pool.gaps), factors(pool.factors),
-        measure(pool.weight), proposal(pool.samples()), ratio(pool.samples()) {
+      : y(pool.amplitude * k.cwiseProduct(pool.own_mask) * pool.gaps),
+        factors(pool.factors),
+        measure(pool.weight),
+        proposal(pool.samples()),
+        ratio(pool.samples()) {
     double total = 0.0, tau = 0.0;
     for (double w : measure) total += w;
     for (int s = 0; s < pool.samples(); ++s) {
@@ -80,8 +83,10 @@ struct InputDraws {
 class GapInputSampler {
  public:
   explicit GapInputSampler(const GapInputs& inputs)
-      : inputs_(inputs), by_measure_(inputs.measure.begin(), inputs.measure.end()),
-        by_proposal_(inputs.proposal.begin(), inputs.proposal.end()), w_(inputs.factors) {}
+      : inputs_(inputs),
+        by_measure_(inputs.measure.begin(), inputs.measure.end()),
+        by_proposal_(inputs.proposal.begin(), inputs.proposal.end()),
+        w_(inputs.factors) {}
 
   // One y by the measure: the perturbation that moves the state.
   Eigen::VectorXd Draw(std::mt19937_64& rng) { return Of(by_measure_(rng), rng); }
@@ -132,8 +137,11 @@ struct DefinitionLoop {
   int steps = 0, burn_in = 0;
 
   DefinitionLoop(const DesignProblem& p, const Eigen::MatrixXd& k, double burn_in_residual)
-      : a_k(*p.a - p.b->leftCols(k.rows()) * k), b_k(p.b->leftCols(k.rows())),
-        h(b_k.transpose() * p.q.asDiagonal() * b_k), x0_factor(CovarianceFactor(p.sigma0)), q(p.q),
+      : a_k(*p.a - p.b->leftCols(k.rows()) * k),
+        b_k(p.b->leftCols(k.rows())),
+        h(b_k.transpose() * p.q.asDiagonal() * b_k),
+        x0_factor(CovarianceFactor(p.sigma0)),
+        q(p.q),
         steps(p.steps) {
     const double rho = a_k.eigenvalues().cwiseAbs().maxCoeff();
     burn_in = static_cast<int>(std::ceil(std::log(burn_in_residual) / (2.0 * std::log(rho))));

@@ -59,7 +59,8 @@ struct Batch68 {
   Batch68() {
     const test::Vsc68& v = test::Case68();
     objective = std::make_unique<TrainingObjective>(v.lc.linear, 16, TrainingScenario{}, nullptr);
-    for (std::uint64_t s = 0; s < 3; ++s) gains.push_back(v.k + 0.1 * SampleDirection(v.pattern, s));
+    for (std::uint64_t s = 0; s < 3; ++s)
+      gains.push_back(v.k + 0.1 * SampleDirection(v.pattern, s));
     gains.push_back(-20.0 * v.pattern);  // strong positive feedback
     const Eigen::VectorXd& q = objective->spec().weights.q;
     const Eigen::MatrixXd b_k = v.lc.linear.b.leftCols(v.k.rows());

@@ -15,16 +15,26 @@ namespace {
 // One actuator, G2.dV, using G1's link and its own G2.
 nlohmann::json Report() {
   const auto link = [](const std::string& g, long attacked, long stale) {
-    return nlohmann::json{{"generator", g}, {"delay_s", 0.05}, {"packets_lost", 3}, {"steps_used", 100},
-                          {"max_age_s", 0.07}, {"samples_attacked", attacked},
-                          {"samples_refused", {{"out_of_bounds", 1}, {"too_fast", 0}, {"stale", stale}}}};
+    return nlohmann::json{
+        {"generator", g},
+        {"delay_s", 0.05},
+        {"packets_lost", 3},
+        {"steps_used", 100},
+        {"max_age_s", 0.07},
+        {"samples_attacked", attacked},
+        {"samples_refused", {{"out_of_bounds", 1}, {"too_fast", 0}, {"stale", stale}}}};
   };
   return {{"agent", "area-1"},
           {"actuators", {{{"node", "G2.dV"}, {"links", {link("G1", 7, 5), link("G2", 0, 0)}}}}},
-          {"step_profile", {{"steps", 100}, {"ms_per_step", {{"waiting", 1.5}}},
-                            {"arrival_ms", {{"area-1 PMU", {{"p50", 0.4}, {"p99", 0.9}, {"max", 2.0}}}}},
-                            {"cpu_ms_per_step", 0.3}, {"context_switches_per_step", {{"voluntary", 11.0}}}}},
-          {"messages_written", 10}, {"messages_taken", 20}, {"peak_rss_kib", 24000}};
+          {"step_profile",
+           {{"steps", 100},
+            {"ms_per_step", {{"waiting", 1.5}}},
+            {"arrival_ms", {{"area-1 PMU", {{"p50", 0.4}, {"p99", 0.9}, {"max", 2.0}}}}},
+            {"cpu_ms_per_step", 0.3},
+            {"context_switches_per_step", {{"voluntary", 11.0}}}}},
+          {"messages_written", 10},
+          {"messages_taken", 20},
+          {"peak_rss_kib", 24000}};
 }
 
 TEST(RunSummary, AReportAsTheAgentsWriteItIsReadAndSummed) {
@@ -43,7 +53,8 @@ TEST(RunSummary, AReportAsTheAgentsWriteItIsReadAndSummed) {
 TEST(RunSummary, AReportOfAnotherShapeIsNamedUnreadable) {
   nlohmann::json no_links = Report();
   no_links["actuators"][0].erase("links");
-  EXPECT_NE(UnreadableBecause(no_links).find("links"), std::string::npos) << UnreadableBecause(no_links);
+  EXPECT_NE(UnreadableBecause(no_links).find("links"), std::string::npos)
+      << UnreadableBecause(no_links);
   nlohmann::json wrong_type = Report();
   wrong_type["actuators"][0]["links"][0]["delay_s"] = "fast";
   EXPECT_NE(UnreadableBecause(wrong_type), "");

@@ -20,7 +20,8 @@ namespace {
 bool SameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 TEST(RunWire, TheWorkersDesignIsTheSweeps) {
-  const DesignUnderTest dc{"DC-15", "vsc.csv", LoadGain(test::SourcePath("scenarios/gains/vsc.csv"), 16, 3),
+  const DesignUnderTest dc{"DC-15", "vsc.csv",
+                           LoadGain(test::SourcePath("scenarios/gains/vsc.csv"), 16, 3),
                            DelayCompensatorSpec{0.15, 15}};
   const SweepRun run{"delay-0.10/s000 DC-15", "s000.yaml", &dc};
   msg::ScenarioRunRequest m = RequestOf(run, "scenario text", 3, 100.0, 2);
@@ -63,11 +64,16 @@ TEST(RunWire, MeasuresComeBackBitForBit) {
   const RunMeasures back = MeasuresOf(ResultOf(msg::ScenarioRunRequest{}, "worker-1", m));
   EXPECT_EQ(back.completed, m.completed);
   EXPECT_EQ(back.lost_synchronism, m.lost_synchronism);
-  for (auto [ours, theirs] : {std::pair{back.reached_s, m.reached_s}, {back.state_cost, m.state_cost},
-                              {back.input_cost, m.input_cost}, {back.msfd_coi_hz2, m.msfd_coi_hz2},
-                              {back.msfd_bus_hz2, m.msfd_bus_hz2}, {back.peak_coi_hz, m.peak_coi_hz},
-                              {back.peak_bus_hz, m.peak_bus_hz}, {back.seen_freq_hz, m.seen_freq_hz},
-                              {back.seen_damping, m.seen_damping}, {back.wall_s, m.wall_s}}) {
+  for (auto [ours, theirs] : {std::pair{back.reached_s, m.reached_s},
+                              {back.state_cost, m.state_cost},
+                              {back.input_cost, m.input_cost},
+                              {back.msfd_coi_hz2, m.msfd_coi_hz2},
+                              {back.msfd_bus_hz2, m.msfd_bus_hz2},
+                              {back.peak_coi_hz, m.peak_coi_hz},
+                              {back.peak_bus_hz, m.peak_bus_hz},
+                              {back.seen_freq_hz, m.seen_freq_hz},
+                              {back.seen_damping, m.seen_damping},
+                              {back.wall_s, m.wall_s}}) {
     EXPECT_TRUE(SameBits(ours, theirs)) << ours << " vs " << theirs;
   }
 }
@@ -78,12 +84,15 @@ TEST(RunWire, TheScenarioWithItsCaseElsewhereIsTheSame) {
   std::filesystem::create_directories(dir / "set");
   const std::string file = (dir / "set" / "s0.yaml").string();
   const std::string relative = std::filesystem::relative(test::Ieee68(), dir / "set").string();
-  std::ofstream(file) << "# a comment\ncase: " << relative << "\nplant: {model: 6th, exciters: paper}\n"
-                      << "horizon_s: 0.2\nseed: 7\nchannel:\n  delays_s: [0.05, 0.05, 0.07, 0.07, 0.01, 0.06, 0.09, 0.08, "
-                      << "0.05, 0.09, 0.02, 0.03, 0.09, 0.01, 0.09, 0.07]\n  loss: 0.025\n"
-                      << "disturbances:\n  - {type: impulse, channel: exciter, generators: all, amplitude: 1, "
-                      << "random: true, start_s: 0}\n";
-  EXPECT_EQ(std::filesystem::canonical(CaseFileOf(file)), std::filesystem::canonical(test::Ieee68()));
+  std::ofstream(file)
+      << "# a comment\ncase: " << relative << "\nplant: {model: 6th, exciters: paper}\n"
+      << "horizon_s: 0.2\nseed: 7\nchannel:\n  delays_s: [0.05, 0.05, 0.07, 0.07, 0.01, 0.06, "
+         "0.09, 0.08, "
+      << "0.05, 0.09, 0.02, 0.03, 0.09, 0.01, 0.09, 0.07]\n  loss: 0.025\n"
+      << "disturbances:\n  - {type: impulse, channel: exciter, generators: all, amplitude: 1, "
+      << "random: true, start_s: 0}\n";
+  EXPECT_EQ(std::filesystem::canonical(CaseFileOf(file)),
+            std::filesystem::canonical(test::Ieee68()));
   std::filesystem::create_directories(dir / "copy");
   const std::string copy = (dir / "copy" / "case.yaml").string();
   std::filesystem::copy_file(test::Ieee68(), copy);

@@ -7,11 +7,11 @@
 #include <string>
 #include <vector>
 
+#include "core/control/structured_gain.hpp"
 #include "core/error.hpp"
 #include "core/io/matrix_io.hpp"
 #include "core/simulation/scenario.hpp"
 #include "core/simulation/simulation.hpp"
-#include "core/control/structured_gain.hpp"
 #include "tests/test_paths.hpp"
 
 namespace wadc {
@@ -62,8 +62,7 @@ TEST(Scenario, DefaultsAndPaths) {
   EXPECT_TRUE(s.vsc_power_percent.empty());
   EXPECT_TRUE(s.disturbances.pulses.empty());
   // Relative paths are relative to the scenario file, absolute ones stay.
-  const std::string with_gain =
-      Temp("gain_path.yaml", OnIeee68("horizon_s: 1\ngain: k/K.csv\n"));
+  const std::string with_gain = Temp("gain_path.yaml", OnIeee68("horizon_s: 1\ngain: k/K.csv\n"));
   const auto gain_dir = std::filesystem::path(with_gain).parent_path() / "k";
   std::filesystem::create_directories(gain_dir);
   WriteMatrixCsv((gain_dir / "K.csv").string(), Eigen::MatrixXd::Zero(16, 64));
@@ -204,9 +203,10 @@ TEST(Scenario, LaunchScheduling) {
 }
 
 TEST(Scenario, LaunchHosts) {
-  const std::string two = "horizon_s: 1\nlaunch:\n  hosts:\n"
-                          "    - {name: grid, address: 10.0.0.1, processes: [grid_sim, vsc-V1]}\n"
-                          "    - {name: a1, address: 10.0.0.2, processes: [area-1]}\n";
+  const std::string two =
+      "horizon_s: 1\nlaunch:\n  hosts:\n"
+      "    - {name: grid, address: 10.0.0.1, processes: [grid_sim, vsc-V1]}\n"
+      "    - {name: a1, address: 10.0.0.2, processes: [area-1]}\n";
   const Scenario s = LoadScenario(Temp("hosts.yaml", OnIeee68(two)));
   ASSERT_EQ(s.launch.hosts.size(), 2u);
   EXPECT_EQ(s.launch.hosts[1].name, "a1");
@@ -232,7 +232,8 @@ TEST(Scenario, LaunchHosts) {
 TEST(Scenario, AttacksAndSampleChecks) {
   const std::string text =
       "horizon_s: 10\nattacks:\n"
-      "  - {type: false_data, kind: bias, generator: G5, start_s: 1, end_s: 2, bias: [0, 0.01, 0, 0]}\n"
+      "  - {type: false_data, kind: bias, generator: G5, start_s: 1, end_s: 2, bias: [0, 0.01, 0, "
+      "0]}\n"
       "  - {type: false_data, kind: ramp, generator: G6, start_s: 1, rate_per_s: [0, 0.1, 0, 0]}\n"
       "  - {type: false_data, kind: replay, generator: G7, start_s: 2, end_s: 4, lag_s: 1.5}\n"
       "  - {type: denial_of_service, generator: G10, start_s: 3, end_s: 5}\n"
@@ -254,11 +255,16 @@ TEST(Scenario, AttacksAndSampleChecks) {
   EXPECT_EQ(s.sample_checks.wait_steps, 12) << "0.129 s in whole 0.01 s steps, rounded down";
   EXPECT_EQ(LoadScenario(Temp("no_wait.yaml", OnIeee68("horizon_s: 1\n"))).sample_checks.wait_steps,
             SampleChecks::kNoWait);
-  const auto attack = [](const std::string& a) { return OnIeee68("horizon_s: 10\nattacks:\n  - " + a + "\n"); };
-  ExpectRejected(attack("{type: jamming, generator: G5}"),
-                 {"attacks[0].type", "expected false_data, denial_of_service or timestamp", "'jamming'"});
-  ExpectRejected(attack("{type: false_data, kind: spoof, generator: G5}"), {"attacks[0].kind", "bias, ramp or replay"});
-  ExpectRejected(attack("{type: denial_of_service, generator: G17}"), {"attacks[0].generator", "unknown generator"});
+  const auto attack = [](const std::string& a) {
+    return OnIeee68("horizon_s: 10\nattacks:\n  - " + a + "\n");
+  };
+  ExpectRejected(
+      attack("{type: jamming, generator: G5}"),
+      {"attacks[0].type", "expected false_data, denial_of_service or timestamp", "'jamming'"});
+  ExpectRejected(attack("{type: false_data, kind: spoof, generator: G5}"),
+                 {"attacks[0].kind", "bias, ramp or replay"});
+  ExpectRejected(attack("{type: denial_of_service, generator: G17}"),
+                 {"attacks[0].generator", "unknown generator"});
   ExpectRejected(attack("{type: denial_of_service, generator: G5, start_s: 3, end_s: 2}"),
                  {"attacks[0].end_s", "expected end_s > start_s"});
   ExpectRejected(attack("{type: false_data, kind: bias, generator: G5, bias: [1, 2]}"),
@@ -274,8 +280,7 @@ TEST(Scenario, AttacksAndSampleChecks) {
 }
 
 TEST(Scenario, RejectsMissingCaseFile) {
-  const std::string path =
-      Temp("missing_case.yaml", "case: no_such_case.yaml\nhorizon_s: 1\n");
+  const std::string path = Temp("missing_case.yaml", "case: no_such_case.yaml\nhorizon_s: 1\n");
   const std::string expected =
       (std::filesystem::path(path).parent_path() / "no_such_case.yaml").string();
   try {
@@ -340,9 +345,9 @@ TEST(Scenario, ImpulsesFollowTheSeed) {
   const auto load = [](int seed, const std::string& channel) {
     return LoadScenario(
         Temp("impulses.yaml",
-                  OnIeee68("horizon_s: 1\nseed: " + std::to_string(seed) +
-                           "\ndisturbances:\n  - {type: impulse, channel: " + channel +
-                           ", generators: all, amplitude: 0.1, random: true, start_s: 0.2}\n")));
+             OnIeee68("horizon_s: 1\nseed: " + std::to_string(seed) +
+                      "\ndisturbances:\n  - {type: impulse, channel: " + channel +
+                      ", generators: all, amplitude: 0.1, random: true, start_s: 0.2}\n")));
   };
   const Scenario a = load(3, "speed"), b = load(3, "speed"), c = load(4, "speed");
   ASSERT_EQ(a.disturbances.kicks.size(), 16u);
@@ -374,10 +379,10 @@ TEST(Scenario, ImpulsesFollowTheSeed) {
 }
 
 TEST(Scenario, OperatingPointScalesVscPower) {
-  const Scenario s = LoadScenario(Temp(
-      "operating_point.yaml",
-      OnIeee68("horizon_s: 1\noperating_point: {vsc_power_percent: [50, 0, -50]}\n"
-               "disturbances:\n  - {type: vsc_power, vsc: V1, percent: 20, start_s: 0.1}\n")));
+  const Scenario s = LoadScenario(
+      Temp("operating_point.yaml",
+           OnIeee68("horizon_s: 1\noperating_point: {vsc_power_percent: [50, 0, -50]}\n"
+                    "disturbances:\n  - {type: vsc_power, vsc: V1, percent: 20, start_s: 0.1}\n")));
   EXPECT_DOUBLE_EQ(s.grid.vscs[0].p0, 1.5);
   EXPECT_DOUBLE_EQ(s.grid.vscs[1].p0, 1.0);
   EXPECT_DOUBLE_EQ(s.grid.vscs[2].p0, 0.5);
@@ -550,9 +555,10 @@ TEST(ScenarioPhysics, VscPowerStepChangesDeliveredPower) {
 }
 
 TEST(ScenarioPhysics, VscReactivePowerRaisesTheVoltageNearby) {
-  const Trajectory traj = RunScenario(
-      "vsc_q.yaml", "horizon_s: 0.3\ndisturbances:\n"
-                    "  - {type: vsc_reactive_power, vsc: V2, delta_pu: 0.5, start_s: 0.1}\n");
+  const Trajectory traj =
+      RunScenario("vsc_q.yaml",
+                  "horizon_s: 0.3\ndisturbances:\n"
+                  "  - {type: vsc_reactive_power, vsc: V2, delta_pu: 0.5, start_s: 0.1}\n");
   EXPECT_NEAR(At(traj, 0.09).vsc_power(1).imag(), 0.0, 1e-9);
   EXPECT_NEAR(At(traj, 0.11).vsc_power(1).imag(), 0.5, 1e-9);
   // V2 sits at bus 42 next to G15 (bus 15): its terminal voltage rises at once.
@@ -567,17 +573,17 @@ TEST(ScenarioPhysics, ChannelFeedsTheSameControlLaw) {
                            "  - {type: impulse, channel: exciter, generators: all, amplitude: 0.1,"
                            " random: true}\n";
   const Trajectory direct = RunScenario("direct.yaml", gain);
-  const Trajectory ideal =
-      RunScenario("ideal.yaml", gain + "channel: {max_delay_s: 0, loss: 0}\n");
+  const Trajectory ideal = RunScenario("ideal.yaml", gain + "channel: {max_delay_s: 0, loss: 0}\n");
   const Trajectory delayed =
       RunScenario("delayed.yaml", gain + "channel: {max_delay_s: 0.1, loss: 0.05, seed: 4}\n");
   ASSERT_EQ(direct.steps.size(), ideal.steps.size());
   ASSERT_EQ(direct.steps.size(), delayed.steps.size());
   double ideal_gap = 0.0, delayed_gap = 0.0;
   for (std::size_t t = 0; t < direct.steps.size(); ++t) {
-    ideal_gap = std::max(ideal_gap, (ideal.steps[t].state - direct.steps[t].state).cwiseAbs().maxCoeff());
-    delayed_gap =
-        std::max(delayed_gap, (delayed.steps[t].state - direct.steps[t].state).cwiseAbs().maxCoeff());
+    ideal_gap =
+        std::max(ideal_gap, (ideal.steps[t].state - direct.steps[t].state).cwiseAbs().maxCoeff());
+    delayed_gap = std::max(delayed_gap,
+                           (delayed.steps[t].state - direct.steps[t].state).cwiseAbs().maxCoeff());
   }
   EXPECT_LE(ideal_gap, 1e-12);
   EXPECT_GT(delayed_gap, 1e-5);

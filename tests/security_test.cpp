@@ -26,7 +26,8 @@ using namespace std::chrono_literals;
 
 std::vector<std::string> Profiles() {
   return {test::SourcePath("scenarios/qos/participant-loopback.xml"),
-          test::SourcePath("scenarios/qos/topics.xml"), test::SourcePath("scenarios/qos/wams-ideal.xml")};
+          test::SourcePath("scenarios/qos/topics.xml"),
+          test::SourcePath("scenarios/qos/wams-ideal.xml")};
 }
 
 comm::SecureIdentity Project() { return {WADC_SECURITY_DIR, ""}; }
@@ -85,7 +86,8 @@ TEST(SecurityTest, RogueAndPlainParticipantsNeverMatchTheSecureRun) {
       p->status.Write(s);
     }
     ASSERT_EQ(rogue.clock.matched(), 0) << "a participant of another CA matched grid_sim's clock";
-    ASSERT_EQ(plain.clock.matched(), 0) << "a participant without security matched grid_sim's clock";
+    ASSERT_EQ(plain.clock.matched(), 0)
+        << "a participant without security matched grid_sim's clock";
     ASSERT_EQ(rogue.status.matched(), 0);
     ASSERT_EQ(plain.status.matched(), 0);
     ASSERT_EQ(statuses.matched(), 1);
@@ -97,8 +99,12 @@ TEST(SecurityTest, RogueAndPlainParticipantsNeverMatchTheSecureRun) {
     std::this_thread::sleep_for(100ms);
   }
   // The secure run is unaffected: its reader has every tick, grid_sim only area-1's word.
-  ASSERT_TRUE(Eventually([&] { ticks_taken += static_cast<long>(agent.clock.Take().size());
-                               return ticks_taken == step; }, 5s))
+  ASSERT_TRUE(Eventually(
+      [&] {
+        ticks_taken += static_cast<long>(agent.clock.Take().size());
+        return ticks_taken == step;
+      },
+      5s))
       << ticks_taken << " of " << step << " ticks reached the secure agent";
   ASSERT_FALSE(heard.empty());
   for (const msg::AgentStatus& s : heard) EXPECT_EQ(s.agent(), "area-1");
@@ -145,7 +151,8 @@ TEST(SecurityTest, AVscAgentWritesOnlyItsOwnCommandAndReport) {
 // A copy of the project's folder to spoil one file of.
 fs::path CopyOfProject() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path copy = fs::temp_directory_path() / "wadc_tests" / (std::string("security.") + info->name());
+  const fs::path copy =
+      fs::temp_directory_path() / "wadc_tests" / (std::string("security.") + info->name());
   fs::remove_all(copy);
   fs::create_directories(copy.parent_path());
   fs::copy(WADC_SECURITY_DIR, copy, fs::copy_options::recursive);
@@ -170,9 +177,10 @@ TEST(SecurityTest, AMissingOrSpoiledFileIsNamedWithWhatWasExpected) {
                       ErrorOfParticipant("pmu-G1", dir, 65));
 
   // Another CA's identity under the project's name.
-  fs::copy_file(fs::path(WADC_ROGUE_DIR) / "identities/area-4/cert.pem", dir / "identities/area-4/cert.pem",
-                fs::copy_options::overwrite_existing);
-  EXPECT_PRED_FORMAT2(testing::IsSubstring, "identities/area-4/cert.pem: expected a certificate signed by the CA",
+  fs::copy_file(fs::path(WADC_ROGUE_DIR) / "identities/area-4/cert.pem",
+                dir / "identities/area-4/cert.pem", fs::copy_options::overwrite_existing);
+  EXPECT_PRED_FORMAT2(testing::IsSubstring,
+                      "identities/area-4/cert.pem: expected a certificate signed by the CA",
                       ErrorOfParticipant("area-4", dir, 65));
 
   // One letter of the signed governance changed: the signature no longer verifies.
@@ -188,8 +196,8 @@ TEST(SecurityTest, AMissingOrSpoiledFileIsNamedWithWhatWasExpected) {
 
 TEST(SecurityTest, PermissionsOfAnotherIdentityAreRefusedByFastDds) {
   const fs::path dir = CopyOfProject();
-  fs::copy_file(dir / "identities/area-1/permissions.p7s", dir / "identities/area-3/permissions.p7s",
-                fs::copy_options::overwrite_existing);
+  fs::copy_file(dir / "identities/area-1/permissions.p7s",
+                dir / "identities/area-3/permissions.p7s", fs::copy_options::overwrite_existing);
   EXPECT_PRED_FORMAT2(testing::IsSubstring, "area-3: Fast DDS refused the security files",
                       ErrorOfParticipant("area-3", dir, 66));
 }

@@ -52,15 +52,17 @@ TEST_P(ShippedDesign, RiskByDefinitionEqualsWhatEvaluatePrints) {
   every_step.statistics_kept_per_run = static_cast<int>(std::lround(s.window_s / s.step_s));
   const GapPool pool = ScenarioGapPool(every_step, lc, k);
   ASSERT_TRUE(pool.covariance == thinned.covariance) << "not the same channel draws";
-  const Estimate by_definition = test::RiskByDefinition(ScenarioProblem(s, lc.linear, ng, &pool), k, Counts());
-  const std::string pair = GetParam() + ": Rc by definition " + Text(by_definition) + ", wadc evaluate " +
-                           Text(quadratic) + " (jackknife)";
+  const Estimate by_definition =
+      test::RiskByDefinition(ScenarioProblem(s, lc.linear, ng, &pool), k, Counts());
+  const std::string pair = GetParam() + ": Rc by definition " + Text(by_definition) +
+                           ", wadc evaluate " + Text(quadratic) + " (jackknife)";
   std::cout << pair << '\n';
   EXPECT_LT(by_definition.standard_error, 0.04 * by_definition.mean) << pair;
   EXPECT_NEAR(quadratic.mean, by_definition.mean, 0.1 * by_definition.mean) << pair;
 }
 
-INSTANTIATE_TEST_SUITE_P(Gains, ShippedDesign, ::testing::Values("sg", "sg-risk", "vsc", "vsc-risk"),
+INSTANTIATE_TEST_SUITE_P(Gains, ShippedDesign,
+                         ::testing::Values("sg", "sg-risk", "vsc", "vsc-risk"),
                          [](const auto& info) {
                            std::string name = info.param;
                            for (char& ch : name) ch = ch == '-' ? '_' : ch;

@@ -3,11 +3,11 @@
 #include <numbers>
 #include <set>
 
-#include "core/models/grid_ode.hpp"
 #include "core/analysis/linear_model.hpp"
 #include "core/analysis/modal_measures.hpp"
-#include "core/analysis/small_signal.hpp"
 #include "core/analysis/power_flow.hpp"
+#include "core/analysis/small_signal.hpp"
+#include "core/models/grid_ode.hpp"
 #include "tests/test_paths.hpp"
 
 namespace wadc {
@@ -92,8 +92,7 @@ TEST(SmallSignal, SixthOrderModelReducesToTheFourthOrderOne) {
     g.xd_second = g.xq_second = g.xd_prime - 1e-5 * (g.xd_prime - g.xl);
     g.td0_second_s = g.tq0_second_s = 1e-4;
   }
-  const LinearizedCase fourth =
-      LinearizeCase(c, ModelOrder::kFourth, ExciterChoice::kPaper, 0.01);
+  const LinearizedCase fourth = LinearizeCase(c, ModelOrder::kFourth, ExciterChoice::kPaper, 0.01);
   const LinearizedCase sixth = LinearizeCase(c, ModelOrder::kSixth, ExciterChoice::kPaper, 0.01);
   const auto modes4 = ModesInBand(AnalyzeModes(fourth.linear.ac, *fourth.model), 0.1, 2.0);
   const auto modes6 = AnalyzeModes(sixth.linear.ac, *sixth.model);

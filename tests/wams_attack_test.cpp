@@ -55,11 +55,13 @@ TEST(WamsAttack, ABiasIsAddedInItsWindowOnlyAndNeverToTheOwnSg) {
   const Held clean = HeldThrough(Links(), 1, 0), got = HeldThrough(attacked, 1, 0);
   for (int t = 0; t < kSteps; ++t) {
     const long sent = t - 3;  // node 1 holds G1's state of 3 steps ago
-    const Eigen::Vector4d expected = clean.states[t] + (sent >= 5 && sent <= 8 ? bias.amount : Eigen::Vector4d::Zero());
+    const Eigen::Vector4d expected =
+        clean.states[t] + (sent >= 5 && sent <= 8 ? bias.amount : Eigen::Vector4d::Zero());
     EXPECT_TRUE(got.states[t].isApprox(expected)) << "step " << t;
   }
   EXPECT_EQ(got.tampering.attacked, 4);
-  const Held own_clean = HeldThrough(Links(), 0, 0), own = HeldThrough(attacked, 0, 0);  // node 0 is G1's own
+  const Held own_clean = HeldThrough(Links(), 0, 0),
+             own = HeldThrough(attacked, 0, 0);  // node 0 is G1's own
   for (int t = 0; t < kSteps; ++t) EXPECT_EQ(own.states[t], own_clean.states[t]);
 }
 
@@ -76,11 +78,13 @@ TEST(WamsAttack, DenialOfServiceHoldsTheLastSampleBeforeIt) {
 
 TEST(WamsAttack, ATimestampMovedForwardIsAReplayOfThatLag) {
   ChannelModel stamped = Links(), replayed = Links();
-  WamsAttack stamp = On(0, WamsAttack::Kind::kTimestamp, 6, 12), replay = On(0, WamsAttack::Kind::kReplay, 6, 12);
+  WamsAttack stamp = On(0, WamsAttack::Kind::kTimestamp, 6, 12),
+             replay = On(0, WamsAttack::Kind::kReplay, 6, 12);
   stamp.steps = replay.steps = 2;
   stamped.attacks = {stamp};
   replayed.attacks = {replay};
-  const Held a = HeldThrough(stamped, 1, 0), b = HeldThrough(replayed, 1, 0), clean = HeldThrough(Links(), 1, 0);
+  const Held a = HeldThrough(stamped, 1, 0), b = HeldThrough(replayed, 1, 0),
+             clean = HeldThrough(Links(), 1, 0);
   for (int t = 0; t < kSteps; ++t) {
     EXPECT_EQ(a.states[t], b.states[t]) << "step " << t;
     const long sent = t - 3;

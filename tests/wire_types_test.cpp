@@ -105,8 +105,10 @@ TEST(WireTypes, ASequenceLongerThanTheDatagramIsRefusedBeforeAnythingIsAllocated
 }
 
 TEST(WireTypes, AnEncodedSampleStillDecodes) {
-  const std::vector<std::uint8_t> bytes =
-      Encoded<wadc::msg::PmuFramePubSubType>([](auto& s) { s.stream(4); s.step(9); });
+  const std::vector<std::uint8_t> bytes = Encoded<wadc::msg::PmuFramePubSubType>([](auto& s) {
+    s.stream(4);
+    s.step(9);
+  });
   SerializedPayload_t p = Payload(bytes);
   wadc::msg::PmuFrame sample;
   wadc::comm::Decoding<wadc::msg::PmuFramePubSubType> decoding;

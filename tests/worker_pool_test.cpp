@@ -85,7 +85,7 @@ class FakeLink final : public WorkerLink {
   std::vector<std::pair<std::string, WorkerSays>> statuses;  // said, for the next poll
   std::vector<Sent> sent;
   std::size_t most_under_way = 0;
-  std::map<std::size_t, int> answered;       // job -> times handed to the client
+  std::map<std::size_t, int> answered;      // job -> times handed to the client
   std::function<void(WorkerPool&)> script;  // what happens at each poll
 };
 

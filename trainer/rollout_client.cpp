@@ -88,9 +88,7 @@ class RolloutLink final : public process::WorkerLink {
     }
   }
 
-  int Matched() const override {
-    return std::min(dds_.requests.matched(), dds_.results.matched());
-  }
+  int Matched() const override { return std::min(dds_.requests.matched(), dds_.results.matched()); }
 
  private:
   Endpoints dds_;

@@ -1,6 +1,6 @@
-// SGDmax's rollouts over DDS (docs/architecture.md, wadc/train/*): the trainer publishes the statistics
-// of xi' once (wadc/train/setup) and the M gain evaluations of every iteration as requests
-// (wadc/train/request), each addressed to one worker in turn; `trainer worker` processes
+// SGDmax's rollouts over DDS (docs/architecture.md, wadc/train/*): the trainer publishes the
+// statistics of xi' once (wadc/train/setup) and the M gain evaluations of every iteration as
+// requests (wadc/train/request), each addressed to one worker in turn; `trainer worker` processes
 // evaluate them on their own copy of the training objective and answer (wadc/train/result).
 // A worker draws an iteration's disturbances from the iteration's seed, and the trainer sums
 // the estimate in sample order, so training over DDS ends with the K of in-process training
@@ -19,9 +19,9 @@ struct RolloutServiceOptions {
   int domain_id = 0;
   std::vector<std::string> profile_files;  // participant and topics (no WAMS links)
   std::string security_dir;                // DDS Security (--secure); empty: none
-  int workers = 1;                 // the trainer waits for this many before iteration 0
-  double startup_timeout_s = 60.0;  // wall clock: workers discovered, set up and ready
-  double result_timeout_s = 60.0;   // wall clock: longest wait for one iteration's results
+  int workers = 1;                         // the trainer waits for this many before iteration 0
+  double startup_timeout_s = 60.0;         // wall clock: workers discovered, set up and ready
+  double result_timeout_s = 60.0;          // wall clock: longest wait for one iteration's results
 };
 
 // The participant and topic profiles the trainer and its workers load by default.

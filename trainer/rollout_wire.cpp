@@ -36,8 +36,8 @@ PerturbationStatistics StatisticsOf(const msg::TrainingSetup& m) {
   if (static_cast<Eigen::Index>(m.xi_mean().size()) != n ||
       static_cast<Eigen::Index>(m.xi_w().size()) != n * n ||
       static_cast<Eigen::Index>(m.xi_m3().size()) != n) {
-    throw InputError("wadc/train/setup: statistics of inconsistent sizes for " +
-                     std::to_string(n) + " states");
+    throw InputError("wadc/train/setup: statistics of inconsistent sizes for " + std::to_string(n) +
+                     " states");
   }
   PerturbationStatistics s;
   s.mean = Eigen::Map<const Eigen::VectorXd>(m.xi_mean().data(), n);

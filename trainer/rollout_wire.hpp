@@ -19,7 +19,6 @@ inline constexpr const char* kTrainerName = "trainer";
 // How long a loop waits for data before it looks at its timeouts and the stop signal.
 inline constexpr auto kPoll = std::chrono::milliseconds(100);
 
-
 // The wadc/train/* topics: the statistics of xi' (the setup), the rollouts' requests and
 // results.
 inline constexpr comm::ServiceTopics kTrainTopics{
@@ -40,7 +39,8 @@ msg::TrainingSetup SetupMessage(const TrainingScenario& s, const PerturbationSta
 // Throws InputError naming the topic when the sizes do not agree.
 PerturbationStatistics StatisticsOf(const msg::TrainingSetup& m);
 
-msg::RolloutResult ResultMessage(std::uint64_t request, const std::string& worker, const Evaluation& e);
+msg::RolloutResult ResultMessage(std::uint64_t request, const std::string& worker,
+                                 const Evaluation& e);
 Evaluation EvaluationOf(const msg::RolloutResult& r);
 
 }  // namespace wadc::trainer

@@ -5,8 +5,8 @@
 
 #include "comm/comm_error.hpp"
 #include "comm/stop_signal.hpp"
-#include "core/error.hpp"
 #include "core/analysis/small_signal.hpp"
+#include "core/error.hpp"
 #include "core/learning/training_objective.hpp"
 #include "core/learning/training_problem.hpp"
 #include "process/permissions.hpp"
@@ -107,11 +107,11 @@ class RolloutWorker {
         const Eigen::Index rows = r.rows();
         if (rows == 0 || r.gain().size() % rows != 0) {
           throw InputError(name_ + ": request " + std::to_string(r.request()) + ": a gain of " +
-                           std::to_string(r.gain().size()) + " entries in " +
-                           std::to_string(rows) + " rows");
+                           std::to_string(r.gain().size()) + " entries in " + std::to_string(rows) +
+                           " rows");
         }
-        const Eigen::Map<const Eigen::MatrixXd> k(r.gain().data(), rows,
-                                                  static_cast<Eigen::Index>(r.gain().size()) / rows);
+        const Eigen::Map<const Eigen::MatrixXd> k(
+            r.gain().data(), rows, static_cast<Eigen::Index>(r.gain().size()) / rows);
         msg::RolloutResult result = ResultMessage(r.request(), name_, objective.Evaluate(k));
         dds_.results.Write(result);
         ++served;

@@ -11,9 +11,9 @@
 #include <istream>
 
 #include "comm/stop_signal.hpp"
+#include "core/control/structured_gain.hpp"
 #include "core/error.hpp"
 #include "core/io/atomic_file.hpp"
-#include "core/control/structured_gain.hpp"
 #include "core/learning/training.hpp"
 #include "core/learning/training_scenario.hpp"
 #include "process/process_options.hpp"
@@ -36,7 +36,8 @@ class ProgressBar {
     const double eta = per_it * static_cast<double>(total - r.iteration - 1);
     const int width = 24;
     const int filled = static_cast<int>(width * (r.iteration + 1) / std::max(1L, total));
-    std::fprintf(stderr, "%s[%s%s] %ld/%ld L %.5g R0 %.5g Rc %.4g lambda %g |G| %.3g %.0f ms/it ETA %s%s",
+    std::fprintf(stderr,
+                 "%s[%s%s] %ld/%ld L %.5g R0 %.5g Rc %.4g lambda %g |G| %.3g %.0f ms/it ETA %s%s",
                  tty ? "\r" : "", std::string(filled, '#').c_str(),
                  std::string(width - filled, '.').c_str(), r.iteration + 1, total,
                  r.at_k.lagrangian.value, r.at_k.cost.r0(), r.at_k.risk, r.at_k.lagrangian.lambda,
@@ -47,9 +48,9 @@ class ProgressBar {
  private:
   // No end known (the converged design's L-BFGS): every record, with the time so far.
   static void Unbounded(const IterationRecord& r) {
-    std::fprintf(stderr, "evaluation %ld L %.7g R0 %.7g Rc %.4g lambda %g |G| %.3g %s\n", r.iteration,
-                 r.at_k.lagrangian.value, r.at_k.cost.r0(), r.at_k.risk, r.at_k.lagrangian.lambda,
-                 r.gradient_norm, Duration(r.seconds).c_str());
+    std::fprintf(stderr, "evaluation %ld L %.7g R0 %.7g Rc %.4g lambda %g |G| %.3g %s\n",
+                 r.iteration, r.at_k.lagrangian.value, r.at_k.cost.r0(), r.at_k.risk,
+                 r.at_k.lagrangian.lambda, r.gradient_norm, Duration(r.seconds).c_str());
   }
   static std::string Duration(double s) {
     const long t = static_cast<long>(s);
@@ -71,11 +72,13 @@ struct RolloutOptions {
     cmd->add_option("--domain", domain, "DDS domain of the rollout workers")
         ->check(CLI::Range(0, 232))
         ->capture_default_str();
-    cmd->add_option("--participant", participant,
-                    "Fast DDS participant profile file (default: scenarios/qos/participant-loopback.xml)")
+    cmd->add_option(
+           "--participant", participant,
+           "Fast DDS participant profile file (default: scenarios/qos/participant-loopback.xml)")
         ->check(CLI::ExistingFile);
     process::AddSecureOption(*cmd, &secure);
-    cmd->add_option("--startup-timeout", startup_timeout_s, "wall-clock seconds to wait for the other side")
+    cmd->add_option("--startup-timeout", startup_timeout_s,
+                    "wall-clock seconds to wait for the other side")
         ->check(CLI::PositiveNumber)
         ->capture_default_str();
   }
@@ -92,7 +95,7 @@ struct RolloutOptions {
 
 // What a run changes of its training scenario (wadc launch's train section sets them).
 struct TrainingOverrides {
-  long iterations = 0;        // 0: the scenario's
+  long iterations = 0;         // 0: the scenario's
   std::string statistics_dir;  // empty: estimated in-process
 };
 
@@ -103,8 +106,10 @@ void RunTrain(const std::string& scenario, const std::string& out, bool resume,
   s.statistics_dir = overrides.statistics_dir;
   const int free = FreeEntries(CommunicationPattern(LoadCase(s.case_file), s.with_vscs));
   if (s.exact_design) {
-    spdlog::info("training {} (L-BFGS with the exact gradient to {} of its start's, {} free entries) into {}",
-                 s.design, s.lbfgs.relative_gradient, free, out);
+    spdlog::info(
+        "training {} (L-BFGS with the exact gradient to {} of its start's, {} free entries) into "
+        "{}",
+        s.design, s.lbfgs.relative_gradient, free, out);
   } else {
     spdlog::info("training {} ({} iterations, M = {}, r = {}, eta = {}, {} free entries) into {}{}",
                  s.design, s.sgdmax.iterations, s.sgdmax.samples, s.sgdmax.radius, s.sgdmax.step,
@@ -115,8 +120,8 @@ void RunTrain(const std::string& scenario, const std::string& out, bool resume,
   const TrainingOutcome o =
       Train(s, out, resume, std::ref(bar),
             rollouts.workers > 0 ? DistributeOverDds(s, rollouts.Service()) : DistributeFn{});
-  fmt::print("trained {} in {:.1f} s: K in {}/K.csv (+ K.json), curve in {}/curve.csv\n",
-             s.design, o.wall_s, out, out);
+  fmt::print("trained {} in {:.1f} s: K in {}/K.csv (+ K.json), curve in {}/curve.csv\n", s.design,
+             o.wall_s, out, out);
 }
 
 }  // namespace
@@ -126,7 +131,8 @@ void ConfigureTrain(CLI::App* cmd) {
   static RolloutOptions rollouts;
   static TrainingOverrides overrides;
   cmd->add_option("scenario", scenario, "training scenario (YAML)");
-  cmd->add_option("--iterations", overrides.iterations, "SGDmax iterations (default: the scenario's)")
+  cmd->add_option("--iterations", overrides.iterations,
+                  "SGDmax iterations (default: the scenario's)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--statistics", overrides.statistics_dir,
                   "the statistics of xi' from this folder (mean.csv, W.csv, M3.csv, m4.csv) "

@@ -13,7 +13,7 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 constexpr int kInitialAngles = 4096;
-constexpr int kAnglesPerDelayStep = 32;   // g winds about h times faster in z^{-h}
+constexpr int kAnglesPerDelayStep = 32;    // g winds about h times faster in z^{-h}
 constexpr double kMaxPhaseJump = kPi / 4;  // neighbours closer than this in phase: resolved
 constexpr double kMinAngleSpacing = 1e-10;
 constexpr double kMaxHalfTurnError = 0.05;
@@ -55,8 +55,8 @@ std::vector<std::size_t> PhaseJumps(const std::vector<double>& phase) {
 
 DelaySystem DelayedFeedback(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
                             const Eigen::MatrixXd& k, const Eigen::MatrixXd& remote_mask) {
-  if (remote_mask.rows() != k.rows() || remote_mask.cols() != k.cols() ||
-      k.cols() != a.rows() || k.rows() > b.cols()) {
+  if (remote_mask.rows() != k.rows() || remote_mask.cols() != k.cols() || k.cols() != a.rows() ||
+      k.rows() > b.cols()) {
     throw InputError("DelayedFeedback: K, its mask, A and B do not fit together");
   }
   const Eigen::MatrixXd b_k = b.leftCols(k.rows());
@@ -71,8 +71,7 @@ int WindingNumber(const DelaySystem& s, int h) {
     theta[i] = kPi * i / (count - 1);
     phase[i] = PhaseOfG(s, h, theta[i]);
   }
-  for (std::vector<std::size_t> left = PhaseJumps(phase); !left.empty();
-       left = PhaseJumps(phase)) {
+  for (std::vector<std::size_t> left = PhaseJumps(phase); !left.empty(); left = PhaseJumps(phase)) {
     std::vector<double> finer_theta, finer_phase;
     finer_theta.reserve(theta.size() + left.size());
     finer_phase.reserve(theta.size() + left.size());
@@ -98,16 +97,15 @@ int WindingNumber(const DelaySystem& s, int h) {
   const double half_turns = total / kPi;
   const long winding = std::lround(half_turns);
   if (std::abs(half_turns - static_cast<double>(winding)) > kMaxHalfTurnError) {
-    throw SolverError(
-        fmt::format("h = {}: winding number {} is not an integer", h, half_turns));
+    throw SolverError(fmt::format("h = {}: winding number {} is not an integer", h, half_turns));
   }
   return static_cast<int>(winding);
 }
 
 int UnstableRootCount(const DelaySystem& s, int h) {
   if (h == 0) {
-    const Eigen::VectorXcd roots = Eigen::EigenSolver<Eigen::MatrixXd>(s.a1 + s.a2, false)
-                                       .eigenvalues();
+    const Eigen::VectorXcd roots =
+        Eigen::EigenSolver<Eigen::MatrixXd>(s.a1 + s.a2, false).eigenvalues();
     return static_cast<int>((roots.array().abs() >= 1.0 - kOnCircleTolerance).count());
   }
   return static_cast<int>(s.a1.rows()) - WindingNumber(s, h);
@@ -126,18 +124,24 @@ DelayMargin BisectMargin(const std::function<bool(int)>& stable, int max_steps) 
 
 std::string StatusName(DelayMargin::Status status) {
   switch (status) {
-    case DelayMargin::Status::kOk: return "ok";
-    case DelayMargin::Status::kBeyond: return "beyond";
-    case DelayMargin::Status::kUnstable: return "unstable";
+    case DelayMargin::Status::kOk:
+      return "ok";
+    case DelayMargin::Status::kBeyond:
+      return "beyond";
+    case DelayMargin::Status::kUnstable:
+      return "unstable";
   }
   return "";
 }
 
 std::string DescribeMargin(const DelayMargin& m, int max_steps, double step_s) {
   switch (m.status) {
-    case DelayMargin::Status::kUnstable: return "unstable at 0";
-    case DelayMargin::Status::kBeyond: return fmt::format("> {:.2f} s", max_steps * step_s);
-    case DelayMargin::Status::kOk: return fmt::format("{:.2f} s", *m.h_max_steps * step_s);
+    case DelayMargin::Status::kUnstable:
+      return "unstable at 0";
+    case DelayMargin::Status::kBeyond:
+      return fmt::format("> {:.2f} s", max_steps * step_s);
+    case DelayMargin::Status::kOk:
+      return fmt::format("{:.2f} s", *m.h_max_steps * step_s);
   }
   return "";
 }
@@ -145,7 +149,10 @@ std::string DescribeMargin(const DelayMargin& m, int max_steps, double step_s) {
 LinearDelayMargin LinearMargin(const DelaySystem& s, int max_steps,
                                const std::function<void(const LinearProbe&)>& progress) {
   ProbeRecords<LinearProbe> probes(
-      [&s](int h) { return LinearProbe{h, UnstableRootCount(s, h)}; }, progress);
+      [&s](int h) {
+        return LinearProbe{h, UnstableRootCount(s, h)};
+      },
+      progress);
   const DelayMargin margin = BisectMargin([&](int h) { return probes.At(h).stable(); }, max_steps);
   return {margin, probes.ByDelay()};
 }

@@ -10,8 +10,7 @@ namespace wadc {
 GainCost InfiniteHorizonCost(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
                              const Eigen::MatrixXd& k, const Eigen::MatrixXd& sigma0,
                              const Eigen::VectorXd& q, const Eigen::VectorXd& r, double dt_s) {
-  if (q.size() != a.rows() || r.size() != k.rows() || k.cols() != a.rows() ||
-      k.rows() > b.cols()) {
+  if (q.size() != a.rows() || r.size() != k.rows() || k.cols() != a.rows() || k.rows() > b.cols()) {
     throw InputError("InfiniteHorizonCost: A, B, K and the weights do not fit together");
   }
   const Eigen::MatrixXd a_k = a - b.leftCols(k.rows()) * k;

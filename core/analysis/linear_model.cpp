@@ -109,8 +109,8 @@ LinearModel LinearizeNumerically(const GridOde& grid, const Eigen::VectorXcd& vs
   LinearModel lin;
   lin.num_generators = ng;
   lin.num_vscs = nv;
-  lin.ac = CentralDifferences(
-      [&](const Eigen::VectorXd& x) { return grid.Derivatives(x, base); }, x0, step);
+  lin.ac = CentralDifferences([&](const Eigen::VectorXd& x) { return grid.Derivatives(x, base); },
+                              x0, step);
   // The inputs as one vector u = [dV; dP] around zero.
   lin.bc = CentralDifferences(
       [&](const Eigen::VectorXd& u) {

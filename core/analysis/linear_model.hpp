@@ -23,8 +23,7 @@ struct LinearModel {
 // A_c, B_c of the 4th-order model by the analytic Jacobians of paper eqs. (4)-(5): the VSC
 // bus equations S_v(delta, E, theta, V) = P_v + j Q_v are solved for d(theta, V) and
 // substituted into dP_e and dI_d. `grid` must hold a FluxDecayModel.
-LinearModel LinearizeFluxDecay(const GridOde& grid, const Eigen::VectorXcd& vsc_power,
-                               double dt_s);
+LinearModel LinearizeFluxDecay(const GridOde& grid, const Eigen::VectorXcd& vsc_power, double dt_s);
 
 // A_c, B_c of any machine model by central differences of the grid ODE (used for the
 // 6th-order plant, whose states are not the paper's). Inputs as above.

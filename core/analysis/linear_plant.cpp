@@ -16,13 +16,17 @@ LinearPlant::LinearPlant(const Case& c, LinearModel lin, DisturbanceSchedule dis
       options_(options),
       kicked_(disturbances_.kicks.size(), false) {
   if (!disturbances_.network_events.empty()) {
-    throw InputError("the linear plant has no network: faults, outages and load steps need the 4th- or 6th-order plant");
+    throw InputError(
+        "the linear plant has no network: faults, outages and load steps need the 4th- or "
+        "6th-order plant");
   }
   for (const InputPulse& p : disturbances_.pulses) {
     if (p.channel == InputPulse::Channel::kMechanicalPower ||
         p.channel == InputPulse::Channel::kVscReactivePower) {
-      throw InputError("the linear plant's inputs are the exciter references and the VSC active "
-                       "powers: mechanical power and VSC reactive power pulses need the 4th- or 6th-order plant");
+      throw InputError(
+          "the linear plant's inputs are the exciter references and the VSC active "
+          "powers: mechanical power and VSC reactive power pulses need the 4th- or 6th-order "
+          "plant");
     }
   }
   const int ng = lin_.num_generators;

@@ -25,7 +25,7 @@ inline double DampingRatio(std::complex<double> lambda) {
 struct Mode {
   std::complex<double> eigenvalue;  // continuous time, 1/s
   double freq_hz = 0.0;
-  double damping = 0.0;             // -Re / |lambda|
+  double damping = 0.0;  // -Re / |lambda|
   // Of a model's mode (AnalyzeModes; empty for one seen in signals): the generators' sums of
   // participation factors, total 1, and those taking part (participation >= 10 % of the
   // largest) split by the phase of their speed in the right eigenvector: group_a swings

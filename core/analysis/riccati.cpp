@@ -16,8 +16,8 @@ Eigen::MatrixXd SolveDare(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
   constexpr int kMaxIterations = 100;
   for (int it = 0; it < kMaxIterations; ++it) {
     const auto w = (identity + gk * hk).partialPivLu();
-    const Eigen::MatrixXd w_ak = w.solve(ak);          // W^-1 A_k
-    const Eigen::MatrixXd w_gk = w.solve(gk);          // W^-1 G_k
+    const Eigen::MatrixXd w_ak = w.solve(ak);  // W^-1 A_k
+    const Eigen::MatrixXd w_gk = w.solve(gk);  // W^-1 G_k
     const Eigen::MatrixXd h_next = hk + ak.transpose() * hk * w_ak;
     gk = gk + ak * w_gk * ak.transpose();
     ak = ak * w_ak;

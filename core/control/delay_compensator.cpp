@@ -11,7 +11,8 @@
 
 namespace wadc {
 
-std::vector<int> EstimatedDelaySteps(const ChannelModel& channel, const DelayCompensatorSpec& spec) {
+std::vector<int> EstimatedDelaySteps(const ChannelModel& channel,
+                                     const DelayCompensatorSpec& spec) {
   std::mt19937_64 rng(spec.seed);
   std::uniform_real_distribution<double> error(-spec.max_relative_error, spec.max_relative_error);
   std::vector<int> out;
@@ -24,7 +25,9 @@ std::vector<int> EstimatedDelaySteps(const ChannelModel& channel, const DelayCom
 
 DelayCompensator::DelayCompensator(Eigen::MatrixXd a, Eigen::MatrixXd b, Eigen::MatrixXd k,
                                    std::vector<int> estimated_delay_steps)
-    : a_(std::move(a)), b_(std::move(b)), k_(std::move(k)),
+    : a_(std::move(a)),
+      b_(std::move(b)),
+      k_(std::move(k)),
       estimated_delay_(std::move(estimated_delay_steps)) {
   if (b_.rows() != a_.rows() || k_.rows() != b_.cols() || k_.cols() != a_.rows() ||
       static_cast<int>(estimated_delay_.size()) * kWadcStatesPerGenerator != a_.rows()) {

@@ -48,8 +48,8 @@ class CostAccumulator {
     cost_.input_cost += (u.array().square() * spec_.weights.r.head(u.size()).array()).sum();
     if (spec_.risk != nullptr && added_++ > 0) {  // from x_1 on: x_0 is given
       qx_ = q.cwiseProduct(x);
-      cost_.risk_form += 4.0 * (spec_.risk->f.transpose() * qx_).squaredNorm() +
-                         4.0 * qx_.dot(spec_.risk->m3);
+      cost_.risk_form +=
+          4.0 * (spec_.risk->f.transpose() * qx_).squaredNorm() + 4.0 * qx_.dot(spec_.risk->m3);
     }
     return true;
   }
@@ -112,10 +112,12 @@ rk::Buffer Padded(const Eigen::MatrixXd& m, int rows, int cols) {
 // What the kernel reads of the model: Q and R, padded.
 struct PaddedModel {
   PaddedModel(const WindowSpec& spec, int inputs)
-      : n8(rk::Padded(static_cast<int>(spec.a->rows()))), m8(rk::Padded(inputs)),
-        q(Padded(spec.weights.q, n8, 1)), r(Padded(spec.weights.r.head(inputs), m8, 1)),
-        model{q.data(), r.data(), static_cast<int>(spec.a->rows()), n8, m8, spec.steps,
-              kDivergenceBound} {}
+      : n8(rk::Padded(static_cast<int>(spec.a->rows()))),
+        m8(rk::Padded(inputs)),
+        q(Padded(spec.weights.q, n8, 1)),
+        r(Padded(spec.weights.r.head(inputs), m8, 1)),
+        model{q.data(),   r.data(),        static_cast<int>(spec.a->rows()), n8, m8,
+              spec.steps, kDivergenceBound} {}
   int n8, m8;
   rk::Buffer q, r;
   rk::Model model;
@@ -128,14 +130,20 @@ struct PaddedLoop {
         linear(s.risk != nullptr && (s.risk->m3.array() != 0.0).any()),
         a_k(Padded(*spec.a - spec.b->leftCols(s.k->rows()) * *s.k, m.n8, m.n8)),
         g(Padded(InputAndRiskRows(*s.k, s.risk, spec.weights.q, m.m8), m.m8 + rk::Padded(r), m.n8)),
-        qm3(Padded(linear ? Eigen::VectorXd(spec.weights.q.cwiseProduct(s.risk->m3))
-                          : Eigen::VectorXd(), m.n8, 1)),
+        qm3(Padded(
+            linear ? Eigen::VectorXd(spec.weights.q.cwiseProduct(s.risk->m3)) : Eigen::VectorXd(),
+            m.n8, 1)),
         x0(Padded(s.d->x0, m.n8, 1)),
-        loop{a_k.data(), g.data(), rk::Padded(r), linear ? qm3.data() : nullptr, x0.data(),
-             s.d->noise.data(), static_cast<int>(s.d->noise.cols())} {}
+        loop{a_k.data(),
+             g.data(),
+             rk::Padded(r),
+             linear ? qm3.data() : nullptr,
+             x0.data(),
+             s.d->noise.data(),
+             static_cast<int>(s.d->noise.cols())} {}
   // [-K; F'Q], the rows of F'Q from row m8 on.
   static Eigen::MatrixXd InputAndRiskRows(const Eigen::MatrixXd& k, const RiskForm* risk,
-                               const Eigen::VectorXd& q, int m8) {
+                                          const Eigen::VectorXd& q, int m8) {
     const Eigen::Index r = risk != nullptr ? risk->f.cols() : 0;
     Eigen::MatrixXd g = Eigen::MatrixXd::Zero(m8 + r, k.cols());
     g.topRows(k.rows()) = -k;

@@ -7,9 +7,9 @@
 #include <vector>
 
 #include "core/analysis/linear_model.hpp"
-#include "core/control/window_cost.hpp"
 #include "core/control/rollout_kernel.hpp"
 #include "core/control/wams_channel.hpp"
+#include "core/control/window_cost.hpp"
 
 namespace wadc {
 
@@ -35,8 +35,8 @@ struct WindowSpec {
   const Eigen::MatrixXd* a = nullptr;  // the discrete model
   const Eigen::MatrixXd* b = nullptr;
   CostWeights weights;
-  const RiskForm* risk = nullptr;      // null: no risk term
-  int steps = 2000;                    // T
+  const RiskForm* risk = nullptr;  // null: no risk term
+  int steps = 2000;                // T
 };
 
 // u = -K x: the closed loop the design sees.

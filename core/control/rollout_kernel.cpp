@@ -97,12 +97,13 @@ WADC_INLINE void RestTile(std::integer_sequence<int, R...>, int rest, const doub
 
 // y = a z for C columns, all `rows` rows of a (a multiple of the packet).
 template <typename T, int C>
-WADC_INLINE void Columns(const double* a, int rows, int depth, const double* z, int ldz,
-                         double* y, int ldy) {
+WADC_INLINE void Columns(const double* a, int rows, int depth, const double* z, int ldz, double* y,
+                         int ldy) {
   using V = typename T::V;
   constexpr int L = kLanes<V>, P = TileRows<T, C>();
   int row = 0;
-  for (; row + P * L <= rows; row += P * L) Tile<V, P, C>(a + row, rows, depth, z, ldz, y + row, ldy);
+  for (; row + P * L <= rows; row += P * L)
+    Tile<V, P, C>(a + row, rows, depth, z, ldz, y + row, ldy);
   RestTile<V, C>(std::make_integer_sequence<int, P - 1>{}, (rows - row) / L, a + row, rows, depth,
                  z, ldz, y + row, ldy);
 }
@@ -180,9 +181,13 @@ double Sum(const double* v, int rows) {
 // order at the end.
 struct LoopState {
   LoopState(const Model& m, const Loop& loop)
-      : g8(m.m8 + loop.r8), states(static_cast<std::size_t>(m.n8) * (kChunkSteps + 1)),
-        products(static_cast<std::size_t>(g8) * kChunkSteps), state(m.n8), input(m.m8),
-        risk(std::max(loop.r8, 1)), linear(m.n8) {
+      : g8(m.m8 + loop.r8),
+        states(static_cast<std::size_t>(m.n8) * (kChunkSteps + 1)),
+        products(static_cast<std::size_t>(g8) * kChunkSteps),
+        state(m.n8),
+        input(m.m8),
+        risk(std::max(loop.r8, 1)),
+        linear(m.n8) {
     std::copy(loop.x0, loop.x0 + m.n8, states.data());
   }
   int g8;
@@ -273,9 +278,12 @@ std::vector<Isa> SupportedIsas() {
 
 const char* IsaName(Isa isa) {
   switch (isa) {
-    case Isa::kAvx512: return "avx512";
-    case Isa::kAvx2: return "avx2";
-    default: return "baseline";
+    case Isa::kAvx512:
+      return "avx512";
+    case Isa::kAvx2:
+      return "avx2";
+    default:
+      return "baseline";
   }
 }
 

@@ -1,9 +1,9 @@
 #include "core/control/structured_gain.hpp"
 
-#include "core/error.hpp"
-#include "core/models/machine_model.hpp"
-#include "core/io/matrix_io.hpp"
 #include "core/analysis/riccati.hpp"
+#include "core/error.hpp"
+#include "core/io/matrix_io.hpp"
+#include "core/models/machine_model.hpp"
 
 namespace wadc {
 
@@ -35,8 +35,8 @@ std::vector<ControlNode> ControlNodes(const Case& c, bool with_vscs) {
 Eigen::MatrixXd CommunicationPattern(const Case& c, bool with_vscs) {
   const std::vector<ControlNode> nodes = ControlNodes(c, with_vscs);
   const int ng = static_cast<int>(c.generators.size());
-  Eigen::MatrixXd pattern = Eigen::MatrixXd::Zero(static_cast<int>(nodes.size()),
-                                                  kWadcStatesPerGenerator * ng);
+  Eigen::MatrixXd pattern =
+      Eigen::MatrixXd::Zero(static_cast<int>(nodes.size()), kWadcStatesPerGenerator * ng);
   for (int l = 0; l < pattern.rows(); ++l) {
     for (int i = 0; i < ng; ++i) {
       if (c.AreasCommunicate(nodes[l].area, c.AreaOfGenerator(i))) {
@@ -51,14 +51,16 @@ void RequireWamsPattern(const Eigen::MatrixXd& k, const Case& c, const std::stri
   const int ng = static_cast<int>(c.generators.size());
   const std::vector<ControlNode> nodes = ControlNodes(c, k.rows() > ng);
   const Eigen::MatrixXd pattern = CommunicationPattern(c, k.rows() > ng);
-  if (pattern.rows() != k.rows() || pattern.cols() != k.cols()) return;  // LoadGain checked the shape
+  if (pattern.rows() != k.rows() || pattern.cols() != k.cols())
+    return;  // LoadGain checked the shape
   for (int l = 0; l < k.rows(); ++l) {
     for (int i = 0; i < ng; ++i) {
       const auto block = k.block(l, kWadcStatesPerGenerator * i, 1, kWadcStatesPerGenerator);
       if (pattern(l, kWadcStatesPerGenerator * i) != 0.0 || block.isZero(0.0)) continue;
       throw InputError(source + ": the gain of " + nodes[l].id + " (row " + std::to_string(l + 1) +
-                       ") uses " + c.generators[i].id + " of area " + std::to_string(c.AreaOfGenerator(i)) +
-                       ", which area " + std::to_string(nodes[l].area) +
+                       ") uses " + c.generators[i].id + " of area " +
+                       std::to_string(c.AreaOfGenerator(i)) + ", which area " +
+                       std::to_string(nodes[l].area) +
                        " does not communicate with in the case's WAMS graph: a distributed run's "
                        "agents receive only the PMU frames of the areas theirs communicate with");
     }
@@ -68,7 +70,8 @@ void RequireWamsPattern(const Eigen::MatrixXd& k, const Case& c, const std::stri
 std::vector<int> UsedLinks(const Eigen::Ref<const Eigen::RowVectorXd>& gain_row) {
   std::vector<int> used;
   for (int i = 0; i < gain_row.size() / kWadcStatesPerGenerator; ++i) {
-    if (!gain_row.segment<kWadcStatesPerGenerator>(kWadcStatesPerGenerator * i).isZero(0.0)) used.push_back(i);
+    if (!gain_row.segment<kWadcStatesPerGenerator>(kWadcStatesPerGenerator * i).isZero(0.0))
+      used.push_back(i);
   }
   return used;
 }
@@ -78,7 +81,8 @@ Eigen::MatrixXd RemoteStateMask(const std::vector<ControlNode>& nodes, int num_s
   for (std::size_t l = 0; l < nodes.size(); ++l) {
     if (nodes[l].generator >= 0) {
       mask.block(static_cast<Eigen::Index>(l), kWadcStatesPerGenerator * nodes[l].generator, 1,
-                 kWadcStatesPerGenerator).setZero();
+                 kWadcStatesPerGenerator)
+          .setZero();
     }
   }
   return mask;
@@ -89,9 +93,8 @@ int FreeEntries(const Eigen::MatrixXd& pattern) {
 }
 
 Eigen::MatrixXd ReferenceLqrGain(const Case& c, const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
-                                 const Eigen::Vector4d& q_per_generator, double r,
-                                 bool with_vscs, bool structured,
-                                 std::optional<double> r_vsc) {
+                                 const Eigen::Vector4d& q_per_generator, double r, bool with_vscs,
+                                 bool structured, std::optional<double> r_vsc) {
   const int ng = static_cast<int>(c.generators.size());
   const int m = with_vscs ? static_cast<int>(b.cols()) : ng;
   const Eigen::VectorXd q = q_per_generator.replicate(ng, 1);

@@ -17,7 +17,7 @@ Eigen::MatrixXd LoadGain(const std::string& path, int num_generators, int num_vs
 
 // A control node of the WADC: the exciter of one SG or the active power of one VSC.
 struct ControlNode {
-  std::string id;      // "G3.dV", "V1.dP"
+  std::string id;  // "G3.dV", "V1.dP"
   int area = 0;
   int generator = -1;  // the SG whose exciter it drives (its own state arrives undelayed)
 };
@@ -52,8 +52,7 @@ int FreeEntries(const Eigen::MatrixXd& pattern);
 // the SG inputs (and the VSC inputs `with_vscs`); with `structured`, projected onto the WAMS
 // pattern (not optimal then, but often stabilizing).
 Eigen::MatrixXd ReferenceLqrGain(const Case& c, const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
-                                 const Eigen::Vector4d& q_per_generator, double r,
-                                 bool with_vscs, bool structured,
-                                 std::optional<double> r_vsc = std::nullopt);
+                                 const Eigen::Vector4d& q_per_generator, double r, bool with_vscs,
+                                 bool structured, std::optional<double> r_vsc = std::nullopt);
 
 }  // namespace wadc

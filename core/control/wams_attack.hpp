@@ -29,7 +29,9 @@ struct WamsAttack {
   Eigen::Vector4d amount = Eigen::Vector4d::Zero();
   long steps = 0;
 
-  bool Touches(int g, long sent) const { return g == generator && sent >= first_step && sent <= last_step; }
+  bool Touches(int g, long sent) const {
+    return g == generator && sent >= first_step && sent <= last_step;
+  }
   // How many steps back the true state of a sample sent at `sent` is (replay, timestamp > 0).
   long LagSteps() const;
 };
@@ -54,7 +56,8 @@ struct SampleChecks {
   }
 
   enum class Verdict { kGood, kOutOfBounds, kTooFast };
-  Verdict Check(const Eigen::Vector4d& sample, const Eigen::Vector4d& held, long steps_since_held) const;
+  Verdict Check(const Eigen::Vector4d& sample, const Eigen::Vector4d& held,
+                long steps_since_held) const;
 };
 
 // What a receiver counts per link: samples the attacks altered or withheld, samples its

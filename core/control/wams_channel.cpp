@@ -6,8 +6,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/models/machine_model.hpp"
 #include "core/error.hpp"
+#include "core/models/machine_model.hpp"
 #include "core/seeding.hpp"
 
 namespace wadc {
@@ -36,7 +36,8 @@ ChannelModel SampleChannel(int num_generators, double max_delay_s, double step_s
 
 ChannelModel DrawChannel(const ChannelSpec& spec, double step_s) {
   if (spec.links.empty() && !spec.qos_file.empty()) {
-    throw InputError(spec.qos_file + ": the link profiles were not read (comm::LoadRunScenario "
+    throw InputError(spec.qos_file +
+                     ": the link profiles were not read (comm::LoadRunScenario "
                      "reads a scenario's channel.qos)");
   }
   ChannelModel m = SampleChannel(spec.links, step_s, spec.seed);
@@ -82,8 +83,8 @@ NodeChannel::NodeChannel(ControlNode node, int node_index, const ChannelModel& m
       history_(num_generators) {
   for (const WamsAttack& a : model.attacks) {
     if (a.generator < 0 || a.generator >= num_generators) {
-      throw std::invalid_argument("NodeChannel: an attack on SG " + std::to_string(a.generator) + " of " +
-                                  std::to_string(num_generators));
+      throw std::invalid_argument("NodeChannel: an attack on SG " + std::to_string(a.generator) +
+                                  " of " + std::to_string(num_generators));
     }
     history_steps_[a.generator] = std::max(history_steps_[a.generator], a.LagSteps());
   }
@@ -99,17 +100,20 @@ int NodeChannel::DelaySteps(int generator) const {
   return generator == node_.generator ? 0 : model_.delay_steps[generator];
 }
 
-void NodeChannel::Receive(int generator, long sent, const Eigen::Ref<const Eigen::VectorXd>& state) {
+void NodeChannel::Receive(int generator, long sent,
+                          const Eigen::Ref<const Eigen::VectorXd>& state) {
   newest_[generator] = std::max(newest_[generator], sent);
   if (history_steps_[generator] > 0) {
     std::map<long, Eigen::Vector4d>& h = history_[generator];
     h[sent] = state;
-    while (!h.empty() && h.begin()->first < sent - history_steps_[generator] - depth_) h.erase(h.begin());
+    while (!h.empty() && h.begin()->first < sent - history_steps_[generator] - depth_)
+      h.erase(h.begin());
   }
   long& slot_step = ring_step_[static_cast<std::size_t>(generator) * depth_ + sent % depth_];
   if (sent < slot_step) return;  // a late duplicate of a sample already replaced
   slot_step = sent;
-  ring_.block(kWadcStatesPerGenerator * generator, sent % depth_, kWadcStatesPerGenerator, 1) = state;
+  ring_.block(kWadcStatesPerGenerator * generator, sent % depth_, kWadcStatesPerGenerator, 1) =
+      state;
 }
 
 void NodeChannel::ReceiveStale(int generator, long sent) {
@@ -130,7 +134,7 @@ void NodeChannel::Advance(long t) {
   for (int i = 0; i < num_generators; ++i) {
     const long sent = SentFor(i, t);
     if (sent < start_step_) continue;  // nothing has arrived yet: still the operating point
-    if (!HasArrived(i, t)) continue;  // not (yet) here: hold, as for a lost one
+    if (!HasArrived(i, t)) continue;   // not (yet) here: hold, as for a lost one
     if (i != node_.generator && PacketLost(model_, node_index_, i, sent)) {
       ++lost_[i];
       continue;  // hold the last one
@@ -155,9 +159,14 @@ bool NodeChannel::Take(int generator, long sent, long t, Eigen::Vector4d* sample
   if (const WamsAttack* a = AttackOn(generator, sent)) {
     ++count.attacked;
     switch (a->kind) {
-      case WamsAttack::Kind::kBias: *sample += a->amount; break;
-      case WamsAttack::Kind::kRamp: *sample += static_cast<double>(sent - a->first_step + 1) * a->amount; break;
-      case WamsAttack::Kind::kDenial: return false;
+      case WamsAttack::Kind::kBias:
+        *sample += a->amount;
+        break;
+      case WamsAttack::Kind::kRamp:
+        *sample += static_cast<double>(sent - a->first_step + 1) * a->amount;
+        break;
+      case WamsAttack::Kind::kDenial:
+        return false;
       case WamsAttack::Kind::kReplay:
       case WamsAttack::Kind::kTimestamp: {
         if (a->kind == WamsAttack::Kind::kTimestamp && a->steps < 0) {
@@ -180,9 +189,14 @@ bool NodeChannel::Take(int generator, long sent, long t, Eigen::Vector4d* sample
   constexpr int s = kWadcStatesPerGenerator;
   const long since = held_step_[generator] < 0 ? 1 : sent - held_step_[generator];
   switch (model_.checks.Check(*sample, held_.segment<s>(s * generator), since)) {
-    case SampleChecks::Verdict::kGood: return true;
-    case SampleChecks::Verdict::kOutOfBounds: ++count.out_of_bounds; return false;
-    case SampleChecks::Verdict::kTooFast: ++count.too_fast; return false;
+    case SampleChecks::Verdict::kGood:
+      return true;
+    case SampleChecks::Verdict::kOutOfBounds:
+      ++count.out_of_bounds;
+      return false;
+    case SampleChecks::Verdict::kTooFast:
+      ++count.too_fast;
+      return false;
   }
   return false;
 }
@@ -201,7 +215,8 @@ void NodeChannel::AdvanceToNewest(long t) {
   }
 }
 
-double ControlInput(const Eigen::Ref<const Eigen::RowVectorXd>& gain_row, const NodeChannel& channel) {
+double ControlInput(const Eigen::Ref<const Eigen::RowVectorXd>& gain_row,
+                    const NodeChannel& channel) {
   return -gain_row.dot(channel.held());
 }
 

@@ -35,7 +35,7 @@ struct ChannelSpec {
   std::vector<LinkSpec> links;  // per SG, the case's order; empty until a qos file is read
   std::uint64_t seed = 0;
   bool slot_losses = false;
-  std::string qos_file;         // empty: the links are the scenario's own
+  std::string qos_file;  // empty: the links are the scenario's own
 };
 
 struct ChannelModel {
@@ -88,7 +88,9 @@ class NodeChannel {
   // Whether everything step t needs from SG `generator` has arrived.
   bool HasArrived(int generator, long t) const;
   // Whether it never will: a newer sample came first (each link delivers in order).
-  bool WasSkipped(int generator, long t) const { return newest_[generator] > SentFor(generator, t); }
+  bool WasSkipped(int generator, long t) const {
+    return newest_[generator] > SentFor(generator, t);
+  }
   // Moves to step t. A sample that has not arrived by then, or has a non-finite state (a
   // PMU's invalid data), is dropped like a lost one: the node holds the last. Lockstep
   // callers first wait, with HasArrived, for the links their gain row uses.
@@ -130,17 +132,18 @@ class NodeChannel {
   Eigen::VectorXd held_;
   std::vector<long> held_step_;
   std::vector<long> lost_;
-  std::vector<long> newest_;     // per SG, the newest step received
+  std::vector<long> newest_;  // per SG, the newest step received
   long start_step_ = 0;
   std::vector<LinkTampering> tampering_;
-  std::vector<long> examined_;   // per SG, the newest sample AdvanceToNewest looked at
+  std::vector<long> examined_;  // per SG, the newest sample AdvanceToNewest looked at
   // Per SG a replay or a moved time stamp draws on: the samples received, by step.
   std::vector<long> history_steps_;
   std::vector<std::map<long, Eigen::Vector4d>> history_;
 };
 
 // The control law of node l: u_l = -K_l x~(l), K_l its row of the gain.
-double ControlInput(const Eigen::Ref<const Eigen::RowVectorXd>& gain_row, const NodeChannel& channel);
+double ControlInput(const Eigen::Ref<const Eigen::RowVectorXd>& gain_row,
+                    const NodeChannel& channel);
 
 // Every control node of a design fed with the same PMU states, in one process.
 class WamsChannel {

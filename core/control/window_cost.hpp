@@ -5,7 +5,8 @@
 //          = 1/T sum_t E[4 x_t' Q W Q x_t + 4 x_t' Q M3] + m4 - 4 tr((W Q)^2)   (eq. 10),
 //   L(K, lambda) = R0 + lambda (Rc - c),   Phi(K) = max over lambda in {0, Lambda}.
 // W, M3, m4 are the statistics of the perturbation xi' (noise plus what the delays and
-// losses add to the dynamics, -B beta of eq. 7). The window is finite, so every cost is finite for any K.
+// losses add to the dynamics, -B beta of eq. 7). The window is finite, so every cost is finite for
+// any K.
 #pragma once
 
 #include <Eigen/Dense>
@@ -37,7 +38,7 @@ struct WindowCost {
   // 1/T sum_{t=1}^{T-1} 4 x_t'QWQx_t + 4 x_t'QM3 (0 without statistics): x_0 is given, its
   // cost has no variance; the risk is that of the costs the perturbations make random.
   double risk_form = 0.0;
-  bool diverged = false;    // a state left the bound or became non-finite: costs are +inf
+  bool diverged = false;  // a state left the bound or became non-finite: costs are +inf
 
   double r0() const { return state_cost + input_cost; }
 };

@@ -7,11 +7,11 @@
 #include <filesystem>
 #include <limits>
 
-#include "core/simulation/simulation.hpp"
 #include "core/control/structured_gain.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/case.hpp"
 #include "core/simulation/scenario.hpp"
+#include "core/simulation/simulation.hpp"
 
 namespace wadc {
 namespace {
@@ -22,8 +22,8 @@ constexpr double kImpulseAmplitude = 0.1;  // rad/s, standard deviation of each 
 constexpr double kWindowS = 5.0;
 
 // The largest value of `deviation` at the steps with lo < t <= hi, NaN when there are none.
-double WindowMax(const std::vector<double>& time_s, const std::vector<double>& deviation,
-                 double lo, double hi) {
+double WindowMax(const std::vector<double>& time_s, const std::vector<double>& deviation, double lo,
+                 double hi) {
   double out = std::numeric_limits<double>::quiet_NaN();
   for (std::size_t t = 0; t < time_s.size(); ++t) {
     if (time_s[t] > lo && time_s[t] <= hi) {
@@ -91,8 +91,7 @@ PlantDelayMargins PlantMargins(const std::string& case_path, const std::string& 
   const int num_generators = static_cast<int>(LoadCase(case_path).generators.size());
   std::filesystem::create_directories(work_dir);
   ProbeRecords<PlantProbe> probes(
-      [&](int h) { return RunProbe(case_path, gain_path, h, num_generators, work_dir); },
-      progress);
+      [&](int h) { return RunProbe(case_path, gain_path, h, num_generators, work_dir); }, progress);
   const DelayMargin envelope =
       BisectMargin([&](int h) { return probes.At(h).envelope(); }, max_steps);
   const DelayMargin decay = BisectMargin([&](int h) { return probes.At(h).decay(); }, max_steps);

@@ -18,10 +18,11 @@ Eigen::VectorXd BusFrequencyDeviationHz(const Trajectory& traj, int g, double no
 RunMeasures RunDesign(Scenario scenario, const DesignUnderTest& design, double r,
                       int watched_generator, Trajectory* trajectory) {
   const auto start = std::chrono::steady_clock::now();
-  scenario.gain = design.gain.rows() > 0
-                      ? design.gain
-                      : Eigen::MatrixXd::Zero(0, kWadcStatesPerGenerator *
-                                                     static_cast<int>(scenario.grid.generators.size()));
+  scenario.gain =
+      design.gain.rows() > 0
+          ? design.gain
+          : Eigen::MatrixXd::Zero(
+                0, kWadcStatesPerGenerator * static_cast<int>(scenario.grid.generators.size()));
   scenario.gain_file = design.gain_file;
   scenario.has_delay_compensator = design.compensator.has_value();
   if (design.compensator) {  // the estimation errors drawn per link and scenario
@@ -38,10 +39,12 @@ RunMeasures RunDesign(Scenario scenario, const DesignUnderTest& design, double r
   out.input_cost = r * m.input_cost;
   out.msfd_coi_hz2 = m.msfd_coi_hz2;
   out.peak_coi_hz = m.max_coi_deviation_hz;
-  const Eigen::VectorXd f = BusFrequencyDeviationHz(traj, watched_generator, scenario.grid.frequency_hz);
+  const Eigen::VectorXd f =
+      BusFrequencyDeviationHz(traj, watched_generator, scenario.grid.frequency_hz);
   // Over the steps whose input was applied, as Measure averages.
   const Eigen::VectorXd window = f.head(static_cast<int>(traj.inputs.size()));
-  out.msfd_bus_hz2 = window.size() > 0 ? window.squaredNorm() / static_cast<double>(window.size()) : 0.0;
+  out.msfd_bus_hz2 =
+      window.size() > 0 ? window.squaredNorm() / static_cast<double>(window.size()) : 0.0;
   out.peak_bus_hz = f.cwiseAbs().maxCoeff();
   const std::vector<Mode> seen = InterAreaModesSeen(traj, LastDisturbanceEnd(scenario));
   out.seen_freq_hz = seen.empty() ? std::numeric_limits<double>::quiet_NaN() : seen[0].freq_hz;

@@ -5,9 +5,9 @@
 #include <optional>
 #include <string>
 
-#include "core/simulation/simulation.hpp"
 #include "core/control/delay_compensator.hpp"
 #include "core/simulation/scenario.hpp"
+#include "core/simulation/simulation.hpp"
 
 namespace wadc {
 
@@ -24,8 +24,8 @@ struct RunMeasures {
   bool completed = false;
   bool lost_synchronism = false;
   double reached_s = 0.0;
-  double state_cost = 0.0;   // 1/T sum x'x, the paper's states
-  double input_cost = 0.0;   // 1/T sum u' R u, R = r I
+  double state_cost = 0.0;  // 1/T sum x'x, the paper's states
+  double input_cost = 0.0;  // 1/T sum u' R u, R = r I
   double objective() const { return state_cost + input_cost; }
   double msfd_coi_hz2 = 0.0;
   double msfd_bus_hz2 = 0.0;  // at the bus of `watched_generator`

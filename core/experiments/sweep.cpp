@@ -10,14 +10,15 @@
 
 #include "core/error.hpp"
 #include "core/io/atomic_file.hpp"
-#include "core/simulation/scenario.hpp"
 #include "core/parallel.hpp"
+#include "core/simulation/scenario.hpp"
 
 namespace wadc {
 
 const char* const kSweepColumns =
     "study,set,level,scenario,design,completed,lost_synchronism,reached_s,state_cost,input_cost,"
-    "objective,msfd_coi_hz2,msfd_bus3_hz2,peak_coi_hz,peak_bus3_hz,seen_freq_hz,seen_damping,wall_s";
+    "objective,msfd_coi_hz2,msfd_bus3_hz2,peak_coi_hz,peak_bus3_hz,seen_freq_hz,seen_damping,wall_"
+    "s";
 
 namespace {
 
@@ -26,7 +27,9 @@ std::string Key(const std::string& set, const std::string& scenario, const std::
 }
 
 std::string Row(const SweepJob& job, const std::string& design, const RunMeasures& m) {
-  const auto number = [](double x) { return std::isfinite(x) ? fmt::format("{:.10g}", x) : std::string(); };
+  const auto number = [](double x) {
+    return std::isfinite(x) ? fmt::format("{:.10g}", x) : std::string();
+  };
   return fmt::format("{},{},{},{},{},{:d},{:d},{},{},{},{},{},{},{},{},{},{},{:.3f}\n", job.study,
                      job.set, job.level, job.scenario, design, m.completed, m.lost_synchronism,
                      number(m.reached_s), number(m.state_cost), number(m.input_cost),
@@ -62,10 +65,12 @@ std::map<std::string, std::string> Resumed(const std::string& partial) {
 }  // namespace
 
 RunsFn InProcessRuns(int threads) {
-  return [threads](const std::vector<SweepRun>& runs, double r, int watched_generator, const RunDone& done) {
+  return [threads](const std::vector<SweepRun>& runs, double r, int watched_generator,
+                   const RunDone& done) {
     std::mutex mutex;
     ParallelFor(static_cast<int>(runs.size()), threads, [&](int n) {
-      const RunMeasures m = RunDesign(LoadScenario(runs[n].scenario_file), *runs[n].design, r, watched_generator);
+      const RunMeasures m =
+          RunDesign(LoadScenario(runs[n].scenario_file), *runs[n].design, r, watched_generator);
       std::lock_guard<std::mutex> lock(mutex);
       done(n, m);
     });
@@ -106,7 +111,8 @@ int RunSweep(const std::vector<SweepJob>& jobs, const std::vector<DesignUnderTes
   });
   append.close();
   std::string table = std::string(kSweepColumns) + "\n";
-  for (const SweepJob& job : jobs) table += rows.at(Key(job.set, job.scenario, designs.at(job.design).name));
+  for (const SweepJob& job : jobs)
+    table += rows.at(Key(job.set, job.scenario, designs.at(job.design).name));
   WriteFileAtomically(csv, table);
   std::filesystem::remove(partial);
   return static_cast<int>(todo.size());

@@ -25,7 +25,7 @@ extern const char* const kSweepColumns;
 
 // One run the sweep needs: a design on a test scenario.
 struct SweepRun {
-  std::string label;          // "delay-0.10/s017 VSC-Risk"
+  std::string label;  // "delay-0.10/s017 VSC-Risk"
   std::string scenario_file;
   const DesignUnderTest* design = nullptr;
 };
@@ -35,8 +35,8 @@ struct SweepRun {
 // A run's measures depend only on its scenario, design, r and watched generator, so where it
 // runs does not change them.
 using RunDone = std::function<void(int, const RunMeasures&)>;
-using RunsFn = std::function<void(const std::vector<SweepRun>& runs, double r, int watched_generator,
-                                  const RunDone& done)>;
+using RunsFn = std::function<void(const std::vector<SweepRun>& runs, double r,
+                                  int watched_generator, const RunDone& done)>;
 RunsFn InProcessRuns(int threads);  // threads 0: every core
 
 struct SweepOptions {

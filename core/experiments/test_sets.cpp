@@ -101,9 +101,12 @@ std::string Outages(const std::vector<Branch>& branches) {
 
 const char* KindName(TestSetSpec::Kind kind) {
   switch (kind) {
-    case TestSetSpec::Kind::kDelay: return "delay";
-    case TestSetSpec::Kind::kOperatingPoint: return "operating point";
-    case TestSetSpec::Kind::kPacketLoss: return "packet loss";
+    case TestSetSpec::Kind::kDelay:
+      return "delay";
+    case TestSetSpec::Kind::kOperatingPoint:
+      return "operating point";
+    case TestSetSpec::Kind::kPacketLoss:
+      return "packet loss";
   }
   return "";
 }
@@ -140,8 +143,9 @@ std::string TestScenarioYaml(const TestSetSpec& spec, const TestScenario& t,
       "# Section V test set {} ({}), scenario {}: written by `wadc reproduce` from the set's seed\n"
       "# {}; rerun with `wadc simulate` (add `gain: FILE` for a design, no gain is no WADC).\n",
       spec.name, KindName(spec.kind), t.name, spec.seed);
-  y += fmt::format("case: {}\nplant: {{model: 6th, exciters: paper}}\nhorizon_s: {}\nstep_s: {}\nseed: {}\n",
-                   case_path, spec.horizon_s, spec.step_s, t.seed);
+  y += fmt::format(
+      "case: {}\nplant: {{model: 6th, exciters: paper}}\nhorizon_s: {}\nstep_s: {}\nseed: {}\n",
+      case_path, spec.horizon_s, spec.step_s, t.seed);
   if (!t.vsc_power_percent.empty() || !t.branches_out.empty()) {
     y += "operating_point:\n";
     if (!t.vsc_power_percent.empty()) {
@@ -163,9 +167,9 @@ std::string TestScenarioYaml(const TestSetSpec& spec, const TestScenario& t,
 
 void WriteTestSet(const TestSet& set, const std::string& case_file, const std::string& dir) {
   std::filesystem::create_directories(dir);
-  const std::string case_path =
-      std::filesystem::relative(std::filesystem::absolute(case_file), std::filesystem::absolute(dir))
-          .string();
+  const std::string case_path = std::filesystem::relative(std::filesystem::absolute(case_file),
+                                                          std::filesystem::absolute(dir))
+                                    .string();
   std::string index =
       "scenario,file,seed,max_delay_s,loss,vsc_power_percent,branches_out,delays_s,delay_u,"
       "excluded\n";
@@ -177,10 +181,10 @@ void WriteTestSet(const TestSet& set, const std::string& case_file, const std::s
     for (const Branch& b : t.branches_out) {
       outages += (outages.empty() ? "" : ";") + fmt::format("{}-{}-{}", b.from, b.to, b.circuit);
     }
-    index += fmt::format("{},{},{},{},{},{},{},{},{},\n", t.name, file, t.seed,
-                         set.spec.max_delay_s, set.spec.loss_probability,
-                         Listed(t.vsc_power_percent, ";", 6), outages,
-                         Listed(t.delays_s, ";", 6), Listed(t.delay_fractions, ";", 17));
+    index +=
+        fmt::format("{},{},{},{},{},{},{},{},{},\n", t.name, file, t.seed, set.spec.max_delay_s,
+                    set.spec.loss_probability, Listed(t.vsc_power_percent, ";", 6), outages,
+                    Listed(t.delays_s, ";", 6), Listed(t.delay_fractions, ";", 17));
   }
   for (const std::string& why : set.not_converged) {
     std::string reason = why.substr(why.find(':') + 2);

@@ -24,8 +24,8 @@
 #include <string>
 #include <vector>
 
-#include "core/io/case.hpp"
 #include "core/control_step.hpp"
+#include "core/io/case.hpp"
 
 namespace wadc {
 
@@ -45,19 +45,19 @@ struct TestSetSpec {
 };
 
 struct TestScenario {
-  std::string name;                      // "s017"
-  int seed = 0;                          // of the impulse amplitudes and the losses
-  std::vector<double> delay_fractions;   // u_i per SG in [0, 1): the delay is u_i h_max
-  std::vector<double> delays_s;          // per SG, u_i h_max on the step grid
-  std::vector<double> vsc_power_percent; // empty: the case's operating point
+  std::string name;                       // "s017"
+  int seed = 0;                           // of the impulse amplitudes and the losses
+  std::vector<double> delay_fractions;    // u_i per SG in [0, 1): the delay is u_i h_max
+  std::vector<double> delays_s;           // per SG, u_i h_max on the step grid
+  std::vector<double> vsc_power_percent;  // empty: the case's operating point
   std::vector<Branch> branches_out;
 };
 
 struct TestSet {
   TestSetSpec spec;
   std::vector<TestScenario> scenarios;
-  int islanding_redraws = 0;              // outage draws that split the grid, drawn again
-  std::vector<std::string> not_converged; // operating points whose power flow failed: excluded
+  int islanding_redraws = 0;               // outage draws that split the grid, drawn again
+  std::vector<std::string> not_converged;  // operating points whose power flow failed: excluded
 };
 
 // The set's draws from spec.seed alone: the same spec gives the same set, and specs that

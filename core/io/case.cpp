@@ -60,8 +60,8 @@ BusType ParseBusType(const YamlNode& n) {
 }
 
 Bus ParseBus(const YamlNode& n) {
-  n.ExpectOnly({"id", "area", "type", "vm", "va_deg", "p_gen", "p_load", "q_load", "g_shunt",
-                "b_shunt"});
+  n.ExpectOnly(
+      {"id", "area", "type", "vm", "va_deg", "p_gen", "p_load", "q_load", "g_shunt", "b_shunt"});
   Bus b;
   b.id = n.Integer("id");
   b.area = n.Integer("area");
@@ -100,8 +100,8 @@ DataExciter ParseDataExciter(const YamlNode& n) {
     return e;
   }
   if (type == "dc1") {
-    n.ExpectOnly({"type", "tr_s", "ka", "ta_s", "vr_max", "vr_min", "ke", "te_s", "e1", "se1",
-                  "e2", "se2", "kf", "tf_s"});
+    n.ExpectOnly({"type", "tr_s", "ka", "ta_s", "vr_max", "vr_min", "ke", "te_s", "e1", "se1", "e2",
+                  "se2", "kf", "tf_s"});
     e.type = DataExciter::Type::kDc1;
     e.tr_s = n.NonNegativeNumber("tr_s", 0.0);
     e.ka = n.PositiveNumber("ka");
@@ -208,7 +208,8 @@ void CheckReferences(const Case& c, const YamlNode& root) {
     if (!bus_ids.count(br.from)) branches[i].Fail("from", "unknown bus " + std::to_string(br.from));
     if (!bus_ids.count(br.to)) branches[i].Fail("to", "unknown bus " + std::to_string(br.to));
     if (br.from == br.to) branches[i].Fail("to", "a branch must join two different buses");
-    const auto key = std::make_tuple(std::min(br.from, br.to), std::max(br.from, br.to), br.circuit);
+    const auto key =
+        std::make_tuple(std::min(br.from, br.to), std::max(br.from, br.to), br.circuit);
     if (!branch_keys.insert(key).second) {
       branches[i].Fail("circuit", "duplicate branch (give parallel circuits distinct numbers)");
     }
@@ -222,7 +223,8 @@ void CheckReferences(const Case& c, const YamlNode& root) {
     const int b = c.BusIndex(g.bus);
     if (b < 0) gens[i].Fail("bus", "unknown bus " + std::to_string(g.bus));
     if (c.buses[b].type == BusType::kPQ) {
-      gens[i].Fail("bus", "generator on PQ bus " + std::to_string(g.bus) + " (expected pv or slack)");
+      gens[i].Fail("bus",
+                   "generator on PQ bus " + std::to_string(g.bus) + " (expected pv or slack)");
     }
     if (!gen_buses.insert(g.bus).second) gens[i].Fail("bus", "two generators on one bus");
   }
@@ -239,8 +241,8 @@ void CheckReferences(const Case& c, const YamlNode& root) {
     if (b < 0) vscs[i].Fail("bus", "unknown bus " + std::to_string(v.bus));
     if (c.buses[b].type != BusType::kPQ) vscs[i].Fail("bus", "a VSC must sit on a PQ bus");
   }
-  const auto edges = root.Has("communication") ? root.Sequence("communication")
-                                               : std::vector<YamlNode>{};
+  const auto edges =
+      root.Has("communication") ? root.Sequence("communication") : std::vector<YamlNode>{};
   for (const auto& e : edges) {
     const auto ends = e.Elements();
     if (ends.size() != 2) e.Fail("expected a pair of area ids [a, b]");

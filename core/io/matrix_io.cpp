@@ -118,14 +118,16 @@ Eigen::MatrixXd ReadCsvColumns(const std::string& path, const std::vector<std::s
       double v = 0.0;
       if (col >= fields.size() || !ParseNumber(fields[col], &v) || !std::isfinite(v)) {
         throw InputError(path + ": line " + std::to_string(line_no) + ", column " +
-                         std::to_string(col + 1) + " (" + columns[k] + "): expected a finite number");
+                         std::to_string(col + 1) + " (" + columns[k] +
+                         "): expected a finite number");
       }
       row(static_cast<Eigen::Index>(k)) = v;
     }
     rows.push_back(std::move(row));
   }
   Eigen::MatrixXd m(rows.size(), columns.size());
-  for (std::size_t i = 0; i < rows.size(); ++i) m.row(static_cast<Eigen::Index>(i)) = rows[i].transpose();
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    m.row(static_cast<Eigen::Index>(i)) = rows[i].transpose();
   return m;
 }
 

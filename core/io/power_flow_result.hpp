@@ -10,10 +10,10 @@ namespace wadc {
 struct PowerFlowResult {
   int iterations = 0;
   double max_mismatch_pu = 0.0;
-  Eigen::VectorXd vm, va_rad;        // per bus, in the case's bus order
-  Eigen::VectorXd p_gen, q_gen;      // per bus, generation (zero where none)
-  Eigen::VectorXd p_load, q_load;    // per bus, constant-power load
-  Eigen::VectorXd p_vsc, q_vsc;      // per bus, VSC injection
+  Eigen::VectorXd vm, va_rad;      // per bus, in the case's bus order
+  Eigen::VectorXd p_gen, q_gen;    // per bus, generation (zero where none)
+  Eigen::VectorXd p_load, q_load;  // per bus, constant-power load
+  Eigen::VectorXd p_vsc, q_vsc;    // per bus, VSC injection
 
   // The complex bus voltages.
   Eigen::VectorXcd Voltage() const {

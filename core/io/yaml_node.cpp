@@ -135,10 +135,11 @@ void YamlNode::ExpectOnly(std::initializer_list<const char*> allowed) const {
   for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
   for (const auto& entry : node_) {
     // A key may be a list or a mapping in YAML ("? [a, b]"); a field name is text.
-    if (!entry.first.IsScalar()) Fail("a key that is no field name (expected one of: " + list + ")");
+    if (!entry.first.IsScalar())
+      Fail("a key that is no field name (expected one of: " + list + ")");
     const std::string key = entry.first.Scalar();
-    const bool known = std::any_of(allowed.begin(), allowed.end(),
-                                   [&](const char* a) { return key == a; });
+    const bool known =
+        std::any_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; });
     if (!known) Fail(key, "unknown field (expected one of: " + list + ")");
   }
 }

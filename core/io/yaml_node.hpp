@@ -21,9 +21,9 @@ class YamlNode {
   YamlNode(YAML::Node node, std::string file, std::string where);
 
   bool Has(const std::string& key) const;
-  YamlNode operator[](const std::string& key) const;  // required child
+  YamlNode operator[](const std::string& key) const;             // required child
   std::vector<YamlNode> Sequence(const std::string& key) const;  // required sequence
-  std::vector<YamlNode> Elements() const;  // this node as a sequence
+  std::vector<YamlNode> Elements() const;                        // this node as a sequence
 
   double Number() const;
   double Number(const std::string& key) const;

@@ -9,8 +9,8 @@
 #include "core/learning/sgdmax.hpp"
 #include "core/learning/training_objective.hpp"
 #include "core/learning/training_problem.hpp"
-#include "core/seeding.hpp"
 #include "core/parallel.hpp"
+#include "core/seeding.hpp"
 
 namespace wadc {
 

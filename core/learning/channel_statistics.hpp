@@ -8,8 +8,8 @@
 
 #include "core/analysis/linear_model.hpp"
 #include "core/control/rollout.hpp"
-#include "core/io/case.hpp"
 #include "core/control/window_cost.hpp"
+#include "core/io/case.hpp"
 #include "core/learning/training_scenario.hpp"
 
 namespace wadc {

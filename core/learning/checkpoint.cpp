@@ -20,9 +20,9 @@ void WriteCheckpoint(const std::filesystem::path& dir, long next_iteration,
   if (std::filesystem::exists(dir / kCheckpointFile)) {
     previous = YamlNode::LoadFile((dir / kCheckpointFile).string()).String("gain", "");
   }
-  WriteFileAtomically((dir / kCheckpointFile).string(),
-                      "{\"next_iteration\": " + std::to_string(next_iteration) +
-                          ", \"gain\": \"" + gain + "\"}\n");
+  WriteFileAtomically(
+      (dir / kCheckpointFile).string(),
+      "{\"next_iteration\": " + std::to_string(next_iteration) + ", \"gain\": \"" + gain + "\"}\n");
   if (!previous.empty() && previous != gain) std::filesystem::remove(dir / previous);
 }
 

@@ -16,10 +16,11 @@ nlohmann::json DesignMetadata(const TrainingScenario& s, const Eigen::MatrixXd& 
           {"seed", s.sgdmax.seed},
           {"free_entries", FreeEntries(pattern)},
           {"rows", pattern.rows()},
-          {"statistics", {{"max_delay_s", s.statistics_max_delay_s},
-                          {"loss", s.statistics_loss},
-                          {"channel_draws", s.statistics_runs},
-                          {"kept_per_draw", s.statistics_kept_per_run}}},
+          {"statistics",
+           {{"max_delay_s", s.statistics_max_delay_s},
+            {"loss", s.statistics_loss},
+            {"channel_draws", s.statistics_runs},
+            {"kept_per_draw", s.statistics_kept_per_run}}},
           {"wall_time_s", wall_s},
           {"resumed_from", resumed_from}};
 }

@@ -41,7 +41,11 @@ class FreeEntryObjective {
  public:
   FreeEntryObjective(const DesignProblem& p, const Eigen::MatrixXd& pattern, double lambda,
                      long* count, const DesignProgress& progress)
-      : p_(p), pattern_(pattern), lambda_(lambda), count_(count), progress_(progress),
+      : p_(p),
+        pattern_(pattern),
+        lambda_(lambda),
+        count_(count),
+        progress_(progress),
         t0_(std::chrono::steady_clock::now()) {}
 
   double operator()(const Eigen::VectorXd& v, Eigen::VectorXd& grad) {
@@ -58,8 +62,7 @@ class FreeEntryObjective {
       best_ = v;
     }
     if (progress_) {
-      progress_({(*count_)++, lambda_, c, grad.norm(),
-                 SecondsSince(t0_)});
+      progress_({(*count_)++, lambda_, c, grad.norm(), SecondsSince(t0_)});
     }
     return value / scale_;
   }
@@ -97,7 +100,8 @@ MinimizeResult MinimizeLagrangian(const DesignProblem& p, const Eigen::MatrixXd&
   LBFGSpp::LBFGSParam<double> param;
   param.m = 20;
   param.epsilon = o.relative_gradient *
-                  (o.reference_gradient > 0.0 ? o.reference_gradient : out.start_gradient_norm) / f.scale();
+                  (o.reference_gradient > 0.0 ? o.reference_gradient : out.start_gradient_norm) /
+                  f.scale();
   param.epsilon_rel = 0.0;
   param.max_iterations = o.max_iterations;
   param.max_linesearch = 60;
@@ -128,16 +132,18 @@ struct LambdaPoint {
 // optimum, so the secant through the last two points in (log lambda, log Rc) aims at the
 // middle of the accepted band; it is kept inside the bracket (bisection in log lambda where it
 // leaves it) and grows or shrinks at most 10x a step while one side is unknown.
-double NextLambda(const std::vector<LambdaPoint>& tried, const LambdaPoint* lo, const LambdaPoint* hi,
-                  double target) {
+double NextLambda(const std::vector<LambdaPoint>& tried, const LambdaPoint* lo,
+                  const LambdaPoint* hi, double target) {
   const LambdaPoint& last = tried.back();
   double slope = -1.0;  // Rc ~ 1/lambda until two multipliers say otherwise
   if (tried.size() >= 2 && tried[tried.size() - 2].lambda > 0.0) {
     const LambdaPoint& before = tried[tried.size() - 2];
-    slope = std::log(last.result.cost.rc / before.result.cost.rc) / std::log(last.lambda / before.lambda);
+    slope = std::log(last.result.cost.rc / before.result.cost.rc) /
+            std::log(last.lambda / before.lambda);
   }
   double next = last.lambda * std::exp(std::log(target / last.result.cost.rc) / slope);
-  if (!(slope < 0.0) || !std::isfinite(next)) next = last.lambda * (last.result.cost.rc > target ? 4.0 : 0.25);
+  if (!(slope < 0.0) || !std::isfinite(next))
+    next = last.lambda * (last.result.cost.rc > target ? 4.0 : 0.25);
   const double lo_lambda = lo != nullptr ? lo->lambda : 0.0;
   if (lo_lambda > 0.0 && hi != nullptr) {
     if (!(next > lo_lambda && next < hi->lambda)) next = std::sqrt(lo_lambda * hi->lambda);
@@ -168,13 +174,15 @@ RiskDesign SolveRiskConstrained(const DesignProblem& p, const Eigen::MatrixXd& k
         from = &t.result.k;
       }
     }
-    tried.push_back({lambda, MinimizeLagrangian(p, *from, pattern, lambda, o, iteration_count, progress)});
+    tried.push_back(
+        {lambda, MinimizeLagrangian(p, *from, pattern, lambda, o, iteration_count, progress)});
     out.lambda_rc.emplace_back(lambda, tried.back().result.cost.rc);
   };
   const auto meets = [&](const LambdaPoint& t) { return t.result.cost.rc <= r.c; };
   const double target = (1.0 - 0.5 * r.relative_tolerance) * r.c;
   double lambda = r.lambda_start;
-  if (lambda <= 0.0) {  // from the free optimum: done if it meets c, else where lambda Rc is a small share of R0
+  if (lambda <= 0.0) {  // from the free optimum: done if it meets c, else where lambda Rc is a
+                        // small share of R0
     solve(0.0);
     if (meets(tried.back())) {
       out.result = tried.back().result;

@@ -1,8 +1,8 @@
 // Converged structured designs: L-BFGS on the free entries of K (the WAMS pattern) with the
-// exact gradient of core/learning/exact_design, where plain gradient descent on this ill-conditioned
-// problem creeps. A risk design is the KKT point of min R0 s.t. Rc <= c: the multiplier
-// lambda is searched (bisection in log lambda) until Rc(K_lambda) meets c, and the gap pool
-// that makes Rc follow K is rebuilt at the design it produced until Rc stops changing.
+// exact gradient of core/learning/exact_design, where plain gradient descent on this
+// ill-conditioned problem creeps. A risk design is the KKT point of min R0 s.t. Rc <= c: the
+// multiplier lambda is searched (bisection in log lambda) until Rc(K_lambda) meets c, and the gap
+// pool that makes Rc follow K is rebuilt at the design it produced until Rc stops changing.
 #pragma once
 
 #include <Eigen/Dense>
@@ -27,9 +27,9 @@ struct LbfgsOptions {
 };
 
 struct DesignIterate {
-  long iteration = 0;        // L-BFGS iterations so far, over every lambda and refresh
+  long iteration = 0;  // L-BFGS iterations so far, over every lambda and refresh
   double lambda = 0.0;
-  DesignCost cost;           // at the iterate (infinite horizon)
+  DesignCost cost;             // at the iterate (infinite horizon)
   double gradient_norm = 0.0;  // on the pattern
   double seconds = 0.0;
 };
@@ -53,10 +53,10 @@ MinimizeResult MinimizeLagrangian(const DesignProblem& p, const Eigen::MatrixXd&
 constexpr double kFirstRiskWeight = 4e-3;
 
 struct RiskSearchOptions {
-  double c = 0.0;                 // the tolerance
+  double c = 0.0;                    // the tolerance
   double relative_tolerance = 0.05;  // Rc within c (1 - tol, 1]
   int max_lambda_steps = 30;
-  double lambda_start = 0.0;      // > 0: search from this lambda (no free solve first)
+  double lambda_start = 0.0;  // > 0: search from this lambda (no free solve first)
 };
 
 struct RiskDesign {

@@ -1,7 +1,7 @@
 #include "core/learning/exact_design.hpp"
 
-#include "core/error.hpp"
 #include "core/analysis/lyapunov.hpp"
+#include "core/error.hpp"
 
 namespace wadc {
 namespace {
@@ -16,10 +16,10 @@ DesignCost Unstable() {
 // What the risk needs beyond S: the perturbation at K and its stationary covariance.
 struct RiskParts {
   GainPerturbation perturbation;
-  Eigen::MatrixXd x;       // X = A_K X A_K' + W
-  Eigen::MatrixXd qwq;     // Q W Q
-  Eigen::MatrixXd h;       // B'QB
-  double tr_wq2 = 0.0;     // tr((WQ)^2)
+  Eigen::MatrixXd x;    // X = A_K X A_K' + W
+  Eigen::MatrixXd qwq;  // Q W Q
+  Eigen::MatrixXd h;    // B'QB
+  double tr_wq2 = 0.0;  // tr((WQ)^2)
 };
 
 RiskParts RiskAt(const DesignProblem& p, const Eigen::MatrixXd& k, const Eigen::MatrixXd& a_k,
@@ -48,7 +48,8 @@ Estimate RiskWithError(const DesignProblem& p, const GapPool& pool, const Eigen:
     leave_one_out[g] = ExactDesignCost(q, k, 0.0, false, true).rc;
   }
   const Estimate j = MeanOf(leave_one_out);
-  e.standard_error = j.standard_error * (pool.groups() - 1.0);  // jackknife: sqrt((n-1)/n sum (.)^2)
+  e.standard_error =
+      j.standard_error * (pool.groups() - 1.0);  // jackknife: sqrt((n-1)/n sum (.)^2)
   return e;
 }
 
@@ -95,17 +96,20 @@ DesignCost ExactDesignCost(const DesignProblem& p, const Eigen::MatrixXd& k, dou
   } catch (const SolverError&) {
     return Unstable();
   }
-  c.gradient = 2.0 * ((rd + b_k.transpose() * p_k * b_k) * k - b_k.transpose() * p_k * *p.a) * s / t;
+  c.gradient =
+      2.0 * ((rd + b_k.transpose() * p_k * b_k) * k - b_k.transpose() * p_k * *p.a) * s / t;
   if (p.gaps == nullptr || lambda == 0.0) return c;
   // T Rc through A_K: -2 B' P_M A_K (S + (T - 1) X), P_M = A_K'P_M A_K + 4QWQ; through
   // W = B cov_y B' and m4: the pool's gradient with Gamma = dRc/dcov_y, beta = dRc/dm4.
   const Eigen::MatrixXd p_m = DiscreteLyapunov(a_k, 4.0 * risk.qwq);
   Eigen::MatrixXd rc_grad = -2.0 * b_k.transpose() * p_m * a_k * (s + (t - 1.0) * risk.x);
-  const Eigen::MatrixXd d_w = 4.0 * qd * (s - p.sigma0) * qd + (t - 1.0) * (4.0 * qd * risk.x * qd + p_m);
+  const Eigen::MatrixXd d_w =
+      4.0 * qd * (s - p.sigma0) * qd + (t - 1.0) * (4.0 * qd * risk.x * qd + p_m);
   const Eigen::MatrixXd& cov = risk.perturbation.cov_y;
   const Eigen::MatrixXd gamma =
       b_k.transpose() * d_w * b_k - (t - 1.0) * 8.0 * risk.h * cov * risk.h;
-  rc_grad += PerturbationGradient(*p.gaps, k, risk.perturbation, gamma, t - 1.0, b_k, p.q, p.threads);
+  rc_grad +=
+      PerturbationGradient(*p.gaps, k, risk.perturbation, gamma, t - 1.0, b_k, p.q, p.threads);
   c.gradient += lambda * rc_grad / t;
   return c;
 }

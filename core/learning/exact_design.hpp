@@ -19,20 +19,20 @@ namespace wadc {
 struct DesignProblem {
   const Eigen::MatrixXd* a = nullptr;
   const Eigen::MatrixXd* b = nullptr;
-  Eigen::VectorXd q;          // diagonal of Q, per state
-  Eigen::VectorXd r;          // diagonal of R, per input
-  Eigen::MatrixXd sigma0;     // E[x0 x0']
-  int steps = 2000;           // T
+  Eigen::VectorXd q;              // diagonal of Q, per state
+  Eigen::VectorXd r;              // diagonal of R, per input
+  Eigen::MatrixXd sigma0;         // E[x0 x0']
+  int steps = 2000;               // T
   const GapPool* gaps = nullptr;  // null: no risk
-  int threads = 0;            // for the pool's samples (0: all cores; the same bits on any)
+  int threads = 0;                // for the pool's samples (0: all cores; the same bits on any)
 };
 
 struct DesignCost {
   double r0 = 0.0, state_cost = 0.0, input_cost = 0.0;
-  double rc = 0.0;               // Rc (0 without gaps)
-  double m4 = 0.0;               // of xi' under K
-  bool stable = true;            // A - B K Schur-stable (else every cost is +inf)
-  Eigen::MatrixXd gradient;      // of L = R0 + lambda (Rc - c), when asked (infinite horizon)
+  double rc = 0.0;           // Rc (0 without gaps)
+  double m4 = 0.0;           // of xi' under K
+  bool stable = true;        // A - B K Schur-stable (else every cost is +inf)
+  Eigen::MatrixXd gradient;  // of L = R0 + lambda (Rc - c), when asked (infinite horizon)
 };
 
 // L's value and, with `gradient`, its gradient (full matrix; mask it with the pattern).

@@ -33,9 +33,8 @@ TrainingOutcome TrainExact(const TrainingScenario& s, const LinearizedCase& lc,
   int refresh = 0;
   const DesignProgress report = [&](const DesignIterate& it) {
     curve << it.iteration << ',' << refresh << ',' << it.lambda << ','
-          << it.cost.r0 + it.lambda * it.cost.rc << ',' << it.cost.r0 << ','
-          << it.cost.state_cost << ',' << it.cost.rc << ',' << it.gradient_norm << ','
-          << it.seconds << '\n';
+          << it.cost.r0 + it.lambda * it.cost.rc << ',' << it.cost.r0 << ',' << it.cost.state_cost
+          << ',' << it.cost.rc << ',' << it.gradient_norm << ',' << it.seconds << '\n';
     // A line per 50 evaluations: their count is not known ahead.
     if (progress && it.iteration % 50 == 0) {
       IterationRecord rec;
@@ -57,7 +56,8 @@ TrainingOutcome TrainExact(const TrainingScenario& s, const LinearizedCase& lc,
   LbfgsOptions lbfgs = s.lbfgs;
   lbfgs.reference_gradient =
       ExactDesignCost(ScenarioProblem(s, lc.linear, ng, nullptr), k, 0.0, true, false)
-          .gradient.cwiseProduct(pattern).norm();
+          .gradient.cwiseProduct(pattern)
+          .norm();
   for (refresh = 0; refresh < s.refreshes; ++refresh) {
     const DesignProblem problem = ScenarioProblem(s, lc.linear, ng, &gaps);
     if (s.risk_constrained) {
@@ -85,9 +85,10 @@ TrainingOutcome TrainExact(const TrainingScenario& s, const LinearizedCase& lc,
   curve_file.Commit();
   refreshes_file.Commit();
   WriteMatrixCsv((dir / "K.csv").string(), k);
-  SaveStatistics((dir / "statistics").string(),
-                 PerturbationAt(gaps, k, lc.linear.b.leftCols(k.rows()),
-                                s.q_per_generator.replicate(ng, 1)).stats);
+  SaveStatistics(
+      (dir / "statistics").string(),
+      PerturbationAt(gaps, k, lc.linear.b.leftCols(k.rows()), s.q_per_generator.replicate(ng, 1))
+          .stats);
   nlohmann::json meta = DesignMetadata(s, pattern, out.wall_s, 0);
   meta["optimizer"] = "lbfgs";
   meta["relative_gradient"] = s.lbfgs.relative_gradient;

@@ -7,10 +7,10 @@
 #include <vector>
 
 #include "core/error.hpp"
-#include "core/models/machine_model.hpp"
-#include "core/seeding.hpp"
 #include "core/learning/sgdmax.hpp"
+#include "core/models/machine_model.hpp"
 #include "core/parallel.hpp"
+#include "core/seeding.hpp"
 
 namespace wadc {
 namespace {
@@ -47,8 +47,10 @@ class DelayLine {
 
 void CheckBounded(const Eigen::MatrixXd& x, int t) {
   if (!(x.cwiseAbs().maxCoeff() <= kDivergenceBound)) {
-    throw SolverError("gap statistics: the reference gain diverges through a sampled channel "
-                      "(delays up to the bound; step " + std::to_string(t) + ")");
+    throw SolverError(
+        "gap statistics: the reference gain diverges through a sampled channel "
+        "(delays up to the bound; step " +
+        std::to_string(t) + ")");
   }
 }
 
@@ -79,7 +81,8 @@ void RolloutGaps(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const Eigen
   for (int t = 0; t < steps; ++t) {
     for (int g = 0; g < num_generators; ++g) {
       channels[g].Publish(x.col(g));
-      for (int l = 0; l < nodes_n; ++l) d.block(l * n, g, n, 1) = channels[g].Received(l) - x.col(g);
+      for (int l = 0; l < nodes_n; ++l)
+        d.block(l * n, g, n, 1) = channels[g].Received(l) - x.col(g);
     }
     visit(t, d);
     Eigen::MatrixXd u(k.rows(), num_generators);
@@ -110,9 +113,9 @@ constexpr int kMaxJackknifeGroups = 16;
 // losses; the per-node gaps of a lossy channel are 19 times that and are rolled out twice).
 constexpr double kGapReplayBytes = 64e6;
 
-GapPool BuildGapPool(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const Eigen::MatrixXd& k_ref,
-                     const std::vector<ControlNode>& nodes, int num_generators,
-                     const GapPoolOptions& o, std::uint64_t seed) {
+GapPool BuildGapPool(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
+                     const Eigen::MatrixXd& k_ref, const std::vector<ControlNode>& nodes,
+                     int num_generators, const GapPoolOptions& o, std::uint64_t seed) {
   GapPool pool;
   pool.num_states = static_cast<int>(a.rows());
   pool.num_nodes = static_cast<int>(nodes.size());
@@ -132,13 +135,17 @@ GapPool BuildGapPool(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const E
     std::vector<double> norms(o.steps);
     draw_covariance[c] = Eigen::MatrixXd::Zero(rows, rows);
     // The draw's gaps are kept for the thinning when they fit the budget, else rolled out again.
-    const bool replay = static_cast<double>(rows) * num_generators * o.steps * sizeof(double) > kGapReplayBytes;
-    Eigen::MatrixXd every_step(rows, replay ? 0 : static_cast<Eigen::Index>(num_generators) * o.steps);
+    const bool replay =
+        static_cast<double>(rows) * num_generators * o.steps * sizeof(double) > kGapReplayBytes;
+    Eigen::MatrixXd every_step(rows,
+                               replay ? 0 : static_cast<Eigen::Index>(num_generators) * o.steps);
     RolloutGaps(a, b, k_ref, nodes, num_generators, model, pool.per_node, o.steps,
                 [&](int t, const Eigen::MatrixXd& d) {
                   norms[t] = d.squaredNorm() * d.squaredNorm();
                   draw_covariance[c].noalias() += d * d.transpose();
-                  if (!replay) every_step.middleCols(static_cast<Eigen::Index>(t) * num_generators, num_generators) = d;
+                  if (!replay)
+                    every_step.middleCols(static_cast<Eigen::Index>(t) * num_generators,
+                                          num_generators) = d;
                 });
     const double tau = ThinningThreshold(norms, o.kept_per_draw);
     std::mt19937_64 rng(DeriveSeed(draw_seed, 2));
@@ -158,7 +165,8 @@ GapPool BuildGapPool(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const E
       RolloutGaps(a, b, k_ref, nodes, num_generators, model, pool.per_node, o.steps, keep);
     } else {
       for (int t = 0; t < o.steps; ++t) {
-        keep(t, every_step.middleCols(static_cast<Eigen::Index>(t) * num_generators, num_generators));
+        keep(t,
+             every_step.middleCols(static_cast<Eigen::Index>(t) * num_generators, num_generators));
       }
     }
   });
@@ -173,7 +181,8 @@ GapPool BuildGapPool(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const E
     pool.group_covariance[c % groups] += draw_covariance[c];
     pool.group_steps[c % groups] += o.steps;
     for (std::size_t s = 0; s < kept[c].size(); ++s) {
-      pool.gaps.middleCols(static_cast<Eigen::Index>(pool.weight.size()) * num_generators, num_generators) = kept[c][s];
+      pool.gaps.middleCols(static_cast<Eigen::Index>(pool.weight.size()) * num_generators,
+                           num_generators) = kept[c][s];
       pool.weight.push_back(1.0 / (keep_probabilities[c][s] * all_steps));
       pool.group.push_back(c % groups);
       pool.step.push_back(kept_steps[c][s]);
@@ -193,7 +202,9 @@ namespace {
 // products (inputs x chunk columns) stay small enough to be reused, not mapped afresh.
 constexpr int kSamplesPerChunk = 32;
 
-int Chunks(const GapPool& pool) { return (pool.samples() + kSamplesPerChunk - 1) / kSamplesPerChunk; }
+int Chunks(const GapPool& pool) {
+  return (pool.samples() + kSamplesPerChunk - 1) / kSamplesPerChunk;
+}
 
 // Threads pay for themselves only on a pool of this grid's size (a thread's start costs about
 // as much as 1e5 multiply-adds): a small pool is summed on the calling thread.
@@ -204,8 +215,10 @@ int ThreadsFor(const GapPool& pool, const Eigen::MatrixXd& k, int threads) {
 
 // The columns of chunk c's samples in `gaps`.
 std::pair<Eigen::Index, Eigen::Index> ChunkColumns(const GapPool& pool, int c) {
-  const int first = c * kSamplesPerChunk, count = std::min(kSamplesPerChunk, pool.samples() - first);
-  return {static_cast<Eigen::Index>(first) * pool.factors, static_cast<Eigen::Index>(count) * pool.factors};
+  const int first = c * kSamplesPerChunk,
+            count = std::min(kSamplesPerChunk, pool.samples() - first);
+  return {static_cast<Eigen::Index>(first) * pool.factors,
+          static_cast<Eigen::Index>(count) * pool.factors};
 }
 
 // Kb M for M with the pool's stacked rows (its gaps' columns or its covariance), Kb the gain
@@ -224,25 +237,29 @@ Eigen::MatrixXd BlockRowsTimes(const GapPool& pool, const Eigen::MatrixXd& kb,
 }
 
 // d/dK of tr(Ybar' Kb D) over the columns given: Ybar D' where Kb has free entries.
-Eigen::MatrixXd BlockRowsGradient(const GapPool& pool, const Eigen::MatrixXd& y_bar, Eigen::Index first_col,
-                                  Eigen::Index cols) {
-  if (!pool.per_node) return (y_bar * pool.gaps.middleCols(first_col, cols).transpose()).cwiseProduct(pool.own_mask);
+Eigen::MatrixXd BlockRowsGradient(const GapPool& pool, const Eigen::MatrixXd& y_bar,
+                                  Eigen::Index first_col, Eigen::Index cols) {
+  if (!pool.per_node)
+    return (y_bar * pool.gaps.middleCols(first_col, cols).transpose()).cwiseProduct(pool.own_mask);
   const int n = pool.num_states;
   Eigen::MatrixXd g(pool.num_nodes, n);
   for (int l = 0; l < pool.num_nodes; ++l) {
     g.row(l).noalias() =
-        y_bar.row(l) * pool.gaps.block(static_cast<Eigen::Index>(l) * n, first_col, n, cols).transpose();
+        y_bar.row(l) *
+        pool.gaps.block(static_cast<Eigen::Index>(l) * n, first_col, n, cols).transpose();
   }
   return g;
 }
 
 // (Kb C) Kb' from Kb C.
-Eigen::MatrixXd TimesBlockRowsTransposed(const GapPool& pool, const Eigen::MatrixXd& kc, const Eigen::MatrixXd& kb) {
+Eigen::MatrixXd TimesBlockRowsTransposed(const GapPool& pool, const Eigen::MatrixXd& kc,
+                                         const Eigen::MatrixXd& kb) {
   if (!pool.per_node) return kc * kb.transpose();
   const int n = pool.num_states;
   Eigen::MatrixXd out(kb.rows(), kb.rows());
   for (int m = 0; m < kb.rows(); ++m) {
-    out.col(m).noalias() = kc.middleCols(static_cast<Eigen::Index>(m) * n, n) * kb.row(m).transpose();
+    out.col(m).noalias() =
+        kc.middleCols(static_cast<Eigen::Index>(m) * n, n) * kb.row(m).transpose();
   }
   return out;
 }
@@ -252,7 +269,8 @@ Eigen::MatrixXd FromBlockRows(const GapPool& pool, const Eigen::MatrixXd& z) {
   if (!pool.per_node) return z.cwiseProduct(pool.own_mask);
   const int n = pool.num_states;
   Eigen::MatrixXd g(pool.num_nodes, n);
-  for (int l = 0; l < pool.num_nodes; ++l) g.row(l) = z.block(l, static_cast<Eigen::Index>(l) * n, 1, n);
+  for (int l = 0; l < pool.num_nodes; ++l)
+    g.row(l) = z.block(l, static_cast<Eigen::Index>(l) * n, 1, n);
   return g;
 }
 
@@ -265,26 +283,29 @@ Eigen::MatrixXd Masked(const GapPool& pool, const Eigen::MatrixXd& k) {
 GainPerturbation PerturbationAt(const GapPool& pool, const Eigen::MatrixXd& k,
                                 const Eigen::MatrixXd& b_k, const Eigen::VectorXd& q, int threads) {
   if (k.rows() != pool.num_nodes) {
-    throw InputError("gap statistics: a gain of " + std::to_string(k.rows()) + " rows for a pool of " +
-                     std::to_string(pool.num_nodes) + " control nodes");
+    throw InputError("gap statistics: a gain of " + std::to_string(k.rows()) +
+                     " rows for a pool of " + std::to_string(pool.num_nodes) + " control nodes");
   }
   GainPerturbation p;
   const Eigen::MatrixXd h = b_k.transpose() * q.asDiagonal() * b_k;  // e'Qe = y'Hy
   const Eigen::MatrixXd masked = Masked(pool, k);
   const double a2 = pool.amplitude * pool.amplitude;
-  p.cov_y = a2 * TimesBlockRowsTransposed(pool, BlockRowsTimes(pool, masked, pool.covariance), masked);
+  p.cov_y =
+      a2 * TimesBlockRowsTransposed(pool, BlockRowsTimes(pool, masked, pool.covariance), masked);
   const int f = pool.factors;
   // q = w' G_s w with w ~ N(0, I), G_s = Y_s'HY_s, Y_s = a Kb D_s: E[q | s] = tr G_s,
   // E[q^2 | s] = 2 |G_s|^2 + (tr G_s)^2, so m4 = E q^2 - (tr WQ)^2 with tr WQ = tr(cov_y H) exact.
   std::vector<double> chunk_second(Chunks(pool), 0.0);
   ParallelFor(Chunks(pool), ThreadsFor(pool, k, threads), [&](int c) {
     const auto [first, cols] = ChunkColumns(pool, c);
-    const Eigen::MatrixXd y = pool.amplitude * BlockRowsTimes(pool, masked, pool.gaps.middleCols(first, cols));
+    const Eigen::MatrixXd y =
+        pool.amplitude * BlockRowsTimes(pool, masked, pool.gaps.middleCols(first, cols));
     const Eigen::MatrixXd hy = h * y;
     Eigen::MatrixXd g(f, f);
     for (Eigen::Index j = 0; j < cols; j += f) {
       g.noalias() = y.middleCols(j, f).transpose() * hy.middleCols(j, f);
-      chunk_second[c] += pool.weight[(first + j) / f] * (2.0 * g.squaredNorm() + g.trace() * g.trace());
+      chunk_second[c] +=
+          pool.weight[(first + j) / f] * (2.0 * g.squaredNorm() + g.trace() * g.trace());
     }
   });
   double second = 0.0;
@@ -299,8 +320,8 @@ GainPerturbation PerturbationAt(const GapPool& pool, const Eigen::MatrixXd& k,
 
 Eigen::MatrixXd PerturbationGradient(const GapPool& pool, const Eigen::MatrixXd& k,
                                      const GainPerturbation& p, const Eigen::MatrixXd& gamma,
-                                     double beta, const Eigen::MatrixXd& b_k, const Eigen::VectorXd& q,
-                                     int threads) {
+                                     double beta, const Eigen::MatrixXd& b_k,
+                                     const Eigen::VectorXd& q, int threads) {
   const Eigen::MatrixXd h = b_k.transpose() * q.asDiagonal() * b_k;
   const double tr_wq = (p.cov_y * h).trace();
   const double a2 = pool.amplitude * pool.amplitude;
@@ -308,19 +329,21 @@ Eigen::MatrixXd PerturbationGradient(const GapPool& pool, const Eigen::MatrixXd&
   const Eigen::MatrixXd masked = Masked(pool, k);
   // Through cov_y = a^2 Kb C Kb' (Gamma; m4's -(tr WQ)^2 adds -2 beta tr(WQ) H to it) and
   // through each sample's Y_s = a Kb D_s: d/dY_s of beta w_s (2 |Y'HY|^2 + (tr Y'HY)^2).
-  Eigen::MatrixXd grad =
-      FromBlockRows(pool, 2.0 * a2 * (gamma - 2.0 * beta * tr_wq * h) * BlockRowsTimes(pool, masked, pool.covariance));
+  Eigen::MatrixXd grad = FromBlockRows(pool, 2.0 * a2 * (gamma - 2.0 * beta * tr_wq * h) *
+                                                 BlockRowsTimes(pool, masked, pool.covariance));
   if (beta == 0.0 || pool.samples() == 0) return grad;
   std::vector<Eigen::MatrixXd> chunk_grad(Chunks(pool));
   ParallelFor(Chunks(pool), ThreadsFor(pool, k, threads), [&](int c) {
     const auto [first, cols] = ChunkColumns(pool, c);
-    const Eigen::MatrixXd y = pool.amplitude * BlockRowsTimes(pool, masked, pool.gaps.middleCols(first, cols));
+    const Eigen::MatrixXd y =
+        pool.amplitude * BlockRowsTimes(pool, masked, pool.gaps.middleCols(first, cols));
     const Eigen::MatrixXd hy = h * y;
     Eigen::MatrixXd y_bar(y.rows(), cols), g(f, f);
     for (Eigen::Index j = 0; j < cols; j += f) {
       const auto hys = hy.middleCols(j, f);
       g.noalias() = y.middleCols(j, f).transpose() * hys;
-      y_bar.middleCols(j, f) = beta * pool.weight[(first + j) / f] * (8.0 * hys * g + 4.0 * g.trace() * hys);
+      y_bar.middleCols(j, f) =
+          beta * pool.weight[(first + j) / f] * (8.0 * hys * g + 4.0 * g.trace() * hys);
     }
     chunk_grad[c] = pool.amplitude * BlockRowsGradient(pool, y_bar, first, cols);
   });
@@ -339,7 +362,8 @@ RiskOrigin OriginOfRisk(const GapPool& pool, const Eigen::MatrixXd& k, const Eig
   Eigen::MatrixXd g(f, f);
   for (int c = 0; c < Chunks(pool); ++c) {
     const auto [first, cols] = ChunkColumns(pool, c);
-    const Eigen::MatrixXd y = pool.amplitude * BlockRowsTimes(pool, masked, pool.gaps.middleCols(first, cols));
+    const Eigen::MatrixXd y =
+        pool.amplitude * BlockRowsTimes(pool, masked, pool.gaps.middleCols(first, cols));
     const Eigen::MatrixXd hy = h * y;
     for (Eigen::Index j = 0; j < cols; j += f) {
       const int s = static_cast<int>((first + j) / f);
@@ -363,13 +387,15 @@ RiskOrigin OriginOfRisk(const GapPool& pool, const Eigen::MatrixXd& k, const Eig
 namespace {
 
 // The pool with the fourth-moment samples `chosen`, weighted `weight`.
-GapPool WithSamples(const GapPool& pool, const std::vector<int>& chosen, std::vector<double> weight) {
+GapPool WithSamples(const GapPool& pool, const std::vector<int>& chosen,
+                    std::vector<double> weight) {
   GapPool out = pool;
   out.gaps.resize(pool.gaps.rows(), static_cast<Eigen::Index>(chosen.size()) * pool.factors);
   out.group.clear();
   out.step.clear();
   for (std::size_t i = 0; i < chosen.size(); ++i) {
-    out.gaps.middleCols(static_cast<Eigen::Index>(i) * pool.factors, pool.factors) = pool.sample(chosen[i]);
+    out.gaps.middleCols(static_cast<Eigen::Index>(i) * pool.factors, pool.factors) =
+        pool.sample(chosen[i]);
     out.group.push_back(pool.group[chosen[i]]);
     out.step.push_back(pool.step[chosen[i]]);
   }
@@ -390,8 +416,9 @@ GapPool WithoutGroup(const GapPool& pool, int g) {
     weight.push_back(pool.weight[s] * scale);
   }
   GapPool out = WithSamples(pool, chosen, weight);
-  out.covariance = (pool.covariance * static_cast<double>(pool.raw_samples) - pool.group_covariance[g]) /
-                   static_cast<double>(steps);
+  out.covariance =
+      (pool.covariance * static_cast<double>(pool.raw_samples) - pool.group_covariance[g]) /
+      static_cast<double>(steps);
   out.group_covariance.erase(out.group_covariance.begin() + g);
   out.group_steps.erase(out.group_steps.begin() + g);
   for (int& group : out.group) group -= group > g ? 1 : 0;

@@ -16,20 +16,20 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/control/window_cost.hpp"
 #include "core/control/wams_channel.hpp"
+#include "core/control/window_cost.hpp"
 #include "core/control_step.hpp"
 
 namespace wadc {
 
 struct GapPool {
   int num_states = 0;
-  int num_nodes = 0;            // rows of the gains it serves
+  int num_nodes = 0;  // rows of the gains it serves
   // One gap for every node (no losses: every node holds the same delayed states; a node's
   // own SG is masked by `own_mask`), or each node's own gaps stacked (losses differ per link).
   bool per_node = false;
-  double amplitude = 1.0;               // a: the gaps' columns are factors of w ~ N(0, a^2 I)
-  Eigen::MatrixXd own_mask;             // nodes x states: 0 where a node reads its own SG
+  double amplitude = 1.0;    // a: the gaps' columns are factors of w ~ N(0, a^2 I)
+  Eigen::MatrixXd own_mask;  // nodes x states: 0 where a node reads its own SG
   // E[D D'] over every step of every draw, exact (no thinning): W needs nothing else, and a
   // quadratic function of a thinned estimate of it would be biased by its variance.
   Eigen::MatrixXd covariance;
@@ -45,24 +45,26 @@ struct GapPool {
   // Jackknife groups of channel draws (draw mod groups): each group's share of `covariance`
   // and the group of each sample, for the standard error of what the pool estimates.
   std::vector<int> group;
-  std::vector<int> step;                // per sample, its step of the window
+  std::vector<int> step;                          // per sample, its step of the window
   std::vector<Eigen::MatrixXd> group_covariance;  // sum over the group's steps of D D'
   std::vector<long> group_steps;
-  long raw_samples = 0;                 // (draw, step) pairs before thinning
+  long raw_samples = 0;  // (draw, step) pairs before thinning
 
   int samples() const { return static_cast<int>(weight.size()); }
   int groups() const { return static_cast<int>(group_steps.size()); }
-  auto sample(int s) const { return gaps.middleCols(static_cast<Eigen::Index>(s) * factors, factors); }
+  auto sample(int s) const {
+    return gaps.middleCols(static_cast<Eigen::Index>(s) * factors, factors);
+  }
 };
 
 struct GapPoolOptions {
-  double max_delay_s = 0.1;    // h_i ~ U[0, max] per SG
+  double max_delay_s = 0.1;  // h_i ~ U[0, max] per SG
   double loss = 0.0;
   int channel_draws = 16;
-  int steps = 2000;            // the window
+  int steps = 2000;  // the window
   double step_s = kControlStepS;
-  double amplitude = 1.0;      // a of the impulse x0 = a B_V w
-  int kept_per_draw = 64;      // importance thinning: expected fourth-moment samples of a draw
+  double amplitude = 1.0;  // a of the impulse x0 = a B_V w
+  int kept_per_draw = 64;  // importance thinning: expected fourth-moment samples of a draw
   int threads = 0;
 };
 
@@ -70,28 +72,29 @@ struct GapPoolOptions {
 // SG impulses at once. The fourth moment's samples are thinned by importance: a step is kept
 // with probability min(1, |D|^4 / tau) and weighted by its inverse (unbiased; the large early
 // gaps that carry the fourth moment are all kept). Throws SolverError when a rollout diverges.
-GapPool BuildGapPool(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const Eigen::MatrixXd& k_ref,
-                     const std::vector<ControlNode>& nodes, int num_generators,
-                     const GapPoolOptions& options, std::uint64_t seed);
+GapPool BuildGapPool(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
+                     const Eigen::MatrixXd& k_ref, const std::vector<ControlNode>& nodes,
+                     int num_generators, const GapPoolOptions& options, std::uint64_t seed);
 
 // The statistics of xi' under gain k, with what their gradients need.
 struct GainPerturbation {
-  Eigen::MatrixXd cov_y;       // E[y y'] (inputs x inputs); W = B cov_y B'
+  Eigen::MatrixXd cov_y;         // E[y y'] (inputs x inputs); W = B cov_y B'
   PerturbationStatistics stats;  // mean 0, W, M3 = 0, m4
 };
 
 // `b_k` are the columns of B the gain drives; `q` the diagonal of Q. The fourth moment's
 // samples on `threads` threads (0: all cores; the same bits on any number).
 GainPerturbation PerturbationAt(const GapPool& pool, const Eigen::MatrixXd& k,
-                                const Eigen::MatrixXd& b_k, const Eigen::VectorXd& q, int threads = 1);
+                                const Eigen::MatrixXd& b_k, const Eigen::VectorXd& q,
+                                int threads = 1);
 
 // The gradient with respect to K (full matrix; the caller masks the pattern) of
 //   f = tr(Gamma cov_y) + beta m4,
 // given Gamma = df/d cov_y (symmetric) and beta = df/dm4.
 Eigen::MatrixXd PerturbationGradient(const GapPool& pool, const Eigen::MatrixXd& k,
                                      const GainPerturbation& p, const Eigen::MatrixXd& gamma,
-                                     double beta, const Eigen::MatrixXd& b_k, const Eigen::VectorXd& q,
-                                     int threads = 1);
+                                     double beta, const Eigen::MatrixXd& b_k,
+                                     const Eigen::VectorXd& q, int threads = 1);
 
 // Where the risk of gain k comes from: the share of E[(e'Qe)^2] (m4's raw moment) that the
 // window's first `early_steps` steps carry, and the share of tr(WQ) that the gaps of each of

@@ -1,6 +1,6 @@
-#include "core/seeding.hpp"
 #include "core/learning/sgdmax.hpp"
 #include "core/parallel.hpp"
+#include "core/seeding.hpp"
 #include "core/stopwatch.hpp"
 
 #include <chrono>
@@ -9,13 +9,12 @@
 
 namespace wadc {
 
-
 std::uint64_t IterationSeed(std::uint64_t seed, long iteration) {
   return DeriveSeed(seed, static_cast<std::uint64_t>(iteration));
 }
 
 std::vector<Evaluation> Objective::EvaluateAll(const std::vector<Eigen::MatrixXd>& gains,
-                                              int threads) const {
+                                               int threads) const {
   std::vector<Evaluation> out(gains.size());
   ParallelFor(static_cast<int>(gains.size()), threads, [&](int s) { out[s] = Evaluate(gains[s]); });
   return out;
@@ -40,7 +39,8 @@ Eigen::MatrixXd ZeroOrderGradient(const Objective& objective, const Eigen::Matri
   const int m = options.samples;
   std::vector<Eigen::MatrixXd> directions(m);
   for (int s = 0; s < m; ++s) {
-    directions[s] = SampleDirection(pattern, DeriveSeed(iteration_seed, static_cast<std::uint64_t>(s)));
+    directions[s] =
+        SampleDirection(pattern, DeriveSeed(iteration_seed, static_cast<std::uint64_t>(s)));
   }
   std::vector<Eigen::MatrixXd> perturbed(m);
   for (int s = 0; s < m; ++s) perturbed[s] = k + options.radius * directions[s];
@@ -77,11 +77,10 @@ IterationRecord SgdmaxIteration(Objective& objective, Eigen::MatrixXd& k,
     rec.seconds = SecondsSince(t0);
     return rec;
   }
-  const Eigen::MatrixXd g =
-      options.exact_gradient
-          ? objective.ExactGradient(k, rec.at_k.lagrangian.lambda)
-          : ZeroOrderGradient(objective, k, pattern, rec.at_k, options, seed,
-                              &rec.diverged_samples);
+  const Eigen::MatrixXd g = options.exact_gradient
+                                ? objective.ExactGradient(k, rec.at_k.lagrangian.lambda)
+                                : ZeroOrderGradient(objective, k, pattern, rec.at_k, options, seed,
+                                                    &rec.diverged_samples);
   rec.gradient_norm = g.norm();
   const Eigen::MatrixXd next = k - options.step * g.cwiseProduct(pattern);
   if (objective.Admissible(next)) {

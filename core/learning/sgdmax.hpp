@@ -41,26 +41,26 @@ class Objective {
 };
 
 struct SgdmaxOptions {
-  double radius = 0.1;          // r
-  int samples = 100;            // M
-  double step = 1e-4;           // eta
-  long iterations = 15000;      // J
+  double radius = 0.1;      // r
+  int samples = 100;        // M
+  double step = 1e-4;       // eta
+  long iterations = 15000;  // J
   // The paper's one-point estimate uses L(K + r U); `baseline` subtracts L(K), which keeps
   // the estimate unbiased (E[U] = 0) and cuts its variance by orders of magnitude.
   bool baseline = true;
   // `exact`: the Lyapunov-based gradient of the infinite-horizon cost instead of ZOPG
   // (beyond the paper; stable closed loops only).
   bool exact_gradient = false;
-  int threads = 0;              // 0: all cores
+  int threads = 0;  // 0: all cores
   std::uint64_t seed = 1;
 };
 
 struct IterationRecord {
   long iteration = 0;
-  Evaluation at_k;           // L, R0, Rc, lambda at the iterate K^j (drawn disturbances)
-  Evaluation expected;       // the same, exactly expected over the disturbance distribution
+  Evaluation at_k;      // L, R0, Rc, lambda at the iterate K^j (drawn disturbances)
+  Evaluation expected;  // the same, exactly expected over the disturbance distribution
   double gradient_norm = 0.0;
-  int diverged_samples = 0;  // samples with an infinite cost, left out of the average
+  int diverged_samples = 0;    // samples with an infinite cost, left out of the average
   bool step_rejected = false;  // K^j - eta G had an infinite cost: K^j kept
   double seconds = 0.0;
 };

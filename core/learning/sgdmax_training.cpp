@@ -14,8 +14,7 @@ namespace wadc {
 
 TrainingOutcome TrainSgdmax(const TrainingScenario& s, const Eigen::MatrixXd& pattern,
                             const std::filesystem::path& dir, Objective& objective,
-                            Eigen::MatrixXd k, long first, bool resume,
-                            const ProgressFn& progress,
+                            Eigen::MatrixXd k, long first, bool resume, const ProgressFn& progress,
                             std::chrono::steady_clock::time_point t0) {
   TrainingOutcome out;
   out.k = std::move(k);

@@ -18,8 +18,7 @@ namespace wadc {
 // `dir`. `t0`: when the training began.
 TrainingOutcome TrainSgdmax(const TrainingScenario& s, const Eigen::MatrixXd& pattern,
                             const std::filesystem::path& dir, Objective& objective,
-                            Eigen::MatrixXd k, long first, bool resume,
-                            const ProgressFn& progress,
+                            Eigen::MatrixXd k, long first, bool resume, const ProgressFn& progress,
                             std::chrono::steady_clock::time_point t0);
 
 }  // namespace wadc

@@ -48,11 +48,13 @@ TrainingOutcome Train(const TrainingScenario& s, const std::string& run_dir, boo
   }
   if (s.exact_design) {
     if (resume) {
-      throw InputError(s.file + ": optimizer: lbfgs keeps no checkpoints (a design takes a "
+      throw InputError(s.file +
+                       ": optimizer: lbfgs keeps no checkpoints (a design takes a "
                        "minute or two); train it again");
     }
     if (!gaps) {
-      throw InputError(s.file + ": optimizer: lbfgs needs the statistics to follow the gain "
+      throw InputError(s.file +
+                       ": optimizer: lbfgs needs the statistics to follow the gain "
                        "(no --statistics)");
     }
     return TrainExact(s, lc, pattern, dir, k, std::move(*gaps), progress, t0);

@@ -24,7 +24,7 @@ struct TrainingOutcome {
   Eigen::MatrixXd k;
   std::vector<IterationRecord> curve;  // this process's iterations
   double wall_s = 0.0;
-  long first_iteration = 0;            // > 0 when resumed
+  long first_iteration = 0;  // > 0 when resumed
 };
 
 // Where the M evaluations of each iteration run: in this process (empty), or through an

@@ -13,8 +13,11 @@ namespace wadc {
 TrainingObjective::TrainingObjective(const LinearModel& lin, int num_generators,
                                      const TrainingScenario& s,
                                      const PerturbationStatistics* frozen, const GapPool* gaps)
-    : lin_(lin), num_generators_(num_generators), scenario_(s),
-      statistics_(gaps != nullptr ? nullptr : frozen), gaps_(gaps) {
+    : lin_(lin),
+      num_generators_(num_generators),
+      scenario_(s),
+      statistics_(gaps != nullptr ? nullptr : frozen),
+      gaps_(gaps) {
   spec_.a = &lin_.a;
   spec_.b = &lin_.b;
   spec_.weights.q = s.q_per_generator.replicate(num_generators, 1);
@@ -23,7 +26,7 @@ TrainingObjective::TrainingObjective(const LinearModel& lin, int num_generators,
   const Eigen::MatrixXd b_v = lin.b.leftCols(num_generators);
   sigma0_ = s.impulse_amplitude_pu * s.impulse_amplitude_pu * b_v * b_v.transpose();
   if (statistics_ != nullptr && s.risk_constrained) {  // rollouts carry the risk term only
-    risk_form_ = MakeRiskForm(*statistics_);         // where it enters the objective
+    risk_form_ = MakeRiskForm(*statistics_);           // where it enters the objective
     spec_.risk = &risk_form_;
   }
 }
@@ -77,8 +80,10 @@ Evaluation TrainingObjective::EvaluateExpected(const Eigen::MatrixXd& k) const {
   WindowCost c{d.state_cost, d.input_cost, d.rc, !d.stable};
   Evaluation e = Complete(c, true);
   e.risk = d.rc;  // the window-exact risk, stationary part included
-  if (!scenario_.risk_constrained) e.lagrangian = {d.stable ? d.r0 : kInfiniteCost, 0.0};
-  else e.lagrangian = MaxOracle(c, d.rc, scenario_.tolerance_c, scenario_.lambda_max);
+  if (!scenario_.risk_constrained)
+    e.lagrangian = {d.stable ? d.r0 : kInfiniteCost, 0.0};
+  else
+    e.lagrangian = MaxOracle(c, d.rc, scenario_.tolerance_c, scenario_.lambda_max);
   return e;
 }
 
@@ -150,8 +155,8 @@ Eigen::MatrixXd TrainingObjective::ExactGradient(const Eigen::MatrixXd& k, doubl
   }
   Eigen::MatrixXd q_lambda = spec_.weights.q.asDiagonal();
   if (statistics_ != nullptr && lambda > 0.0) {
-    q_lambda += 4.0 * lambda * spec_.weights.q.asDiagonal() * statistics_->w *
-                spec_.weights.q.asDiagonal();
+    q_lambda +=
+        4.0 * lambda * spec_.weights.q.asDiagonal() * statistics_->w * spec_.weights.q.asDiagonal();
   }
   return ExactPolicyGradient(lin_.a, lin_.b, k, sigma0_, q_lambda, spec_.weights.r, spec_.steps);
 }

@@ -7,8 +7,8 @@
 
 #include "core/analysis/linear_model.hpp"
 #include "core/control/rollout.hpp"
-#include "core/learning/gap_statistics.hpp"
 #include "core/control/window_cost.hpp"
+#include "core/learning/gap_statistics.hpp"
 #include "core/learning/sgdmax.hpp"
 #include "core/learning/training_scenario.hpp"
 

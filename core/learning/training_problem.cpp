@@ -90,7 +90,8 @@ Eigen::MatrixXd InitialGain(const TrainingScenario& s, const LinearizedCase& lc,
   const int ng = static_cast<int>(c.generators.size());
   if (s.initial_gain.empty()) {
     if (s.sgdmax.iterations > 0) {
-      throw InputError(s.file + ": initial_gain: missing; K = 0 leaves this system's unstable "
+      throw InputError(s.file +
+                       ": initial_gain: missing; K = 0 leaves this system's unstable "
                        "open loop, and SGDmax needs a stabilizing structured start");
     }
     return Eigen::MatrixXd::Zero(pattern.rows(), pattern.cols());

@@ -44,8 +44,8 @@ void ParseSgdmax(const YamlNode& n, TrainingScenario* s) {
 
 TrainingScenario LoadTrainingScenario(const std::string& path) {
   const YamlNode root = YamlNode::LoadFile(path);
-  root.ExpectOnly({"design", "case", "vscs", "window_s", "step_s", "disturbance", "weights",
-                   "risk", "initial_gain", "optimizer", "lbfgs", "sgdmax"});
+  root.ExpectOnly({"design", "case", "vscs", "window_s", "step_s", "disturbance", "weights", "risk",
+                   "initial_gain", "optimizer", "lbfgs", "sgdmax"});
   TrainingScenario s;
   s.file = path;
   s.design = root.String("design");

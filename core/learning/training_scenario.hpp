@@ -6,17 +6,17 @@
 #include <Eigen/Dense>
 #include <string>
 
+#include "core/control_step.hpp"
 #include "core/learning/design_optimizer.hpp"
 #include "core/learning/sgdmax.hpp"
-#include "core/control_step.hpp"
 
 namespace wadc {
 
 struct TrainingScenario {
   std::string file;
-  std::string design;         // sg, sg-risk, vsc, vsc-risk, ...
+  std::string design;  // sg, sg-risk, vsc, vsc-risk, ...
   std::string case_file;
-  bool with_vscs = true;      // control nodes: the SGs, plus the VSCs
+  bool with_vscs = true;  // control nodes: the SGs, plus the VSCs
   double window_s = 20.0;
   double step_s = kControlStepS;
   // The training disturbance: x0 from one-step impulses of N(0, amplitude^2) pu on every
@@ -28,8 +28,8 @@ struct TrainingScenario {
   Eigen::Vector4d q_per_generator{1.0, 1.0, 1.0, 1.0};  // delta (rad), omega (rad/s), E, Efd
   double r_weight = 1.0;
   bool risk_constrained = false;
-  double tolerance_c = 0.5;   // c
-  double lambda_max = 10.0;   // Lambda
+  double tolerance_c = 0.5;  // c
+  double lambda_max = 10.0;  // Lambda
   // The statistics of xi' = xi - B beta (eq. 7), following the gain: the gaps of rollouts
   // through sampled channels (delays U[0, max_delay_s], losses) under `statistics_gain`, over
   // `statistics_runs` channel draws (core/learning/gap_statistics).
@@ -37,10 +37,10 @@ struct TrainingScenario {
   double statistics_max_delay_s = 0.1;
   double statistics_loss = 0.0;
   int statistics_runs = 16;
-  int statistics_kept_per_run = 64;    // importance-thinned steps kept of each draw (m4)
-  int statistics_zopg_samples = 256;   // ZOPG: the pool subsample of an iteration (0: all)
-  std::string statistics_dir;   // frozen statistics (mean.csv, W.csv, ...) instead, e.g. from DDS
-  std::string initial_gain;     // empty: K = 0, allowed only without iterations
+  int statistics_kept_per_run = 64;   // importance-thinned steps kept of each draw (m4)
+  int statistics_zopg_samples = 256;  // ZOPG: the pool subsample of an iteration (0: all)
+  std::string statistics_dir;  // frozen statistics (mean.csv, W.csv, ...) instead, e.g. from DDS
+  std::string initial_gain;    // empty: K = 0, allowed only without iterations
   SgdmaxOptions sgdmax;
   // `sgdmax` (Algorithm 1) or `lbfgs`: the converged design, L-BFGS with the exact gradient
   // (core/learning/design_optimizer), the risk's multiplier searched and the gap pool rebuilt

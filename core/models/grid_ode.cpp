@@ -17,8 +17,7 @@ GridSnapshot GridOde::Solve(const Eigen::VectorXd& x, const GridInputs& in) cons
   vsc_voltage_guess_ = sol.vsc_voltage;
   s.source_current = std::move(sol.source_current);
   s.vsc_voltage = std::move(sol.vsc_voltage);
-  s.terminal_voltage =
-      s.emf - model_->source_impedance().cwiseProduct(s.source_current);
+  s.terminal_voltage = s.emf - model_->source_impedance().cwiseProduct(s.source_current);
   return s;
 }
 

@@ -126,8 +126,7 @@ std::vector<Generator> CheckSubtransient(const Case& c) {
 }
 }  // namespace
 
-SubtransientModel::SubtransientModel(const Case& c, const PowerFlowResult& pf,
-                                     ExciterChoice choice)
+SubtransientModel::SubtransientModel(const Case& c, const PowerFlowResult& pf, ExciterChoice choice)
     : MachineModel(c, CheckSubtransient(c)), regulate_q_axis_(choice == ExciterChoice::kPaper) {
   const int n = num_generators();
   Eigen::VectorXcd vt, it;
@@ -159,8 +158,8 @@ SubtransientModel::SubtransientModel(const Case& c, const PowerFlowResult& pf,
     xg[3] = ed1;
     xg[4] = psi1d;
     xg[5] = psi2q;
-    v_ref_(g) = exciters_[g]->Initialize(efd, RegulatedVoltage(vt(g), delta),
-                                         xg + kSubtransientStates);
+    v_ref_(g) =
+        exciters_[g]->Initialize(efd, RegulatedVoltage(vt(g), delta), xg + kSubtransientStates);
     const Fluxes f = SubtransientFluxes(g, xg);
     p_mech_(g) = f.psi_d2 * i_q - f.psi_q2 * i_d;
     for (const char* s : {"delta", "omega", "Eq1", "Ed1", "psi1d", "psi2q"}) {

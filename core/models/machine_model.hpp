@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "core/io/case.hpp"
-#include "core/models/exciter.hpp"
 #include "core/io/power_flow_result.hpp"
+#include "core/models/exciter.hpp"
 
 namespace wadc {
 

@@ -11,7 +11,7 @@ namespace wadc {
 
 // Changes of the network against the case file, in effect during a simulation interval.
 struct NetworkChanges {
-  std::vector<int> branches_out;             // indices into Case::branches
+  std::vector<int> branches_out;                                 // indices into Case::branches
   std::vector<std::pair<int, std::complex<double>>> bus_shunts;  // (bus index, admittance pu)
 };
 

@@ -74,8 +74,7 @@ NonlinearPlant::NonlinearPlant(const Case& c, const PowerFlowResult& pf,
   // Start at the operating point without any disturbance: an event at t = 0 (a pulse, a
   // fault, an outage) acts from the first step on, not on the initial state.
   const int ng = model->num_generators();
-  const GridInputs undisturbed{{Eigen::VectorXd::Zero(ng), Eigen::VectorXd::Zero(ng)},
-                               vsc_power0_};
+  const GridInputs undisturbed{{Eigen::VectorXd::Zero(ng), Eigen::VectorXd::Zero(ng)}, vsc_power0_};
   x_ = RefinedEquilibrium(grid_, undisturbed);
   Integrator& in = *integrator_;
   if (SUNContext_Create(nullptr, &in.context) != 0) throw SolverError("SUNContext_Create failed");
@@ -145,8 +144,8 @@ void NonlinearPlant::IntegrateTo(double t_end) {
   const int flag = ERKStepEvolve(mem, t_end, integrator_->y, &t_reached, ARK_NORMAL);
   if (flag < 0) {
     std::ostringstream msg;
-    msg << "plant integration failed at t = " << t_reached << " s: "
-        << ERKStepGetReturnFlagName(flag)
+    msg << "plant integration failed at t = " << t_reached
+        << " s: " << ERKStepGetReturnFlagName(flag)
         << " (the network or a state has diverged; see the disturbances and the gain)";
     throw SolverError(msg.str());
   }

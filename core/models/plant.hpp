@@ -7,10 +7,10 @@
 #include <Eigen/Dense>
 #include <memory>
 
-#include "core/models/disturbance.hpp"
-#include "core/error.hpp"
-#include "core/models/grid_ode.hpp"
 #include "core/control_step.hpp"
+#include "core/error.hpp"
+#include "core/models/disturbance.hpp"
+#include "core/models/grid_ode.hpp"
 
 namespace wadc {
 
@@ -23,11 +23,11 @@ class SynchronismLost : public SolverError {
 // Everything a step produces, for CSV output and for the controllers.
 struct PlantOutputs {
   double time_s = 0.0;
-  Eigen::VectorXd state;              // the model's own states
-  Eigen::VectorXd wadc_state;         // the paper's 4 states per SG (deviations)
-  Eigen::VectorXd bus_frequency_hz;   // generator terminal buses, absolute
-  Eigen::VectorXd terminal_voltage;   // magnitudes, pu
-  Eigen::VectorXcd vsc_power;         // delivered P + jQ, pu
+  Eigen::VectorXd state;             // the model's own states
+  Eigen::VectorXd wadc_state;        // the paper's 4 states per SG (deviations)
+  Eigen::VectorXd bus_frequency_hz;  // generator terminal buses, absolute
+  Eigen::VectorXd terminal_voltage;  // magnitudes, pu
+  Eigen::VectorXcd vsc_power;        // delivered P + jQ, pu
 };
 
 struct PlantOptions {

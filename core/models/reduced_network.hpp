@@ -6,8 +6,8 @@
 #include <Eigen/Dense>
 
 #include "core/io/case.hpp"
-#include "core/models/network.hpp"
 #include "core/io/power_flow_result.hpp"
+#include "core/models/network.hpp"
 
 namespace wadc {
 
@@ -19,8 +19,8 @@ struct NetworkSolution {
 class ReducedNetwork {
  public:
   // source_impedance(i) = r_a + j x of generator i's source (x'_d or x''_d).
-  ReducedNetwork(const Case& c, const PowerFlowResult& pf,
-                 const Eigen::VectorXcd& source_impedance, const NetworkChanges& changes = {});
+  ReducedNetwork(const Case& c, const PowerFlowResult& pf, const Eigen::VectorXcd& source_impedance,
+                 const NetworkChanges& changes = {});
 
   int num_sources() const { return num_sources_; }
   int num_vscs() const { return static_cast<int>(admittance_.rows()) - num_sources_; }

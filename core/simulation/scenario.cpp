@@ -9,11 +9,11 @@
 #include <limits>
 #include <random>
 
-#include "core/error.hpp"
-#include "core/control/structured_gain.hpp"
-#include "core/models/network.hpp"
 #include "core/analysis/power_flow.hpp"
+#include "core/control/structured_gain.hpp"
 #include "core/control_step.hpp"
+#include "core/error.hpp"
+#include "core/models/network.hpp"
 
 namespace wadc {
 namespace {
@@ -144,14 +144,12 @@ void AddDisturbance(const Scenario& s, const YamlNode& n, std::mt19937_64& rng,
     out->network_events.push_back(
         {start, clear, {}, {{b, std::complex<double>(0.0, -1.0 / x_fault)}}});
     if (n.Has("trip")) {
-      out->network_events.push_back({clear, kForever,
-                                     BranchesOf(c, n, "trip"), {}});
+      out->network_events.push_back({clear, kForever, BranchesOf(c, n, "trip"), {}});
     }
   } else if (type == "line_outage") {
     n.ExpectOnly({"type", "branches", "start_s", "duration_s"});
     const double start = StartTime(n, s.horizon_s);
-    out->network_events.push_back({start, EndTime(n, start),
-                                   BranchesOf(c, n, "branches"), {}});
+    out->network_events.push_back({start, EndTime(n, start), BranchesOf(c, n, "branches"), {}});
   } else {
     n.Fail("type",
            "expected impulse, mechanical_power, vsc_power, vsc_reactive_power, load_step, fault "
@@ -214,8 +212,8 @@ void ParseOperatingPoint(const YamlNode& op, Scenario* s) {
   if (op.Has("vsc_power_percent")) {
     const auto pct = op.Sequence("vsc_power_percent");
     if (pct.size() != s->grid.vscs.size()) {
-      op.Fail("vsc_power_percent", "expected one value per VSC (" +
-                                       std::to_string(s->grid.vscs.size()) + ")");
+      op.Fail("vsc_power_percent",
+              "expected one value per VSC (" + std::to_string(s->grid.vscs.size()) + ")");
     }
     for (std::size_t v = 0; v < pct.size(); ++v) {
       s->vsc_power_percent.push_back(pct[v].Number());
@@ -325,7 +323,8 @@ void ParseSampleChecks(const YamlNode& n, double step_s, SampleChecks* c) {
   const auto bounds = [&n](const std::string& key, Eigen::Vector4d* out) {
     if (!n.Has(key)) return;  // no check of that kind
     *out = FourStates(n, key);
-    if ((out->array() <= 0.0).any()) n.Fail(key, "expected bounds > 0 (leave the field out for none)");
+    if ((out->array() <= 0.0).any())
+      n.Fail(key, "expected bounds > 0 (leave the field out for none)");
   };
   bounds("max_abs", &c->max_abs);
   bounds("max_change_per_step", &c->max_change_per_step);
@@ -361,18 +360,19 @@ void ParseLaunch(const YamlNode& n, Scenario* s) {
                 "participant", "topics", "processes", "scheduling", "hosts"});
   const std::string mode = n.String("mode", "lockstep");
   if (mode != "lockstep" && mode != "realtime") n.Fail("mode", "expected lockstep or realtime");
-  o.mode = mode == "lockstep" ? LaunchOptions::TimeMode::kLockstep
-                              : LaunchOptions::TimeMode::kRealtime;
+  o.mode =
+      mode == "lockstep" ? LaunchOptions::TimeMode::kLockstep : LaunchOptions::TimeMode::kRealtime;
   const std::string fail_safe = n.String("fail_safe", "hold_last");
   if (fail_safe != "hold_last" && fail_safe != "zero") {
     n.Fail("fail_safe", "expected hold_last or zero");
   }
-  o.fail_safe = fail_safe == "zero" ? LaunchOptions::FailSafe::kZero
-                                    : LaunchOptions::FailSafe::kHoldLast;
+  o.fail_safe =
+      fail_safe == "zero" ? LaunchOptions::FailSafe::kZero : LaunchOptions::FailSafe::kHoldLast;
   if (n.Has("command_deadline_s")) o.command_deadline_s = n.PositiveNumber("command_deadline_s");
   if (n.Has("startup_timeout_s")) o.startup_timeout_s = n.PositiveNumber("startup_timeout_s");
   o.domain_id = n.Integer("domain", 0);
-  if (o.domain_id < 0 || o.domain_id > 232) n.Fail("domain", "expected a DDS domain id in [0, 232]");
+  if (o.domain_id < 0 || o.domain_id > 232)
+    n.Fail("domain", "expected a DDS domain id in [0, 232]");
   if (n.Has("participant")) o.participant_file = PathBeside(s->file, n.String("participant"));
   if (n.Has("topics")) o.topics_file = PathBeside(s->file, n.String("topics"));
   if (n.Has("scheduling")) {
@@ -457,7 +457,8 @@ Scenario LoadScenario(const std::string& path) {
                                " steps of step_s");
   }
   if (std::abs(steps - std::round(steps)) > 1e-9 * steps) {
-    root.Fail("horizon_s", "expected a whole number of steps of " + std::to_string(s.step_s) + " s");
+    root.Fail("horizon_s",
+              "expected a whole number of steps of " + std::to_string(s.step_s) + " s");
   }
   const int seed = root.Integer("seed", 1);
   if (seed < 0) root.Fail("seed", "expected a non-negative integer");
@@ -495,7 +496,8 @@ Scenario LoadScenario(const std::string& path) {
   if (root.Has("attacks")) {
     for (const YamlNode& a : root.Sequence("attacks")) s.attacks.push_back(ParseAttack(s, a));
   }
-  if (root.Has("sample_checks")) ParseSampleChecks(root["sample_checks"], s.step_s, &s.sample_checks);
+  if (root.Has("sample_checks"))
+    ParseSampleChecks(root["sample_checks"], s.step_s, &s.sample_checks);
   return s;
 }
 

@@ -8,14 +8,14 @@
 #include <string>
 #include <vector>
 
-#include "core/io/case.hpp"
-#include "core/models/disturbance.hpp"
-#include "core/models/machine_model.hpp"
 #include "core/analysis/power_flow.hpp"
 #include "core/control/delay_compensator.hpp"
 #include "core/control/wams_channel.hpp"
-#include "core/io/yaml_node.hpp"
 #include "core/control_step.hpp"
+#include "core/io/case.hpp"
+#include "core/io/yaml_node.hpp"
+#include "core/models/disturbance.hpp"
+#include "core/models/machine_model.hpp"
 
 namespace wadc {
 
@@ -36,11 +36,11 @@ struct LaunchOptions {
   double command_deadline_s = 1.0;  // wall clock, lockstep: how long grid_sim waits a step
   double startup_timeout_s = 30.0;  // wall clock: every process matched and ready
   int domain_id = 0;
-  std::string participant_file;     // the participant profile (transports, discovery)
-  std::string topics_file;          // the topics' profiles
-  std::string security_dir;         // DDS Security (a process's --secure); empty: none
-  int area_agents = 0;              // what the case needs: one per area ...
-  int vsc_agents = 0;               // ... and one per VSC
+  std::string participant_file;  // the participant profile (transports, discovery)
+  std::string topics_file;       // the topics' profiles
+  std::string security_dir;      // DDS Security (a process's --secure); empty: none
+  int area_agents = 0;           // what the case needs: one per area ...
+  int vsc_agents = 0;            // ... and one per VSC
   // grid_sim's and the agents' threads under SCHED_FIFO at this priority (1-99), so that a
   // sample's receiver runs when it arrives whatever else the machine does; 0: the default
   // scheduler.
@@ -51,8 +51,8 @@ struct LaunchOptions {
   std::vector<LaunchHost> hosts;
 };
 
-// What `wadc launch` trains before the run (docs/architecture.md: the trainer collects rollouts from
-// the running system): the statistics of xi' from lockstep rollouts of the linear plant over
+// What `wadc launch` trains before the run (docs/architecture.md: the trainer collects rollouts
+// from the running system): the statistics of xi' from lockstep rollouts of the linear plant over
 // DDS through this scenario's links, SGDmax with rollout workers over DDS, then the run
 // itself with the trained gain.
 struct LaunchTraining {
@@ -71,8 +71,8 @@ struct Scenario {
   double horizon_s = 20.0;
   double step_s = kControlStepS;
   std::uint64_t seed = 1;
-  std::string gain_file;                    // empty: no WADC (K = 0)
-  Eigen::MatrixXd gain;                     // K, checked at load (0 rows without a gain)
+  std::string gain_file;  // empty: no WADC (K = 0)
+  Eigen::MatrixXd gain;   // K, checked at load (0 rows without a gain)
   // The WAMS channel between the PMUs and the control nodes: delays and losses (paper
   // III, V-D), as specified; ScenarioLinks draws them. Absent: every node sees every state
   // at once. With channel: {qos: FILE} the links are a Fast DDS profile file, read by comm/
@@ -86,9 +86,9 @@ struct Scenario {
   LaunchOptions launch;
   bool has_train = false;
   LaunchTraining train;
-  std::vector<double> vsc_power_percent;    // operating-point change of each VSC's p0
-  std::vector<Branch> branches_out;         // operating-point outages, gone from `grid`
-  Case grid;                                // the case with the operating point applied
+  std::vector<double> vsc_power_percent;  // operating-point change of each VSC's p0
+  std::vector<Branch> branches_out;       // operating-point outages, gone from `grid`
+  Case grid;                              // the case with the operating point applied
   PowerFlowResult power_flow;
   DisturbanceSchedule disturbances;
   // Cyber perturbations of the WAMS and the receivers' checks (core/control/wams_attack.hpp).

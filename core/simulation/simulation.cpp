@@ -4,12 +4,12 @@
 #include <cmath>
 #include <fstream>
 
-#include "core/error.hpp"
 #include "core/analysis/linear_plant.hpp"
-#include "core/io/matrix_io.hpp"
-#include "core/control/structured_gain.hpp"
 #include "core/control/delay_compensator.hpp"
+#include "core/control/structured_gain.hpp"
 #include "core/control/wams_channel.hpp"
+#include "core/error.hpp"
+#include "core/io/matrix_io.hpp"
 
 namespace wadc {
 
@@ -73,8 +73,7 @@ Trajectory Simulate(const Scenario& s) {
   // Through the WAMS channel (the same control law as the linear rollouts and the DDS
   // actuators): the scenario's, or an ideal one.
   const ChannelModel links = ScenarioLinks(s);
-  WamsChannel channel(ControlNodes(s.grid, true),
-                      ReceivingChannel(s, links), ng);
+  WamsChannel channel(ControlNodes(s.grid, true), ReceivingChannel(s, links), ng);
   std::unique_ptr<DelayCompensator> compensator;
   if (s.has_delay_compensator) {
     // The compensator's model is the design model at the scenario's operating point.
@@ -85,7 +84,8 @@ Trajectory Simulate(const Scenario& s) {
   }
   for (int t = 0; t < steps; ++t) {
     channel.Publish(plant->outputs().wadc_state);
-    const Eigen::VectorXd u = compensator ? compensator->Control(channel) : StructuredControl(k, channel);
+    const Eigen::VectorXd u =
+        compensator ? compensator->Control(channel) : StructuredControl(k, channel);
     if (compensator) compensator->Applied(u);
     if (!AdvancePlant(*plant, u, &traj)) break;
   }
@@ -171,7 +171,8 @@ void WriteTrajectoryCsv(const std::string& path, const Scenario& s, const Trajec
   std::vector<std::string> header{"time_s"};
   for (const std::string& n : traj.model->state_names()) header.push_back(n);
   for (const std::string& n : WadcStateColumns(s.grid)) header.push_back(n);
-  for (const Generator& g : s.grid.generators) header.push_back("f_bus" + std::to_string(g.bus) + "_hz");
+  for (const Generator& g : s.grid.generators)
+    header.push_back("f_bus" + std::to_string(g.bus) + "_hz");
   for (const Generator& g : s.grid.generators) header.push_back("vt_bus" + std::to_string(g.bus));
   for (const Vsc& v : s.grid.vscs) {
     header.push_back(v.id + ".P");
@@ -184,7 +185,8 @@ void WriteTrajectoryCsv(const std::string& path, const Scenario& s, const Trajec
   for (int r = 0; r < m.rows(); ++r) {
     const PlantOutputs& o = traj.steps[r];
     Eigen::VectorXd vsc(2 * o.vsc_power.size());
-    for (int v = 0; v < o.vsc_power.size(); ++v) vsc.segment<2>(2 * v) << o.vsc_power(v).real(), o.vsc_power(v).imag();
+    for (int v = 0; v < o.vsc_power.size(); ++v)
+      vsc.segment<2>(2 * v) << o.vsc_power(v).real(), o.vsc_power(v).imag();
     // u applied from this row's time on (none after the last row).
     const int num_inputs = static_cast<int>(s.grid.generators.size() + s.grid.vscs.size());
     const Eigen::VectorXd u = r < static_cast<int>(traj.inputs.size())

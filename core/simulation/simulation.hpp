@@ -14,7 +14,7 @@ namespace wadc {
 
 struct Trajectory {
   std::shared_ptr<const MachineModel> model;
-  std::vector<PlantOutputs> steps;  // t = 0, dt, 2 dt, ...
+  std::vector<PlantOutputs> steps;      // t = 0, dt, 2 dt, ...
   std::vector<Eigen::VectorXd> inputs;  // u applied on [t_k, t_k+1)
   std::string failure;                  // empty when the run reached the horizon
   bool lost_synchronism = false;        // the failure: a generator slipped a pole
@@ -42,9 +42,9 @@ Trajectory Simulate(const Scenario& s);
 
 // What a run did, in the paper's measures, Q = R = I on the paper's states and inputs.
 struct TrajectoryMetrics {
-  double state_cost = 0.0;   // 1/T sum_t x_t' x_t over the steps run
-  double input_cost = 0.0;   // 1/T sum_t u_t' u_t
-  double msfd_hz2 = 0.0;     // mean square frequency deviation of the generator buses
+  double state_cost = 0.0;  // 1/T sum_t x_t' x_t over the steps run
+  double input_cost = 0.0;  // 1/T sum_t u_t' u_t
+  double msfd_hz2 = 0.0;    // mean square frequency deviation of the generator buses
   double max_frequency_deviation_hz = 0.0;
   // The system frequency: the centre of inertia sum H_i omega_i / sum H_i of the rotor
   // speeds. MSFD as the paper's Section V-D defines it, 1/T sum_t (f_t - f_ref)^2.
