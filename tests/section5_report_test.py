@@ -11,6 +11,8 @@ Usage: section5_report_test.py [REPO_ROOT] [unittest options]
 """
 import csv
 import json
+import math
+import re
 import shutil
 import subprocess
 import sys
@@ -29,9 +31,9 @@ RESULT_COLUMNS = ["study", "set", "level", "scenario", "design", "completed",
                   "seen_freq_hz", "seen_damping", "wall_s"]
 # Per design: mean objective, relative spread over the scenarios, state-cost share. The
 # risk designs: a slightly higher mean, a far smaller spread, more input effort.
-DELAY_DESIGNS = {"no-WADC": (500.0, 0.3, 0.9), "SG": (1.0, 0.10, 0.7),
-                 "SG-Risk": (1.02, 0.02, 0.6), "VSC": (0.9, 0.10, 0.7),
-                 "VSC-Risk": (0.918, 0.02, 0.6), "DC-15": (1.1, 0.05, 0.7),
+DELAY_DESIGNS = {"no-WADC": (500.0, 0.3, 0.9), "SG": (1.0, 0.05, 0.7),
+                 "SG-Risk": (1.01, 0.01, 0.6), "VSC": (0.9, 0.05, 0.7),
+                 "VSC-Risk": (0.909, 0.01, 0.6), "DC-15": (1.1, 0.05, 0.7),
                  "DC-30": (1.3, 0.05, 0.7)}
 
 
@@ -70,11 +72,12 @@ def standard(rng):
 
 def study_rows(study, levels, designs, growth, rng):
     """designs: {design: (mean, spread, state-cost share)} at level 0; the mean grows by
-    `growth` per unit level."""
+    `growth` per unit level. Scenario k is one draw z[k] for every design and level, as
+    the paired sets are."""
     rows = []
+    z = standard(rng)
     for level in levels:
         for design, (mean, spread, share) in designs.items():
-            z = standard(rng)
             for k in range(SCENARIOS):
                 objective = mean * (1 + growth * level) * (1 + spread * z[k])
                 rows.append(result_row(study, level, k, design, objective, share * objective))
@@ -85,8 +88,8 @@ def tolerance_rows(rng):
     """As the paper's Fig. 10: with growing c the objective's mean rises and its spread
     falls, the state cost's mean and spread both rise."""
     rows = []
+    z, w = standard(rng), standard(rng)  # paired: scenario k is one draw for every c
     for c, design in ((0.4, "VSC-Risk-c0.4"), (0.6, "VSC-Risk"), (0.8, "VSC-Risk-c0.8")):
-        z, w = standard(rng), standard(rng)
         for k in range(SCENARIOS):
             objective = c * (1 + 0.05 / c ** 2 * z[k])  # std 0.05 / c
             state = 0.1 * c * (1 + c / 5 * w[k])
@@ -105,13 +108,31 @@ def write_results(run, rng):
         result_row("delay", 0.1, k, "no-WADC", 1e9, 1e9, lost=True) for k in (0, 1)]
     write_csv(run / "results/delay.csv", RESULT_COLUMNS, delay)
     write_csv(run / "results/tolerance.csv", RESULT_COLUMNS, tolerance_rows(rng))
-    write_csv(run / "results/operating_point.csv", RESULT_COLUMNS, study_rows(
-        "operating_point", (1, 5, 10), {"VSC-OP": (1.0, 0.1, 0.7),
-                                        "VSC-Risk-OP": (0.8, 0.02, 0.6)}, 0.1, rng))
+    op = study_rows("operating_point", (1, 5, 10), {"VSC-OP": (1.0, 0.1, 0.7),
+                                                    "VSC-Risk-OP": (0.8, 0.02, 0.6)}, 0.1, rng)
+    # VSC-OP loses synchronism where three lines are out; VSC-Risk-OP keeps it (claim 10s).
+    for row in op:
+        if (row[2], row[3], row[4]) == (10, OP_LOST_SCENARIO, "VSC-OP"):
+            row[5:8] = [0, 1, ""]
+    write_csv(run / "results/operating_point.csv", RESULT_COLUMNS, op)
     for name in ("packet_loss", "packet_loss_slot"):
         write_csv(run / f"results/{name}.csv", RESULT_COLUMNS, study_rows(
             name, (0.025, 0.05, 0.075, 0.1), {"VSC-PL": (1.0, 0.1, 0.7),
                                               "VSC-Risk-PL": (0.8, 0.02, 0.6)}, 4.0, rng))
+
+
+IMPULSE_HZ = 0.05  # the exciter impulse's first sample: the same for every curve, the largest
+
+
+def swing(t, amplitude, decay_per_s):
+    """A decaying 0.6 Hz swing after the impulse's first sample (t = 0.05 s)."""
+    y = amplitude * np.exp(-decay_per_s * t) * np.sin(2 * np.pi * 0.6 * t)
+    y[1] = IMPULSE_HZ
+    return y
+
+
+# Fig. 4 as the paper has it: VSC-Risk the smallest swing, DC-30 above DC-15 and slower.
+FIG4_SWINGS = {"VSC-Risk": (0.015, 0.5), "DC-15": (0.018, 0.4), "DC-30": (0.02, 0.3)}
 
 
 def write_traces(run):
@@ -121,8 +142,8 @@ def write_traces(run):
                "fig11": ("VSC-OP", "VSC-Risk-OP"), "fig13": ("VSC-PL", "VSC-Risk-PL")}
     for fig, curves in figures.items():
         columns = [c.lower() for c in curves]
-        data = [t] + [0.02 * np.exp(-(0.3 + 0.1 * i) * t) * np.sin(2 * np.pi * 0.6 * t)
-                      for i in range(len(curves))]
+        data = [t] + [swing(t, *FIG4_SWINGS[c]) if fig == "fig4" else swing(t, 0.02, 0.3 + 0.1 * i)
+                      for i, c in enumerate(curves)]
         write_csv(run / f"traces/{fig}.csv", ["time_s"] + columns, np.column_stack(data))
         (run / f"traces/{fig}.json").write_text(json.dumps({
             "title": f"synthetic {fig}", "set": "delay-0.1", "scenario": "3",
@@ -367,14 +388,24 @@ class Section5Report(unittest.TestCase):
         self.assertEqual(list(self.base.glob("**/*.tmp")), [])
 
     def test_claims_follow_the_paper_like_data(self):
-        verdicts = {k: r["holds"] for k, r in claims(self.base).items()}
+        verdicts = {k: r["holds"] for k, r in claims(self.base).items() if r["source"] == "paper"}
         self.assertEqual(set(verdicts.values()), {"yes"}, verdicts)
+        # The project's finding that no WADC run loses synchronism, apart: VSC-OP lost one.
+        self.assertEqual((claims(self.base)["12"]["source"], claims(self.base)["12"]["holds"]),
+                         ("project", "no"))
+        # Claims 1 and 2 hold on the swings although the impulse's sample is the largest.
+        self.assertIn("VSC-Risk: mean MSFD", claims(self.base)["1"]["project"])
+        self.assertNotIn(f"swing peak {IMPULSE_HZ:g} Hz", claims(self.base)["1"]["project"])
+        self.assertIn("## The project's own findings (not the paper's claims)",
+                      (self.base / "report.md").read_text())
 
     def test_lost_runs_are_counted_not_dropped(self):
         rows = [r for r in read_rows(self.base / "figures/fig8.csv")
                 if r["design"] == "no-WADC" and float(r["level"]) == 0.1]
         self.assertEqual((rows[0]["lost_synchronism"], rows[0]["completed"]), ("2", "6"))
         self.assertIn("no-WADC: delay 2/", claims(self.base)["12"]["project"])
+        self.assertIn("scenarios only VSC-OP lost: 1; only VSC-Risk-OP lost: 0",
+                      claims(self.base)["10s"]["evidence"])
 
     def test_verdicts_follow_rewritten_data(self):
         run, result = self.runs["broken"], self.results["broken"]  # see break_verdicts
@@ -408,16 +439,20 @@ class Section5Report(unittest.TestCase):
 
     def test_holding_claims_have_no_reason(self):
         for cid, row in claims(self.base).items():
-            self.assertEqual((row["holds"], row["reason"]), ("yes", ""), cid)
+            if row["source"] == "paper":
+                self.assertEqual((row["holds"], row["reason"]), ("yes", ""), cid)
         report = (self.base / "report.md").read_text()
-        self.assertIn("| id | claim | paper | project | holds | evidence | reason |", report)
+        self.assertIn("| id | source | claim | paper | project | holds | evidence | reason |",
+                      report)
         section = report.split("## Why this model differs from the paper")[1].split("\n## ")[0]
         self.assertIn(f"R0 spread over SG, SG-Risk, VSC, VSC-Risk (rc.csv, max/min - 1) "
                       f"{r0_spread(self.base)}", section)
         self.assertIn("smallest delay margin 0.19 s (SG-Risk, linear; design-table.json)",
                       section)
         self.assertNotIn("not computed", section)
-        self.assertNotIn("in the reason of 1", section)  # nothing fails, nothing cites
+        # Of the paper's claims nothing fails, so only the project's claim 12 cites.
+        self.assertEqual(set(re.findall(r"in the reason of ([^.]+)\.", section)),
+                         {"none", "12"})
 
     def test_reasons_quote_their_numbers_and_follow_the_data(self):
         # Two copies broken alike (break_for_reasons); the second with SG's R0 in rc.csv
@@ -480,8 +515,8 @@ class Section5Report(unittest.TestCase):
         self.assertIn("- **(1a) the designs hardly differ on their own design model** — may "
                       "explain claims 3, 4, 6, 8; in the reason of 3, 4. Rule: R0 spread < 1 %",
                       section)
-        self.assertIn("in the reason of 10, 12. Rule: every WADC run that lost synchronism",
-                      section)
+        self.assertIn("may explain claims 10s, 12; in the reason of 12. Rule: every WADC run "
+                      "that lost synchronism", section)
         self.assertIn("Of the 5 claims that do not hold, ", section)
 
     def test_malformed_gain_exits_2_naming_file_column_and_line(self):
@@ -516,6 +551,61 @@ class Section5Report(unittest.TestCase):
         self.assertEqual(result.returncode, 2)
         self.assertIn("modes.csv: line 4, column 'damping': 'abc' is not a number",
                       result.stderr)
+
+
+def report_module():
+    """tools/section5_report.py imported, for its functions of one job."""
+    sys.path.insert(0, str(ROOT / "tools"))
+    import section5_report
+    return section5_report
+
+
+class SwingAndSettling(unittest.TestCase):
+    """The peak and settling time of a trace, against what the signal's math fixes."""
+    DT = 0.01
+
+    OMEGA = math.pi                      # a 0.5 Hz swing
+    SIGMA = math.log(50) / 6  # each peak of |y| 50^(-1/6) times the one before
+
+    def decaying_oscillation(self):
+        """(t, e^(-sigma t) sin(omega t), the time of its peak n): |y| peaks at
+        t_n = (atan(omega / sigma) + n pi) / omega, at e^(-sigma t_n) omega / hypot."""
+        t = np.arange(0, 20 + self.DT / 2, self.DT)
+        y = np.exp(-self.SIGMA * t) * np.sin(self.OMEGA * t)
+        return t, y, lambda n: (math.atan(self.OMEGA / self.SIGMA) + n * math.pi) / self.OMEGA
+
+    def peak(self, at_s):
+        return math.exp(-self.SIGMA * at_s) * self.OMEGA / math.hypot(self.OMEGA, self.SIGMA)
+
+    def test_first_sample_does_not_decide_the_peak(self):
+        tool = report_module()
+        t, y, peak_time = self.decaying_oscillation()
+        y[1] = 10.0  # the impulse's first sample, the largest of the trace
+        self.assertGreater(peak_time(0), tool.SWING_FROM_S)
+        # The first swing's peak, as the samples hit it (the peak is flat to second order).
+        self.assertAlmostEqual(tool.swing_peak(t, y), self.peak(peak_time(0)),
+                               delta=1e-3 * self.peak(peak_time(0)))
+
+    def test_settling_time_of_a_decaying_oscillation(self):
+        tool = report_module()
+        t, y, peak_time = self.decaying_oscillation()
+        # A band just below peak 6: |y| leaves it last on that peak's descent, where
+        # |y| = P (1 - (omega^2 + sigma^2) (t - t_6)^2 / 2) reaches P (1 - eps).
+        eps = 1e-3
+        band = self.peak(peak_time(6)) * (1 - eps)
+        analytic = peak_time(6) + math.sqrt(2 * eps / (self.OMEGA ** 2 + self.SIGMA ** 2))
+        settled = tool.settling_time(t, y, band)
+        self.assertGreater(settled, analytic - 1e-4)
+        self.assertLessEqual(settled, analytic + self.DT)
+
+    def test_a_trace_that_stops_or_ends_outside_never_settles(self):
+        tool = report_module()
+        t, y, _ = self.decaying_oscillation()
+        stopped = y.copy()
+        stopped[1500:] = np.nan  # lost synchronism at 15 s
+        self.assertEqual(tool.settling_time(t, stopped, 0.01), math.inf)
+        self.assertEqual(tool.swing_peak(t, stopped), math.inf)
+        self.assertEqual(tool.settling_time(t, np.exp(t / 10), 1.0), math.inf)
 
 
 if __name__ == "__main__":

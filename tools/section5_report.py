@@ -547,8 +547,8 @@ def versus(name, a, b):
 
 BOOTSTRAP_RESAMPLES = 2000
 BOOTSTRAP_SEED = 20  # fixed: the same run gives the same intervals
-STATISTIC = {"mean": np.mean, "std": np.std, "worst": np.max, "min": np.min,
-             "range": np.ptp}
+STATISTIC = {"mean": np.mean, "std": np.std, "worst": np.max, "max": np.max, "min": np.min,
+             "range": np.ptp}  # "max": of the completed runs only, "worst": inf if one lost
 INFINITE_WHEN_LOST = ("worst", "range")  # as Stats has them
 PAIRING_RULE = (
     "Every comparison of two designs or two levels is paired by scenario (scenario n of "
@@ -628,13 +628,29 @@ LOST_RULE = " A run that lost synchronism is worse than any completed one: of tw
     "designs, the one with fewer such runs is the better whatever the statistic."
 
 
+def clearly_below(d):
+    """Delta d says a < b: by at least NOISE (relative), and its 95 % CI below 0."""
+    return lower(d.a, d.b) and d.high < 0
+
+
 def below(a, b, stat):
     """Stats a's `stat` clearly below b's: the lost-synchronism counts decide when they
-    differ, else the statistic over the scenarios both completed, by at least NOISE."""
+    differ, else the statistic over the scenarios both completed, by at least NOISE and
+    with the paired 95 % CI of a - b below 0."""
     if a.lost != b.lost:
         return a.lost < b.lost
-    d = paired_delta(a, b, stat)
-    return lower(d.a, d.b)
+    return clearly_below(paired_delta(a, b, stat))
+
+
+def below_completed(a, b, stat):
+    """As below, on the scenarios both completed whatever the lost-synchronism counts."""
+    return clearly_below(paired_delta(a, b, stat))
+
+
+def within(d, tolerance):
+    """Delta d's whole 95 % CI inside +-tolerance of b's statistic: equal within it."""
+    bound = tolerance * abs(d.b)
+    return math.isfinite(d.low) and -bound <= d.low and d.high <= bound
 
 
 def contrast(a, b, stat):
@@ -997,11 +1013,12 @@ def make_figures(inputs, figdir):
 
 # (id, the claim and its rule, the paper's words, inputs -> (project, ok, evidence))
 CLAIMS = []
+PAPER, PROJECT = "paper", "project"  # whose claim: the paper's, or this project's finding
 
 
-def claim(cid, text, paper):
+def claim(cid, text, paper, source=PAPER):
     def register(fn):
-        CLAIMS.append((cid, text, paper, fn))
+        CLAIMS.append((cid, source, text, paper, fn))
         return fn
     return register
 
@@ -1011,49 +1028,111 @@ def highest_delay(inputs):
     return delay, delay.levels()[-1]
 
 
+# The exciter impulse moves bus 3's frequency at the first sample (t = 0.01 s) by the same
+# amount whatever the design: the design shows from the swing that follows.
+SWING_FROM_S = 0.1
+SETTLING_BAND = 0.02  # of the largest swing peak of the compared curves
+SWING_RULE = (f"swing peak: the largest |Δf| of bus 3 from {SWING_FROM_S} s on (after the "
+              "exciter impulse's own first samples); settling time: the time after which "
+              f"|Δf| stays within {100 * SETTLING_BAND:g} % of the largest swing peak of the "
+              "compared curves; both on traces/fig4.csv, the one scenario of the set the run "
+              "folder holds per-step traces of (results/ has whole-run peaks only), so they "
+              "carry no CI; a trace that stops (lost synchronism) has both infinite")
+
+
+def swing_peak(time_s, deviation, from_s=SWING_FROM_S):
+    """The largest |deviation| from from_s on; inf when the trace stops (NaN samples: the
+    run lost synchronism), nan when nothing is that late."""
+    late = np.asarray(deviation, dtype=float)[np.asarray(time_s) >= from_s]
+    if late.size == 0:
+        return math.nan
+    if np.isnan(late).any():
+        return math.inf
+    return float(np.max(np.abs(late)))
+
+
+def settling_time(time_s, deviation, band):
+    """The first sample time from which |deviation| stays within band to the trace's end;
+    inf when the last sample is outside it or the trace stops (NaN)."""
+    size = np.abs(np.asarray(deviation, dtype=float))
+    if np.isnan(size).any() or size[-1] > band:
+        return math.inf
+    outside = np.nonzero(size > band)[0]
+    return float(time_s[0] if outside.size == 0 else time_s[outside[-1] + 1])
+
+
+def trace_column(meta, columns, design):
+    """The column of a trace figure that holds `design`'s curve (its name, or a description
+    naming it first)."""
+    for column in columns:
+        described = str(meta.get("curves", {}).get(column, ""))
+        if column == design or described.split(" ")[0] == design:
+            return column
+    raise NotRun(f"no curve of {design} in its trace")
+
+
+def swings(inputs, fig, designs):
+    """({design: (swing peak, settling time)}, the band, the trace's set/scenario)."""
+    if fig not in inputs.traces:
+        raise NotRun(f"traces/{fig}.csv absent")
+    table, meta = inputs.traces[fig]
+    time = np.array([r["time_s"] for r in table.rows])
+    curves = {d: np.array([r[trace_column(meta, table.columns, d)] for r in table.rows],
+                          dtype=float) for d in designs}
+    peaks = {d: swing_peak(time, y) for d, y in curves.items()}
+    band = SETTLING_BAND * max((v for v in peaks.values() if math.isfinite(v)),
+                               default=math.nan)
+    out = {d: (peaks[d], settling_time(time, y, band)) for d, y in curves.items()}
+    return out, band, f"{meta.get('set', '?')}/{meta.get('scenario', '?')}"
+
+
+def swing_text(swing, band, where):
+    return f"traces/fig4.csv ({where}, band {fmt(band)} Hz): " + ", ".join(
+        f"{d} swing peak {fmt(p)} Hz, settles at {fmt(t)} s" for d, (p, t) in swing.items())
+
+
 @claim("1", "VSC-Risk has the smallest frequency fluctuation against DC-15 and DC-30 at "
-       "the highest h_max. Rule: VSC-Risk's mean MSFD (COI) and its worst peak bus-3 "
-       "deviation over the set are each at least 1 % below both DCs'." + LOST_RULE,
+       "the highest h_max. Rule: VSC-Risk's mean MSFD (COI) over the set at least 1 % below "
+       "both DCs', the paired 95 % CI below 0, and its swing peak at least 1 % below both "
+       "DCs' (" + SWING_RULE + ")." + LOST_RULE,
        "'VSC-Risk has the smallest frequency fluctuation' (Fig. 4, h_max = 0.10 s)")
 def smallest_fluctuation(inputs):
     delay, h = highest_delay(inputs)
     designs = ("VSC-Risk", "DC-15", "DC-30")
     msfd = delay.at(h, designs, "msfd_coi_hz2")
-    peak = delay.at(h, designs, "peak_bus3_hz")
+    swing, band, where = swings(inputs, "fig4", designs)
     ok, evidence = True, [f"h_max = {fmt(h)} s"]
     for dc in designs[1:]:
         ok &= below(msfd["VSC-Risk"], msfd[dc], "mean")
-        ok &= below(peak["VSC-Risk"], peak[dc], "worst")
+        ok &= lower(swing["VSC-Risk"][0], swing[dc][0])
         evidence.append(f"vs {dc}: mean MSFD {contrast(msfd['VSC-Risk'], msfd[dc], 'mean')}; "
-                        f"worst peak {contrast(peak['VSC-Risk'], peak[dc], 'worst')}")
-    project = "; ".join(f"{d}: mean MSFD {fmt(msfd[d].mean)} Hz², worst peak "
-                        f"{fmt(peak[d].worst)} Hz" for d in designs)
-    return project, ok, "; ".join(evidence + [lost_text(msfd)])
+                        + versus("swing peak", swing["VSC-Risk"][0], swing[dc][0]))
+    project = "; ".join(f"{d}: mean MSFD {fmt(msfd[d].mean)} Hz², swing peak "
+                        f"{fmt(swing[d][0])} Hz" for d in designs)
+    return project, ok, "; ".join(evidence + [swing_text(swing, band, where), lost_text(msfd)])
 
 
-@claim("2", "DC-30 is worse than DC-15 at the highest h_max. Rule: DC-30's worst peak "
-       "bus-3 deviation and mean MSFD (COI) are each at least 1 % above DC-15's." + LOST_RULE,
+@claim("2", "DC-30 is worse than DC-15 at the highest h_max. Rule: DC-30's mean MSFD (COI) "
+       "over the set at least 1 % above DC-15's, the paired 95 % CI above 0, and its swing "
+       "peak and settling time each at least 1 % above DC-15's (" + SWING_RULE + ")."
+       + LOST_RULE,
        "'DC-30 ... increased the maximum frequency deviation and the time to reach "
        "steady-state as compared to DC-15'")
 def dc_estimation_error(inputs):
     delay, h = highest_delay(inputs)
     designs = ("DC-15", "DC-30")
     msfd = delay.at(h, designs, "msfd_coi_hz2")
-    peak = delay.at(h, designs, "peak_bus3_hz")
-    reached = delay.at(h, designs, "reached_s")
-    ok = below(peak["DC-15"], peak["DC-30"], "worst") and \
-        below(msfd["DC-15"], msfd["DC-30"], "mean")
-    settle = [f"{d} mean {fmt(float(np.nanmean(reached[d].values)))} s over "
-              f"{int(np.isfinite(reached[d].values).sum())} runs that reached it"
-              if np.isfinite(reached[d].values).any() else f"{d} never reached"
-              for d in designs]
+    swing, band, where = swings(inputs, "fig4", designs)
+    (peak15, settle15), (peak30, settle30) = swing["DC-15"], swing["DC-30"]
+    ok = below(msfd["DC-15"], msfd["DC-30"], "mean") and higher(peak30, peak15) and \
+        higher(settle30, settle15)
     evidence = [f"h_max = {fmt(h)} s",
-                "DC-30 vs DC-15 worst peak " + contrast(peak["DC-30"], peak["DC-15"], "worst"),
-                "mean MSFD " + contrast(msfd["DC-30"], msfd["DC-15"], "mean"),
-                "time to steady state (not in the rule): " + ", ".join(settle),
-                lost_text(msfd)]
-    project = "; ".join(f"{d}: worst peak {fmt(peak[d].worst)} Hz, mean MSFD "
-                        f"{fmt(msfd[d].mean)} Hz²" for d in designs)
+                "DC-30 vs DC-15 mean MSFD " + contrast(msfd["DC-30"], msfd["DC-15"], "mean"),
+                versus("swing peak", peak30, peak15), versus("settling time", settle30, settle15),
+                swing_text(swing, band, where), lost_text(msfd)]
+    project = "; ".join(f"{d}: mean MSFD {fmt(msfd[d].mean)} Hz², swing peak "
+                        f"{fmt(swing[d][0])} Hz, settles at {fmt(swing[d][1])} s"
+                        for d in designs)
     return project, ok, "; ".join(evidence)
 
 
@@ -1062,8 +1141,9 @@ PAIRS = (("SG-Risk", "SG"), ("VSC-Risk", "VSC"))
 
 @claim("3", "The risk constraint raises the mean objective slightly but cuts its variance "
        "and maximum (SG-Risk vs SG, VSC-Risk vs VSC at each h_max). Rule: the risk "
-       "design's mean within ±5 % of its twin's (and no more lost-synchronism runs), its std "
-       "and max each at least 1 % below." + LOST_RULE,
+       "design's mean equal within ±5 % of its twin's (the paired 95 % CI of the difference "
+       "inside ±5 % of the twin's mean; no more lost-synchronism runs), its std and max each "
+       "at least 1 % below, their CI below 0." + LOST_RULE,
        "'slightly increased the objective values on average, yet significantly reduced "
        "the variance and also the maximum' (Fig. 8)")
 def risk_cuts_variance(inputs):
@@ -1074,7 +1154,7 @@ def risk_cuts_variance(inputs):
             s = delay.at(h, (risk, twin), "objective")
             a, b = s[risk], s[twin]
             mean, std, worst = (paired_delta(a, b, stat) for stat in ("mean", "std", "worst"))
-            ok = a.lost <= b.lost and abs(relative(mean.a, mean.b)) <= SLIGHT and \
+            ok = a.lost <= b.lost and within(mean, SLIGHT) and \
                 below(a, b, "std") and below(a, b, "worst")
             text = (f"h {fmt(h)} {risk}/{twin}: mean {change(mean.a, mean.b)} ({mean.text()}), "
                     f"std {change(std.a, std.b)} ({std.text()}), max "
@@ -1234,31 +1314,61 @@ def tolerance_objective(inputs):
     return tolerance_trend(inputs, "objective", falls)
 
 
-def risk_reduces_msfd(inputs, names, risk, twin):
+def risk_reduces_msfd(inputs, names, risk, twin, compare=below):
     """Whether `risk` has a lower mean and max MSFD than `twin` at every level of each
-    study in names (the present ones; NotRun if none)."""
+    study in names (the present ones; NotRun if none), by compare(a, b, stat)."""
     present = [n for n in names if n in inputs.studies]
     if not present:
         raise NotRun(" and ".join(f"results/{n}.csv" for n in names) + " absent")
+    worst = "worst" if compare is below else "max"
     ok, project, evidence = True, [], []
     for name in present:
         st = inputs.studies[name]
         for lv in st.levels():
             s = st.at(lv, (risk, twin), "msfd_coi_hz2")
             a, b = s[risk], s[twin]
-            ok &= below(a, b, "mean") and below(a, b, "worst")
+            ok &= compare(a, b, "mean") and compare(a, b, worst)
             project.append(f"{name} {fmt(lv)}: mean {fmt(a.mean)} vs {fmt(b.mean)}")
-            evidence.append(f"{name} {fmt(lv)}: mean {contrast(a, b, 'mean')}, max "
-                            f"{contrast(a, b, 'worst')}")
+            if compare is below:
+                evidence.append(f"{name} {fmt(lv)}: mean {contrast(a, b, 'mean')}, max "
+                                f"{contrast(a, b, worst)}")
+            else:
+                mean, top = paired_delta(a, b, "mean"), paired_delta(a, b, worst)
+                evidence.append(f"{name} {fmt(lv)}: mean {change(mean.a, mean.b)} "
+                                f"({mean.text()}), max {change(top.a, top.b)} ({top.text()})")
     return "; ".join(project), ok, "; ".join(evidence)
 
 
 @claim("10", "VSC-Risk-OP reduces the MSFD against VSC-OP at every operating-point level. "
-       "Rule: its mean and max MSFD (COI) are each at least 1 % below VSC-OP's at each level."
-       + LOST_RULE,
+       "Rule: on the scenarios both completed, its mean and max MSFD (COI) are each at least "
+       "1 % below VSC-OP's at each level, the paired 95 % CI below 0 (lost synchronism is "
+       "claim 10s).",
        "'VSC-Risk-OP consistently reduces the MSFD values across all scenarios' (Fig. 12)")
 def op_robustness(inputs):
-    return risk_reduces_msfd(inputs, ("operating_point",), "VSC-Risk-OP", "VSC-OP")
+    return risk_reduces_msfd(inputs, ("operating_point",), "VSC-Risk-OP", "VSC-OP",
+                             below_completed)
+
+
+@claim("10s", "VSC-Risk-OP keeps synchronism where VSC-OP loses it. Rule: over the "
+       "operating-point study, the scenarios only VSC-OP lost outnumber those only "
+       "VSC-Risk-OP lost (paired by scenario), and VSC-Risk-OP loses no more runs than "
+       "VSC-OP at any level.",
+       "(part of Fig. 12's 'consistently reduces ... across all scenarios')")
+def op_synchronism(inputs):
+    st = study(inputs, "operating_point")
+    only_twin = only_risk = 0
+    ok, project = True, []
+    for lv in st.levels():
+        lost = {d: {r["scenario"] for r in st.groups.get((lv, d), []) if r["lost_synchronism"]}
+                for d in ("VSC-Risk-OP", "VSC-OP")}
+        st.at(lv, lost, "msfd_coi_hz2")  # NotRun if either design is absent
+        ok &= len(lost["VSC-Risk-OP"]) <= len(lost["VSC-OP"])
+        only_twin += len(lost["VSC-OP"] - lost["VSC-Risk-OP"])
+        only_risk += len(lost["VSC-Risk-OP"] - lost["VSC-OP"])
+        project.append(f"operating_point {fmt(lv)}: lost VSC-Risk-OP {len(lost['VSC-Risk-OP'])}"
+                       f", VSC-OP {len(lost['VSC-OP'])}")
+    evidence = f"scenarios only VSC-OP lost: {only_twin}; only VSC-Risk-OP lost: {only_risk}"
+    return "; ".join(project), ok and only_twin > only_risk, evidence
 
 
 @claim("11", "VSC-Risk-PL reduces the MSFD against VSC-PL at every p, in each loss model "
@@ -1292,7 +1402,7 @@ def pl_growth(inputs):
 
 @claim("12", "No WADC design lost synchronism. Rule: no run of any design but no-WADC (the "
        "open-loop baseline, counted apart) has lost_synchronism = 1, in every study run.",
-       "(implicit: all test scenarios are reported as damped)")
+       "(not the paper's: its test scenarios are all reported as damped)", PROJECT)
 def synchronism_kept(inputs):
     if not inputs.studies:
         raise NotRun("no results/<study>.csv")
@@ -1320,19 +1430,43 @@ def synchronism_kept(inputs):
     return project, lost == 0, "; ".join(evidence) or "every run completed"
 
 
-@claim("13", "Training converges below the no-WADC cost. Rule: the final R0 of every "
-       "training curve is below the no-WADC cost.",
+def open_loop_stable(inputs):
+    """The no-WADC loop's stability as the design table's linear delay margin says (True,
+    False), or None when the design table is absent or does not list it."""
+    for entry in (inputs.table or {}).get("designs", []):
+        if entry.get("design") in ("no WADC", "no-WADC"):
+            status = entry["delay_margin"].get("linear", {}).get("status")
+            return None if status is None else status != "unstable"
+    return None
+
+
+@claim("13", "Training converges to a better gain than it starts from. Rule: the final R0 of "
+       "every training curve is at least 1 % below its first (the start gain, the projected "
+       "LQR gain: a baseline a gain can lose to; R0 is computed, not sampled, so there is no "
+       "CI), and below the no-WADC cost where the open loop is stable (the design table's "
+       "no-WADC linear margin; an unstable open loop's cost is no baseline).",
        "'Convergence has been observed for all trajectories, outperforming the baseline' "
        "(Fig. 3)")
 def training_beats_baseline(inputs):
-    if not inputs.curves or inputs.baseline is None:
-        raise NotRun("curves/<design>.curve.csv or curves/no-wadc.json absent")
+    if not inputs.curves:
+        raise NotRun("curves/<design>.curve.csv absent")
+    start = {d: t.rows[0]["R0"] for d, t in inputs.curves.items()}
     final = {d: t.rows[-1]["R0"] for d, t in inputs.curves.items()}
-    ok = all(r0 < inputs.baseline for r0 in final.values())
-    project = ", ".join(f"{d} {fmt(r0)}" for d, r0 in final.items())
-    evidence = f"no-WADC {fmt(inputs.baseline)}; " + "; ".join(
-        versus(d, r0, inputs.baseline) for d, r0 in final.items())
-    return "final R0: " + project, ok, evidence
+    ok = all(lower(final[d], start[d]) for d in final)
+    evidence = ["against the start gain: " + "; ".join(
+        f"{d} {fmt(final[d])} vs {fmt(start[d])} ({100 * relative(final[d], start[d]):+.3g} %)"
+        for d in final)]
+    stable = open_loop_stable(inputs)
+    if stable and inputs.baseline is not None:
+        ok &= all(r0 < inputs.baseline for r0 in final.values())
+        evidence.append(f"against no-WADC {fmt(inputs.baseline)}: " + "; ".join(
+            versus(d, r0, inputs.baseline) for d, r0 in final.items()))
+    else:
+        why = "unstable" if stable is False else "of unknown stability (no design table)"
+        evidence.append(f"no-WADC ({fmt(inputs.baseline) if inputs.baseline else 'absent'}) "
+                        f"not a baseline: the open loop is {why}")
+    project = ", ".join(f"{d} {fmt(start[d])} -> {fmt(final[d])}" for d in final)
+    return "R0 start -> final: " + project, ok, "; ".join(evidence)
 
 
 # ---------------------------------------------------------------------------------------
@@ -1897,7 +2031,8 @@ CITES = {
     "8": [("1a", EQUAL), ("2b", None), ("5a", None)],
     "9a": [("1b", EQUAL), ("2d", None)],
     "9b": [("1b", EQUAL), ("2c", None)],
-    "10": [("5b", None), ("6", None)],
+    "10": [("5b", None)],
+    "10s": [("6", None)],
     "11": [("5c", None)],
     "11b": [("7", None)],
     "12": [("6", None)],
@@ -1943,18 +2078,19 @@ def reason(cid, evidence, diagnostics):
     return head + "; ".join(pieces)
 
 
-CLAIM_HEADER = ["id", "claim", "paper", "project", "holds", "evidence", "reason"]
+CLAIM_HEADER = ["id", "source", "claim", "paper", "project", "holds", "evidence", "reason"]
+HOLDS, EVIDENCE, REASON = 5, 6, 7  # columns of a claim row
 
 
 def make_claims(inputs, diagnostics):
     rows = []
-    for cid, text, paper, judge in CLAIMS:
+    for cid, source, text, paper, judge in CLAIMS:
         try:
             project, ok, evidence = judge(inputs)
             why = "" if ok else reason(cid, evidence, diagnostics)
-            rows.append([cid, text, paper, project, verdict(ok), evidence, why])
+            rows.append([cid, source, text, paper, project, verdict(ok), evidence, why])
         except NotRun as why:
-            rows.append([cid, text, paper, "", "not run", str(why), ""])
+            rows.append([cid, source, text, paper, "", "not run", str(why), ""])
     return rows
 
 
@@ -2077,15 +2213,15 @@ def diagnostics_section(diagnostics, claims):
              "design table named) and judged by its one-line rule. The `reason` of a claim "
              "that does not hold quotes the diagnostics it consults whose rule is met (all "
              "it consults when none is)."]
-    failing = [row for row in claims if row[4] == "no"]
+    failing = [row for row in claims if row[HOLDS] == "no"]
     explained = [row[0] for row in failing if any(
-        f"({key}) {d.title}" in row[6] and d.met for key, d in diagnostics.items())]
+        f"({key}) {d.title}" in row[REASON] and d.met for key, d in diagnostics.items())]
     if failing:
         lines += ["", f"Of the {len(failing)} claims that do not hold, {len(explained)} have a "
                   "diagnostic whose rule is met" + (f" ({', '.join(explained)})" if explained
                                                      else "") + "."]
     for key, d in diagnostics.items():
-        cited = [row[0] for row in claims if f"({key}) {d.title}" in row[6]]
+        cited = [row[0] for row in claims if f"({key}) {d.title}" in row[REASON]]
         state = "not computed" if d.met is None else "met" if d.met else "not met"
         explains = can.get(key, [])
         lines += ["", f"- **({key}) {d.title}** — may explain claim"
@@ -2107,7 +2243,7 @@ def figure_section(figure):
 
 
 def report(run, inputs, figures, claims, diagnostics):
-    held = [c[4] for c in claims]
+    held = [c[HOLDS] for c in claims]
     counts = ", ".join(f"{held.count(v)} {v}" for v in ("yes", "no", "not run"))
     by_name = {f.name: f for f in figures}
     parts = [f"# Section V reproduced: {run.resolve().name}",
@@ -2118,7 +2254,9 @@ def report(run, inputs, figures, claims, diagnostics):
              "rule. A relative difference below 1 % is 'equal within 1 %' and supports no "
              "'smaller' or 'larger'. " + PAIRING_RULE + " reason: for a claim that does not "
              "hold, the diagnostics of the next section that explain it.\n\n"
-             + md_table(CLAIM_HEADER, claims),
+             + md_table(CLAIM_HEADER, [c for c in claims if c[1] == PAPER]),
+             "## The project's own findings (not the paper's claims)\n\n"
+             + md_table(CLAIM_HEADER, [c for c in claims if c[1] == PROJECT]),
              diagnostics_section(diagnostics, claims),
              figure_section(by_name["fig3"]), rc_section(inputs), modes_section(inputs)]
     parts += [figure_section(by_name[f"fig{n}"]) for n in range(4, 15)]
@@ -2147,7 +2285,7 @@ def main(argv=None):
     write_atomic(run / "claims.csv", csv_text(CLAIM_HEADER, claims))
     write_atomic(run / "report.md", report(run, inputs, figures, claims, diagnostics))
     drawn = sum(not f.not_run for f in figures)
-    held = [c[4] for c in claims]
+    held = [c[HOLDS] for c in claims]
     print(f"{run}: {drawn}/{len(figures)} figures, claims: {held.count('yes')} hold, "
           f"{held.count('no')} do not, {held.count('not run')} not run; report.md written")
     return 0
