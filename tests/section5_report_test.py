@@ -336,6 +336,22 @@ def break_verdicts(run):
         (run / f"results/{name}.csv").unlink()
 
 
+def break_by_noise_and_flat_training(run):
+    """SG-Risk's objective VSC-Risk's times 1.02 +- 0.2 alternating by scenario: VSC-Risk's
+    mean 2 % below, but the paired differences' spread puts 0 inside their CI (claim 4).
+    SG's training curve flat: its final R0 its start's, however far below no-WADC's
+    (claim 13)."""
+    rows = read_rows(run / "results/delay.csv")
+    risk = {(r["level"], r["scenario"]): float(r["objective"]) for r in rows
+            if r["design"] == "VSC-Risk"}
+    for r in rows:
+        if r["design"] == "SG-Risk":
+            r["objective"] = str(risk[(r["level"], r["scenario"])]
+                                 * (1.02 + 0.2 * (-1) ** int(r["scenario"])))
+    write_csv(run / "results/delay.csv", list(rows[0]), [list(r.values()) for r in rows])
+    rewrite_rows(run / "curves/sg.curve.csv", lambda r: dict(r, R0="0.25"))
+
+
 def break_reasons_changed(run):
     """As break_for_reasons, SG's R0 in rc.csv 8 % higher, and scenarios 0 and 5 of
     packet_loss-0.05 not paired with the other loss sets."""
@@ -356,6 +372,7 @@ class Section5Report(unittest.TestCase):
         cls.absent_table = Path(cls.tmp.name) / "no-such-design-table.json"
         cls.runs = {"base": cls.base}
         for name, edit in (("broken", break_verdicts), ("reasons", break_for_reasons),
+                           ("noisy", break_by_noise_and_flat_training),
                            ("reasons_changed", break_reasons_changed)):
             cls.runs[name] = cls.copy(name)
             edit(cls.runs[name])
@@ -398,6 +415,59 @@ class Section5Report(unittest.TestCase):
         self.assertNotIn(f"swing peak {IMPULSE_HZ:g} Hz", claims(self.base)["1"]["project"])
         self.assertIn("## The project's own findings (not the paper's claims)",
                       (self.base / "report.md").read_text())
+
+    def test_report_opens_with_the_summary_and_bounds_its_cells(self):
+        lines = (self.base / "report.md").read_text().splitlines()
+        # A title, a two-line header, then the summary: every paper claim a row in a screen.
+        self.assertEqual(lines[0][:2], "# ")
+        start = lines.index("## Summary")
+        self.assertLessEqual(start, 5)
+        end = next(i for i in range(start + 1, len(lines)) if lines[i].startswith("## "))
+        self.assertLessEqual(end - start, 40)
+        summary = "\n".join(lines[start:end])
+        for cid, row in claims(self.base).items():
+            self.assertIn(f"| {cid} | ", summary, cid)
+        self.assertIn("### The project's own findings (not the paper's claims)", summary)
+        # No table cell of any report over 300 characters: the long evidence is in prose.
+        for name in self.runs:
+            text = (self.runs[name] / "report.md").read_text()
+            for line in text.splitlines():
+                if line.startswith("| "):
+                    for cell in re.split(r"(?<!\\)\|", line)[1:-1]:
+                        self.assertLessEqual(len(cell.strip()), 300, (name, cell[:80]))
+            self.assertIn("## Appendix: the claims in full", text)
+        self.assertIn("### Claim 12 (the project's own finding, not the paper's): holds: no",
+                      "\n".join(lines))
+
+    def test_a_holding_difference_needs_its_ci_on_the_papers_side(self):
+        run, result = self.runs["noisy"], self.results["noisy"]
+        self.assertEqual(result.returncode, 0, result.stderr)
+        row = claims(run)["4"]
+        self.assertEqual(row["holds"], "no")
+        # The failing case: at least 1 % lower, yet its paired 95 % CI straddles 0.
+        number = r"([-+][0-9.e+-]+)"
+        found = re.search(rf"VSC-Risk - SG-Risk: Δ {number}, CI \[{number}, {number}\] "
+                          rf"\({number} %\)", row["decisive"])
+        self.assertIsNotNone(found, row["decisive"])
+        low, high, percent = (float(found.group(k)) for k in (2, 3, 4))
+        self.assertLess(low, 0)
+        self.assertGreater(high, 0)
+        self.assertLessEqual(percent, -1)
+
+    def test_training_is_judged_against_its_start_gain(self):
+        base, noisy = claims(self.base)["13"], claims(self.runs["noisy"])["13"]
+        self.assertEqual((base["holds"], noisy["holds"]), ("yes", "no"))
+        # The open loop of the design table is unstable: its cost is no baseline.
+        self.assertIn("not a baseline: the open loop is unstable", base["evidence"])
+        self.assertIn("SG 0.25 vs 0.25", noisy["evidence"])
+
+    def test_op_msfd_on_completed_runs_and_synchronism_apart(self):
+        # break_for_reasons: VSC-OP lost the scenario with three lines out at level 10,
+        # VSC-Risk-OP's completed MSFD 1.5 times higher: the lost run no longer decides.
+        one = claims(self.runs["reasons"])
+        self.assertEqual((one["10"]["holds"], one["10s"]["holds"]), ("no", "yes"))
+        self.assertIn("operating_point 10: mean +", one["10"]["evidence"])
+        self.assertIn(f"(paired t, {SCENARIOS - 1} pairs)", one["10"]["evidence"])
 
     def test_lost_runs_are_counted_not_dropped(self):
         rows = [r for r in read_rows(self.base / "figures/fig8.csv")
@@ -442,7 +512,7 @@ class Section5Report(unittest.TestCase):
             if row["source"] == "paper":
                 self.assertEqual((row["holds"], row["reason"]), ("yes", ""), cid)
         report = (self.base / "report.md").read_text()
-        self.assertIn("| id | source | claim | paper | project | holds | evidence | reason |",
+        self.assertIn("| id | claim | paper's figure | holds? | paired Δ with 95 % CI | reason |",
                       report)
         section = report.split("## Why this model differs from the paper")[1].split("\n## ")[0]
         self.assertIn(f"R0 spread over SG, SG-Risk, VSC, VSC-Risk (rc.csv, max/min - 1) "

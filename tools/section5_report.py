@@ -26,14 +26,21 @@ and outside RUN_DIR, for the diagnostics of the claims that do not hold:
       FILE reads another (the tests' synthetic one)
 Writes, each file atomically (a temporary name in the same folder, then os.replace):
   figures/figN.png, figures/figN.csv   Figs. 3-14 and the data of each as plotted
-  claims.csv                      id,claim,paper,project,holds,evidence,reason: the paper's
-                                  claims judged on this run's numbers by the rule each one
-                                  states; reason, for a claim that does not hold, the
-                                  diagnostics that explain it (empty when it holds or was
-                                  not run)
-  report.md                       settings, claims, why this model differs from the paper
-                                  (the diagnostics, each a computed number and its rule),
-                                  figures, Table III, Rc, the DDS runs
+  claims.csv                      id,source,claim,paper,project,holds,evidence,reason,
+                                  decisive,reason_line: the paper's claims (source "paper")
+                                  and the project's own findings ("project") judged on this
+                                  run's numbers by the rule each one states; reason, for a
+                                  claim that does not hold, the diagnostics that explain it
+                                  (empty when it holds or was not run); decisive, the
+                                  comparison that fails (else the first) with its paired CI;
+                                  reason_line, the reason in a line
+  report.md                       a title, a two-line header, the summary table (the
+                                  paper's claims, then the project's findings apart), the
+                                  settings, why this model differs from the paper (the
+                                  diagnostics, each a computed number and its rule),
+                                  figures, Table III, Rc, the DDS runs, and an appendix
+                                  with every claim in full; no table cell over 300
+                                  characters
 Every number in the outputs is computed from the inputs. Runs that lost synchronism are
 counted and shown (in the box plots' labels, the bands' legends, the claims), never dropped.
 A malformed input (missing column, a non-number, in a gain file or the design table too)
@@ -689,6 +696,29 @@ def verdict(ok):
     return "yes" if ok else "no"
 
 
+def headline(label, d):
+    """A paired Delta for the summary table: the difference, its CI, the relative change."""
+    if math.isinf(d.a) or math.isinf(d.b):
+        return f"{label}: {fmt(d.a)} vs {fmt(d.b)} (lost synchronism)"
+    return f"{label}: Δ {d.value:+.3g}, CI [{d.low:+.3g}, {d.high:+.3g}] ({change(d.a, d.b)})"
+
+
+def decisive(cases):
+    """The summary of a claim's [(text, ok)] cases: the first that fails, else the first."""
+    failing = [text for text, ok in cases if not ok]
+    return (failing or [text for text, _ in cases] or ["-"])[0]
+
+
+def step_cases(label, series, stat, rising=True):
+    """[(text, ok)] of each step of series: its paired change and whether it goes the way
+    `rising` says, clearly (below)."""
+    out = []
+    for a, b in zip(series, series[1:]):
+        ok = below(a, b, stat) if rising else below(b, a, stat)
+        out.append((headline(label, paired_delta(b, a, stat)), ok))
+    return out
+
+
 # ---------------------------------------------------------------------------------------
 # Writing
 # ---------------------------------------------------------------------------------------
@@ -1101,15 +1131,20 @@ def smallest_fluctuation(inputs):
     designs = ("VSC-Risk", "DC-15", "DC-30")
     msfd = delay.at(h, designs, "msfd_coi_hz2")
     swing, band, where = swings(inputs, "fig4", designs)
-    ok, evidence = True, [f"h_max = {fmt(h)} s"]
+    cases, evidence = [], [f"h_max = {fmt(h)} s"]
     for dc in designs[1:]:
-        ok &= below(msfd["VSC-Risk"], msfd[dc], "mean")
-        ok &= lower(swing["VSC-Risk"][0], swing[dc][0])
+        cases += [(headline(f"MSFD VSC-Risk - {dc}", paired_delta(msfd["VSC-Risk"], msfd[dc],
+                                                                  "mean")),
+                   below(msfd["VSC-Risk"], msfd[dc], "mean")),
+                  (f"swing peak VSC-Risk vs {dc} (1 scenario, no CI): "
+                   f"{change(swing['VSC-Risk'][0], swing[dc][0])}",
+                   lower(swing["VSC-Risk"][0], swing[dc][0]))]
         evidence.append(f"vs {dc}: mean MSFD {contrast(msfd['VSC-Risk'], msfd[dc], 'mean')}; "
                         + versus("swing peak", swing["VSC-Risk"][0], swing[dc][0]))
     project = "; ".join(f"{d}: mean MSFD {fmt(msfd[d].mean)} Hz², swing peak "
                         f"{fmt(swing[d][0])} Hz" for d in designs)
-    return project, ok, "; ".join(evidence + [swing_text(swing, band, where), lost_text(msfd)])
+    return project, all(ok for _, ok in cases), \
+        "; ".join(evidence + [swing_text(swing, band, where), lost_text(msfd)]), decisive(cases)
 
 
 @claim("2", "DC-30 is worse than DC-15 at the highest h_max. Rule: DC-30's mean MSFD (COI) "
@@ -1124,8 +1159,11 @@ def dc_estimation_error(inputs):
     msfd = delay.at(h, designs, "msfd_coi_hz2")
     swing, band, where = swings(inputs, "fig4", designs)
     (peak15, settle15), (peak30, settle30) = swing["DC-15"], swing["DC-30"]
-    ok = below(msfd["DC-15"], msfd["DC-30"], "mean") and higher(peak30, peak15) and \
-        higher(settle30, settle15)
+    cases = [(headline("MSFD DC-30 - DC-15", paired_delta(msfd["DC-30"], msfd["DC-15"], "mean")),
+              below(msfd["DC-15"], msfd["DC-30"], "mean")),
+             (f"swing peak (1 scenario, no CI): {change(peak30, peak15)}", higher(peak30, peak15)),
+             (f"settling time (1 scenario, no CI): {fmt(settle30)} vs {fmt(settle15)} s "
+              f"({change(settle30, settle15)})", higher(settle30, settle15))]
     evidence = [f"h_max = {fmt(h)} s",
                 "DC-30 vs DC-15 mean MSFD " + contrast(msfd["DC-30"], msfd["DC-15"], "mean"),
                 versus("swing peak", peak30, peak15), versus("settling time", settle30, settle15),
@@ -1133,7 +1171,7 @@ def dc_estimation_error(inputs):
     project = "; ".join(f"{d}: mean MSFD {fmt(msfd[d].mean)} Hz², swing peak "
                         f"{fmt(swing[d][0])} Hz, settles at {fmt(swing[d][1])} s"
                         for d in designs)
-    return project, ok, "; ".join(evidence)
+    return project, all(ok for _, ok in cases), "; ".join(evidence), decisive(cases)
 
 
 PAIRS = (("SG-Risk", "SG"), ("VSC-Risk", "VSC"))
@@ -1148,7 +1186,7 @@ PAIRS = (("SG-Risk", "SG"), ("VSC-Risk", "VSC"))
        "the variance and also the maximum' (Fig. 8)")
 def risk_cuts_variance(inputs):
     delay = study(inputs, "delay")
-    cases, failed = [], []
+    cases, failed, summary = [], [], []
     for h in delay.levels():
         for risk, twin in PAIRS:
             s = delay.at(h, (risk, twin), "objective")
@@ -1156,6 +1194,10 @@ def risk_cuts_variance(inputs):
             mean, std, worst = (paired_delta(a, b, stat) for stat in ("mean", "std", "worst"))
             ok = a.lost <= b.lost and within(mean, SLIGHT) and \
                 below(a, b, "std") and below(a, b, "worst")
+            label = f"h {fmt(h)} {risk} - {twin}"
+            summary += [(headline(label + " mean", mean), within(mean, SLIGHT)),
+                        (headline(label + " std", std), below(a, b, "std")),
+                        (headline(label + " max", worst), below(a, b, "worst"))]
             text = (f"h {fmt(h)} {risk}/{twin}: mean {change(mean.a, mean.b)} ({mean.text()}), "
                     f"std {change(std.a, std.b)} ({std.text()}), max "
                     f"{change(worst.a, worst.b)} ({worst.text()}), lost "
@@ -1164,7 +1206,7 @@ def risk_cuts_variance(inputs):
             if not ok:
                 failed.append(text)
     project = f"{len(cases) - len(failed)}/{len(cases)} (pair, h_max) cases meet the rule"
-    return project, not failed, "; ".join(cases)
+    return project, not failed, "; ".join(cases), decisive(summary)
 
 
 @claim("4", "VSCs improve the objective: VSC beats SG and VSC-Risk beats SG-Risk at each "
@@ -1173,14 +1215,17 @@ def risk_cuts_variance(inputs):
        "'VSC and VSC-Risk respectively outperform SG and SG-Risk' (Fig. 8)")
 def vscs_improve(inputs):
     delay = study(inputs, "delay")
-    cases, wins = [], 0
+    cases, summary = [], []
     for h in delay.levels():
         for vsc, sg in (("VSC", "SG"), ("VSC-Risk", "SG-Risk")):
             s = delay.at(h, (vsc, sg), "objective")
-            wins += below(s[vsc], s[sg], "mean")
+            summary.append((headline(f"h {fmt(h)} {vsc} - {sg}", paired_delta(s[vsc], s[sg],
+                                                                             "mean")),
+                            below(s[vsc], s[sg], "mean")))
             cases.append(f"h {fmt(h)}: {vsc}/{sg} mean {contrast(s[vsc], s[sg], 'mean')}")
+    wins = sum(ok for _, ok in summary)
     return f"{wins}/{len(cases)} (pair, h_max) cases at least 1 % lower", \
-        wins == len(cases), "; ".join(cases)
+        wins == len(cases), "; ".join(cases), decisive(summary)
 
 
 @claim("5", "Performance degrades with delay. Rule: VSC-Risk's mean objective rises by at "
@@ -1194,7 +1239,8 @@ def degrades_with_delay(inputs):
     series = [delay.at(h, ("VSC-Risk",), "objective")["VSC-Risk"] for h in levels]
     project = ", ".join(f"h {fmt(h)}: {fmt(s.mean)}" for h, s in zip(levels, series))
     return project, rises(series, "mean"), \
-        f"mean objective of VSC-Risk, step to step: {steps(series, 'mean')}"
+        f"mean objective of VSC-Risk, step to step: {steps(series, 'mean')}", \
+        decisive(step_cases("VSC-Risk mean objective, a step of h_max", series, "mean"))
 
 
 def least_inter_area_damping(inputs):
@@ -1222,7 +1268,9 @@ def damping_improves(inputs):
     ok = all(higher(least[a], least[b]) for a, b in comparisons)
     project = ", ".join(f"{d} {fmt(least[d])}" for d in TRAINED)
     evidence = "; ".join(versus(f"{a}/{b}", least[a], least[b]) for a, b in comparisons)
-    return "least inter-area damping: " + project, ok, evidence
+    summary = decisive([(versus(f"{a} - {b} (computed, no CI)", least[a], least[b]),
+                         higher(least[a], least[b])) for a, b in comparisons])
+    return "least inter-area damping: " + project, ok, evidence, summary
 
 
 @claim("7", "The risk designs meet the risk constraint and their twins do not. Rule: "
@@ -1247,7 +1295,7 @@ def risk_constraint_met(inputs):
                        f"c = {fmt(c)} {'<' if c < b['Rc'] else '>='} Rc({twin}) = {fmt(b['Rc'])}")
         evidence.append(f"{risk}: c - Rc = {margin(c - a['Rc'], a['Rc_standard_error'])}; "
                         f"{twin}: Rc - c = {margin(b['Rc'] - c, b['Rc_standard_error'])}")
-    return "; ".join(project), ok, "; ".join(evidence)
+    return "; ".join(project), ok, "; ".join(evidence), evidence[0]
 
 
 def margin(difference, standard_error):
@@ -1267,11 +1315,13 @@ def state_cost_at_high_delay(inputs):
     delay, h = highest_delay(inputs)
     s = delay.at(h, ("VSC-Risk", "VSC"), "state_cost")
     a, b = s["VSC-Risk"], s["VSC"]
-    ok = below(a, b, "mean") and below(a, b, "range")
+    cases = [(headline(f"VSC-Risk - VSC {stat}", paired_delta(a, b, stat)), below(a, b, stat))
+             for stat in ("mean", "range")]
+    ok = all(good for _, good in cases)
     project = (f"h_max = {fmt(h)} s: VSC-Risk mean {fmt(a.mean)} range [{fmt(a.min)}, "
                f"{fmt(a.max)}]; VSC mean {fmt(b.mean)} range [{fmt(b.min)}, {fmt(b.max)}]")
     evidence = f"mean {contrast(a, b, 'mean')}; range {contrast(a, b, 'range')}"
-    return project, ok, evidence + "; " + lost_text(s)
+    return project, ok, evidence + "; " + lost_text(s), decisive(cases)
 
 
 def tolerance_series(inputs, metric):
@@ -1294,7 +1344,10 @@ def tolerance_trend(inputs, column, std_trend):
     series = tolerance_series(inputs, column)
     stats = [s for *_, s in series]
     evidence = f"with growing c, mean: {steps(stats, 'mean')}; std: {steps(stats, 'std')}"
-    return tolerance_text(series), rises(stats, "mean") and std_trend(stats, "std"), evidence
+    cases = step_cases("mean, a step of c", stats, "mean") + \
+        step_cases("std, a step of c", stats, "std", rising=std_trend is rises)
+    return tolerance_text(series), rises(stats, "mean") and std_trend(stats, "std"), evidence, \
+        decisive(cases)
 
 
 @claim("9a", "Fig. 10(b): a smaller c gives a smaller state cost, in mean and variance. "
@@ -1321,13 +1374,15 @@ def risk_reduces_msfd(inputs, names, risk, twin, compare=below):
     if not present:
         raise NotRun(" and ".join(f"results/{n}.csv" for n in names) + " absent")
     worst = "worst" if compare is below else "max"
-    ok, project, evidence = True, [], []
+    ok, project, evidence, cases = True, [], [], []
     for name in present:
         st = inputs.studies[name]
         for lv in st.levels():
             s = st.at(lv, (risk, twin), "msfd_coi_hz2")
             a, b = s[risk], s[twin]
             ok &= compare(a, b, "mean") and compare(a, b, worst)
+            cases += [(headline(f"{name} {fmt(lv)} {stat} MSFD", paired_delta(a, b, stat)),
+                       compare(a, b, stat)) for stat in ("mean", worst)]
             project.append(f"{name} {fmt(lv)}: mean {fmt(a.mean)} vs {fmt(b.mean)}")
             if compare is below:
                 evidence.append(f"{name} {fmt(lv)}: mean {contrast(a, b, 'mean')}, max "
@@ -1336,7 +1391,7 @@ def risk_reduces_msfd(inputs, names, risk, twin, compare=below):
                 mean, top = paired_delta(a, b, "mean"), paired_delta(a, b, worst)
                 evidence.append(f"{name} {fmt(lv)}: mean {change(mean.a, mean.b)} "
                                 f"({mean.text()}), max {change(top.a, top.b)} ({top.text()})")
-    return "; ".join(project), ok, "; ".join(evidence)
+    return "; ".join(project), ok, "; ".join(evidence), decisive(cases)
 
 
 @claim("10", "VSC-Risk-OP reduces the MSFD against VSC-OP at every operating-point level. "
@@ -1368,7 +1423,7 @@ def op_synchronism(inputs):
         project.append(f"operating_point {fmt(lv)}: lost VSC-Risk-OP {len(lost['VSC-Risk-OP'])}"
                        f", VSC-OP {len(lost['VSC-OP'])}")
     evidence = f"scenarios only VSC-OP lost: {only_twin}; only VSC-Risk-OP lost: {only_risk}"
-    return "; ".join(project), ok and only_twin > only_risk, evidence
+    return "; ".join(project), ok and only_twin > only_risk, evidence, evidence
 
 
 @claim("11", "VSC-Risk-PL reduces the MSFD against VSC-PL at every p, in each loss model "
@@ -1389,15 +1444,16 @@ def pl_growth(inputs):
     present = [n for n in ("packet_loss", "packet_loss_slot") if n in inputs.studies]
     if not present:
         raise NotRun("results/packet_loss.csv and results/packet_loss_slot.csv absent")
-    ok, project, evidence = True, [], []
+    ok, project, evidence, cases = True, [], [], []
     for name in present:
         st = inputs.studies[name]
         for design in ("VSC-PL", "VSC-Risk-PL"):
             series = [st.at(lv, (design,), "msfd_coi_hz2")[design] for lv in st.levels()]
             ok &= rises(series, "mean")
+            cases += step_cases(f"{name} {design} mean MSFD, a step of p", series, "mean")
             project.append(f"{name} {design}: " + ", ".join(fmt(s.mean) for s in series))
             evidence.append(f"{name} {design}: {steps(series, 'mean')}")
-    return "; ".join(project), ok, "; ".join(evidence)
+    return "; ".join(project), ok, "; ".join(evidence), decisive(cases)
 
 
 @claim("12", "No WADC design lost synchronism. Rule: no run of any design but no-WADC (the "
@@ -1427,7 +1483,7 @@ def synchronism_kept(inputs):
                                 + (f", {incomplete} incomplete" if incomplete else ""))
     project = f"{lost}/{runs} WADC runs lost synchronism" + \
         (f"; no-WADC: {', '.join(baseline)}" if baseline else "")
-    return project, lost == 0, "; ".join(evidence) or "every run completed"
+    return project, lost == 0, "; ".join(evidence) or "every run completed", project
 
 
 def open_loop_stable(inputs):
@@ -1453,6 +1509,8 @@ def training_beats_baseline(inputs):
     start = {d: t.rows[0]["R0"] for d, t in inputs.curves.items()}
     final = {d: t.rows[-1]["R0"] for d, t in inputs.curves.items()}
     ok = all(lower(final[d], start[d]) for d in final)
+    summary = decisive([(f"{d} final - start R0 (computed, no CI): {change(final[d], start[d])}",
+                         lower(final[d], start[d])) for d in final])
     evidence = ["against the start gain: " + "; ".join(
         f"{d} {fmt(final[d])} vs {fmt(start[d])} ({100 * relative(final[d], start[d]):+.3g} %)"
         for d in final)]
@@ -1461,12 +1519,16 @@ def training_beats_baseline(inputs):
         ok &= all(r0 < inputs.baseline for r0 in final.values())
         evidence.append(f"against no-WADC {fmt(inputs.baseline)}: " + "; ".join(
             versus(d, r0, inputs.baseline) for d, r0 in final.items()))
+    elif stable is None:
+        evidence.append("no-WADC not a baseline: the open loop's stability is unknown (the "
+                        "design table does not list it)")
+    elif stable:
+        evidence.append("no-WADC not compared: curves/no-wadc.json absent")
     else:
-        why = "unstable" if stable is False else "of unknown stability (no design table)"
         evidence.append(f"no-WADC ({fmt(inputs.baseline) if inputs.baseline else 'absent'}) "
-                        f"not a baseline: the open loop is {why}")
+                        "not a baseline: the open loop is unstable")
     project = ", ".join(f"{d} {fmt(start[d])} -> {fmt(final[d])}" for d in final)
-    return "R0 start -> final: " + project, ok, "; ".join(evidence)
+    return "R0 start -> final: " + project, ok, "; ".join(evidence), summary
 
 
 # ---------------------------------------------------------------------------------------
@@ -2022,8 +2084,8 @@ def peak_first_swing(inputs):
 # words its evidence must contain for it to apply (None: always). Any claim whose evidence
 # says the lost-synchronism counts decided also consults diagnostic 6.
 CITES = {
-    "1": [("4", None), ("5a", None), ("8", None), ("3", None)],
-    "2": [("8", None), ("4", None), ("3", None)],
+    "1": [("4", None), ("5a", None), ("3", None)],
+    "2": [("4", None), ("3", None)],
     "3": [("1a", EQUAL), ("2a", None)],
     "4": [("1a", EQUAL), ("2a", None)],
     "5": [("3", None)],
@@ -2058,14 +2120,30 @@ def cites(cid, evidence):
     return listed
 
 
+def consulted(cid, evidence, diagnostics):
+    """(the diagnostics a claim consults, the keys it skips: their words not in evidence)."""
+    listed = cites(cid, evidence)
+    used = [diagnostics[key] for key, words in listed if words is None or words in evidence]
+    skipped = [key for key, words in listed if not (words is None or words in evidence)]
+    return used, skipped
+
+
+def reason_line(cid, evidence, diagnostics):
+    """The reason in a line: the first diagnostic met, with how many more."""
+    met = [d for d in consulted(cid, evidence, diagnostics)[0] if d.met]
+    if not met:
+        return "no diagnostic of this tool explains it"
+    more = f" (+{len(met) - 1} more)" if len(met) > 1 else ""
+    return f"({met[0].key}) {met[0].title}{more}"
+
+
 def reason(cid, evidence, diagnostics):
     """Why a claim that does not hold fails here: the diagnostics whose rule is met (and
     those not computed, naming the file absent), or all consulted when none is met."""
     listed = cites(cid, evidence)
     if not listed:
         return f"no diagnostic of this tool addresses claim {cid}; the evidence gives its numbers"
-    used = [diagnostics[key] for key, words in listed if words is None or words in evidence]
-    skipped = [key for key, words in listed if not (words is None or words in evidence)]
+    used, skipped = consulted(cid, evidence, diagnostics)
     met = [d for d in used if d.met]
     absent = [d for d in used if d.met is None]
     if met:
@@ -2078,19 +2156,46 @@ def reason(cid, evidence, diagnostics):
     return head + "; ".join(pieces)
 
 
-CLAIM_HEADER = ["id", "source", "claim", "paper", "project", "holds", "evidence", "reason"]
-HOLDS, EVIDENCE, REASON = 5, 6, 7  # columns of a claim row
+# Claim id -> (the claim in a few words, where the paper shows it), for the summary table.
+SUMMARY = {
+    "1": ("VSC-Risk fluctuates less than DC-15 and DC-30", "Fig. 4"),
+    "2": ("DC-30 is worse than DC-15 (peak, settling, MSFD)", "Fig. 4"),
+    "3": ("risk: mean slightly up, std and max down", "Fig. 8"),
+    "4": ("VSC beats SG, VSC-Risk beats SG-Risk", "Fig. 8"),
+    "5": ("performance degrades with delay", "Fig. 5"),
+    "6": ("risk and VSCs raise inter-area damping", "Table III"),
+    "7": ("risk designs meet Rc <= c, their twins do not", "Sec. V-B"),
+    "8": ("risk cuts the state cost and its range at high delay", "Fig. 9"),
+    "9a": ("a smaller c: smaller state cost, mean and std", "Fig. 10(b)"),
+    "9b": ("a smaller c: smaller objective, higher std", "Fig. 10(a)"),
+    "10": ("VSC-Risk-OP lowers the MSFD at every level", "Fig. 12"),
+    "10s": ("VSC-Risk-OP keeps synchronism where VSC-OP loses it", "Fig. 12"),
+    "11": ("VSC-Risk-PL lowers the MSFD at every p", "Fig. 14"),
+    "11b": ("the MSFD grows with p", "Fig. 14"),
+    "12": ("no WADC run loses synchronism", "-"),
+    "13": ("training ends below its start gain", "Fig. 3"),
+}
+
+
+CLAIM_HEADER = ["id", "source", "claim", "paper", "project", "holds", "evidence", "reason",
+                "decisive", "reason_line"]
+HOLDS, EVIDENCE, REASON, DECISIVE, REASON_LINE = 5, 6, 7, 8, 9  # columns of a claim row
 
 
 def make_claims(inputs, diagnostics):
+    """Rows of CLAIM_HEADER; decisive: the comparison that fails (else the first), paired
+    with its CI where the claim compares sets; reason_line: the reason in a line."""
     rows = []
     for cid, source, text, paper, judge in CLAIMS:
         try:
-            project, ok, evidence = judge(inputs)
+            project, ok, evidence, summary = judge(inputs)
             why = "" if ok else reason(cid, evidence, diagnostics)
-            rows.append([cid, source, text, paper, project, verdict(ok), evidence, why])
+            line = "meets its rule" if ok else reason_line(cid, evidence, diagnostics)
+            rows.append([cid, source, text, paper, project, verdict(ok), evidence, why, summary,
+                         line])
         except NotRun as why:
-            rows.append([cid, source, text, paper, "", "not run", str(why), ""])
+            rows.append([cid, source, text, paper, "", "not run", str(why), "", "",
+                         f"not run: {why}"])
     return rows
 
 
@@ -2098,8 +2203,14 @@ def make_claims(inputs, diagnostics):
 # The report
 # ---------------------------------------------------------------------------------------
 
+MAX_CELL = 300  # characters of a table cell; longer text goes to the appendix
+
+
 def md_cell(value):
-    return str(value).replace("|", "\\|").replace("\n", " ")
+    text = str(value).replace("\n", " ")
+    if len(text) > MAX_CELL:
+        text = text[:MAX_CELL - 1] + "…"
+    return text.replace("|", "\\|")
 
 
 def md_table(header, rows):
@@ -2111,8 +2222,30 @@ def md_table(header, rows):
 def settings_section(inputs):
     if inputs.manifest is None:
         return "## Run settings\n\nmanifest.json absent."
-    rows = [[k, v if isinstance(v, str) else json.dumps(v)] for k, v in inputs.manifest.items()]
+    rows = setting_rows("", inputs.manifest)
     return "## Run settings (manifest.json)\n\n" + md_table(["setting", "value"], rows)
+
+
+def setting_text(value):
+    if isinstance(value, dict):
+        return ", ".join(f"{k}: {setting_text(v)}" for k, v in value.items())
+    if isinstance(value, list):
+        return ", ".join(setting_text(v) for v in value)
+    return value if isinstance(value, str) else fmt(value) if isinstance(
+        value, (int, float)) else json.dumps(value)
+
+
+def setting_rows(prefix, settings):
+    """[key, value] rows of a settings object, a nested object too long for a cell split
+    into a row per key."""
+    rows = []
+    for key, value in settings.items():
+        text = setting_text(value)
+        if isinstance(value, dict) and len(text) > MAX_CELL:
+            rows += setting_rows(f"{prefix}{key}.", value)
+        else:
+            rows.append([prefix + key, text])
+    return rows
 
 
 def studies_section(inputs):
@@ -2242,25 +2375,54 @@ def figure_section(figure):
     return "\n".join(body)
 
 
+SUMMARY_HEADER = ["id", "claim", "paper's figure", "holds?", "paired Δ with 95 % CI",
+                  "reason"]
+
+
+def summary_rows(claims, source):
+    return [[c[0], SUMMARY.get(c[0], (c[2], "-"))[0], SUMMARY.get(c[0], ("", "-"))[1],
+             c[HOLDS], c[DECISIVE] or "-", c[REASON_LINE]] for c in claims if c[1] == source]
+
+
+def summary_section(claims):
+    """The claims in a screen: the paper's, then the project's own findings apart."""
+    return ("## Summary\n\n" + md_table(SUMMARY_HEADER, summary_rows(claims, PAPER))
+            + "\n\n### The project's own findings (not the paper's claims)\n\n"
+            + md_table(SUMMARY_HEADER, summary_rows(claims, PROJECT)))
+
+
+def claims_appendix(claims):
+    """Every claim in full: its rule, the paper's words, this run's numbers, the evidence
+    and the reason, as paragraphs (no table cell holds them)."""
+    parts = ["## Appendix: the claims in full", "holds: whether the run's numbers meet the "
+             "claim's rule. A relative difference below 1 % is 'equal within 1 %' and "
+             "supports no 'smaller' or 'larger'; a 'smaller' or 'larger' also needs the paired "
+             "95 % CI on its side of 0. " + PAIRING_RULE + " reason: for a claim that does not "
+             "hold, the diagnostics (section 'Why this model differs from the paper') that "
+             "explain it."]
+    for c in claims:
+        whose = "the paper's" if c[1] == PAPER else "the project's own finding, not the paper's"
+        parts.append(f"### Claim {c[0]} ({whose}): holds: {c[HOLDS]}\n\n{c[2]}\n\n"
+                     f"Paper: {c[3]}\n\nThis run: {c[4] or '-'}\n\nEvidence: {c[EVIDENCE]}"
+                     + (f"\n\nReason: {c[REASON]}" if c[REASON] else ""))
+    return "\n\n".join(parts)
+
+
 def report(run, inputs, figures, claims, diagnostics):
-    held = [c[HOLDS] for c in claims]
-    counts = ", ".join(f"{held.count(v)} {v}" for v in ("yes", "no", "not run"))
+    paper = [c[HOLDS] for c in claims if c[1] == PAPER]
+    counts = ", ".join(f"{paper.count(v)} {v}" for v in ("yes", "no", "not run"))
     by_name = {f.name: f for f in figures}
     parts = [f"# Section V reproduced: {run.resolve().name}",
              "Written by tools/section5_report.py from this folder's CSVs; every number "
-             "below is computed from them.",
+             f"below is computed from them. The paper's claims: {counts}.\n"
+             "Rules, evidence and diagnostics: the appendix and the sections after the "
+             "summary; every comparison of sets is paired by scenario.",
+             summary_section(claims),
              settings_section(inputs),
-             f"## Claims ({counts})\n\nholds: whether the run's numbers meet the claim's "
-             "rule. A relative difference below 1 % is 'equal within 1 %' and supports no "
-             "'smaller' or 'larger'. " + PAIRING_RULE + " reason: for a claim that does not "
-             "hold, the diagnostics of the next section that explain it.\n\n"
-             + md_table(CLAIM_HEADER, [c for c in claims if c[1] == PAPER]),
-             "## The project's own findings (not the paper's claims)\n\n"
-             + md_table(CLAIM_HEADER, [c for c in claims if c[1] == PROJECT]),
              diagnostics_section(diagnostics, claims),
              figure_section(by_name["fig3"]), rc_section(inputs), modes_section(inputs)]
     parts += [figure_section(by_name[f"fig{n}"]) for n in range(4, 15)]
-    parts += [studies_section(inputs), dds_section(inputs)]
+    parts += [studies_section(inputs), dds_section(inputs), claims_appendix(claims)]
     return "\n\n".join(parts) + "\n"
 
 
