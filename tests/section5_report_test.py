@@ -447,7 +447,7 @@ class Section5Report(unittest.TestCase):
         # The failing case: at least 1 % lower, yet its paired 95 % CI straddles 0.
         number = r"([-+][0-9.e+-]+)"
         found = re.search(rf"VSC-Risk - SG-Risk: Δ {number}, CI \[{number}, {number}\] "
-                          rf"\({number} %\)", row["decisive"])
+                          rf"\({number} %, CI", row["decisive"])
         self.assertIsNotNone(found, row["decisive"])
         low, high, percent = (float(found.group(k)) for k in (2, 3, 4))
         self.assertLess(low, 0)

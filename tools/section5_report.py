@@ -88,6 +88,7 @@ METRIC_LABEL = {"objective": "LQR objective", "state_cost": "state cost",
 # Relative differences below NOISE are 'equal within 1 %': no claim of "smaller" or
 # "larger" rests on them. SLIGHT bounds the paper's "slightly increased" mean.
 NOISE = 0.01
+EQUAL = "equal within 1 %"  # change()'s words for a difference below NOISE
 SLIGHT = 0.05
 
 # Cell kinds: text, 0/1, an integer, a finite number, a number that may be nan/inf or
@@ -528,7 +529,7 @@ def change(a, b):
     if math.isnan(r):
         return "not comparable"
     if abs(r) < NOISE:
-        return "equal within 1 %"
+        return EQUAL
     if math.isinf(r):
         return "+inf" if r > 0 else "-inf"
     return f"{100 * r:+.1f} %"
@@ -595,6 +596,19 @@ class Delta:
     low: float    # the 95 % interval of value
     high: float
     pairs: int
+
+    def words(self):
+        """The relative change with its CI relative to b: 'equal within 1 %' says whether
+        the whole CI is inside +-1 % too."""
+        r = relative(self.a, self.b)
+        if not (math.isfinite(r) and math.isfinite(self.low) and self.b != 0):
+            return change(self.a, self.b)
+        low, high = (100 * x / abs(self.b) for x in (self.low, self.high))
+        interval = f"CI {low:+.2g} % to {high:+.2g} %"
+        if abs(r) >= NOISE:
+            return f"{100 * r:+.1f} %, {interval}"
+        inside = max(-low, high) < 100 * NOISE
+        return f"{EQUAL}, {interval}" + ("" if inside else ": not all inside")
 
     def text(self):
         method = "paired t" if self.stat == "mean" else "bootstrap"
@@ -666,14 +680,14 @@ def contrast(a, b, stat):
     if a.lost != b.lost:
         return f"{fmt(d.a)} vs {fmt(d.b)} (lost synchronism {a.lost}/{a.runs} vs " \
                f"{b.lost}/{b.runs}, which decides), {d.text()}"
-    return f"{fmt(d.a)} vs {fmt(d.b)} ({change(d.a, d.b)}; {d.text()})"
+    return f"{fmt(d.a)} vs {fmt(d.b)} ({d.words()}; {d.text()})"
 
 
 def steps(series, stat):
     """The paired change of `stat` between consecutive Stats of series, in words."""
     def step(a, b):
         d = paired_delta(b, a, stat)
-        lost = f"lost {a.lost} -> {b.lost}" if a.lost != b.lost else change(d.a, d.b)
+        lost = f"lost {a.lost} -> {b.lost}" if a.lost != b.lost else d.words()
         return f"{lost} ({d.text()})"
     return ", ".join(step(a, b) for a, b in zip(series, series[1:]))
 
@@ -700,7 +714,7 @@ def headline(label, d):
     """A paired Delta for the summary table: the difference, its CI, the relative change."""
     if math.isinf(d.a) or math.isinf(d.b):
         return f"{label}: {fmt(d.a)} vs {fmt(d.b)} (lost synchronism)"
-    return f"{label}: Δ {d.value:+.3g}, CI [{d.low:+.3g}, {d.high:+.3g}] ({change(d.a, d.b)})"
+    return f"{label}: Δ {d.value:+.3g}, CI [{d.low:+.3g}, {d.high:+.3g}] ({d.words()})"
 
 
 def decisive(cases):
@@ -1198,9 +1212,9 @@ def risk_cuts_variance(inputs):
             summary += [(headline(label + " mean", mean), within(mean, SLIGHT)),
                         (headline(label + " std", std), below(a, b, "std")),
                         (headline(label + " max", worst), below(a, b, "worst"))]
-            text = (f"h {fmt(h)} {risk}/{twin}: mean {change(mean.a, mean.b)} ({mean.text()}), "
-                    f"std {change(std.a, std.b)} ({std.text()}), max "
-                    f"{change(worst.a, worst.b)} ({worst.text()}), lost "
+            text = (f"h {fmt(h)} {risk}/{twin}: mean {mean.words()}, within ±5 %: "
+                    f"{verdict(within(mean, SLIGHT))} ({mean.text()}), std {std.words()} "
+                    f"({std.text()}), max {worst.words()} ({worst.text()}), lost "
                     f"{a.lost}/{a.runs} vs {b.lost}/{b.runs}")
             cases.append(text + ("" if ok else " (fails)"))
             if not ok:
@@ -1389,8 +1403,8 @@ def risk_reduces_msfd(inputs, names, risk, twin, compare=below):
                                 f"{contrast(a, b, worst)}")
             else:
                 mean, top = paired_delta(a, b, "mean"), paired_delta(a, b, worst)
-                evidence.append(f"{name} {fmt(lv)}: mean {change(mean.a, mean.b)} "
-                                f"({mean.text()}), max {change(top.a, top.b)} ({top.text()})")
+                evidence.append(f"{name} {fmt(lv)}: mean {mean.words()} ({mean.text()}), "
+                                f"max {top.words()} ({top.text()})")
     return "; ".join(project), ok, "; ".join(evidence), decisive(cases)
 
 
@@ -1509,7 +1523,8 @@ def training_beats_baseline(inputs):
     start = {d: t.rows[0]["R0"] for d, t in inputs.curves.items()}
     final = {d: t.rows[-1]["R0"] for d, t in inputs.curves.items()}
     ok = all(lower(final[d], start[d]) for d in final)
-    summary = decisive([(f"{d} final - start R0 (computed, no CI): {change(final[d], start[d])}",
+    summary = decisive([(f"{d} final vs start R0 (computed, no CI): {fmt(final[d])} vs "
+                         f"{fmt(start[d])} ({100 * relative(final[d], start[d]):+.2g} %)",
                          lower(final[d], start[d])) for d in final])
     evidence = ["against the start gain: " + "; ".join(
         f"{d} {fmt(final[d])} vs {fmt(start[d])} ({100 * relative(final[d], start[d]):+.3g} %)"
@@ -1540,7 +1555,6 @@ SPREAD_RATIO = 5     # scenario std / largest difference of the designs' means
 CORRELATION = 0.9    # of two designs' values across the same scenarios
 MARGIN_RATIO = 1.5   # smallest delay margin / largest h_max tested
 
-EQUAL = "equal within 1 %"  # change()'s words for a difference below NOISE
 DECIDES = "which decides"   # contrast()'s words when lost-synchronism counts decide
 
 
@@ -2270,7 +2284,7 @@ def studies_section(inputs):
                      "synchronism run makes the worst case inf.\n\n" + md_table(
                          ["level", "design", "runs", "completed", "lost", "objective mean",
                           "std", "min", "max", "state cost mean", "MSFD mean",
-                          "MSFD worst", "peak bus 3 worst (Hz)"], rows))
+                          "MSFD worst", "peak bus 3 worst, whole run (Hz)"], rows))
     return "\n\n".join(parts)
 
 
