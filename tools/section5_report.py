@@ -2237,7 +2237,8 @@ def settings_section(inputs):
     if inputs.manifest is None:
         return "## Run settings\n\nmanifest.json absent."
     rows = setting_rows("", inputs.manifest)
-    return "## Run settings (manifest.json)\n\n" + md_table(["setting", "value"], rows)
+    return "## Run settings (manifest.json)\n\nA value longer than a cell ends in '…'; " \
+        "manifest.json has it in full.\n\n" + md_table(["setting", "value"], rows)
 
 
 def setting_text(value):
@@ -2249,14 +2250,14 @@ def setting_text(value):
         value, (int, float)) else json.dumps(value)
 
 
-def setting_rows(prefix, settings):
-    """[key, value] rows of a settings object, a nested object too long for a cell split
-    into a row per key."""
+def setting_rows(prefix, settings, split=True):
+    """[key, value] rows of a settings object, a top-level object too long for a cell split
+    into a row per key (deeper ones are cut at the cell's length: manifest.json has them)."""
     rows = []
     for key, value in settings.items():
         text = setting_text(value)
-        if isinstance(value, dict) and len(text) > MAX_CELL:
-            rows += setting_rows(f"{prefix}{key}.", value)
+        if split and isinstance(value, dict) and len(text) > MAX_CELL:
+            rows += setting_rows(f"{prefix}{key}.", value, split=False)
         else:
             rows.append([prefix + key, text])
     return rows
