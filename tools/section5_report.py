@@ -26,14 +26,21 @@ and outside RUN_DIR, for the diagnostics of the claims that do not hold:
       FILE reads another (the tests' synthetic one)
 Writes, each file atomically (a temporary name in the same folder, then os.replace):
   figures/figN.png, figures/figN.csv   Figs. 3-14 and the data of each as plotted
-  claims.csv                      id,claim,paper,project,holds,evidence,reason: the paper's
-                                  claims judged on this run's numbers by the rule each one
-                                  states; reason, for a claim that does not hold, the
-                                  diagnostics that explain it (empty when it holds or was
-                                  not run)
-  report.md                       settings, claims, why this model differs from the paper
-                                  (the diagnostics, each a computed number and its rule),
-                                  figures, Table III, Rc, the DDS runs
+  claims.csv                      id,source,claim,paper,project,holds,evidence,reason,
+                                  decisive,reason_line: the paper's claims (source "paper")
+                                  and the project's own findings ("project") judged on this
+                                  run's numbers by the rule each one states; reason, for a
+                                  claim that does not hold, the diagnostics that explain it
+                                  (empty when it holds or was not run); decisive, the
+                                  comparison that fails (else the first) with its paired CI;
+                                  reason_line, the reason in a line
+  report.md                       a title, a two-line header, the summary table (the
+                                  paper's claims, then the project's findings apart), the
+                                  settings, why this model differs from the paper (the
+                                  diagnostics, each a computed number and its rule),
+                                  figures, Table III, Rc, the DDS runs, and an appendix
+                                  with every claim in full; no table cell over 300
+                                  characters
 Every number in the outputs is computed from the inputs. Runs that lost synchronism are
 counted and shown (in the box plots' labels, the bands' legends, the claims), never dropped.
 A malformed input (missing column, a non-number, in a gain file or the design table too)
@@ -81,6 +88,7 @@ METRIC_LABEL = {"objective": "LQR objective", "state_cost": "state cost",
 # Relative differences below NOISE are 'equal within 1 %': no claim of "smaller" or
 # "larger" rests on them. SLIGHT bounds the paper's "slightly increased" mean.
 NOISE = 0.01
+EQUAL = "equal within 1 %"  # change()'s words for a difference below NOISE
 SLIGHT = 0.05
 
 # Cell kinds: text, 0/1, an integer, a finite number, a number that may be nan/inf or
@@ -521,7 +529,7 @@ def change(a, b):
     if math.isnan(r):
         return "not comparable"
     if abs(r) < NOISE:
-        return "equal within 1 %"
+        return EQUAL
     if math.isinf(r):
         return "+inf" if r > 0 else "-inf"
     return f"{100 * r:+.1f} %"
@@ -547,8 +555,8 @@ def versus(name, a, b):
 
 BOOTSTRAP_RESAMPLES = 2000
 BOOTSTRAP_SEED = 20  # fixed: the same run gives the same intervals
-STATISTIC = {"mean": np.mean, "std": np.std, "worst": np.max, "min": np.min,
-             "range": np.ptp}
+STATISTIC = {"mean": np.mean, "std": np.std, "worst": np.max, "max": np.max, "min": np.min,
+             "range": np.ptp}  # "max": of the completed runs only, "worst": inf if one lost
 INFINITE_WHEN_LOST = ("worst", "range")  # as Stats has them
 PAIRING_RULE = (
     "Every comparison of two designs or two levels is paired by scenario (scenario n of "
@@ -589,6 +597,19 @@ class Delta:
     high: float
     pairs: int
 
+    def words(self):
+        """The relative change with its CI relative to b: 'equal within 1 %' says whether
+        the whole CI is inside +-1 % too."""
+        r = relative(self.a, self.b)
+        if not (math.isfinite(r) and math.isfinite(self.low) and self.b != 0):
+            return change(self.a, self.b)
+        low, high = (100 * x / abs(self.b) for x in (self.low, self.high))
+        interval = f"CI {low:+.2g} % to {high:+.2g} %"
+        if abs(r) >= NOISE:
+            return f"{100 * r:+.1f} %, {interval}"
+        inside = max(-low, high) < 100 * NOISE
+        return f"{EQUAL}, {interval}" + ("" if inside else ": not all inside")
+
     def text(self):
         method = "paired t" if self.stat == "mean" else "bootstrap"
         return f"Δ {self.value:+.3g}, 95 % CI [{self.low:+.3g}, {self.high:+.3g}] " \
@@ -628,13 +649,29 @@ LOST_RULE = " A run that lost synchronism is worse than any completed one: of tw
     "designs, the one with fewer such runs is the better whatever the statistic."
 
 
+def clearly_below(d):
+    """Delta d says a < b: by at least NOISE (relative), and its 95 % CI below 0."""
+    return lower(d.a, d.b) and d.high < 0
+
+
 def below(a, b, stat):
     """Stats a's `stat` clearly below b's: the lost-synchronism counts decide when they
-    differ, else the statistic over the scenarios both completed, by at least NOISE."""
+    differ, else the statistic over the scenarios both completed, by at least NOISE and
+    with the paired 95 % CI of a - b below 0."""
     if a.lost != b.lost:
         return a.lost < b.lost
-    d = paired_delta(a, b, stat)
-    return lower(d.a, d.b)
+    return clearly_below(paired_delta(a, b, stat))
+
+
+def below_completed(a, b, stat):
+    """As below, on the scenarios both completed whatever the lost-synchronism counts."""
+    return clearly_below(paired_delta(a, b, stat))
+
+
+def within(d, tolerance):
+    """Delta d's whole 95 % CI inside +-tolerance of b's statistic: equal within it."""
+    bound = tolerance * abs(d.b)
+    return math.isfinite(d.low) and -bound <= d.low and d.high <= bound
 
 
 def contrast(a, b, stat):
@@ -643,14 +680,14 @@ def contrast(a, b, stat):
     if a.lost != b.lost:
         return f"{fmt(d.a)} vs {fmt(d.b)} (lost synchronism {a.lost}/{a.runs} vs " \
                f"{b.lost}/{b.runs}, which decides), {d.text()}"
-    return f"{fmt(d.a)} vs {fmt(d.b)} ({change(d.a, d.b)}; {d.text()})"
+    return f"{fmt(d.a)} vs {fmt(d.b)} ({d.words()}; {d.text()})"
 
 
 def steps(series, stat):
     """The paired change of `stat` between consecutive Stats of series, in words."""
     def step(a, b):
         d = paired_delta(b, a, stat)
-        lost = f"lost {a.lost} -> {b.lost}" if a.lost != b.lost else change(d.a, d.b)
+        lost = f"lost {a.lost} -> {b.lost}" if a.lost != b.lost else d.words()
         return f"{lost} ({d.text()})"
     return ", ".join(step(a, b) for a, b in zip(series, series[1:]))
 
@@ -671,6 +708,29 @@ def lost_text(stats):
 
 def verdict(ok):
     return "yes" if ok else "no"
+
+
+def headline(label, d):
+    """A paired Delta for the summary table: the difference, its CI, the relative change."""
+    if math.isinf(d.a) or math.isinf(d.b):
+        return f"{label}: {fmt(d.a)} vs {fmt(d.b)} (lost synchronism)"
+    return f"{label}: Δ {d.value:+.3g}, CI [{d.low:+.3g}, {d.high:+.3g}] ({d.words()})"
+
+
+def decisive(cases):
+    """The summary of a claim's [(text, ok)] cases: the first that fails, else the first."""
+    failing = [text for text, ok in cases if not ok]
+    return (failing or [text for text, _ in cases] or ["-"])[0]
+
+
+def step_cases(label, series, stat, rising=True):
+    """[(text, ok)] of each step of series: its paired change and whether it goes the way
+    `rising` says, clearly (below)."""
+    out = []
+    for a, b in zip(series, series[1:]):
+        ok = below(a, b, stat) if rising else below(b, a, stat)
+        out.append((headline(label, paired_delta(b, a, stat)), ok))
+    return out
 
 
 # ---------------------------------------------------------------------------------------
@@ -997,11 +1057,12 @@ def make_figures(inputs, figdir):
 
 # (id, the claim and its rule, the paper's words, inputs -> (project, ok, evidence))
 CLAIMS = []
+PAPER, PROJECT = "paper", "project"  # whose claim: the paper's, or this project's finding
 
 
-def claim(cid, text, paper):
+def claim(cid, text, paper, source=PAPER):
     def register(fn):
-        CLAIMS.append((cid, text, paper, fn))
+        CLAIMS.append((cid, source, text, paper, fn))
         return fn
     return register
 
@@ -1011,50 +1072,120 @@ def highest_delay(inputs):
     return delay, delay.levels()[-1]
 
 
+# The exciter impulse moves bus 3's frequency at the first sample (t = 0.01 s) by the same
+# amount whatever the design: the design shows from the swing that follows.
+SWING_FROM_S = 0.1
+SETTLING_BAND = 0.02  # of the largest swing peak of the compared curves
+SWING_RULE = (f"swing peak: the largest |Δf| of bus 3 from {SWING_FROM_S} s on (after the "
+              "exciter impulse's own first samples); settling time: the time after which "
+              f"|Δf| stays within {100 * SETTLING_BAND:g} % of the largest swing peak of the "
+              "compared curves; both on traces/fig4.csv, the one scenario of the set the run "
+              "folder holds per-step traces of (results/ has whole-run peaks only), so they "
+              "carry no CI; a trace that stops (lost synchronism) has both infinite")
+
+
+def swing_peak(time_s, deviation, from_s=SWING_FROM_S):
+    """The largest |deviation| from from_s on; inf when the trace stops (NaN samples: the
+    run lost synchronism), nan when nothing is that late."""
+    late = np.asarray(deviation, dtype=float)[np.asarray(time_s) >= from_s]
+    if late.size == 0:
+        return math.nan
+    if np.isnan(late).any():
+        return math.inf
+    return float(np.max(np.abs(late)))
+
+
+def settling_time(time_s, deviation, band):
+    """The first sample time from which |deviation| stays within band to the trace's end;
+    inf when the last sample is outside it or the trace stops (NaN)."""
+    size = np.abs(np.asarray(deviation, dtype=float))
+    if np.isnan(size).any() or size[-1] > band:
+        return math.inf
+    outside = np.nonzero(size > band)[0]
+    return float(time_s[0] if outside.size == 0 else time_s[outside[-1] + 1])
+
+
+def trace_column(meta, columns, design):
+    """The column of a trace figure that holds `design`'s curve (its name, or a description
+    naming it first)."""
+    for column in columns:
+        described = str(meta.get("curves", {}).get(column, ""))
+        if column == design or described.split(" ")[0] == design:
+            return column
+    raise NotRun(f"no curve of {design} in its trace")
+
+
+def swings(inputs, fig, designs):
+    """({design: (swing peak, settling time)}, the band, the trace's set/scenario)."""
+    if fig not in inputs.traces:
+        raise NotRun(f"traces/{fig}.csv absent")
+    table, meta = inputs.traces[fig]
+    time = np.array([r["time_s"] for r in table.rows])
+    curves = {d: np.array([r[trace_column(meta, table.columns, d)] for r in table.rows],
+                          dtype=float) for d in designs}
+    peaks = {d: swing_peak(time, y) for d, y in curves.items()}
+    band = SETTLING_BAND * max((v for v in peaks.values() if math.isfinite(v)),
+                               default=math.nan)
+    out = {d: (peaks[d], settling_time(time, y, band)) for d, y in curves.items()}
+    return out, band, f"{meta.get('set', '?')}/{meta.get('scenario', '?')}"
+
+
+def swing_text(swing, band, where):
+    return f"traces/fig4.csv ({where}, band {fmt(band)} Hz): " + ", ".join(
+        f"{d} swing peak {fmt(p)} Hz, settles at {fmt(t)} s" for d, (p, t) in swing.items())
+
+
 @claim("1", "VSC-Risk has the smallest frequency fluctuation against DC-15 and DC-30 at "
-       "the highest h_max. Rule: VSC-Risk's mean MSFD (COI) and its worst peak bus-3 "
-       "deviation over the set are each at least 1 % below both DCs'." + LOST_RULE,
+       "the highest h_max. Rule: VSC-Risk's mean MSFD (COI) over the set at least 1 % below "
+       "both DCs', the paired 95 % CI below 0, and its swing peak at least 1 % below both "
+       "DCs' (" + SWING_RULE + ")." + LOST_RULE,
        "'VSC-Risk has the smallest frequency fluctuation' (Fig. 4, h_max = 0.10 s)")
 def smallest_fluctuation(inputs):
     delay, h = highest_delay(inputs)
     designs = ("VSC-Risk", "DC-15", "DC-30")
     msfd = delay.at(h, designs, "msfd_coi_hz2")
-    peak = delay.at(h, designs, "peak_bus3_hz")
-    ok, evidence = True, [f"h_max = {fmt(h)} s"]
+    swing, band, where = swings(inputs, "fig4", designs)
+    cases, evidence = [], [f"h_max = {fmt(h)} s"]
     for dc in designs[1:]:
-        ok &= below(msfd["VSC-Risk"], msfd[dc], "mean")
-        ok &= below(peak["VSC-Risk"], peak[dc], "worst")
+        cases += [(headline(f"MSFD VSC-Risk - {dc}", paired_delta(msfd["VSC-Risk"], msfd[dc],
+                                                                  "mean")),
+                   below(msfd["VSC-Risk"], msfd[dc], "mean")),
+                  (f"swing peak VSC-Risk vs {dc} (1 scenario, no CI): "
+                   f"{change(swing['VSC-Risk'][0], swing[dc][0])}",
+                   lower(swing["VSC-Risk"][0], swing[dc][0]))]
         evidence.append(f"vs {dc}: mean MSFD {contrast(msfd['VSC-Risk'], msfd[dc], 'mean')}; "
-                        f"worst peak {contrast(peak['VSC-Risk'], peak[dc], 'worst')}")
-    project = "; ".join(f"{d}: mean MSFD {fmt(msfd[d].mean)} Hz², worst peak "
-                        f"{fmt(peak[d].worst)} Hz" for d in designs)
-    return project, ok, "; ".join(evidence + [lost_text(msfd)])
+                        + versus("swing peak", swing["VSC-Risk"][0], swing[dc][0]))
+    project = "; ".join(f"{d}: mean MSFD {fmt(msfd[d].mean)} Hz², swing peak "
+                        f"{fmt(swing[d][0])} Hz" for d in designs)
+    return project, all(ok for _, ok in cases), \
+        "; ".join(evidence + [swing_text(swing, band, where), lost_text(msfd)]), decisive(cases)
 
 
-@claim("2", "DC-30 is worse than DC-15 at the highest h_max. Rule: DC-30's worst peak "
-       "bus-3 deviation and mean MSFD (COI) are each at least 1 % above DC-15's." + LOST_RULE,
+@claim("2", "DC-30 is worse than DC-15 at the highest h_max. Rule: DC-30's mean MSFD (COI) "
+       "over the set at least 1 % above DC-15's, the paired 95 % CI above 0, and its swing "
+       "peak and settling time each at least 1 % above DC-15's (" + SWING_RULE + ")."
+       + LOST_RULE,
        "'DC-30 ... increased the maximum frequency deviation and the time to reach "
        "steady-state as compared to DC-15'")
 def dc_estimation_error(inputs):
     delay, h = highest_delay(inputs)
     designs = ("DC-15", "DC-30")
     msfd = delay.at(h, designs, "msfd_coi_hz2")
-    peak = delay.at(h, designs, "peak_bus3_hz")
-    reached = delay.at(h, designs, "reached_s")
-    ok = below(peak["DC-15"], peak["DC-30"], "worst") and \
-        below(msfd["DC-15"], msfd["DC-30"], "mean")
-    settle = [f"{d} mean {fmt(float(np.nanmean(reached[d].values)))} s over "
-              f"{int(np.isfinite(reached[d].values).sum())} runs that reached it"
-              if np.isfinite(reached[d].values).any() else f"{d} never reached"
-              for d in designs]
+    swing, band, where = swings(inputs, "fig4", designs)
+    (peak15, settle15), (peak30, settle30) = swing["DC-15"], swing["DC-30"]
+    cases = [(headline("MSFD DC-30 - DC-15", paired_delta(msfd["DC-30"], msfd["DC-15"], "mean")),
+              below(msfd["DC-15"], msfd["DC-30"], "mean")),
+             (f"swing peak (1 scenario, no CI): {change(peak30, peak15)}", higher(peak30, peak15)),
+             (f"settling time (1 scenario, no CI): {fmt(settle30)} vs {fmt(settle15)} s "
+              f"({change(settle30, settle15)})", higher(settle30, settle15))]
     evidence = [f"h_max = {fmt(h)} s",
-                "DC-30 vs DC-15 worst peak " + contrast(peak["DC-30"], peak["DC-15"], "worst"),
-                "mean MSFD " + contrast(msfd["DC-30"], msfd["DC-15"], "mean"),
-                "time to steady state (not in the rule): " + ", ".join(settle),
-                lost_text(msfd)]
-    project = "; ".join(f"{d}: worst peak {fmt(peak[d].worst)} Hz, mean MSFD "
-                        f"{fmt(msfd[d].mean)} Hz²" for d in designs)
-    return project, ok, "; ".join(evidence)
+                "DC-30 vs DC-15 mean MSFD " + contrast(msfd["DC-30"], msfd["DC-15"], "mean"),
+                versus("swing peak", peak30, peak15), versus("settling time", settle30, settle15),
+                swing_text(swing, band, where), lost_text(msfd)]
+    project = "; ".join(f"{d}: mean MSFD {fmt(msfd[d].mean)} Hz², swing peak "
+                        f"{fmt(swing[d][0])} Hz, settles at {fmt(swing[d][1])} s"
+                        for d in designs)
+    return project, all(ok for _, ok in cases), "; ".join(evidence), decisive(cases)
 
 
 PAIRS = (("SG-Risk", "SG"), ("VSC-Risk", "VSC"))
@@ -1062,29 +1193,34 @@ PAIRS = (("SG-Risk", "SG"), ("VSC-Risk", "VSC"))
 
 @claim("3", "The risk constraint raises the mean objective slightly but cuts its variance "
        "and maximum (SG-Risk vs SG, VSC-Risk vs VSC at each h_max). Rule: the risk "
-       "design's mean within ±5 % of its twin's (and no more lost-synchronism runs), its std "
-       "and max each at least 1 % below." + LOST_RULE,
+       "design's mean equal within ±5 % of its twin's (the paired 95 % CI of the difference "
+       "inside ±5 % of the twin's mean; no more lost-synchronism runs), its std and max each "
+       "at least 1 % below, their CI below 0." + LOST_RULE,
        "'slightly increased the objective values on average, yet significantly reduced "
        "the variance and also the maximum' (Fig. 8)")
 def risk_cuts_variance(inputs):
     delay = study(inputs, "delay")
-    cases, failed = [], []
+    cases, failed, summary = [], [], []
     for h in delay.levels():
         for risk, twin in PAIRS:
             s = delay.at(h, (risk, twin), "objective")
             a, b = s[risk], s[twin]
             mean, std, worst = (paired_delta(a, b, stat) for stat in ("mean", "std", "worst"))
-            ok = a.lost <= b.lost and abs(relative(mean.a, mean.b)) <= SLIGHT and \
+            ok = a.lost <= b.lost and within(mean, SLIGHT) and \
                 below(a, b, "std") and below(a, b, "worst")
-            text = (f"h {fmt(h)} {risk}/{twin}: mean {change(mean.a, mean.b)} ({mean.text()}), "
-                    f"std {change(std.a, std.b)} ({std.text()}), max "
-                    f"{change(worst.a, worst.b)} ({worst.text()}), lost "
+            label = f"h {fmt(h)} {risk} - {twin}"
+            summary += [(headline(label + " mean", mean), within(mean, SLIGHT)),
+                        (headline(label + " std", std), below(a, b, "std")),
+                        (headline(label + " max", worst), below(a, b, "worst"))]
+            text = (f"h {fmt(h)} {risk}/{twin}: mean {mean.words()}, within ±5 %: "
+                    f"{verdict(within(mean, SLIGHT))} ({mean.text()}), std {std.words()} "
+                    f"({std.text()}), max {worst.words()} ({worst.text()}), lost "
                     f"{a.lost}/{a.runs} vs {b.lost}/{b.runs}")
             cases.append(text + ("" if ok else " (fails)"))
             if not ok:
                 failed.append(text)
     project = f"{len(cases) - len(failed)}/{len(cases)} (pair, h_max) cases meet the rule"
-    return project, not failed, "; ".join(cases)
+    return project, not failed, "; ".join(cases), decisive(summary)
 
 
 @claim("4", "VSCs improve the objective: VSC beats SG and VSC-Risk beats SG-Risk at each "
@@ -1093,14 +1229,17 @@ def risk_cuts_variance(inputs):
        "'VSC and VSC-Risk respectively outperform SG and SG-Risk' (Fig. 8)")
 def vscs_improve(inputs):
     delay = study(inputs, "delay")
-    cases, wins = [], 0
+    cases, summary = [], []
     for h in delay.levels():
         for vsc, sg in (("VSC", "SG"), ("VSC-Risk", "SG-Risk")):
             s = delay.at(h, (vsc, sg), "objective")
-            wins += below(s[vsc], s[sg], "mean")
+            summary.append((headline(f"h {fmt(h)} {vsc} - {sg}", paired_delta(s[vsc], s[sg],
+                                                                             "mean")),
+                            below(s[vsc], s[sg], "mean")))
             cases.append(f"h {fmt(h)}: {vsc}/{sg} mean {contrast(s[vsc], s[sg], 'mean')}")
+    wins = sum(ok for _, ok in summary)
     return f"{wins}/{len(cases)} (pair, h_max) cases at least 1 % lower", \
-        wins == len(cases), "; ".join(cases)
+        wins == len(cases), "; ".join(cases), decisive(summary)
 
 
 @claim("5", "Performance degrades with delay. Rule: VSC-Risk's mean objective rises by at "
@@ -1114,7 +1253,8 @@ def degrades_with_delay(inputs):
     series = [delay.at(h, ("VSC-Risk",), "objective")["VSC-Risk"] for h in levels]
     project = ", ".join(f"h {fmt(h)}: {fmt(s.mean)}" for h, s in zip(levels, series))
     return project, rises(series, "mean"), \
-        f"mean objective of VSC-Risk, step to step: {steps(series, 'mean')}"
+        f"mean objective of VSC-Risk, step to step: {steps(series, 'mean')}", \
+        decisive(step_cases("VSC-Risk mean objective, a step of h_max", series, "mean"))
 
 
 def least_inter_area_damping(inputs):
@@ -1142,7 +1282,9 @@ def damping_improves(inputs):
     ok = all(higher(least[a], least[b]) for a, b in comparisons)
     project = ", ".join(f"{d} {fmt(least[d])}" for d in TRAINED)
     evidence = "; ".join(versus(f"{a}/{b}", least[a], least[b]) for a, b in comparisons)
-    return "least inter-area damping: " + project, ok, evidence
+    summary = decisive([(versus(f"{a} - {b} (computed, no CI)", least[a], least[b]),
+                         higher(least[a], least[b])) for a, b in comparisons])
+    return "least inter-area damping: " + project, ok, evidence, summary
 
 
 @claim("7", "The risk designs meet the risk constraint and their twins do not. Rule: "
@@ -1167,7 +1309,7 @@ def risk_constraint_met(inputs):
                        f"c = {fmt(c)} {'<' if c < b['Rc'] else '>='} Rc({twin}) = {fmt(b['Rc'])}")
         evidence.append(f"{risk}: c - Rc = {margin(c - a['Rc'], a['Rc_standard_error'])}; "
                         f"{twin}: Rc - c = {margin(b['Rc'] - c, b['Rc_standard_error'])}")
-    return "; ".join(project), ok, "; ".join(evidence)
+    return "; ".join(project), ok, "; ".join(evidence), evidence[0]
 
 
 def margin(difference, standard_error):
@@ -1187,11 +1329,13 @@ def state_cost_at_high_delay(inputs):
     delay, h = highest_delay(inputs)
     s = delay.at(h, ("VSC-Risk", "VSC"), "state_cost")
     a, b = s["VSC-Risk"], s["VSC"]
-    ok = below(a, b, "mean") and below(a, b, "range")
+    cases = [(headline(f"VSC-Risk - VSC {stat}", paired_delta(a, b, stat)), below(a, b, stat))
+             for stat in ("mean", "range")]
+    ok = all(good for _, good in cases)
     project = (f"h_max = {fmt(h)} s: VSC-Risk mean {fmt(a.mean)} range [{fmt(a.min)}, "
                f"{fmt(a.max)}]; VSC mean {fmt(b.mean)} range [{fmt(b.min)}, {fmt(b.max)}]")
     evidence = f"mean {contrast(a, b, 'mean')}; range {contrast(a, b, 'range')}"
-    return project, ok, evidence + "; " + lost_text(s)
+    return project, ok, evidence + "; " + lost_text(s), decisive(cases)
 
 
 def tolerance_series(inputs, metric):
@@ -1214,7 +1358,10 @@ def tolerance_trend(inputs, column, std_trend):
     series = tolerance_series(inputs, column)
     stats = [s for *_, s in series]
     evidence = f"with growing c, mean: {steps(stats, 'mean')}; std: {steps(stats, 'std')}"
-    return tolerance_text(series), rises(stats, "mean") and std_trend(stats, "std"), evidence
+    cases = step_cases("mean, a step of c", stats, "mean") + \
+        step_cases("std, a step of c", stats, "std", rising=std_trend is rises)
+    return tolerance_text(series), rises(stats, "mean") and std_trend(stats, "std"), evidence, \
+        decisive(cases)
 
 
 @claim("9a", "Fig. 10(b): a smaller c gives a smaller state cost, in mean and variance. "
@@ -1234,31 +1381,63 @@ def tolerance_objective(inputs):
     return tolerance_trend(inputs, "objective", falls)
 
 
-def risk_reduces_msfd(inputs, names, risk, twin):
+def risk_reduces_msfd(inputs, names, risk, twin, compare=below):
     """Whether `risk` has a lower mean and max MSFD than `twin` at every level of each
-    study in names (the present ones; NotRun if none)."""
+    study in names (the present ones; NotRun if none), by compare(a, b, stat)."""
     present = [n for n in names if n in inputs.studies]
     if not present:
         raise NotRun(" and ".join(f"results/{n}.csv" for n in names) + " absent")
-    ok, project, evidence = True, [], []
+    worst = "worst" if compare is below else "max"
+    ok, project, evidence, cases = True, [], [], []
     for name in present:
         st = inputs.studies[name]
         for lv in st.levels():
             s = st.at(lv, (risk, twin), "msfd_coi_hz2")
             a, b = s[risk], s[twin]
-            ok &= below(a, b, "mean") and below(a, b, "worst")
+            ok &= compare(a, b, "mean") and compare(a, b, worst)
+            cases += [(headline(f"{name} {fmt(lv)} {stat} MSFD", paired_delta(a, b, stat)),
+                       compare(a, b, stat)) for stat in ("mean", worst)]
             project.append(f"{name} {fmt(lv)}: mean {fmt(a.mean)} vs {fmt(b.mean)}")
-            evidence.append(f"{name} {fmt(lv)}: mean {contrast(a, b, 'mean')}, max "
-                            f"{contrast(a, b, 'worst')}")
-    return "; ".join(project), ok, "; ".join(evidence)
+            if compare is below:
+                evidence.append(f"{name} {fmt(lv)}: mean {contrast(a, b, 'mean')}, max "
+                                f"{contrast(a, b, worst)}")
+            else:
+                mean, top = paired_delta(a, b, "mean"), paired_delta(a, b, worst)
+                evidence.append(f"{name} {fmt(lv)}: mean {mean.words()} ({mean.text()}), "
+                                f"max {top.words()} ({top.text()})")
+    return "; ".join(project), ok, "; ".join(evidence), decisive(cases)
 
 
 @claim("10", "VSC-Risk-OP reduces the MSFD against VSC-OP at every operating-point level. "
-       "Rule: its mean and max MSFD (COI) are each at least 1 % below VSC-OP's at each level."
-       + LOST_RULE,
+       "Rule: on the scenarios both completed, its mean and max MSFD (COI) are each at least "
+       "1 % below VSC-OP's at each level, the paired 95 % CI below 0 (lost synchronism is "
+       "claim 10s).",
        "'VSC-Risk-OP consistently reduces the MSFD values across all scenarios' (Fig. 12)")
 def op_robustness(inputs):
-    return risk_reduces_msfd(inputs, ("operating_point",), "VSC-Risk-OP", "VSC-OP")
+    return risk_reduces_msfd(inputs, ("operating_point",), "VSC-Risk-OP", "VSC-OP",
+                             below_completed)
+
+
+@claim("10s", "VSC-Risk-OP keeps synchronism where VSC-OP loses it. Rule: over the "
+       "operating-point study, the scenarios only VSC-OP lost outnumber those only "
+       "VSC-Risk-OP lost (paired by scenario), and VSC-Risk-OP loses no more runs than "
+       "VSC-OP at any level.",
+       "(part of Fig. 12's 'consistently reduces ... across all scenarios')")
+def op_synchronism(inputs):
+    st = study(inputs, "operating_point")
+    only_twin = only_risk = 0
+    ok, project = True, []
+    for lv in st.levels():
+        lost = {d: {r["scenario"] for r in st.groups.get((lv, d), []) if r["lost_synchronism"]}
+                for d in ("VSC-Risk-OP", "VSC-OP")}
+        st.at(lv, lost, "msfd_coi_hz2")  # NotRun if either design is absent
+        ok &= len(lost["VSC-Risk-OP"]) <= len(lost["VSC-OP"])
+        only_twin += len(lost["VSC-OP"] - lost["VSC-Risk-OP"])
+        only_risk += len(lost["VSC-Risk-OP"] - lost["VSC-OP"])
+        project.append(f"operating_point {fmt(lv)}: lost VSC-Risk-OP {len(lost['VSC-Risk-OP'])}"
+                       f", VSC-OP {len(lost['VSC-OP'])}")
+    evidence = f"scenarios only VSC-OP lost: {only_twin}; only VSC-Risk-OP lost: {only_risk}"
+    return "; ".join(project), ok and only_twin > only_risk, evidence, evidence
 
 
 @claim("11", "VSC-Risk-PL reduces the MSFD against VSC-PL at every p, in each loss model "
@@ -1279,20 +1458,21 @@ def pl_growth(inputs):
     present = [n for n in ("packet_loss", "packet_loss_slot") if n in inputs.studies]
     if not present:
         raise NotRun("results/packet_loss.csv and results/packet_loss_slot.csv absent")
-    ok, project, evidence = True, [], []
+    ok, project, evidence, cases = True, [], [], []
     for name in present:
         st = inputs.studies[name]
         for design in ("VSC-PL", "VSC-Risk-PL"):
             series = [st.at(lv, (design,), "msfd_coi_hz2")[design] for lv in st.levels()]
             ok &= rises(series, "mean")
+            cases += step_cases(f"{name} {design} mean MSFD, a step of p", series, "mean")
             project.append(f"{name} {design}: " + ", ".join(fmt(s.mean) for s in series))
             evidence.append(f"{name} {design}: {steps(series, 'mean')}")
-    return "; ".join(project), ok, "; ".join(evidence)
+    return "; ".join(project), ok, "; ".join(evidence), decisive(cases)
 
 
 @claim("12", "No WADC design lost synchronism. Rule: no run of any design but no-WADC (the "
        "open-loop baseline, counted apart) has lost_synchronism = 1, in every study run.",
-       "(implicit: all test scenarios are reported as damped)")
+       "(not the paper's: its test scenarios are all reported as damped)", PROJECT)
 def synchronism_kept(inputs):
     if not inputs.studies:
         raise NotRun("no results/<study>.csv")
@@ -1317,22 +1497,53 @@ def synchronism_kept(inputs):
                                 + (f", {incomplete} incomplete" if incomplete else ""))
     project = f"{lost}/{runs} WADC runs lost synchronism" + \
         (f"; no-WADC: {', '.join(baseline)}" if baseline else "")
-    return project, lost == 0, "; ".join(evidence) or "every run completed"
+    return project, lost == 0, "; ".join(evidence) or "every run completed", project
 
 
-@claim("13", "Training converges below the no-WADC cost. Rule: the final R0 of every "
-       "training curve is below the no-WADC cost.",
+def open_loop_stable(inputs):
+    """The no-WADC loop's stability as the design table's linear delay margin says (True,
+    False), or None when the design table is absent or does not list it."""
+    for entry in (inputs.table or {}).get("designs", []):
+        if entry.get("design") in ("no WADC", "no-WADC"):
+            status = entry["delay_margin"].get("linear", {}).get("status")
+            return None if status is None else status != "unstable"
+    return None
+
+
+@claim("13", "Training converges to a better gain than it starts from. Rule: the final R0 of "
+       "every training curve is at least 1 % below its first (the start gain, the projected "
+       "LQR gain: a baseline a gain can lose to; R0 is computed, not sampled, so there is no "
+       "CI), and below the no-WADC cost where the open loop is stable (the design table's "
+       "no-WADC linear margin; an unstable open loop's cost is no baseline).",
        "'Convergence has been observed for all trajectories, outperforming the baseline' "
        "(Fig. 3)")
 def training_beats_baseline(inputs):
-    if not inputs.curves or inputs.baseline is None:
-        raise NotRun("curves/<design>.curve.csv or curves/no-wadc.json absent")
+    if not inputs.curves:
+        raise NotRun("curves/<design>.curve.csv absent")
+    start = {d: t.rows[0]["R0"] for d, t in inputs.curves.items()}
     final = {d: t.rows[-1]["R0"] for d, t in inputs.curves.items()}
-    ok = all(r0 < inputs.baseline for r0 in final.values())
-    project = ", ".join(f"{d} {fmt(r0)}" for d, r0 in final.items())
-    evidence = f"no-WADC {fmt(inputs.baseline)}; " + "; ".join(
-        versus(d, r0, inputs.baseline) for d, r0 in final.items())
-    return "final R0: " + project, ok, evidence
+    ok = all(lower(final[d], start[d]) for d in final)
+    summary = decisive([(f"{d} final vs start R0 (computed, no CI): {fmt(final[d])} vs "
+                         f"{fmt(start[d])} ({100 * relative(final[d], start[d]):+.2g} %)",
+                         lower(final[d], start[d])) for d in final])
+    evidence = ["against the start gain: " + "; ".join(
+        f"{d} {fmt(final[d])} vs {fmt(start[d])} ({100 * relative(final[d], start[d]):+.3g} %)"
+        for d in final)]
+    stable = open_loop_stable(inputs)
+    if stable and inputs.baseline is not None:
+        ok &= all(r0 < inputs.baseline for r0 in final.values())
+        evidence.append(f"against no-WADC {fmt(inputs.baseline)}: " + "; ".join(
+            versus(d, r0, inputs.baseline) for d, r0 in final.items()))
+    elif stable is None:
+        evidence.append("no-WADC not a baseline: the open loop's stability is unknown (the "
+                        "design table does not list it)")
+    elif stable:
+        evidence.append("no-WADC not compared: curves/no-wadc.json absent")
+    else:
+        evidence.append(f"no-WADC ({fmt(inputs.baseline) if inputs.baseline else 'absent'}) "
+                        "not a baseline: the open loop is unstable")
+    project = ", ".join(f"{d} {fmt(start[d])} -> {fmt(final[d])}" for d in final)
+    return "R0 start -> final: " + project, ok, "; ".join(evidence), summary
 
 
 # ---------------------------------------------------------------------------------------
@@ -1344,7 +1555,6 @@ SPREAD_RATIO = 5     # scenario std / largest difference of the designs' means
 CORRELATION = 0.9    # of two designs' values across the same scenarios
 MARGIN_RATIO = 1.5   # smallest delay margin / largest h_max tested
 
-EQUAL = "equal within 1 %"  # change()'s words for a difference below NOISE
 DECIDES = "which decides"   # contrast()'s words when lost-synchronism counts decide
 
 
@@ -1888,8 +2098,8 @@ def peak_first_swing(inputs):
 # words its evidence must contain for it to apply (None: always). Any claim whose evidence
 # says the lost-synchronism counts decided also consults diagnostic 6.
 CITES = {
-    "1": [("4", None), ("5a", None), ("8", None), ("3", None)],
-    "2": [("8", None), ("4", None), ("3", None)],
+    "1": [("4", None), ("5a", None), ("3", None)],
+    "2": [("4", None), ("3", None)],
     "3": [("1a", EQUAL), ("2a", None)],
     "4": [("1a", EQUAL), ("2a", None)],
     "5": [("3", None)],
@@ -1897,7 +2107,8 @@ CITES = {
     "8": [("1a", EQUAL), ("2b", None), ("5a", None)],
     "9a": [("1b", EQUAL), ("2d", None)],
     "9b": [("1b", EQUAL), ("2c", None)],
-    "10": [("5b", None), ("6", None)],
+    "10": [("5b", None)],
+    "10s": [("6", None)],
     "11": [("5c", None)],
     "11b": [("7", None)],
     "12": [("6", None)],
@@ -1923,14 +2134,30 @@ def cites(cid, evidence):
     return listed
 
 
+def consulted(cid, evidence, diagnostics):
+    """(the diagnostics a claim consults, the keys it skips: their words not in evidence)."""
+    listed = cites(cid, evidence)
+    used = [diagnostics[key] for key, words in listed if words is None or words in evidence]
+    skipped = [key for key, words in listed if not (words is None or words in evidence)]
+    return used, skipped
+
+
+def reason_line(cid, evidence, diagnostics):
+    """The reason in a line: the first diagnostic met, with how many more."""
+    met = [d for d in consulted(cid, evidence, diagnostics)[0] if d.met]
+    if not met:
+        return "no diagnostic of this tool explains it"
+    more = f" (+{len(met) - 1} more)" if len(met) > 1 else ""
+    return f"({met[0].key}) {met[0].title}{more}"
+
+
 def reason(cid, evidence, diagnostics):
     """Why a claim that does not hold fails here: the diagnostics whose rule is met (and
     those not computed, naming the file absent), or all consulted when none is met."""
     listed = cites(cid, evidence)
     if not listed:
         return f"no diagnostic of this tool addresses claim {cid}; the evidence gives its numbers"
-    used = [diagnostics[key] for key, words in listed if words is None or words in evidence]
-    skipped = [key for key, words in listed if not (words is None or words in evidence)]
+    used, skipped = consulted(cid, evidence, diagnostics)
     met = [d for d in used if d.met]
     absent = [d for d in used if d.met is None]
     if met:
@@ -1943,18 +2170,46 @@ def reason(cid, evidence, diagnostics):
     return head + "; ".join(pieces)
 
 
-CLAIM_HEADER = ["id", "claim", "paper", "project", "holds", "evidence", "reason"]
+# Claim id -> (the claim in a few words, where the paper shows it), for the summary table.
+SUMMARY = {
+    "1": ("VSC-Risk fluctuates less than DC-15 and DC-30", "Fig. 4"),
+    "2": ("DC-30 is worse than DC-15 (peak, settling, MSFD)", "Fig. 4"),
+    "3": ("risk: mean slightly up, std and max down", "Fig. 8"),
+    "4": ("VSC beats SG, VSC-Risk beats SG-Risk", "Fig. 8"),
+    "5": ("performance degrades with delay", "Fig. 5"),
+    "6": ("risk and VSCs raise inter-area damping", "Table III"),
+    "7": ("risk designs meet Rc <= c, their twins do not", "Sec. V-B"),
+    "8": ("risk cuts the state cost and its range at high delay", "Fig. 9"),
+    "9a": ("a smaller c: smaller state cost, mean and std", "Fig. 10(b)"),
+    "9b": ("a smaller c: smaller objective, higher std", "Fig. 10(a)"),
+    "10": ("VSC-Risk-OP lowers the MSFD at every level", "Fig. 12"),
+    "10s": ("VSC-Risk-OP keeps synchronism where VSC-OP loses it", "Fig. 12"),
+    "11": ("VSC-Risk-PL lowers the MSFD at every p", "Fig. 14"),
+    "11b": ("the MSFD grows with p", "Fig. 14"),
+    "12": ("no WADC run loses synchronism", "-"),
+    "13": ("training ends below its start gain", "Fig. 3"),
+}
+
+
+CLAIM_HEADER = ["id", "source", "claim", "paper", "project", "holds", "evidence", "reason",
+                "decisive", "reason_line"]
+HOLDS, EVIDENCE, REASON, DECISIVE, REASON_LINE = 5, 6, 7, 8, 9  # columns of a claim row
 
 
 def make_claims(inputs, diagnostics):
+    """Rows of CLAIM_HEADER; decisive: the comparison that fails (else the first), paired
+    with its CI where the claim compares sets; reason_line: the reason in a line."""
     rows = []
-    for cid, text, paper, judge in CLAIMS:
+    for cid, source, text, paper, judge in CLAIMS:
         try:
-            project, ok, evidence = judge(inputs)
+            project, ok, evidence, summary = judge(inputs)
             why = "" if ok else reason(cid, evidence, diagnostics)
-            rows.append([cid, text, paper, project, verdict(ok), evidence, why])
+            line = "meets its rule" if ok else reason_line(cid, evidence, diagnostics)
+            rows.append([cid, source, text, paper, project, verdict(ok), evidence, why, summary,
+                         line])
         except NotRun as why:
-            rows.append([cid, text, paper, "", "not run", str(why), ""])
+            rows.append([cid, source, text, paper, "", "not run", str(why), "", "",
+                         f"not run: {why}"])
     return rows
 
 
@@ -1962,8 +2217,14 @@ def make_claims(inputs, diagnostics):
 # The report
 # ---------------------------------------------------------------------------------------
 
+MAX_CELL = 300  # characters of a table cell; longer text goes to the appendix
+
+
 def md_cell(value):
-    return str(value).replace("|", "\\|").replace("\n", " ")
+    text = str(value).replace("\n", " ")
+    if len(text) > MAX_CELL:
+        text = text[:MAX_CELL - 1] + "…"
+    return text.replace("|", "\\|")
 
 
 def md_table(header, rows):
@@ -1975,8 +2236,31 @@ def md_table(header, rows):
 def settings_section(inputs):
     if inputs.manifest is None:
         return "## Run settings\n\nmanifest.json absent."
-    rows = [[k, v if isinstance(v, str) else json.dumps(v)] for k, v in inputs.manifest.items()]
-    return "## Run settings (manifest.json)\n\n" + md_table(["setting", "value"], rows)
+    rows = setting_rows("", inputs.manifest)
+    return "## Run settings (manifest.json)\n\nA value longer than a cell ends in '…'; " \
+        "manifest.json has it in full.\n\n" + md_table(["setting", "value"], rows)
+
+
+def setting_text(value):
+    if isinstance(value, dict):
+        return ", ".join(f"{k}: {setting_text(v)}" for k, v in value.items())
+    if isinstance(value, list):
+        return ", ".join(setting_text(v) for v in value)
+    return value if isinstance(value, str) else fmt(value) if isinstance(
+        value, (int, float)) else json.dumps(value)
+
+
+def setting_rows(prefix, settings, split=True):
+    """[key, value] rows of a settings object, a top-level object too long for a cell split
+    into a row per key (deeper ones are cut at the cell's length: manifest.json has them)."""
+    rows = []
+    for key, value in settings.items():
+        text = setting_text(value)
+        if split and isinstance(value, dict) and len(text) > MAX_CELL:
+            rows += setting_rows(f"{prefix}{key}.", value, split=False)
+        else:
+            rows.append([prefix + key, text])
+    return rows
 
 
 def studies_section(inputs):
@@ -2001,7 +2285,7 @@ def studies_section(inputs):
                      "synchronism run makes the worst case inf.\n\n" + md_table(
                          ["level", "design", "runs", "completed", "lost", "objective mean",
                           "std", "min", "max", "state cost mean", "MSFD mean",
-                          "MSFD worst", "peak bus 3 worst (Hz)"], rows))
+                          "MSFD worst", "peak bus 3 worst, whole run (Hz)"], rows))
     return "\n\n".join(parts)
 
 
@@ -2077,15 +2361,15 @@ def diagnostics_section(diagnostics, claims):
              "design table named) and judged by its one-line rule. The `reason` of a claim "
              "that does not hold quotes the diagnostics it consults whose rule is met (all "
              "it consults when none is)."]
-    failing = [row for row in claims if row[4] == "no"]
+    failing = [row for row in claims if row[HOLDS] == "no"]
     explained = [row[0] for row in failing if any(
-        f"({key}) {d.title}" in row[6] and d.met for key, d in diagnostics.items())]
+        f"({key}) {d.title}" in row[REASON] and d.met for key, d in diagnostics.items())]
     if failing:
         lines += ["", f"Of the {len(failing)} claims that do not hold, {len(explained)} have a "
                   "diagnostic whose rule is met" + (f" ({', '.join(explained)})" if explained
                                                      else "") + "."]
     for key, d in diagnostics.items():
-        cited = [row[0] for row in claims if f"({key}) {d.title}" in row[6]]
+        cited = [row[0] for row in claims if f"({key}) {d.title}" in row[REASON]]
         state = "not computed" if d.met is None else "met" if d.met else "not met"
         explains = can.get(key, [])
         lines += ["", f"- **({key}) {d.title}** — may explain claim"
@@ -2106,23 +2390,54 @@ def figure_section(figure):
     return "\n".join(body)
 
 
+SUMMARY_HEADER = ["id", "claim", "paper's figure", "holds?", "paired Δ with 95 % CI",
+                  "reason"]
+
+
+def summary_rows(claims, source):
+    return [[c[0], SUMMARY.get(c[0], (c[2], "-"))[0], SUMMARY.get(c[0], ("", "-"))[1],
+             c[HOLDS], c[DECISIVE] or "-", c[REASON_LINE]] for c in claims if c[1] == source]
+
+
+def summary_section(claims):
+    """The claims in a screen: the paper's, then the project's own findings apart."""
+    return ("## Summary\n\n" + md_table(SUMMARY_HEADER, summary_rows(claims, PAPER))
+            + "\n\n### The project's own findings (not the paper's claims)\n\n"
+            + md_table(SUMMARY_HEADER, summary_rows(claims, PROJECT)))
+
+
+def claims_appendix(claims):
+    """Every claim in full: its rule, the paper's words, this run's numbers, the evidence
+    and the reason, as paragraphs (no table cell holds them)."""
+    parts = ["## Appendix: the claims in full", "holds: whether the run's numbers meet the "
+             "claim's rule. A relative difference below 1 % is 'equal within 1 %' and "
+             "supports no 'smaller' or 'larger'; a 'smaller' or 'larger' also needs the paired "
+             "95 % CI on its side of 0. " + PAIRING_RULE + " reason: for a claim that does not "
+             "hold, the diagnostics (section 'Why this model differs from the paper') that "
+             "explain it."]
+    for c in claims:
+        whose = "the paper's" if c[1] == PAPER else "the project's own finding, not the paper's"
+        parts.append(f"### Claim {c[0]} ({whose}): holds: {c[HOLDS]}\n\n{c[2]}\n\n"
+                     f"Paper: {c[3]}\n\nThis run: {c[4] or '-'}\n\nEvidence: {c[EVIDENCE]}"
+                     + (f"\n\nReason: {c[REASON]}" if c[REASON] else ""))
+    return "\n\n".join(parts)
+
+
 def report(run, inputs, figures, claims, diagnostics):
-    held = [c[4] for c in claims]
-    counts = ", ".join(f"{held.count(v)} {v}" for v in ("yes", "no", "not run"))
+    paper = [c[HOLDS] for c in claims if c[1] == PAPER]
+    counts = ", ".join(f"{paper.count(v)} {v}" for v in ("yes", "no", "not run"))
     by_name = {f.name: f for f in figures}
     parts = [f"# Section V reproduced: {run.resolve().name}",
              "Written by tools/section5_report.py from this folder's CSVs; every number "
-             "below is computed from them.",
+             f"below is computed from them. The paper's claims: {counts}.\n"
+             "Rules, evidence and diagnostics: the appendix and the sections after the "
+             "summary; every comparison of sets is paired by scenario.",
+             summary_section(claims),
              settings_section(inputs),
-             f"## Claims ({counts})\n\nholds: whether the run's numbers meet the claim's "
-             "rule. A relative difference below 1 % is 'equal within 1 %' and supports no "
-             "'smaller' or 'larger'. " + PAIRING_RULE + " reason: for a claim that does not "
-             "hold, the diagnostics of the next section that explain it.\n\n"
-             + md_table(CLAIM_HEADER, claims),
              diagnostics_section(diagnostics, claims),
              figure_section(by_name["fig3"]), rc_section(inputs), modes_section(inputs)]
     parts += [figure_section(by_name[f"fig{n}"]) for n in range(4, 15)]
-    parts += [studies_section(inputs), dds_section(inputs)]
+    parts += [studies_section(inputs), dds_section(inputs), claims_appendix(claims)]
     return "\n\n".join(parts) + "\n"
 
 
@@ -2147,7 +2462,7 @@ def main(argv=None):
     write_atomic(run / "claims.csv", csv_text(CLAIM_HEADER, claims))
     write_atomic(run / "report.md", report(run, inputs, figures, claims, diagnostics))
     drawn = sum(not f.not_run for f in figures)
-    held = [c[4] for c in claims]
+    held = [c[HOLDS] for c in claims]
     print(f"{run}: {drawn}/{len(figures)} figures, claims: {held.count('yes')} hold, "
           f"{held.count('no')} do not, {held.count('not run')} not run; report.md written")
     return 0
