@@ -623,11 +623,11 @@ class Section5Report(unittest.TestCase):
                       result.stderr)
 
 
-def report_module():
-    """tools/section5_report.py imported, for its functions of one job."""
+def traces_module():
+    """tools/section5/traces.py imported, for its functions of one job."""
     sys.path.insert(0, str(ROOT / "tools"))
-    import section5_report
-    return section5_report
+    from section5 import traces
+    return traces
 
 
 class SwingAndSettling(unittest.TestCase):
@@ -648,7 +648,7 @@ class SwingAndSettling(unittest.TestCase):
         return math.exp(-self.SIGMA * at_s) * self.OMEGA / math.hypot(self.OMEGA, self.SIGMA)
 
     def test_first_sample_does_not_decide_the_peak(self):
-        tool = report_module()
+        tool = traces_module()
         t, y, peak_time = self.decaying_oscillation()
         y[1] = 10.0  # the impulse's first sample, the largest of the trace
         self.assertGreater(peak_time(0), tool.SWING_FROM_S)
@@ -657,7 +657,7 @@ class SwingAndSettling(unittest.TestCase):
                                delta=1e-3 * self.peak(peak_time(0)))
 
     def test_settling_time_of_a_decaying_oscillation(self):
-        tool = report_module()
+        tool = traces_module()
         t, y, peak_time = self.decaying_oscillation()
         # A band just below peak 6: |y| leaves it last on that peak's descent, where
         # |y| = P (1 - (omega^2 + sigma^2) (t - t_6)^2 / 2) reaches P (1 - eps).
@@ -669,7 +669,7 @@ class SwingAndSettling(unittest.TestCase):
         self.assertLessEqual(settled, analytic + self.DT)
 
     def test_a_trace_that_stops_or_ends_outside_never_settles(self):
-        tool = report_module()
+        tool = traces_module()
         t, y, _ = self.decaying_oscillation()
         stopped = y.copy()
         stopped[1500:] = np.nan  # lost synchronism at 15 s
