@@ -600,6 +600,23 @@ class Section5Report(unittest.TestCase):
                       result.stderr)
         self.assertFalse((run / "report.md").exists())
 
+    def test_deviations_box_links_each_entry_to_an_existing_heading(self):
+        lines = (self.base / "report.md").read_text().splitlines()
+        start = lines.index("## Where this project departs from the paper")
+        self.assertLess(start, 60)  # a reader sees it without scrolling past line 60
+        entries = []
+        for line in lines[start + 2:]:
+            if not line.startswith("- "):
+                break
+            entries.append(line)
+        self.assertGreaterEqual(len(entries), 6)
+        for entry in entries:
+            links = re.findall(r"\]\(([^)#]+)#([^)]+)\)", entry)
+            self.assertEqual(len(links), 1, entry)
+            target = (self.base / links[0][0]).resolve()
+            self.assertTrue(target.is_file(), entry)
+            self.assertIn(links[0][1], heading_anchors(target), entry)
+
     def test_missing_column_exits_2_naming_file_and_column(self):
         run = self.copy("missing_column")
         rewrite_rows(run / "results/delay.csv",
@@ -621,6 +638,17 @@ class Section5Report(unittest.TestCase):
         self.assertEqual(result.returncode, 2)
         self.assertIn("modes.csv: line 4, column 'damping': 'abc' is not a number",
                       result.stderr)
+
+
+def heading_anchors(path):
+    """The anchors GitHub gives a markdown file's headings: lower case, punctuation but
+    '-' dropped, spaces as '-'."""
+    anchors = set()
+    for line in path.read_text().splitlines():
+        if line.startswith("#"):
+            title = line.lstrip("#").strip().lower()
+            anchors.add(re.sub(r"[^\w\- ]", "", title).replace(" ", "-"))
+    return anchors
 
 
 def traces_module():

@@ -29,3 +29,24 @@ TRACE_FIGURES = {
     "fig13": "Frequency deviation of VSC-PL and VSC-Risk-PL at a 5 % probability of "
              "packet losses.",
 }
+
+# Where this project departs from the paper: (what, how and why in a line, the repository
+# file that justifies it, the heading's anchor there). The report's deviations box lists
+# them, each with its link.
+DEPARTURES = (
+    ("weights", "Q = I, R = 100 I instead of the paper's Q = R = I: under R = I the optimum "
+     "destabilizes the 6th-order test plant", "docs/training-format.md", "weights"),
+    ("units", "per unit on 100 MVA, speed deviation in rad/s electrical; the paper's SGDmax "
+     "settings do not converge in these units", "README.md", "the-shipped-designs"),
+    ("optimizer", "L-BFGS with the exact gradient, run to convergence, instead of 15,000 "
+     "SGDmax (ZOPG) iterations", "docs/training-format.md",
+     "converged-designs-optimizer-lbfgs"),
+    ("risk statistics", "the statistics of ξ′ follow the gain (each gain its own W, m4) "
+     "instead of an offline analysis kept fixed", "docs/training-format.md",
+     "the-risks-statistics-follow-the-gain"),
+    ("exciter model", "the paper's exciter (eq. 1d) on the 6th-order test plant, regulating "
+     "V_q; with it the open loop is unstable", "docs/scenario-format.md", "plant"),
+    ("disturbance size", "a one-step impulse of N(0, 1 pu²) on every SG's exciter reference, "
+     "the training's x0 (`impulse_amplitude_pu` 1)", "docs/reproduce.md",
+     "the-test-sets-setsset"),
+)

@@ -2,12 +2,14 @@
 and an appendix with every claim in full."""
 import json
 import math
+import os
+from pathlib import Path
 
 from .claims import DECISIVE, EVIDENCE, HOLDS, PAPER, PROJECT, REASON, REASON_LINE
-from .inputs import DDS_SCHEMA
+from .inputs import DDS_SCHEMA, ROOT
 from .output import MAX_CELL, md_table
 from .paired import PAIRING_RULE
-from .paper import DDS_RUNS, LEVEL_AXIS, STUDIES
+from .paper import DDS_RUNS, DEPARTURES, LEVEL_AXIS, STUDIES
 from .reasons import CITES
 from .tables import modes_section, rc_section
 from .words import fmt, relative
@@ -31,6 +33,16 @@ SUMMARY = {
     "12": ("no WADC run loses synchronism", "-"),
     "13": ("training ends below its start gain", "Fig. 3"),
 }
+
+
+def deviations_section(run):
+    """The places this project departs from the paper, each linked to where the repository
+    justifies it (the link relative to the report, wherever the run folder is)."""
+    lines = ["## Where this project departs from the paper", ""]
+    for what, how, doc, anchor in DEPARTURES:
+        link = Path(os.path.relpath(ROOT / doc, run.resolve())).as_posix()
+        lines.append(f"- **{what}**: {how} ([{doc}]({link}#{anchor}))")
+    return "\n".join(lines)
 
 
 def settings_section(inputs):
@@ -199,7 +211,7 @@ def report(run, inputs, figures, claims, diagnostics):
              f"below is computed from them. The paper's claims: {counts}.\n"
              "Rules, evidence and diagnostics: the appendix and the sections after the "
              "summary; every comparison of sets is paired by scenario.",
-             summary_section(claims),
+             summary_section(claims), deviations_section(run),
              settings_section(inputs),
              diagnostics_section(diagnostics, claims),
              figure_section(by_name["fig3"]), rc_section(inputs), modes_section(inputs)]
