@@ -154,7 +154,9 @@ def write_modes_curves_rc(run):
     modes = []
     for design, zeta in (("open-loop", -0.02), ("SG", 0.06), ("SG-Risk", 0.08),
                          ("VSC", 0.09), ("VSC-Risk", 0.11)):
-        for f_hz, inter in ((0.4, 1), (0.65, 1), (1.4, 0)):
+        # Six modes in Table III's band 0.1-2 Hz and one below and one above it.
+        for f_hz, inter in ((0.05, 0), (0.4, 1), (0.65, 1), (1.1, 0), (1.2, 0), (1.4, 0),
+                            (1.6, 0), (2.5, 0)):
             w = 2 * np.pi * f_hz
             real = -zeta * w / np.sqrt(1 - zeta ** 2)
             modes.append([design, real, w, f_hz, zeta + (0.1 if not inter else 0), inter])
@@ -616,6 +618,27 @@ class Section5Report(unittest.TestCase):
             target = (self.base / links[0][0]).resolve()
             self.assertTrue(target.is_file(), entry)
             self.assertIn(links[0][1], heading_anchors(target), entry)
+
+    def test_table3_shows_five_modes_of_the_band_and_the_csv_all(self):
+        lines = (self.base / "report.md").read_text().splitlines()
+        start = lines.index("## Table III: modes and damping ratios")
+        end = next(i for i in range(start + 1, len(lines)) if lines[i].startswith("## "))
+        rows = [line for line in lines[start:end] if line.startswith("| ")][1:]
+        modes = read_rows(self.base / "modes.csv")
+        self.assertEqual(len(rows), len({m["design"] for m in modes}))
+        for row in rows:
+            design, *cells = [c.strip() for c in row.strip("|").split("|")]
+            shown = [float(c.split(" Hz")[0]) for c in cells if c]
+            # The five lowest of the six modes in 0.1-2 Hz that modes.csv gives each design.
+            self.assertEqual(shown, [0.4, 0.65, 1.1, 1.2, 1.4], design)
+        self.assertIn("[table3-full.csv](table3-full.csv)", "\n".join(lines[start:end]))
+        full = read_rows(self.base / "table3-full.csv")
+        key = ("design", "real", "imag", "freq_hz", "damping")
+        self.assertEqual(sorted(tuple(float(r[k]) if k != "design" else r[k] for k in key)
+                                for r in full),
+                         sorted(tuple(float(r[k]) if k != "design" else r[k] for k in key)
+                                for r in modes))
+        self.assertEqual(sum(int(r["in_table3"]) for r in full), 5 * len(rows))
 
     def test_missing_column_exits_2_naming_file_and_column(self):
         run = self.copy("missing_column")

@@ -34,6 +34,9 @@ Writes, each file atomically (a temporary name in the same folder, then os.repla
                                   (empty when it holds or was not run); decisive, the
                                   comparison that fails (else the first) with its paired CI;
                                   reason_line, the reason in a line
+  table3-full.csv                 every mode of modes.csv (design, eigenvalue, frequency,
+                                  damping, inter_area) and in_table3: whether Table III
+                                  shows it (a design's five lowest in 0.1-2 Hz)
   report.md                       a title, a two-line header, the summary table (the
                                   paper's claims, then the project's findings apart), the
                                   settings, why this model differs from the paper (the
@@ -59,6 +62,7 @@ from section5.figures import make_figures
 from section5.inputs import DESIGN_TABLE, InputError, load_inputs
 from section5.output import csv_text, write_atomic
 from section5.report import report
+from section5.tables import FULL_SPECTRUM, full_spectrum_text
 
 
 def main(argv=None):
@@ -80,6 +84,8 @@ def main(argv=None):
     diagnostics = make_diagnostics(inputs)
     claims = make_claims(inputs, diagnostics)
     write_atomic(run / "claims.csv", csv_text(CLAIM_HEADER, claims))
+    if inputs.modes is not None:
+        write_atomic(run / FULL_SPECTRUM, full_spectrum_text(inputs))
     write_atomic(run / "report.md", report(run, inputs, figures, claims, diagnostics))
     drawn = sum(not f.not_run for f in figures)
     held = [c[HOLDS] for c in claims]

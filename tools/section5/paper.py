@@ -17,6 +17,9 @@ LOSS_MODEL = {"packet_loss": "link model: each link's packet lost per step",
 METRIC_LABEL = {"objective": "LQR objective", "state_cost": "state cost",
                 "msfd_coi_hz2": "MSFD, COI frequency (Hz²)",
                 "peak_bus3_hz": "peak bus-3 deviation (Hz)"}
+# Table III as the paper shows it: per design, this many modes of this band (Hz).
+TABLE3_MODES = 5
+TABLE3_BAND_HZ = (0.1, 2.0)
 
 # The figures of one scenario's per-step trace (traces/<fig>.csv), with their captions.
 TRACE_FIGURES = {

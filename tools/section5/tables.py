@@ -5,7 +5,8 @@ import math
 import numpy as np
 
 from .inputs import NotRun, ordered
-from .output import md_table
+from .output import csv_text, md_table
+from .paper import TABLE3_BAND_HZ, TABLE3_MODES
 from .words import fmt, pct, verdict
 
 
@@ -93,29 +94,63 @@ def table_gains_text(inputs, designs):
         "the margins may be of other gains (" + "; ".join(notes) + ")"
 
 
+FULL_SPECTRUM = "table3-full.csv"
+FULL_SPECTRUM_HEADER = ["design", "real", "imag", "freq_hz", "damping", "inter_area",
+                        "in_table3"]
+
+
+def spectrum(inputs):
+    """{design: its modes by frequency, a conjugate pair once}, the open loop first."""
+    designs = ordered(r["design"] for r in inputs.modes.rows)
+    out = {}
+    for design in ["open-loop"] + [d for d in designs if d != "open-loop"]:
+        seen, modes = set(), []
+        for r in sorted((r for r in inputs.modes.rows if r["design"] == design),
+                        key=lambda r: r["freq_hz"]):
+            key = (r["real"], abs(r["imag"]))
+            if key not in seen:
+                seen.add(key)
+                modes.append(r)
+        if modes:
+            out[design] = modes
+    return out
+
+
+def table3_modes(modes):
+    """The modes Table III shows of a design: its TABLE3_MODES lowest in TABLE3_BAND_HZ
+    (the inter-area modes and the slowest local ones)."""
+    low, high = TABLE3_BAND_HZ
+    return [r for r in modes if low <= r["freq_hz"] <= high][:TABLE3_MODES]
+
+
+def full_spectrum_text(inputs):
+    """Every mode of modes.csv, marked whether Table III shows it."""
+    rows = []
+    for design, modes in spectrum(inputs).items():
+        shown = {id(r) for r in table3_modes(modes)}
+        rows += [[design, r["real"], r["imag"], r["freq_hz"], r["damping"],
+                  int(r["inter_area"]), int(id(r) in shown)] for r in modes]
+    return csv_text(FULL_SPECTRUM_HEADER, rows)
+
+
 def modes_section(inputs):
     head = "## Table III: modes and damping ratios\n\n"
     if inputs.modes is None:
         return head + "not run (modes.csv absent)"
-    rows, shown = [], set()
-    designs = ordered(r["design"] for r in inputs.modes.rows)
-    for design in ["open-loop"] + [d for d in designs if d != "open-loop"]:
-        modes = sorted((r for r in inputs.modes.rows if r["design"] == design),
-                       key=lambda r: r["freq_hz"])
-        first = True
-        for r in modes:
-            key = (design, r["real"], abs(r["imag"]))
-            if key in shown:  # a conjugate of a listed mode
-                continue
-            shown.add(key)
-            star = " *" if r["inter_area"] else ""
-            rows.append([design if first else "", f"{r['real']:.3f} ± j{abs(r['imag']):.3f}{star}",
-                         f"{r['freq_hz']:.3f}", f"{r['damping']:.3f}"])
-            first = False
+    rows = []
+    for design, modes in spectrum(inputs).items():
+        cells = [f"{r['freq_hz']:.3f} Hz, {r['damping']:.3f}{' *' if r['inter_area'] else ''}"
+                 for r in table3_modes(modes)]
+        rows.append([design] + cells + [""] * (TABLE3_MODES - len(cells)))
     least = least_inter_area_damping(inputs)
     summary = ", ".join(f"{d} {fmt(z)}" for d, z in least.items())
-    return head + md_table(["design", "eigenvalue", "mode (Hz)", "damping ratio"], rows) + \
-        f"\n\n\\* inter-area mode. Least inter-area damping ratio: {summary or 'none marked'}."
+    low, high = TABLE3_BAND_HZ
+    return (head + f"Per design its {TABLE3_MODES} lowest modes in {low:g}-{high:g} Hz as the "
+            "paper's table has them: frequency, damping ratio. Every mode of modes.csv: "
+            f"[{FULL_SPECTRUM}]({FULL_SPECTRUM}).\n\n"
+            + md_table(["design"] + [f"mode {n + 1}" for n in range(TABLE3_MODES)], rows)
+            + f"\n\n\\* inter-area mode. Least inter-area damping ratio: "
+            f"{summary or 'none marked'}.")
 
 
 def rc_section(inputs):
