@@ -729,6 +729,34 @@ class SwingAndSettling(unittest.TestCase):
         self.assertEqual(tool.settling_time(t, np.exp(t / 10), 1.0), math.inf)
 
 
+class TraceFigure(unittest.TestCase):
+    """The trace figures' y-range and difference panel."""
+
+    def test_first_sample_does_not_set_the_y_range(self):
+        sys.path.insert(0, str(ROOT / "tools"))
+        from section5 import figures
+        t = np.arange(0, 10, 0.01)
+        y = 0.02 * np.exp(-0.3 * t) * np.sin(2 * np.pi * 0.6 * t)
+        late = y[t >= 0.1]
+        y[1] = 100 * np.max(np.abs(late))  # the impulse's first sample
+        fig, ax = figures.plt.subplots()
+        bottom, top = figures.trace_panel(ax, t, {"a": y, "b": 0.5 * y})
+        self.assertEqual(ax.get_ylim(), (bottom, top))
+        self.assertLessEqual(bottom, late.min())
+        self.assertGreaterEqual(top, late.max())
+        # A margin, not the spike: the range is within 1.5 times the swings' span.
+        self.assertLess(top - bottom, 1.5 * (late.max() - late.min()))
+        figures.plt.close(fig)
+
+    def test_difference_panel_is_the_named_minuend_less_the_subtrahend(self):
+        sys.path.insert(0, str(ROOT / "tools"))
+        from section5 import figures
+        data = {"vsc": np.array([1.0, 2.0, 4.0]), "vsc-risk": np.array([0.5, 3.0, 4.0])}
+        diff = figures.trace_differences("fig6", list(data), data)
+        self.assertEqual(list(diff), ["VSC-Risk - VSC"])
+        np.testing.assert_array_equal(diff["VSC-Risk - VSC"], [-0.5, 1.0, 0.0])
+
+
 if __name__ == "__main__":
     if len(sys.argv) > 1 and not sys.argv[1].startswith("-"):
         ROOT = Path(sys.argv.pop(1)).resolve()

@@ -11,7 +11,9 @@ import numpy as np  # noqa: E402
 
 from .inputs import NotRun, study  # noqa: E402
 from .output import csv_text, write_atomic  # noqa: E402
-from .paper import LEVEL_AXIS, LOSS_MODEL, METRIC_LABEL, TRACE_FIGURES  # noqa: E402
+from .paper import (LEVEL_AXIS, LOSS_MODEL, METRIC_LABEL, TRACE_DIFFERENCES,  # noqa: E402
+                    TRACE_FIGURES)
+from .traces import SWING_FROM_S  # noqa: E402
 from .words import fmt  # noqa: E402
 
 
@@ -95,34 +97,96 @@ def fig3(inputs, figdir):
     return Figure("fig3", caption, "\n".join(note))
 
 
+LIMIT_MARGIN = 0.08  # of the plotted range, above and below the data
+
+
+def trace_limits(time_s, series, from_s=SWING_FROM_S):
+    """(bottom, top) of a trace panel: the finite samples from from_s on, with a margin. The
+    impulse's own first samples (identical for every design) would otherwise set the range
+    and flatten the swings that tell the designs apart."""
+    late = np.asarray(time_s) >= from_s
+    values = np.concatenate([np.asarray(y, dtype=float)[late] for y in series]) \
+        if series else np.array([])
+    values = values[np.isfinite(values)]
+    if values.size == 0:
+        return -1.0, 1.0
+    low, high = float(values.min()), float(values.max())
+    pad = LIMIT_MARGIN * (high - low) or LIMIT_MARGIN * max(abs(high), 1e-12)
+    return low - pad, high + pad
+
+
+def trace_panel(ax, time_s, curves, first_color=0):
+    """Plot {label: y} on ax (colours from the cycle's first_color on) with the y-range of
+    trace_limits; a sample before SWING_FROM_S beyond it is said in the panel. Returns the
+    limits set."""
+    for n, (label, y) in enumerate(curves.items()):
+        ax.plot(time_s, y, label=label, linewidth=1, color=f"C{(first_color + n) % 10}")
+    bottom, top = trace_limits(time_s, list(curves.values()))
+    ax.set_ylim(bottom, top)
+    early = np.asarray(time_s) < SWING_FROM_S
+    off = [float(v) for y in curves.values() for v in np.asarray(y, dtype=float)[early]
+           if np.isfinite(v) and not bottom <= v <= top]
+    if off:
+        ax.text(0.99, 0.03, f"before {SWING_FROM_S:g} s off scale (the impulse): up to "
+                f"{fmt(max(off, key=abs))}", transform=ax.transAxes, ha="right", fontsize=7)
+    ax.grid(True, alpha=0.3)
+    return bottom, top
+
+
+def trace_differences(name, columns, data):
+    """{"A - B": y_A - y_B} of the figure's TRACE_DIFFERENCES whose columns it has."""
+    by_name = {c.lower(): c for c in columns}
+    out = {}
+    for a, b in TRACE_DIFFERENCES.get(name, ()):
+        if a.lower() in by_name and b.lower() in by_name:
+            out[f"{a} - {b}"] = data[by_name[a.lower()]] - data[by_name[b.lower()]]
+    return out
+
+
 def trace_figure(name):
     def draw(inputs, figdir):
         if name not in inputs.traces:
             raise NotRun(f"traces/{name}.csv or traces/{name}.json absent")
         table, meta = inputs.traces[name]
-        curves = meta.get("curves", {})
+        labels = meta.get("curves", {})
         time = np.array([r["time_s"] for r in table.rows])
-        fig, ax = plt.subplots(figsize=(7, 3.8))
+        data = {c: np.array([r[c] for r in table.rows]) for c in table.columns[1:]}
+        differences = trace_differences(name, table.columns[1:], data)
+        fig, axes = plt.subplots(2 if differences else 1, 1, sharex=True, squeeze=False,
+                                 figsize=(9, 5.6 if differences else 3.8),
+                                 height_ratios=[2, 1] if differences else [1])
+        trace_panel(axes[0, 0], time, {labels.get(c, c): y for c, y in data.items()})
+        late = time >= SWING_FROM_S
         note = [f"Set {meta.get('set', '?')}, scenario {meta.get('scenario', '?')}.", "",
-                "| curve | peak abs deviation (Hz) | at (s) | mean square over the trace (Hz²) |",
-                "|---|---|---|---|"]
-        for column in table.columns[1:]:
-            y = np.array([r[column] for r in table.rows])
-            label = curves.get(column, column)
-            ax.plot(time, y, label=label, linewidth=1)
-            peak = int(np.nanargmax(np.abs(y))) if np.isfinite(y).any() else None
-            note.append(f"| {label} | {fmt(abs(y[peak])) if peak is not None else 'nan'} | "
+                f"| curve | peak abs deviation from {SWING_FROM_S:g} s on (Hz) | at (s) | "
+                "mean square over the trace (Hz²) |", "|---|---|---|---|"]
+        for column, y in data.items():
+            finite = late & np.isfinite(y)
+            peak = int(np.argmax(np.where(finite, np.abs(y), -1))) if finite.any() else None
+            note.append(f"| {labels.get(column, column)} | "
+                        f"{fmt(abs(y[peak])) if peak is not None else 'nan'} | "
                         f"{fmt(time[peak]) if peak is not None else 'nan'} | "
                         f"{fmt(float(np.nanmean(y ** 2)))} |")
-        ax.set_title(f"{meta.get('title', name)}\nset {meta.get('set', '?')}, scenario "
-                     f"{meta.get('scenario', '?')}", fontsize=10)
-        ax.set_xlabel("time (s)")
-        ax.set_ylabel(meta.get("signal", "frequency deviation (Hz)"))
-        ax.grid(True, alpha=0.3)
-        ax.legend(fontsize=8)
+        axes[0, 0].set_title(f"{meta.get('title', name)}\nset {meta.get('set', '?')}, "
+                             f"scenario {meta.get('scenario', '?')}", fontsize=10)
+        axes[0, 0].set_ylabel(meta.get("signal", "frequency deviation (Hz)"), fontsize=8)
+        axes[0, 0].legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1),
+                          borderaxespad=0)
+        if differences:
+            # Colours apart from the curves', so a difference is not read as a design.
+            trace_panel(axes[1, 0], time, differences, first_color=len(data))
+            axes[1, 0].axhline(0, color="k", linewidth=0.5)
+            axes[1, 0].set_ylabel("difference (Hz)", fontsize=8)
+            axes[1, 0].legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1),
+                              borderaxespad=0)
+            note.append(f"\nLower panel: the difference of the curves ({', '.join(differences)})"
+                        " on the same time axis.")
+        axes[-1, 0].set_xlabel("time (s)")
         fig.tight_layout()
-        rows = [[r[c] for c in table.columns] for r in table.rows]
-        save_figure(fig, figdir, name, table.columns, rows)
+        header = list(table.columns) + list(differences)
+        rows = [[r[c] for c in table.columns] + [d[k] for d in differences.values()]
+                for k, r in enumerate(table.rows)]
+        save_figure(fig, figdir, name, header, rows)
         return Figure(name, TRACE_FIGURES[name], "\n".join(note))
     return draw
 

@@ -33,6 +33,17 @@ TRACE_FIGURES = {
              "packet losses.",
 }
 
+# The difference panel under each trace figure: (minuend, subtrahend) columns of
+# traces/<fig>.csv (matched ignoring case), the risk design or the larger delay first.
+TRACE_DIFFERENCES = {
+    "fig4": (("VSC-Risk", "DC-15"), ("VSC-Risk", "DC-30")),
+    "fig5": (("h_max=0.06", "h_max=0.02"), ("h_max=0.10", "h_max=0.02")),
+    "fig6": (("VSC-Risk", "VSC"),),
+    "fig7": (("VSC-Risk", "SG-Risk"),),
+    "fig11": (("VSC-Risk-OP", "VSC-OP"),),
+    "fig13": (("VSC-Risk-PL", "VSC-PL"),),
+}
+
 # Where this project departs from the paper: (what, how and why in a line, the repository
 # file that justifies it, the heading's anchor there). The report's deviations box lists
 # them, each with its link.
