@@ -757,6 +757,20 @@ class TraceFigure(unittest.TestCase):
         np.testing.assert_array_equal(diff["VSC-Risk - VSC"], [-0.5, 1.0, 0.0])
 
 
+class ConvergenceFigure(unittest.TestCase):
+    def test_convergence_is_the_distance_to_the_final_r0(self):
+        sys.path.insert(0, str(ROOT / "tools"))
+        from section5 import figures
+        r0 = np.array([1.0, 50.0, 0.5, 0.19, 0.2])  # a trial above the top, one below final
+        fig, ax = figures.plt.subplots()
+        drawn = figures.convergence_panel(ax, np.arange(5), r0, 10.0, "C0", "SG")
+        # The trial above the top and the final evaluation (distance 0) are left out.
+        np.testing.assert_allclose(sorted(drawn), [0.01, 0.3, 0.8])
+        self.assertEqual([line.get_label() for line in ax.lines],
+                         ["SG: above final", "SG: below final"])
+        figures.plt.close(fig)
+
+
 if __name__ == "__main__":
     if len(sys.argv) > 1 and not sys.argv[1].startswith("-"):
         ROOT = Path(sys.argv.pop(1)).resolve()

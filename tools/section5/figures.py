@@ -49,15 +49,34 @@ def chart_top(inputs):
     return 3 * max(v for v in tops if math.isfinite(v))
 
 
+def convergence_panel(ax, evaluation, r0, top, color, design):
+    """|R0 - R0 final| of one curve on a log axis: a line where R0 is above its final value,
+    dots where below (a risk design's lambda = 0 solve passes under the R0 it ends at). The
+    final evaluation itself (0) and the trials above the chart's top are left out. Returns
+    the gaps drawn."""
+    gap = r0 - r0[-1]
+    drawn = np.isfinite(gap) & (gap != 0) & (r0 <= top)
+    above = np.where(drawn & (gap > 0), gap, np.nan)
+    ax.plot(evaluation, above, "-", color=color, linewidth=1, label=f"{design}: above final")
+    below = drawn & (gap < 0)
+    if below.any():
+        ax.plot(np.asarray(evaluation)[below], -gap[below], ".", color=color, markersize=2,
+                alpha=0.5, label=f"{design}: below final")
+    return np.abs(gap[drawn])
+
+
 def fig3(inputs, figdir):
-    caption = "LQR trajectories during training (log scale), the no-WADC cost as baseline."
+    caption = "LQR trajectories during training: (a) the cost (log scale), the no-WADC cost " \
+              "as baseline; (b) convergence, |R0 - R0 final| (log scale), evaluations below " \
+              "the final R0 as dots."
     if not inputs.curves:
         raise NotRun("no curves/<design>.curve.csv")
     top = chart_top(inputs)
-    fig, ax = plt.subplots(figsize=(7, 4))
+    fig, (ax, ax_gap) = plt.subplots(2, 1, figsize=(9, 7), sharex=True)
     rows, note, bottom = [], ["| design | evaluations | above the chart | pool refreshes | "
                               "final λ | first R0 | final R0 | final R0 / no-WADC |",
                               "|---|---|---|---|---|---|---|---|"], math.inf
+    gaps = []
     for design, table in inputs.curves.items():
         evaluation = [r["evaluation"] for r in table.rows]
         series = {k: np.array([r[k] for r in table.rows]) for k in ("R0", "L")}
@@ -75,6 +94,7 @@ def fig3(inputs, figdir):
             rows += [(design, k, e, v) for e, v in zip(evaluation, series[k])]
             positive = series[k][series[k] > 0]
             bottom = min(bottom, positive.min() if positive.size else math.inf)
+        gaps.append(convergence_panel(ax_gap, evaluation, series["R0"], top, color, design))
         last = table.rows[-1]
         ratio = last["R0"] / inputs.baseline if inputs.baseline else math.nan
         note.append(f"| {design} | {len(table.rows)} | {int(np.sum(~(series['R0'] <= top)))} | "
@@ -88,10 +108,19 @@ def fig3(inputs, figdir):
                     "trials; they are in the figure's CSV.")
     ax.set_yscale("log")
     ax.set_ylim(bottom / 2 if math.isfinite(bottom) else top / 1e3, top)
-    ax.set_xlabel("objective evaluation")
     ax.set_ylabel("cost")
+    ax.set_title("(a) cost", fontsize=9)
     ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=7)
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1), borderaxespad=0)
+    ax_gap.set_yscale("log")
+    gaps = np.concatenate(gaps)
+    if gaps.size:
+        ax_gap.set_ylim(gaps.min() / 2, gaps.max() * 2)
+    ax_gap.set_xlabel("objective evaluation")
+    ax_gap.set_ylabel("|R0 - R0 final|")
+    ax_gap.set_title("(b) convergence of R0", fontsize=9)
+    ax_gap.grid(True, which="both", alpha=0.3)
+    ax_gap.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1), borderaxespad=0)
     fig.tight_layout()
     save_figure(fig, figdir, "fig3", ["design", "series", "evaluation", "value"], rows)
     return Figure("fig3", caption, "\n".join(note))
@@ -271,19 +300,30 @@ def band_lines(inputs, series, metric):
     return lines
 
 
+BAND_MARKERS = ("o", "s", "^", "D")
+
+
 def band_figure(name, caption, series, metric, xlabel):
     """Mean line and min-max band over the levels of each series."""
     def draw(inputs, figdir):
         lines = band_lines(inputs, series, metric)
-        fig, ax = plt.subplots(figsize=(7, 4))
+        fig, ax = plt.subplots(figsize=(8, 5))
         rows, values = [], []
-        for study_name, design, label, style, points in lines:
+        for n, (study_name, design, label, style, points) in enumerate(lines):
             x = [lv for lv, _ in points]
             mean, lo, hi = ([getattr(s, k) for _, s in points] for k in ("mean", "min", "max"))
             lost = sum(s.lost for _, s in points)
             runs = sum(s.runs for _, s in points)
-            line, = ax.plot(x, mean, style, marker="o", label=f"{label} (lost {lost}/{runs})")
-            ax.fill_between(x, lo, hi, color=line.get_color(), alpha=0.2)
+            # Bands under every line (zorder), faint, their edges dotted: where two overlap
+            # both edges and both means stay readable. The caption says what a band is.
+            color = f"C{n % 10}"
+            ax.fill_between(x, lo, hi, color=color, alpha=0.1, linewidth=0, zorder=1)
+            for edge in (lo, hi):
+                ax.plot(x, edge, ":", color=color, linewidth=1, zorder=2)
+            # Each later series a smaller marker of its own: equal means stay visible.
+            ax.plot(x, mean, style, marker=BAND_MARKERS[n % len(BAND_MARKERS)],
+                    markersize=max(9 - 2 * n, 3), color=color, zorder=3 + n,
+                    label=f"{label} (lost {lost}/{runs})")
             rows += [[study_name, design, lv, s.runs, s.completed, s.lost, s.mean, s.min, s.max]
                      for lv, s in points]
             values += lo + hi
@@ -291,7 +331,8 @@ def band_figure(name, caption, series, metric, xlabel):
         ax.set_xlabel(xlabel)
         ax.set_ylabel(METRIC_LABEL[metric])
         ax.grid(True, which="both", alpha=0.3)
-        ax.legend(fontsize=8)
+        ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=2,
+                  title="line: mean; band (dotted edges): min to max", title_fontsize=7)
         fig.tight_layout()
         save_figure(fig, figdir, name, BAND_HEADER, rows)
         return Figure(name, caption)
