@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <array>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -62,7 +63,13 @@ Rows ReadRows(const std::string& csv) {
 
 namespace {
 
-// The sets of Section V: delays at three bounds; operating points and losses at 0.10 s.
+// The delay study's bounds h_max (s): the paper's 0.02, 0.06 and 0.10, then on past the
+// designs' delay margins (0.19-0.22 s, design-table.md) to find where the risk constraint pays.
+constexpr std::array kDelayBoundsS{0.02, 0.06, 0.10, 0.15, 0.20, 0.25, 0.30};
+
+std::string DelaySetName(double h_max_s) { return fmt::format("delay-{:.2f}", h_max_s); }
+
+// The sets of Section V: delays at each bound; operating points and losses at 0.10 s.
 // Every set has the run's seed: common random numbers (core/experiments/test_sets.hpp), so
 // scenario n is the same draw at every level of every study and levels compare paired.
 std::vector<TestSetSpec> SetSpecs(const Settings& s) {
@@ -72,8 +79,7 @@ std::vector<TestSetSpec> SetSpecs(const Settings& s) {
     spec.seed = s.seed;
     specs.push_back(spec);
   };
-  for (double h : {0.02, 0.06, 0.10})
-    add({fmt::format("delay-{:.2f}", h), TestSetSpec::Kind::kDelay, h});
+  for (double h : kDelayBoundsS) add({DelaySetName(h), TestSetSpec::Kind::kDelay, h});
   for (double pct : {1.0, 5.0, 10.0}) {
     TestSetSpec spec{fmt::format("op-{:g}", pct), TestSetSpec::Kind::kOperatingPoint, 0.10};
     spec.vsc_perturbation_percent = pct;
@@ -97,11 +103,17 @@ struct Study {
   std::vector<std::pair<std::string, double>> designs;  // design and, for tolerance, its level
 };
 
+std::vector<std::pair<std::string, double>> DelaySets() {
+  std::vector<std::pair<std::string, double>> sets;
+  for (double h : kDelayBoundsS) sets.emplace_back(DelaySetName(h), h);
+  return sets;
+}
+
 std::vector<Study> Studies() {
   const double nan = std::nan("");
   return {
       {"delay",
-       {{"delay-0.02", 0.02}, {"delay-0.06", 0.06}, {"delay-0.10", 0.10}},
+       DelaySets(),
        {{"no-WADC", nan},
         {"SG", nan},
         {"SG-Risk", nan},

@@ -41,15 +41,19 @@ def rows(path):
         return list(csv.DictReader(f))
 
 
+DELAY_BOUNDS_S = (0.02, 0.06, 0.10, 0.15, 0.20, 0.25, 0.30)  # up to and past the margins
+
+
 def check_outputs(out):
     for name in ["report.md", "claims.csv", "modes.csv", "rc.csv", "curves/no-wadc.json"]:
         assert (out / name).is_file(), f"{name} missing"
-    for fig in range(3, 15):
-        assert (out / "figures" / f"fig{fig}.png").is_file(), f"fig{fig}.png missing"
+    for fig in [f"fig{n}" for n in range(3, 15)] + ["regime-map"]:
+        assert (out / "figures" / f"{fig}.png").is_file(), f"{fig}.png missing"
     delay = rows(out / "results" / "delay.csv")
     designs = {r["design"] for r in delay}
     assert designs == {"no-WADC", "SG", "SG-Risk", "VSC", "VSC-Risk", "DC-15", "DC-30"}, designs
-    assert len(delay) == 3 * 2 * 7, len(delay)
+    assert {float(r["level"]) for r in delay} == set(DELAY_BOUNDS_S), delay
+    assert len(delay) == len(DELAY_BOUNDS_S) * 2 * 7, len(delay)
     assert not list(out.rglob("*.tmp")) and not list(out.rglob("*.partial")), "half-written files left"
 
 

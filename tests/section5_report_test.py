@@ -398,8 +398,11 @@ class Section5Report(unittest.TestCase):
         for n in range(3, 15):
             self.assertTrue((self.base / f"figures/fig{n}.png").stat().st_size > 0, n)
             self.assertTrue((self.base / f"figures/fig{n}.csv").exists(), n)
+        self.assertTrue((self.base / "figures/regime-map.png").stat().st_size > 0)
         report = (self.base / "report.md").read_text()
         self.assertIn("![fig8](figures/fig8.png)", report)
+        self.assertIn("![regime-map](figures/regime-map.png)", report)
+        self.assertIn("Where the risk constraint pays", report)
         self.assertIn("| profile | quick |", report)
         self.assertNotIn("not run (", report)
         self.assertEqual(list(self.base.glob("**/*.tmp")), [])
@@ -623,11 +626,68 @@ class Section5Report(unittest.TestCase):
                       result.stderr)
 
 
-def traces_module():
-    """tools/section5/traces.py imported, for its functions of one job."""
+def section5_module(name):
+    """A module of tools/section5, imported, for its functions of one job."""
     sys.path.insert(0, str(ROOT / "tools"))
-    from section5 import traces
-    return traces
+    return __import__(f"section5.{name}", fromlist=[name])
+
+
+class RegimeMap(unittest.TestCase):
+    """Paired Δ(risk - neutral) of the regime map against what the pairing fixes."""
+    LEVELS = (0.1, 0.3)
+    BETTER = 0.04  # the risk design: 4 % of the neutral's mean objective below it everywhere
+
+    def delay_study(self, neutral_lost=()):
+        """VSC and VSC-Risk at LEVELS on SCENARIOS paired scenarios; the neutral loses
+        synchronism on the scenarios neutral_lost at the highest level."""
+        inputs = section5_module("inputs")
+        neutral = 1.0 + 0.3 * standard(np.random.default_rng(3))  # mean 1, any spread
+        rows = []
+        for level in self.LEVELS:
+            for design, values in (("VSC", neutral), ("VSC-Risk", neutral - self.BETTER)):
+                for k, value in enumerate(values):
+                    lost = design == "VSC" and level == self.LEVELS[-1] and k in neutral_lost
+                    rows.append({"level": level, "design": design, "scenario": f"s{k:03d}",
+                                 "completed": not lost, "lost_synchronism": lost,
+                                 "objective": value, "msfd_coi_hz2": 1e-4 * value})
+        return inputs.Study("delay", rows)
+
+    def test_a_uniformly_better_design_has_a_zero_width_interval(self):
+        regime = section5_module("regime")
+        delay = self.delay_study()
+        for metric, stat, expected_pct in (("objective", "mean", -100 * self.BETTER),
+                                           ("objective", "std", 0.0),
+                                           ("objective", "max", None),
+                                           ("lost", "rate", 0.0)):
+            row = regime.delta_row(delay, 0.1, "VSC-Risk", "VSC", metric, stat)
+            neutral = row[6]
+            if expected_pct is None:  # the same scenario is the max of both
+                expected_pct = -100 * self.BETTER / neutral
+            relative, low, high = row[12:15]
+            self.assertAlmostEqual(relative, expected_pct, places=9, msg=(metric, stat))
+            self.assertAlmostEqual(low, relative, places=9, msg=(metric, stat))
+            self.assertAlmostEqual(high, relative, places=9, msg=(metric, stat))
+
+    def test_lost_runs_count_in_the_rate_not_the_statistics(self):
+        regime = section5_module("regime")
+        delay = self.delay_study(neutral_lost=(0, 1))
+        rate = regime.delta_row(delay, 0.3, "VSC-Risk", "VSC", "lost", "rate")
+        self.assertAlmostEqual(rate[7], -2 / SCENARIOS)
+        self.assertEqual(rate[10], SCENARIOS)
+        mean = regime.delta_row(delay, 0.3, "VSC-Risk", "VSC", "objective", "mean")
+        self.assertEqual(mean[10], SCENARIOS - 2)     # the pairs both completed
+        self.assertAlmostEqual(mean[7], -self.BETTER)  # the same shift on each of them
+
+    def test_the_paragraph_says_where_it_pays_and_what_is_absent(self):
+        regime = section5_module("regime")
+        delay = self.delay_study()
+        rows = {name: regime.formulation_rows(delay, pairs)
+                for name, pairs in regime.present(delay).items()}
+        self.assertEqual(list(rows), ["gain-following statistics"])
+        text = regime.paragraph(rows, delay.levels())
+        self.assertIn("VSC-Risk against VSC pays on mean objective at h_max 0.1, 0.3 s", text)
+        self.assertIn("costs on nowhere", text)
+        self.assertIn("Not in this run: offline statistics", text)
 
 
 class SwingAndSettling(unittest.TestCase):
@@ -648,7 +708,7 @@ class SwingAndSettling(unittest.TestCase):
         return math.exp(-self.SIGMA * at_s) * self.OMEGA / math.hypot(self.OMEGA, self.SIGMA)
 
     def test_first_sample_does_not_decide_the_peak(self):
-        tool = traces_module()
+        tool = section5_module("traces")
         t, y, peak_time = self.decaying_oscillation()
         y[1] = 10.0  # the impulse's first sample, the largest of the trace
         self.assertGreater(peak_time(0), tool.SWING_FROM_S)
@@ -657,7 +717,7 @@ class SwingAndSettling(unittest.TestCase):
                                delta=1e-3 * self.peak(peak_time(0)))
 
     def test_settling_time_of_a_decaying_oscillation(self):
-        tool = traces_module()
+        tool = section5_module("traces")
         t, y, peak_time = self.decaying_oscillation()
         # A band just below peak 6: |y| leaves it last on that peak's descent, where
         # |y| = P (1 - (omega^2 + sigma^2) (t - t_6)^2 / 2) reaches P (1 - eps).
@@ -669,7 +729,7 @@ class SwingAndSettling(unittest.TestCase):
         self.assertLessEqual(settled, analytic + self.DT)
 
     def test_a_trace_that_stops_or_ends_outside_never_settles(self):
-        tool = traces_module()
+        tool = section5_module("traces")
         t, y, _ = self.decaying_oscillation()
         stopped = y.copy()
         stopped[1500:] = np.nan  # lost synchronism at 15 s

@@ -4,7 +4,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .inputs import NotRun, highest_delay, study
+from .inputs import NotRun, highest_delay, paper_levels, study
 from .paired import below, paired_delta
 from .paper import TRAINED
 from .tables import frobenius_distance, gain, table_gains_text, table_margins
@@ -165,7 +165,7 @@ def objective_spread(inputs):
             "the highest h_max", SPREAD_RULE)
 def state_cost_spread(inputs):
     return spread_vs_difference(delay_groups(inputs, ("VSC", "VSC-Risk"),
-                                             lambda st: st.levels()[-1:]),
+                                             lambda st: paper_levels(st)[-1:]),
                                 ("VSC", "VSC-Risk"), "state_cost")
 
 
@@ -331,7 +331,7 @@ RISK_RULE = "where the risk design's MSFD is not below its twin's, its input cos
 @diagnostic("5a", "the risk design trades frequency deviation for the risk it was "
             "constrained on (VSC-Risk, highest h_max)", RISK_RULE)
 def risk_trade_delay(inputs):
-    return risk_trade(inputs, ("delay",), "VSC-Risk", "VSC", lambda st: st.levels()[-1:])
+    return risk_trade(inputs, ("delay",), "VSC-Risk", "VSC", lambda st: paper_levels(st)[-1:])
 
 
 @diagnostic("5b", "the risk design trades frequency deviation for the risk it was "

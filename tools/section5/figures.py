@@ -276,3 +276,11 @@ def make_figures(inputs, figdir):
                 (figdir / f"{name}.{ext}").unlink(missing_ok=True)
             out.append(Figure(name, "", not_run=str(why)))
     return out
+
+
+def regime_map(inputs, figdir):
+    from .regime import regime_map as draw  # here: regime.py imports this module
+    return draw(inputs, figdir)
+
+
+FIGURES.append(("regime-map", regime_map))

@@ -413,6 +413,17 @@ def study(inputs, name):
     return inputs.studies[name]
 
 
+PAPER_MAX_DELAY_S = 0.10  # the paper's highest h_max; the study goes on past the margins
+
+
+def paper_levels(delay):
+    """The delay study's levels within the paper's range (all when none is): where the
+    paper's claims at 'the highest h_max' are judged; the levels past it are the regime
+    map's."""
+    within = [h for h in delay.levels() if h <= PAPER_MAX_DELAY_S + 1e-9]
+    return within or delay.levels()
+
+
 def highest_delay(inputs):
     delay = study(inputs, "delay")
-    return delay, delay.levels()[-1]
+    return delay, paper_levels(delay)[-1]

@@ -204,5 +204,6 @@ def report(run, inputs, figures, claims, diagnostics):
              diagnostics_section(diagnostics, claims),
              figure_section(by_name["fig3"]), rc_section(inputs), modes_section(inputs)]
     parts += [figure_section(by_name[f"fig{n}"]) for n in range(4, 15)]
+    parts.append(figure_section(by_name["regime-map"]))
     parts += [studies_section(inputs), dds_section(inputs), claims_appendix(claims)]
     return "\n\n".join(parts) + "\n"
