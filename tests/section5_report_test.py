@@ -685,8 +685,9 @@ class RegimeMap(unittest.TestCase):
                 for name, pairs in regime.present(delay).items()}
         self.assertEqual(list(rows), ["gain-following statistics"])
         text = regime.paragraph(rows, delay.levels())
-        self.assertIn("VSC-Risk against VSC pays on mean objective at h_max 0.1, 0.3 s", text)
-        self.assertIn("costs on nowhere", text)
+        self.assertIn("VSC-Risk against VSC pays on mean objective at h_max 0.1, 0.3 s "
+                      f"(largest at 0.1 s: {-100 * self.BETTER:+.1f} %", text)
+        self.assertIn("it costs on nowhere", text)
         self.assertIn("Not in this run: offline statistics", text)
 
 

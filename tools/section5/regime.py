@@ -87,7 +87,15 @@ def verdict(row):
 
 def effect_text(row):
     unit = " points" if row[4] == "rate" else " %"
-    return f"{row[12]:+.1f}{unit} at {fmt(row[2])} s (CI {row[13]:+.1f} to {row[14]:+.1f})"
+    return f"{row[12]:+.1f}{unit}, CI {row[13]:+.1f} to {row[14]:+.1f}{unit}"
+
+
+def hits_text(label, hits, kind):
+    """'label at h_max a, b s (largest effect at b s, CI ...)' of the rows hits."""
+    top = (min if kind == "pays" else max)(hits, key=lambda r: r[12])
+    levels = ", ".join(fmt(r[2]) for r in hits)
+    where = "" if len(hits) == 1 else f"largest at {fmt(top[2])} s: "
+    return f"{label} at h_max {levels} s ({where}{effect_text(top)})"
 
 
 def pair_sentence(rows, risk, neutral):
@@ -99,13 +107,10 @@ def pair_sentence(rows, risk, neutral):
         for kind in parts:
             hits = [r for r in mine if verdict(r) == kind]
             if hits:
-                top = (min if kind == "pays" else max)(hits, key=lambda r: r[12])
-                levels = ", ".join(fmt(r[2]) for r in hits)
-                parts[kind].append(f"{label} at h_max {levels} s (largest "
-                                   f"{effect_text(top)})")
+                parts[kind].append(hits_text(label, hits, kind))
     pays = "; ".join(parts["pays"]) or "nowhere"
     costs = "; ".join(parts["costs"]) or "nowhere"
-    return f"{risk} against {neutral} pays on {pays}, and costs on {costs}"
+    return f"{risk} against {neutral} pays on {pays}; it costs on {costs}"
 
 
 def paragraph(rows_by_formulation, levels):
@@ -117,7 +122,7 @@ def paragraph(rows_by_formulation, levels):
             "above."]
     for name, rows in rows_by_formulation.items():
         pairs = dict.fromkeys((r[0], r[1]) for r in rows)
-        text.append(f"With {name}: " + "; ".join(pair_sentence(rows, *p) for p in pairs) + ".")
+        text.append(f"With {name}: " + ". ".join(pair_sentence(rows, *p) for p in pairs) + ".")
     missing = [n for n in FORMULATIONS if n not in rows_by_formulation]
     if missing:
         designs = ", ".join(r for n in missing for r, _ in FORMULATIONS[n])
