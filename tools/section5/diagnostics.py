@@ -244,7 +244,7 @@ def delay_margins(inputs):
     parts = [f"smallest delay margin {fmt(value)} s ({least}, {kind}; "
              f"{inputs.table_path.name}) = {fmt(ratio)} x the largest h_max {fmt(h)} s; "
              + table_gains_text(inputs, designs)]
-    levels = delay.levels()
+    levels = paper_levels(delay)
     ok = ratio >= MARGIN_RATIO
     if len(levels) > 1:
         lo, hi = (delay.at(lv, ("VSC-Risk",), "objective")["VSC-Risk"]

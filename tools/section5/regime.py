@@ -10,6 +10,7 @@ from .figures import Figure, save_figure
 from .inputs import NotRun, study
 from .paired import confidence_interval, paired_delta
 from .paper import LEVEL_AXIS
+from .tables import table_margins
 from .words import NOISE, fmt
 
 # Formulation -> its (risk, neutral) pairs: statistics of ξ' that follow the gain while
@@ -113,13 +114,16 @@ def pair_sentence(rows, risk, neutral):
     return f"{risk} against {neutral} pays on {pays}; it costs on {costs}"
 
 
-def paragraph(rows_by_formulation, levels):
-    """The regime map in words, computed from its rows."""
+def paragraph(rows_by_formulation, levels, margins=None):
+    """The regime map in words, computed from its rows; margins: the designs' (smallest,
+    largest) delay margin in s, or None."""
+    span = "" if margins is None else \
+        f"; the designs' delay margins {fmt(margins[0])} to {fmt(margins[1])} s"
     text = [f"Where the risk constraint pays (delay study, h_max {fmt(levels[0])} to "
-            f"{fmt(levels[-1])} s, paired by scenario): 'pays' is a Δ(risk - neutral) at "
-            f"least {100 * NOISE:g} % of the neutral's statistic (1 point of the "
+            f"{fmt(levels[-1])} s, paired by scenario{span}): 'pays' is a Δ(risk - neutral) "
+            f"at least {100 * NOISE:g} % of the neutral's statistic (1 point of the "
             "lost-synchronism rate) below 0 with its 95 % CI below 0, 'costs' the same "
-            "above."]
+            "above; every other difference is within 1 % or its CI spans 0."]
     for name, rows in rows_by_formulation.items():
         pairs = dict.fromkeys((r[0], r[1]) for r in rows)
         text.append(f"With {name}: " + ". ".join(pair_sentence(rows, *p) for p in pairs) + ".")
@@ -131,8 +135,21 @@ def paragraph(rows_by_formulation, levels):
     return " ".join(text)
 
 
-def draw_panels(axes, rows, pairs):
+def margin_span(inputs, formulations):
+    """(smallest, largest) delay margin in s of the map's designs (the design table), or
+    None without the table."""
+    designs = sorted({d for pairs in formulations.values() for p in pairs for d in p})
+    try:
+        margins = [m for m, _ in table_margins(inputs, designs).values()]
+    except NotRun:
+        return None
+    return (min(margins), max(margins)) if margins else None
+
+
+def draw_panels(axes, rows, pairs, margins):
     for ax, (metric, stat, label) in zip(axes, PANELS):
+        if margins:
+            ax.axvspan(*margins, color="grey", alpha=0.2, label="delay margins")
         for k, (risk, neutral) in enumerate(pairs):
             mine = [r for r in rows if (r[0], r[3], r[4]) == (risk, metric, stat)]
             x = np.array([r[2] for r in mine]) + 0.004 * (k - 0.5)  # side by side
@@ -151,7 +168,7 @@ def regime_map(inputs, figdir):
     caption = ("Regime map: paired Δ(risk - neutral) against h_max, relative to the neutral "
                "design's statistic (the lost-synchronism rate in points), with 95 % CIs "
                "(paired t for means and rates, bootstrap over scenarios otherwise); one row "
-               "per risk formulation.")
+               "per risk formulation; grey: the designs' delay margins (design table).")
     delay = study(inputs, "delay")
     formulations = present(delay)
     if not formulations:
@@ -159,8 +176,9 @@ def regime_map(inputs, figdir):
     rows = {name: formulation_rows(delay, pairs) for name, pairs in formulations.items()}
     fig, axes = plt.subplots(len(rows), len(PANELS), figsize=(3.2 * len(PANELS),
                              3.2 * len(rows) + 0.6), squeeze=False)
+    margins = margin_span(inputs, formulations)
     for line, (name, pairs) in zip(axes, formulations.items()):
-        draw_panels(line, rows[name], pairs)
+        draw_panels(line, rows[name], pairs, margins)
         line[0].annotate(name, xy=(0, 1.15), xycoords="axes fraction", fontsize=10,
                          weight="bold")
     handles, labels = axes[0, 0].get_legend_handles_labels()
@@ -168,4 +186,4 @@ def regime_map(inputs, figdir):
     fig.tight_layout(rect=(0, 0.06, 1, 1))
     save_figure(fig, figdir, "regime-map", HEADER,
                 [[name] + r for name, table in rows.items() for r in table])
-    return Figure("regime-map", caption, note=paragraph(rows, delay.levels()))
+    return Figure("regime-map", caption, note=paragraph(rows, delay.levels(), margins))
