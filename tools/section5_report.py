@@ -56,7 +56,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from section5.claims import CLAIM_HEADER, HOLDS, make_claims
+from section5.claims import CLAIM_HEADER, HOLDS, PAPER, SOURCE, make_claims
 from section5.diagnostics import make_diagnostics
 from section5.figures import make_figures
 from section5.inputs import DESIGN_TABLE, InputError, load_inputs
@@ -88,8 +88,9 @@ def main(argv=None):
         write_atomic(run / FULL_SPECTRUM, full_spectrum_text(inputs))
     write_atomic(run / "report.md", report(run, inputs, figures, claims, diagnostics))
     drawn = sum(not f.not_run for f in figures)
-    held = [c[HOLDS] for c in claims]
-    print(f"{run}: {drawn}/{len(figures)} figures, claims: {held.count('yes')} hold, "
+    # The paper's claims, as the report's header counts them; the project's findings apart.
+    held = [c[HOLDS] for c in claims if c[SOURCE] == PAPER]
+    print(f"{run}: {drawn}/{len(figures)} figures, the paper's claims: {held.count('yes')} hold, "
           f"{held.count('no')} do not, {held.count('not run')} not run; report.md written")
     return 0
 

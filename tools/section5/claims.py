@@ -415,7 +415,7 @@ def training_beats_baseline(inputs):
 
 CLAIM_HEADER = ["id", "source", "claim", "paper", "project", "holds", "evidence", "reason",
                 "decisive", "reason_line"]
-HOLDS, EVIDENCE, REASON, DECISIVE, REASON_LINE = 5, 6, 7, 8, 9  # columns of a claim row
+SOURCE, HOLDS, EVIDENCE, REASON, DECISIVE, REASON_LINE = 1, 5, 6, 7, 8, 9  # columns of a claim row
 
 
 def make_claims(inputs, diagnostics):
