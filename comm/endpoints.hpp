@@ -48,9 +48,14 @@ struct ServiceTopics {
   const char* result;
 };
 
+template <class T>
+inline constexpr bool kIsReader = false;
+template <class M, class P>
+inline constexpr bool kIsReader<Reader<M, P>> = true;
+
 // The endpoints of a worker service and of the status topic, from either side: the client
 // writes the setup and the requests and reads the results, a worker the reverse (the
-// trainer's rollouts, a sweep's runs).
+// trainer's rollouts, a sweep's runs). What a side reads wakes its waiter.
 template <class Setup, class Requests, class Results, class Status>
 struct ServiceEndpoints {
   ServiceEndpoints(const std::string& name, int domain_id,
@@ -60,13 +65,25 @@ struct ServiceEndpoints {
         setup(participant, topics.setup, topics.setup),
         requests(participant, topics.request, topics.request),
         results(participant, topics.result, topics.result),
-        status(participant, topic::kStatus, topic::kStatus) {}
+        status(participant, topic::kStatus, topic::kStatus) {
+    AttachReaders(setup, requests, results, status);
+  }
   Participant participant;
   Setup setup;
   Requests requests;
   Results results;
   Status status;
   DataWaiter waiter;
+
+ private:
+  template <class... Endpoint>
+  void AttachReaders(const Endpoint&... endpoints) {
+    (AttachIfReader(endpoints), ...);
+  }
+  template <class Endpoint>
+  void AttachIfReader(const Endpoint& endpoint) {
+    if constexpr (kIsReader<Endpoint>) waiter.Attach(endpoint);
+  }
 };
 
 }  // namespace wadc::comm

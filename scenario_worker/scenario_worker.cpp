@@ -29,8 +29,6 @@ class ScenarioWorker {
         dds_(name, options.domain_id, options.profile_files,
              {options.security_dir, process::ScenarioWorkerIdentity(name)}, kScenarioTopics) {
     fs::create_directories(scratch_);
-    dds_.waiter.Attach(dds_.setup);
-    dds_.waiter.Attach(dds_.requests);
   }
 
   // Stopped or failed while the sweep still counts on it, the worker says so: the sweep gives

@@ -59,8 +59,6 @@ class SweepOverDds::Client final : public process::WorkerLink {
       : dds_(kSweepName, options.domain_id, options.profile_files, {options.security_dir},
              kScenarioTopics),
         pool_(PoolOptionsOf(options)) {
-    dds_.waiter.Attach(dds_.results);
-    dds_.waiter.Attach(dds_.status);
     spdlog::info("sweep: waiting for {} scenario worker(s) on domain {}", options.workers,
                  options.domain_id);
     pool_.AwaitWorkers(*this);

@@ -24,7 +24,6 @@ struct Endpoints : TrainerEndpoints {
       : TrainerEndpoints(kTrainerName, o.domain_id, o.profile_files, {o.security_dir},
                          kTrainTopics),
         statuses(participant, topic::kStatus, topic::kStatus) {
-    waiter.Attach(results);
     waiter.Attach(statuses);
   }
   StatusReader statuses;

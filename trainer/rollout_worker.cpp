@@ -29,10 +29,7 @@ class RolloutWorker {
         name_(name),
         options_(options),
         dds_(name, options.domain_id, options.profile_files,
-             {options.security_dir, process::TrainerWorkerIdentity(name)}, kTrainTopics) {
-    dds_.waiter.Attach(dds_.setup);
-    dds_.waiter.Attach(dds_.requests);
-  }
+             {options.security_dir, process::TrainerWorkerIdentity(name)}, kTrainTopics) {}
 
   void Run() {
     try {
