@@ -1,11 +1,11 @@
 """Paired differences: the sets of a run share their draws (core/experiments/test_sets.hpp),
 so two designs, or two levels, compare scenario by scenario (paired t for a mean, a
 percentile bootstrap for another statistic)."""
-import functools
 import math
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.stats import t as student_t
 
 from .words import EQUAL, NOISE, change, fmt, lower, relative
 
@@ -20,19 +20,6 @@ PAIRING_RULE = (
     "completed, with a 95 % CI; for a mean, the mean signed paired difference and a paired "
     "t interval; for a std, max or range, the difference of the statistic and a percentile "
     f"bootstrap over scenarios ({BOOTSTRAP_RESAMPLES} resamples, seed {BOOTSTRAP_SEED}).")
-
-
-@functools.lru_cache(maxsize=None)
-def t_quantile(p, dof):
-    """The p-quantile (p >= 0.5) of Student's t with dof degrees of freedom. With
-    t = sqrt(dof) tan(theta) the density in theta is proportional to cos(theta)^(dof - 1)
-    on (-pi/2, pi/2), smooth and bounded: its integral, by the trapezoid rule, is inverted."""
-    theta = np.linspace(0.0, math.pi / 2, 100001)
-    density = np.cos(theta) ** (dof - 1)
-    cumulative = np.concatenate(
-        [[0.0], np.cumsum((density[1:] + density[:-1]) / 2 * np.diff(theta))])
-    at = np.interp((2 * p - 1) * cumulative[-1], cumulative, theta)
-    return math.sqrt(dof) * math.tan(at)
 
 
 def paired_values(a, b):
@@ -79,7 +66,7 @@ def confidence_interval(x, y, stat):
         return math.nan, math.nan
     if stat == "mean":
         d = x - y
-        half = t_quantile(0.975, n - 1) * float(np.std(d, ddof=1)) / math.sqrt(n)
+        half = student_t.ppf(0.975, n - 1) * float(np.std(d, ddof=1)) / math.sqrt(n)
         return float(d.mean()) - half, float(d.mean()) + half
     f = STATISTIC[stat]
     pick = np.random.default_rng(BOOTSTRAP_SEED).integers(0, n, size=(BOOTSTRAP_RESAMPLES, n))
