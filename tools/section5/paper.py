@@ -51,7 +51,7 @@ DEPARTURES = (
     ("weights", "Q = I, R = 100 I instead of the paper's Q = R = I: under R = I the optimum "
      "destabilizes the 6th-order test plant", "docs/training-format.md", "weights"),
     ("units", "per unit on 100 MVA, speed deviation in rad/s electrical; the paper's SGDmax "
-     "settings do not converge in these units", "README.md", "the-shipped-designs"),
+     "settings do not converge in these units", "docs/results.md", "the-shipped-designs"),
     ("optimizer", "L-BFGS with the exact gradient, run to convergence, instead of 15,000 "
      "SGDmax (ZOPG) iterations", "docs/training-format.md",
      "converged-designs-optimizer-lbfgs"),
