@@ -113,7 +113,7 @@ def main():
     check_pace(grid["pace"], killed_at)
 
     # The agent started by hand outlived the launcher's clean-up: what it and the killed one
-    # left is cleaned up by hand (README), the way the launcher does it.
+    # left is cleaned up by hand (docs/distributed-run.md), the way the launcher does it.
     subprocess.run([wadc, "shm-clean", "--domain", domain], check=True)
     expect_nothing_left(run, shm_before)
     interrupt(wadc, scenario, work / "interrupted", domain)

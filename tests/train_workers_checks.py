@@ -159,7 +159,7 @@ def leaving_workers(trainer, source, work, dds_opts):
     print(f"workers stopped and killed in mid-training, their requests went to the others; worker-4 "
           f"joined and served {served(worker_logs[3])}; K and the curve of {LONG_ITERATIONS} iterations "
           f"equal in-process training")
-    # What the killed worker left in shared memory, removed as README says.
+    # What the killed worker left in shared memory, removed as docs/distributed-run.md says.
     wadc = pathlib.Path(trainer).parent / "wadc"
     subprocess.run([str(wadc), "shm-clean", "--domain", dds_opts[dds_opts.index("--domain") + 1]],
                    check=True, capture_output=True)
