@@ -147,6 +147,8 @@ const std::map<std::string, std::string>& GainFiles() {
                                                            {"SG-Risk", "sg-risk"},
                                                            {"VSC", "vsc"},
                                                            {"VSC-Risk", "vsc-risk"},
+                                                           {"SG-Risk-offline", "sg-risk-offline"},
+                                                           {"VSC-Risk-offline", "vsc-risk-offline"},
                                                            {"DC-15", "vsc"},
                                                            {"DC-30", "vsc"},
                                                            {"VSC-Risk-c0.4", "vsc-risk-c0.4"},
@@ -201,6 +203,8 @@ const std::vector<Training>& Trainings() {
       {"sg-risk", "sg-risk.yaml", "sg-risk.yaml"},
       {"vsc", "vsc.yaml", "vsc-risk.yaml"},
       {"vsc-risk", "vsc-risk.yaml", "vsc-risk.yaml"},
+      {"sg-risk-offline", "sg-risk-offline.yaml", "sg-risk-offline.yaml"},
+      {"vsc-risk-offline", "vsc-risk-offline.yaml", "vsc-risk-offline.yaml"},
       {"vsc-risk-c0.4", "extra/vsc-risk-c0.4.yaml", "extra/vsc-risk-c0.4.yaml"},
       {"vsc-risk-c0.8", "extra/vsc-risk-c0.8.yaml", "extra/vsc-risk-c0.8.yaml"},
       {"vsc-risk-pl", "extra/vsc-risk-pl.yaml", "extra/vsc-risk-pl.yaml"}};

@@ -64,9 +64,16 @@ double Lagrangian(const DesignProblem& p, const Eigen::MatrixXd& k, double lambd
   return c.r0 + lambda * c.rc;
 }
 
-void ExpectGradientMatchesFiniteDifferences(const GapPool& pool, double lambda) {
+// The statistics of xi' on `pool` under k: frozen there, the paper's offline statistics.
+PerturbationStatistics FrozenAt(const GapPool& pool, const Eigen::MatrixXd& k) {
   const Small& s = Case3();
-  const DesignProblem p = s.Problem(&pool);
+  return PerturbationAt(pool, k, s.lc.linear.b.leftCols(k.rows()),
+                        Eigen::VectorXd::Ones(s.lc.linear.a.rows()))
+      .stats;
+}
+
+void ExpectGradientMatchesFiniteDifferences(const DesignProblem& p, double lambda) {
+  const Small& s = Case3();
   const DesignCost c = ExactDesignCost(p, s.k0, lambda, true, false);
   ASSERT_TRUE(c.stable);
   for (std::uint64_t seed : {3u, 4u, 5u}) {
@@ -83,15 +90,43 @@ TEST(ExactDesign, GradientMatchesFiniteDifferences) {
   const GapPool pool = Case3().Pool(Case3().k0, 0.0, 2, 30);
   const double rc = ExactDesignCost(Case3().Problem(&pool), Case3().k0, 0.0, false, false).rc;
   const double r0 = ExactDesignCost(Case3().Problem(&pool), Case3().k0, 0.0, false, false).r0;
-  ExpectGradientMatchesFiniteDifferences(pool, 0.0);
-  ExpectGradientMatchesFiniteDifferences(pool, r0 / rc);  // the risk weighs like R0
+  ExpectGradientMatchesFiniteDifferences(Case3().Problem(&pool), 0.0);
+  // The risk weighs like R0.
+  ExpectGradientMatchesFiniteDifferences(Case3().Problem(&pool), r0 / rc);
+}
+
+// Frozen (offline) statistics: W and m4 fixed, Rc moves with K only through A_K.
+TEST(ExactDesign, GradientMatchesFiniteDifferencesOnFrozenStatistics) {
+  const Small& s = Case3();
+  const GapPool pool = s.Pool(s.k0, 0.0, 2, 30);
+  const PerturbationStatistics frozen = FrozenAt(pool, s.k0);
+  DesignProblem p = s.Problem(nullptr);
+  p.statistics = &frozen;
+  const DesignCost c = ExactDesignCost(p, s.k0, 0.0, false, false);
+  ExpectGradientMatchesFiniteDifferences(p, c.r0 / c.rc);
+}
+
+// At the gain they were taken at, frozen statistics are the gain's own, so the two risks
+// agree; away from it they part.
+TEST(ExactDesign, FrozenStatisticsAreTheOwnAtTheirGain) {
+  const Small& s = Case3();
+  const GapPool pool = s.Pool(s.k0, 0.0, 4, 60);
+  const PerturbationStatistics frozen = FrozenAt(pool, s.k0);
+  DesignProblem own = s.Problem(&pool), offline = s.Problem(nullptr);
+  offline.statistics = &frozen;
+  const double rc_own = ExactDesignCost(own, s.k0, 0.0, false, true).rc;
+  EXPECT_NEAR(ExactDesignCost(offline, s.k0, 0.0, false, true).rc, rc_own, 1e-9 * rc_own);
+  const Eigen::MatrixXd k1 = 1.5 * s.k0;
+  const double rc1_own = ExactDesignCost(own, k1, 0.0, false, true).rc;
+  const double rc1_frozen = ExactDesignCost(offline, k1, 0.0, false, true).rc;
+  EXPECT_GT(std::abs(rc1_own - rc1_frozen), 0.05 * rc1_own);
 }
 
 TEST(ExactDesign, GradientMatchesFiniteDifferencesWithLosses) {
   const GapPool pool = Case3().Pool(Case3().k0, 0.1, 2, 30);
   ASSERT_TRUE(pool.per_node);
   const double rc = ExactDesignCost(Case3().Problem(&pool), Case3().k0, 0.0, false, false).rc;
-  ExpectGradientMatchesFiniteDifferences(pool, 0.1 / rc);
+  ExpectGradientMatchesFiniteDifferences(Case3().Problem(&pool), 0.1 / rc);
 }
 
 // The pool's W is the covariance of what the channel adds to the dynamics: -B beta of eq. 7
@@ -150,10 +185,9 @@ TEST(ExactDesign, RiskByDefinitionEqualsTheQuadraticForm) {
 
 // L-BFGS reaches a stationary point of R0; the risk-constrained optimum meets Rc <= c and its
 // R0 is no lower than the free optimum's.
-TEST(DesignOptimizer, ConstrainedOptimumIsNoBetterThanTheFreeOne) {
+// c = `ratio` Rc of the free optimum.
+void ExpectConstrainedOptimumNoBetterThanTheFreeOne(const DesignProblem& p, double ratio) {
   const Small& s = Case3();
-  const GapPool pool = s.Pool(s.k0, 0.0, 4, 60);
-  const DesignProblem p = s.Problem(&pool);
   long count = 0;
   LbfgsOptions o;
   o.relative_gradient = 1e-5;
@@ -163,12 +197,27 @@ TEST(DesignOptimizer, ConstrainedOptimumIsNoBetterThanTheFreeOne) {
   EXPECT_LE(free.gradient_norm, 1e-4 * free.start_gradient_norm);
   EXPECT_LE(free.cost.r0, ExactDesignCost(p, s.k0, 0.0, false, false).r0);
   RiskSearchOptions r;
-  r.c = 0.6 * free.cost.rc;
+  r.c = ratio * free.cost.rc;
   const RiskDesign risk = SolveRiskConstrained(p, free.k, s.pattern, r, o, &count, {});
   EXPECT_GT(risk.lambda, 0.0);
   EXPECT_LE(risk.result.cost.rc, r.c);
   EXPECT_GE(risk.result.cost.r0, free.cost.r0 * (1.0 - 1e-9));
   EXPECT_TRUE(((risk.result.k.array() != 0.0) <= (s.pattern.array() != 0.0)).all());
+}
+
+TEST(DesignOptimizer, ConstrainedOptimumIsNoBetterThanTheFreeOne) {
+  const GapPool pool = Case3().Pool(Case3().k0, 0.0, 4, 60);
+  ExpectConstrainedOptimumNoBetterThanTheFreeOne(Case3().Problem(&pool), 0.6);
+}
+
+TEST(DesignOptimizer, ConstrainedOptimumOnFrozenStatisticsIsNoBetterThanTheFreeOne) {
+  const GapPool pool = Case3().Pool(Case3().k0, 0.0, 4, 60);
+  const PerturbationStatistics frozen = FrozenAt(pool, Case3().k0);
+  DesignProblem p = Case3().Problem(nullptr);
+  p.statistics = &frozen;
+  // Frozen, Rc keeps a part no gain moves ((T - 1) / T (m4 - 4 tr((WQ)^2))): a c far below
+  // the free optimum's Rc may be out of reach.
+  ExpectConstrainedOptimumNoBetterThanTheFreeOne(p, 0.95);
 }
 
 }  // namespace

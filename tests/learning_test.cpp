@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <random>
 
 #include "core/analysis/lyapunov.hpp"
@@ -12,9 +14,13 @@
 #include "core/control/window_cost.hpp"
 #include "core/error.hpp"
 #include "core/io/matrix_io.hpp"
+#include "core/learning/exact_design.hpp"
+#include "core/learning/gap_statistics.hpp"
 #include "core/learning/sgdmax.hpp"
+#include "core/learning/statistics_file.hpp"
 #include "core/learning/training.hpp"
 #include "core/learning/training_objective.hpp"
+#include "core/learning/training_problem.hpp"
 #include "tests/test_paths.hpp"
 
 namespace wadc {
@@ -396,6 +402,51 @@ TEST(Sgdmax, ReachesTheRiccatiOptimumWithAFullGain) {
   const Eigen::MatrixXd k_dare = LqrGain(a, b, q.asDiagonal(), Eigen::MatrixXd::Identity(4, 4));
   EXPECT_LE(infinite_cost(out.k), 1.01 * infinite_cost(k_dare));
   EXPECT_GT(infinite_cost(ReadMatrixCsv(k0)), 1.01 * infinite_cost(k_dare));  // it had to move
+}
+
+}  // namespace
+}  // namespace wadc
+
+namespace wadc {
+namespace {
+
+// The paper's formulation (risk.statistics.offline): the statistics are those of the pool
+// under the start gain, taken once, and the design is judged on them; at the start gain
+// they are the gain's own, so both risks agree there.
+TEST(Lbfgs, OfflineStatisticsAreTheStartGainsAndFrozen) {
+  const Small sm = MakeSmall();
+  const std::string k0_file = test::WriteTemp("k0_offline.csv", "");
+  const Eigen::MatrixXd k0 = ReferenceLqrGain(sm.c, sm.lc.linear.a, sm.lc.linear.b,
+                                              Eigen::Vector4d::Ones(), 10.0, true, true);
+  WriteMatrixCsv(k0_file, k0);
+  const std::string risk =
+      "initial_gain: " + k0_file +
+      "\noptimizer: lbfgs\nrisk: {c: 1.0e-9, lambda_max: 1.0e9, statistics: {max_delay_s: "
+      "0.05, runs: 4, kept_per_run: 16, offline: true}}\n";
+  const TrainingScenario ts = LoadTrainingScenario(SmallTraining("offline.yaml", risk));
+  ASSERT_TRUE(ts.statistics_offline);
+  const auto dir = std::filesystem::temp_directory_path() / "wadc_tests" / "offline";
+  std::filesystem::remove_all(dir);
+  const TrainingOutcome out = Train(ts, dir.string(), false, nullptr);
+
+  const int ng = static_cast<int>(sm.c.generators.size());
+  const GapPool pool = ScenarioGapPool(ts, sm.lc, k0);
+  const PerturbationStatistics at_start = StatisticsAt(ts, sm.lc, pool, k0);
+  const PerturbationStatistics saved = LoadStatistics((dir / "statistics").string());
+  EXPECT_TRUE(saved.w.isApprox(at_start.w, 1e-9));
+  EXPECT_NEAR(saved.m4, at_start.m4, 1e-9 * std::abs(at_start.m4));
+
+  DesignProblem frozen = ScenarioProblem(ts, sm.lc.linear, ng, nullptr);
+  frozen.statistics = &saved;
+  const DesignProblem own = ScenarioProblem(ts, sm.lc.linear, ng, &pool);
+  const double rc_start = ExactDesignCost(own, k0, 0.0, false, true).rc;
+  EXPECT_NEAR(ExactDesignCost(frozen, k0, 0.0, false, true).rc, rc_start, 1e-9 * rc_start);
+  const nlohmann::json meta = nlohmann::json::parse(std::ifstream(dir / "K.json"));
+  const double rc_trained = ExactDesignCost(frozen, out.k, 0.0, false, true).rc;
+  EXPECT_NEAR(meta.at("Rc_training_statistics").get<double>(), rc_trained, 1e-9 * rc_trained);
+  EXPECT_LT(rc_trained, rc_start);  // the constraint pulled it down on the frozen statistics
+  EXPECT_EQ(meta.at("statistics").at("follow"), "offline");
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -62,7 +62,7 @@ TEST_P(ShippedDesign, RiskByDefinitionEqualsWhatEvaluatePrints) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Gains, ShippedDesign,
-                         ::testing::Values("sg", "sg-risk", "vsc", "vsc-risk"),
+                         ::testing::Values("sg", "sg-risk", "vsc", "vsc-risk", "vsc-risk-offline"),
                          [](const auto& info) {
                            std::string name = info.param;
                            for (char& ch : name) ch = ch == '-' ? '_' : ch;

@@ -3,14 +3,20 @@
 issue 9 asks besides: the cost a gain can change against the DARE gain's, the least
 inter-area damping and the delay margins.
 
-Rows: no WADC (K = 0, a 16 x 64 zero gain written to OUT_DIR) and SG, SG-Risk, VSC,
-VSC-Risk (scenarios/gains/{sg,sg-risk,vsc,vsc-risk}.csv). Columns:
+Rows: no WADC (K = 0, a 16 x 64 zero gain written to OUT_DIR), SG, SG-Risk, VSC,
+VSC-Risk (scenarios/gains/{sg,sg-risk,vsc,vsc-risk}.csv) and the paper's formulation of the
+two risk designs, SG-Risk-offline and VSC-Risk-offline (statistics frozen at the start
+gain). Columns:
 
 * R0: exact expected cost over x0 on the design model, no delay (`wadc evaluate` R0).
 * Rc +- its standard error: `wadc evaluate` defaults, i.e. the statistics of xi' that the
   gain itself causes through delays U[0, 0.1 s] (no --statistics).
-* c: `risk: c:` of the pair's risk design, scenarios/train/{sg,vsc}-risk.yaml ("-" when
+* c: `risk: c:` of the pair's risk design, scenarios/train/<design>.yaml ("-" when
   that file or field is absent), and whether Rc <= c.
+* Rc by the statistics the design was trained on (risk designs): its K.json's
+  `Rc_training_statistics`, else the last pool rebuild's `Rc_trained` (<design>.refreshes.csv);
+  for the offline designs the statistics frozen at the start gain, for the others the pool
+  at the design.
 * R0 through sampled channels with delays U[0, 0.1 s] +- standard error (`wadc evaluate`).
 * The changeable cost against the unstructured DARE gain: (T R0 - tr(Q Sigma0)) of the
   design over the same of `wadc lqr CASE --r 100` (`--sg-only` for no WADC and the SG
@@ -55,8 +61,10 @@ DESIGNS = [
     ("no WADC", None, None, "sg"),
     ("SG", "sg.csv", "sg-risk", "sg"),
     ("SG-Risk", "sg-risk.csv", "sg-risk", "sg"),
+    ("SG-Risk-offline", "sg-risk-offline.csv", "sg-risk-offline", "sg"),
     ("VSC", "vsc.csv", "vsc-risk", "vsc"),
     ("VSC-Risk", "vsc-risk.csv", "vsc-risk", "vsc"),
+    ("VSC-Risk-offline", "vsc-risk-offline.csv", "vsc-risk-offline", "vsc"),
 ]
 
 
@@ -217,11 +225,26 @@ def cost_columns(ev, a, b, k, name, reference):
             "changeable_cost_ratio_to_dare": changeable / reference["changeable_cost"]}
 
 
-def risk_columns(ev, risk_design):
-    """Rc with its standard error (the gain's own statistics), c of the risk pair and
-    whether Rc <= c (None without c)."""
+def training_risk(gain_file):
+    """Rc by the statistics a risk design was trained on (None for the others)."""
+    stem = pathlib.Path(gain_file).stem if gain_file else None
+    meta = GAINS / f"{stem}.json" if stem else None
+    if meta is None or not meta.exists() or not json.loads(meta.read_text())["risk_constrained"]:
+        return None
+    trained = json.loads(meta.read_text()).get("Rc_training_statistics")
+    if trained is not None:
+        return trained
+    rows = (GAINS / f"{stem}.refreshes.csv").read_text().split()
+    header = rows[0].split(",")
+    return float(rows[-1].split(",")[header.index("Rc_trained")])
+
+
+def risk_columns(ev, risk_design, gain_file):
+    """Rc with its standard error (the gain's own statistics), Rc by the training's
+    statistics, c of the risk pair and whether Rc <= c (None without c)."""
     c = risk_tolerance(risk_design)
     return {"Rc": ev["Rc"], "Rc_standard_error": ev["Rc_standard_error"],
+            "Rc_training_statistics": training_risk(gain_file),
             "Rc_statistics": ev.get("statistics"), "Rc_channel_draws": ev.get("channel_draws"),
             "c": c, "c_source": f"scenarios/train/{risk_design}.yaml" if c is not None else None,
             "meets_c": None if c is None else ev["Rc"] <= c}
@@ -246,7 +269,7 @@ def design_row(wadc, out, a, b, open_loop, dare, design):
     return {"design": name,
             "gain": shown(gain_path),
             **cost_columns(ev, a, b, load_gain(gain_path), name, dare[reference]),
-            **risk_columns(ev, risk_design),
+            **risk_columns(ev, risk_design, gain_file),
             **mode_columns(wadc, gain_path, open_loop),
             "delay_margin": margins}
 
@@ -262,15 +285,17 @@ def plus_minus(value, error, fmt):
 
 def main_table(rows):
     """The markdown lines of the design table."""
-    lines = ["| design | R0 | Rc ± SE | c | Rc <= c | R0 through 0.1 s delays ± SE | "
+    lines = ["| design | R0 | Rc ± SE (own statistics) | Rc (training statistics) | c | "
+             "Rc <= c | R0 through 0.1 s delays ± SE | "
              "changeable cost / DARE's | least inter-area ζ (f) | delay margin, linear | "
              "delay margin, 6th-order | 6th-order, decay test |",
-             "|---" * 11 + "|"]
+             "|---" * 12 + "|"]
     for r in rows:
         least = min(r["inter_area_modes"], key=lambda m: m["damping"])
         lines.append(" | ".join([
             f"| {r['design']}", f"{r['R0']:.6g}",
             plus_minus(r["Rc"], r["Rc_standard_error"], ".3e"),
+            "-" if r["Rc_training_statistics"] is None else f"{r['Rc_training_statistics']:.3e}",
             "-" if r["c"] is None else f"{r['c']:.3e}",
             "-" if r["meets_c"] is None else ("yes" if r["meets_c"] else "no"),
             plus_minus(r["R0_through_channel"], r["R0_through_channel_standard_error"], ".6g"),
@@ -299,8 +324,10 @@ def notes(dare, trace_sigma0):
         f"(`wadc lqr --r {R_WEIGHT:g}`): R0 {dare['vsc']['R0']:.6g} (VSC, 19 inputs), "
         f"{dare['sg']['R0']:.6g} (SG only); changeable cost T R0 - tr(Q Σ0) "
         f"{dare['vsc']['changeable_cost']:.6g} and {dare['sg']['changeable_cost']:.6g}.",
-        "Rc: `wadc evaluate` defaults (the gain's own statistics of xi', delays U[0, 0.1 s]). "
-        "c: `risk: c:` of scenarios/train/{sg,vsc}-risk.yaml, '-' when absent.",
+        "Rc: `wadc evaluate` defaults (the gain's own statistics of xi', delays U[0, 0.1 s]); "
+        "by the training statistics: those the risk design was trained on (-offline: frozen "
+        "at the start gain, the paper's; the others: the pool at the design). "
+        "c: `risk: c:` of scenarios/train/<risk design>.yaml, '-' when absent.",
         "Delay margin: largest fixed delay on every WAMS link (own SG undelayed) kept stable, "
         f"bisection over [0, {MAX_DELAY_S:.1f} s] in {STEP_S} s steps (`wadc margin`). "
         "Linear: exact (argument principle on det(z^{h+1} I - z^h A1 - A2)). 6th-order: "

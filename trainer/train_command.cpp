@@ -9,6 +9,7 @@
 #include <fstream>
 #include <functional>
 #include <istream>
+#include <nlohmann/json.hpp>
 
 #include "comm/stop_signal.hpp"
 #include "core/control/structured_gain.hpp"
@@ -122,6 +123,11 @@ void RunTrain(const std::string& scenario, const std::string& out, bool resume,
             rollouts.workers > 0 ? DistributeOverDds(s, rollouts.Service()) : DistributeFn{});
   fmt::print("trained {} in {:.1f} s: K in {}/K.csv (+ K.json), curve in {}/curve.csv\n", s.design,
              o.wall_s, out, out);
+  const nlohmann::json meta = nlohmann::json::parse(std::ifstream(out + "/K.json"));
+  if (!meta.value("meets_c", true)) {
+    spdlog::warn("{}: Rc = {:.4g} on its training statistics is above c = {:.4g}: out of reach",
+                 s.design, meta.value("Rc_training_statistics", 0.0), s.tolerance_c);
+  }
 }
 
 }  // namespace

@@ -25,13 +25,19 @@ struct RiskParts {
 RiskParts RiskAt(const DesignProblem& p, const Eigen::MatrixXd& k, const Eigen::MatrixXd& a_k,
                  const Eigen::MatrixXd& b_k) {
   RiskParts r;
-  r.perturbation = PerturbationAt(*p.gaps, k, b_k, p.q, p.threads);
+  r.h = b_k.transpose() * p.q.asDiagonal() * b_k;
+  if (p.statistics != nullptr) {
+    r.perturbation.stats = *p.statistics;
+    const Eigen::MatrixXd wq = p.statistics->w * p.q.asDiagonal();
+    r.tr_wq2 = (wq * wq).trace();
+  } else {
+    r.perturbation = PerturbationAt(*p.gaps, k, b_k, p.q, p.threads);
+    const Eigen::MatrixXd ch = r.perturbation.cov_y * r.h;  // tr((WQ)^2), W = B cov_y B'
+    r.tr_wq2 = (ch * ch).trace();
+  }
   const Eigen::MatrixXd& w = r.perturbation.stats.w;
   r.x = DiscreteLyapunov(a_k.transpose(), w);
   r.qwq = p.q.asDiagonal() * w * p.q.asDiagonal();
-  r.h = b_k.transpose() * p.q.asDiagonal() * b_k;
-  const Eigen::MatrixXd ch = r.perturbation.cov_y * r.h;
-  r.tr_wq2 = (ch * ch).trace();
   return r;
 }
 
@@ -78,7 +84,7 @@ DesignCost ExactDesignCost(const DesignProblem& p, const Eigen::MatrixXd& k, dou
   c.input_cost = (rd * k * s * k.transpose()).trace() / t;
   c.r0 = c.state_cost + c.input_cost;
   RiskParts risk;
-  if (p.gaps != nullptr) {
+  if (p.has_risk()) {
     try {
       risk = RiskAt(p, k, a_k, b_k);
     } catch (const SolverError&) {
@@ -98,11 +104,16 @@ DesignCost ExactDesignCost(const DesignProblem& p, const Eigen::MatrixXd& k, dou
   }
   c.gradient =
       2.0 * ((rd + b_k.transpose() * p_k * b_k) * k - b_k.transpose() * p_k * *p.a) * s / t;
-  if (p.gaps == nullptr || lambda == 0.0) return c;
+  if (!p.has_risk() || lambda == 0.0) return c;
   // T Rc through A_K: -2 B' P_M A_K (S + (T - 1) X), P_M = A_K'P_M A_K + 4QWQ; through
-  // W = B cov_y B' and m4: the pool's gradient with Gamma = dRc/dcov_y, beta = dRc/dm4.
+  // W = B cov_y B' and m4 (unless frozen): the pool's gradient with Gamma = dRc/dcov_y,
+  // beta = dRc/dm4.
   const Eigen::MatrixXd p_m = DiscreteLyapunov(a_k, 4.0 * risk.qwq);
   Eigen::MatrixXd rc_grad = -2.0 * b_k.transpose() * p_m * a_k * (s + (t - 1.0) * risk.x);
+  if (p.statistics != nullptr) {
+    c.gradient += lambda * rc_grad / t;
+    return c;
+  }
   const Eigen::MatrixXd d_w =
       4.0 * qd * (s - p.sigma0) * qd + (t - 1.0) * (4.0 * qd * risk.x * qd + p_m);
   const Eigen::MatrixXd& cov = risk.perturbation.cov_y;

@@ -1,7 +1,8 @@
 // The exact costs of a structured gain on the design model x_{t+1} = A x_t + B u_t + xi'_t,
 // u = -K x, and their gradients, with the perturbation's statistics following K (the gap
-// pool of core/learning/gap_statistics). The risk reads eq. 10 with xi' i.i.d. as the paper has it:
-// over the window of T steps,
+// pool of core/learning/gap_statistics) or frozen (the paper's offline statistics, Section
+// III: W and m4 fixed, so Rc moves with K only through A_K). The risk reads eq. 10 with xi' i.i.d.
+// as the paper has it: over the window of T steps,
 //   T Rc = 4 tr(QWQ (S - Sigma0)) + (T - 1) [4 tr(QWQ X) + m4 - 4 tr((WQ)^2)],
 // S = sum_t A_K^t Sigma0 A_K'^t the start's response and X = A_K X A_K' + W the stationary
 // covariance the perturbation drives (x0 and xi' independent, zero mean, so M3 drops out).
@@ -23,8 +24,12 @@ struct DesignProblem {
   Eigen::VectorXd r;              // diagonal of R, per input
   Eigen::MatrixXd sigma0;         // E[x0 x0']
   int steps = 2000;               // T
-  const GapPool* gaps = nullptr;  // null: no risk
-  int threads = 0;                // for the pool's samples (0: all cores; the same bits on any)
+  const GapPool* gaps = nullptr;  // the statistics follow K (null: no risk, unless frozen)
+  // Frozen statistics instead (zero mean and M3, as a gap pool's are); `gaps` is then unused.
+  const PerturbationStatistics* statistics = nullptr;
+  int threads = 0;  // for the pool's samples (0: all cores; the same bits on any)
+
+  bool has_risk() const { return gaps != nullptr || statistics != nullptr; }
 };
 
 struct DesignCost {

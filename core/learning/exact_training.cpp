@@ -17,7 +17,8 @@ namespace wadc {
 
 TrainingOutcome TrainExact(const TrainingScenario& s, const LinearizedCase& lc,
                            const Eigen::MatrixXd& pattern, const std::filesystem::path& dir,
-                           Eigen::MatrixXd k, GapPool gaps, const ProgressFn& progress,
+                           Eigen::MatrixXd k, std::unique_ptr<GapPool> gaps,
+                           const PerturbationStatistics* frozen, const ProgressFn& progress,
                            std::chrono::steady_clock::time_point t0) {
   const int ng = static_cast<int>(lc.grid.generators.size());
   // Both tables appear whole when the design is done (a killed run has none of its own).
@@ -58,8 +59,10 @@ TrainingOutcome TrainExact(const TrainingScenario& s, const LinearizedCase& lc,
       ExactDesignCost(ScenarioProblem(s, lc.linear, ng, nullptr), k, 0.0, true, false)
           .gradient.cwiseProduct(pattern)
           .norm();
+  double rc_trained = 0.0;
   for (refresh = 0; refresh < s.refreshes; ++refresh) {
-    const DesignProblem problem = ScenarioProblem(s, lc.linear, ng, &gaps);
+    DesignProblem problem = ScenarioProblem(s, lc.linear, ng, gaps.get());
+    problem.statistics = frozen;
     if (s.risk_constrained) {
       search.lambda_start = lambda;  // a rebuilt pool moves the multiplier, not to 0
       const RiskDesign d = SolveRiskConstrained(problem, k, pattern, search, lbfgs, &count, report);
@@ -69,14 +72,14 @@ TrainingOutcome TrainExact(const TrainingScenario& s, const LinearizedCase& lc,
       result = MinimizeLagrangian(problem, k, pattern, 0.0, lbfgs, &count, report);
     }
     k = result.k;
-    const double rc_trained = ExactDesignCost(problem, k, 0.0, false, true).rc;
-    GapPool own = ScenarioGapPool(s, lc, k);
-    rc_own = ExactDesignCost(ScenarioProblem(s, lc.linear, ng, &own), k, 0.0, false, true).rc;
+    rc_trained = ExactDesignCost(problem, k, 0.0, false, true).rc;
+    auto own = std::make_unique<GapPool>(ScenarioGapPool(s, lc, k));
+    rc_own = ExactDesignCost(ScenarioProblem(s, lc.linear, ng, own.get()), k, 0.0, false, true).rc;
     refreshes << refresh << ',' << lambda << ',' << result.cost.r0 << ',' << rc_trained << ','
               << rc_own << ',' << result.start_gradient_norm << ',' << result.gradient_norm << ','
               << result.iterations << '\n';
     gaps = std::move(own);
-    if (!s.risk_constrained) break;
+    if (frozen != nullptr || !s.risk_constrained) break;  // nothing follows the gain
     if (rc_own <= s.tolerance_c && std::abs(rc_own - rc_trained) <= 0.05 * rc_own) break;
   }
   TrainingOutcome out;
@@ -85,15 +88,16 @@ TrainingOutcome TrainExact(const TrainingScenario& s, const LinearizedCase& lc,
   curve_file.Commit();
   refreshes_file.Commit();
   WriteMatrixCsv((dir / "K.csv").string(), k);
-  SaveStatistics(
-      (dir / "statistics").string(),
-      PerturbationAt(gaps, k, lc.linear.b.leftCols(k.rows()), s.q_per_generator.replicate(ng, 1))
-          .stats);
+  SaveStatistics((dir / "statistics").string(),
+                 frozen != nullptr ? *frozen : StatisticsAt(s, lc, *gaps, k));
   nlohmann::json meta = DesignMetadata(s, pattern, out.wall_s, 0);
   meta["optimizer"] = "lbfgs";
   meta["relative_gradient"] = s.lbfgs.relative_gradient;
   meta["lambda"] = lambda;
   meta["Rc_own_statistics"] = rc_own;
+  meta["Rc_training_statistics"] = rc_trained;
+  // Frozen statistics keep a part of Rc no gain moves: a c below it is out of reach.
+  meta["meets_c"] = !s.risk_constrained || rc_trained <= s.tolerance_c;
   meta["refreshes"] = std::min(refresh + 1, s.refreshes);
   meta["evaluations"] = count;
   meta["start_gradient_norm"] = lbfgs.reference_gradient;  // of R0 at K0

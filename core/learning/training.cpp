@@ -36,28 +36,40 @@ TrainingOutcome Train(const TrainingScenario& s, const std::string& run_dir, boo
   }
 
   // The risk's statistics follow the gain through the gap pool of the reference gain (rebuilt
-  // from the scenario on resume: it is deterministic), or are frozen when given.
+  // from the scenario on resume: it is deterministic), or are frozen: given, or taken offline
+  // from that pool once.
   std::unique_ptr<PerturbationStatistics> frozen;
   std::unique_ptr<GapPool> gaps;
   if (!s.statistics_dir.empty()) {
+    if (s.statistics_offline) {
+      throw InputError(s.file + ": risk.statistics.offline: the statistics are given (" +
+                       s.statistics_dir + "); drop one of the two");
+    }
     frozen = std::make_unique<PerturbationStatistics>(LoadStatistics(s.statistics_dir));
-    SaveStatistics((dir / "statistics").string(), *frozen);
   } else {
     const Eigen::MatrixXd k_ref = StatisticsReferenceGain(s, lc);
     if (!k_ref.isZero()) gaps = std::make_unique<GapPool>(ScenarioGapPool(s, lc, k_ref));
+    if (gaps && s.statistics_offline) {
+      frozen = std::make_unique<PerturbationStatistics>(StatisticsAt(s, lc, *gaps, k_ref));
+      gaps.reset();
+    }
   }
+  if (frozen) SaveStatistics((dir / "statistics").string(), *frozen);
   if (s.exact_design) {
     if (resume) {
       throw InputError(s.file +
                        ": optimizer: lbfgs keeps no checkpoints (a design takes a "
                        "minute or two); train it again");
     }
-    if (!gaps) {
+    if (!s.statistics_dir.empty()) {
       throw InputError(s.file +
-                       ": optimizer: lbfgs needs the statistics to follow the gain "
-                       "(no --statistics)");
+                       ": optimizer: lbfgs reads eq. 10 with a zero-mean perturbation; give "
+                       "frozen statistics by risk.statistics.offline, not --statistics");
     }
-    return TrainExact(s, lc, pattern, dir, k, std::move(*gaps), progress, t0);
+    if (!gaps && !frozen) {
+      throw InputError(s.file + ": optimizer: lbfgs needs a reference gain for the statistics");
+    }
+    return TrainExact(s, lc, pattern, dir, k, std::move(gaps), frozen.get(), progress, t0);
   }
   TrainingObjective local(lc.linear, ng, s, frozen.get(), gaps.get());
   // Workers rebuild the pool from the scenario; empty statistics say so.

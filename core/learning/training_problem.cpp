@@ -83,6 +83,13 @@ DesignProblem ScenarioProblem(const TrainingScenario& s, const LinearModel& lin,
   return p;
 }
 
+PerturbationStatistics StatisticsAt(const TrainingScenario& s, const LinearizedCase& lc,
+                                    const GapPool& pool, const Eigen::MatrixXd& k) {
+  const int ng = static_cast<int>(lc.grid.generators.size());
+  return PerturbationAt(pool, k, lc.linear.b.leftCols(k.rows()), s.q_per_generator.replicate(ng, 1))
+      .stats;
+}
+
 Eigen::MatrixXd InitialGain(const TrainingScenario& s, const LinearizedCase& lc,
                             const Eigen::MatrixXd& pattern) {
   const Case& c = lc.grid;

@@ -31,6 +31,9 @@ GapPoolOptions PoolOptions(const TrainingScenario& s);
 // rollout workers rebuild the trainer's pool.
 GapPool ScenarioGapPool(const TrainingScenario& s, const LinearizedCase& lc,
                         const Eigen::MatrixXd& k);
+// The statistics of xi' under gain k on a pool: at the reference gain, the paper's offline ones.
+PerturbationStatistics StatisticsAt(const TrainingScenario& s, const LinearizedCase& lc,
+                                    const GapPool& pool, const Eigen::MatrixXd& k);
 // The scenario's initial gain, checked against the design's WAMS pattern (InputError); K = 0
 // when it names none, allowed only without iterations, and a start SGDmax iterates from must
 // stabilize A - B K.

@@ -86,7 +86,8 @@ TrainingScenario LoadTrainingScenario(const std::string& path) {
     s.lambda_max = r.PositiveNumber("lambda_max");
     if (r.Has("statistics")) {
       const YamlNode st = r["statistics"];
-      st.ExpectOnly({"gain", "max_delay_s", "loss", "runs", "kept_per_run", "zopg_samples"});
+      st.ExpectOnly(
+          {"gain", "max_delay_s", "loss", "runs", "kept_per_run", "zopg_samples", "offline"});
       if (st.Has("gain")) s.statistics_gain = PathBeside(path, st.String("gain"));
       s.statistics_max_delay_s = st.NonNegativeNumber("max_delay_s", s.statistics_max_delay_s);
       if (s.statistics_max_delay_s > kMaxLinkDelayS) {
@@ -100,6 +101,7 @@ TrainingScenario LoadTrainingScenario(const std::string& path) {
       if (s.statistics_kept_per_run < 1) st.Fail("kept_per_run", "expected at least 1");
       s.statistics_zopg_samples = st.Integer("zopg_samples", s.statistics_zopg_samples);
       if (s.statistics_zopg_samples < 0) st.Fail("zopg_samples", "expected 0 (all) or more");
+      s.statistics_offline = st.Bool("offline", false);
     }
   }
   if (root.Has("initial_gain")) s.initial_gain = PathBeside(path, root.String("initial_gain"));

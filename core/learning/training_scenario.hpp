@@ -39,6 +39,9 @@ struct TrainingScenario {
   int statistics_runs = 16;
   int statistics_kept_per_run = 64;   // importance-thinned steps kept of each draw (m4)
   int statistics_zopg_samples = 256;  // ZOPG: the pool subsample of an iteration (0: all)
+  // The paper's offline statistics (Section III): W, M3 and m4 taken once from the pool at
+  // `statistics_gain` and frozen for the whole training, instead of following the gain.
+  bool statistics_offline = false;
   std::string statistics_dir;  // frozen statistics (mean.csv, W.csv, ...) instead, e.g. from DDS
   std::string initial_gain;    // empty: K = 0, allowed only without iterations
   SgdmaxOptions sgdmax;

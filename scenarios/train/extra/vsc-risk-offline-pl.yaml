@@ -1,0 +1,17 @@
+# VSC-Risk-offline-PL: VSC-Risk-PL (vsc-risk-pl.yaml, losses p = 5 % per link and step in the
+# statistics) in the paper's formulation: the statistics frozen at the start gain. The same c.
+design: vsc-risk-offline-pl
+case: ../../cases/ieee68.yaml
+vscs: true
+window_s: 20
+step_s: 0.01
+disturbance: {impulse_amplitude_pu: 1.0, initial_states: 1}
+weights: {q: [1, 1, 1, 1], r: 100}
+initial_gain: ../../gains/lqr-structured-vsc.csv
+risk:
+  c: 7.470e-07
+  lambda_max: 1.0e9
+  statistics: {max_delay_s: 0.1, loss: 0.05, runs: 16, kept_per_run: 64, offline: true}
+optimizer: lbfgs
+lbfgs: {relative_gradient: 1.0e-3, max_iterations: 400, refreshes: 3}
+sgdmax: {seed: 1}
