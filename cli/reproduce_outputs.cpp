@@ -143,20 +143,27 @@ bool InterArea(const Mode& mode, const Case& grid) {
 
 // Gain files of the designs, and each design's evaluation beside it.
 const std::map<std::string, std::string>& GainFiles() {
-  static const std::map<std::string, std::string> files = {{"SG", "sg"},
-                                                           {"SG-Risk", "sg-risk"},
-                                                           {"VSC", "vsc"},
-                                                           {"VSC-Risk", "vsc-risk"},
-                                                           {"SG-Risk-offline", "sg-risk-offline"},
-                                                           {"VSC-Risk-offline", "vsc-risk-offline"},
-                                                           {"DC-15", "vsc"},
-                                                           {"DC-30", "vsc"},
-                                                           {"VSC-Risk-c0.4", "vsc-risk-c0.4"},
-                                                           {"VSC-Risk-c0.8", "vsc-risk-c0.8"},
-                                                           {"VSC-OP", "vsc"},
-                                                           {"VSC-Risk-OP", "vsc-risk"},
-                                                           {"VSC-PL", "vsc"},
-                                                           {"VSC-Risk-PL", "vsc-risk-pl"}};
+  static const std::map<std::string, std::string> files = {
+      {"SG", "sg"},
+      {"SG-Risk", "sg-risk"},
+      {"VSC", "vsc"},
+      {"VSC-Risk", "vsc-risk"},
+      {"SG-Risk-offline", "sg-risk-offline"},
+      {"VSC-Risk-offline", "vsc-risk-offline"},
+      {"DC-15", "vsc"},
+      {"DC-30", "vsc"},
+      {"VSC-Risk-c0.2", "vsc-risk-c0.2"},
+      {"VSC-Risk-c0.4", "vsc-risk-c0.4"},
+      {"VSC-Risk-c0.8", "vsc-risk-c0.8"},
+      {"VSC-Risk-offline-c0.2", "vsc-risk-offline-c0.2"},
+      {"VSC-Risk-offline-c0.4", "vsc-risk-offline-c0.4"},
+      {"VSC-Risk-offline-c0.8", "vsc-risk-offline-c0.8"},
+      {"VSC-OP", "vsc"},
+      {"VSC-Risk-OP", "vsc-risk"},
+      {"VSC-Risk-offline-OP", "vsc-risk-offline"},
+      {"VSC-PL", "vsc"},
+      {"VSC-Risk-PL", "vsc-risk-pl"},
+      {"VSC-Risk-offline-PL", "vsc-risk-offline-pl"}};
   return files;
 }
 
@@ -205,9 +212,17 @@ const std::vector<Training>& Trainings() {
       {"vsc-risk", "vsc-risk.yaml", "vsc-risk.yaml"},
       {"sg-risk-offline", "sg-risk-offline.yaml", "sg-risk-offline.yaml"},
       {"vsc-risk-offline", "vsc-risk-offline.yaml", "vsc-risk-offline.yaml"},
+      {"vsc-risk-c0.2", "extra/vsc-risk-c0.2.yaml", "extra/vsc-risk-c0.2.yaml"},
       {"vsc-risk-c0.4", "extra/vsc-risk-c0.4.yaml", "extra/vsc-risk-c0.4.yaml"},
       {"vsc-risk-c0.8", "extra/vsc-risk-c0.8.yaml", "extra/vsc-risk-c0.8.yaml"},
-      {"vsc-risk-pl", "extra/vsc-risk-pl.yaml", "extra/vsc-risk-pl.yaml"}};
+      {"vsc-risk-pl", "extra/vsc-risk-pl.yaml", "extra/vsc-risk-pl.yaml"},
+      {"vsc-risk-offline-c0.2", "extra/vsc-risk-offline-c0.2.yaml",
+       "extra/vsc-risk-offline-c0.2.yaml"},
+      {"vsc-risk-offline-c0.4", "extra/vsc-risk-offline-c0.4.yaml",
+       "extra/vsc-risk-offline-c0.4.yaml"},
+      {"vsc-risk-offline-c0.8", "extra/vsc-risk-offline-c0.8.yaml",
+       "extra/vsc-risk-offline-c0.8.yaml"},
+      {"vsc-risk-offline-pl", "extra/vsc-risk-offline-pl.yaml", "extra/vsc-risk-offline-pl.yaml"}};
   return t;
 }
 
@@ -299,7 +314,7 @@ void WriteTraces(const Settings& s, const std::map<std::string, DesignUnderTest>
   const Rows delay = StudyRows(s, "delay");
   WriteTrace(s, designs, "fig4",
              "VSC-Risk vs the delay-compensated DC-15 and DC-30, the worst 0.10 s scenario",
-             Compared(delay, "delay-0.10", {"VSC-Risk", "DC-15", "DC-30"}));
+             Compared(delay, "delay-0.10", {"VSC-Risk", "DC-15", "DC-30", "VSC-Risk-offline"}));
   std::vector<Curve> by_delay;
   for (const char* set : {"delay-0.02", "delay-0.06", "delay-0.10"}) {
     const std::string h = std::string(set).substr(6);
@@ -307,21 +322,25 @@ void WriteTraces(const Settings& s, const std::map<std::string, DesignUnderTest>
   }
   WriteTrace(s, designs, "fig5", "VSC-Risk at three delay bounds, each its worst scenario",
              by_delay);
-  WriteTrace(s, designs, "fig6", "VSC vs VSC-Risk, the worst 0.10 s scenario",
-             Compared(delay, "delay-0.10", {"VSC", "VSC-Risk"}));
-  WriteTrace(s, designs, "fig7", "SG-Risk vs VSC-Risk, the worst 0.10 s scenario",
-             Compared(delay, "delay-0.10", {"SG-Risk", "VSC-Risk"}));
+  WriteTrace(s, designs, "fig6",
+             "VSC vs VSC-Risk (and its offline twin), the worst 0.10 s scenario",
+             Compared(delay, "delay-0.10", {"VSC", "VSC-Risk", "VSC-Risk-offline"}));
+  WriteTrace(s, designs, "fig7", "SG-Risk vs VSC-Risk (and their offline twins), the worst 0.10 s",
+             Compared(delay, "delay-0.10",
+                      {"SG-Risk", "VSC-Risk", "SG-Risk-offline", "VSC-Risk-offline"}));
   const auto ran = [&s](const std::string& study) {
     return fs::exists(fs::path(s.out) / "results" / (study + ".csv"));
   };
   if (ran("operating_point")) {
     WriteTrace(s, designs, "fig11",
                "VSC-OP vs VSC-Risk-OP at a 5 % operating-point perturbation with line outages",
-               Compared(StudyRows(s, "operating_point"), "op-5", {"VSC-OP", "VSC-Risk-OP"}));
+               Compared(StudyRows(s, "operating_point"), "op-5",
+                        {"VSC-OP", "VSC-Risk-OP", "VSC-Risk-offline-OP"}));
   }
   if (ran("packet_loss")) {
     WriteTrace(s, designs, "fig13", "VSC-PL vs VSC-Risk-PL at p = 5 % (losses per link and step)",
-               Compared(StudyRows(s, "packet_loss"), "pl-5", {"VSC-PL", "VSC-Risk-PL"}));
+               Compared(StudyRows(s, "packet_loss"), "pl-5",
+                        {"VSC-PL", "VSC-Risk-PL", "VSC-Risk-offline-PL"}));
   }
 }
 
@@ -329,7 +348,8 @@ void WriteModes(const Settings& s, const std::map<std::string, DesignUnderTest>&
   const LinearizedCase lc = LinearizeCase(LoadCase(s.case_file), ModelOrder::kFourth,
                                           ExciterChoice::kPaper, kControlStepS);
   std::string csv = "design,real,imag,freq_hz,damping,inter_area\n";
-  for (const std::string name : {"open-loop", "SG", "SG-Risk", "VSC", "VSC-Risk"}) {
+  for (const std::string name :
+       {"open-loop", "SG", "SG-Risk", "VSC", "VSC-Risk", "SG-Risk-offline", "VSC-Risk-offline"}) {
     Eigen::MatrixXd k = Eigen::MatrixXd::Zero(lc.linear.b.cols(), lc.linear.a.rows());
     if (name != "open-loop") k.topRows(designs.at(name).gain.rows()) = designs.at(name).gain;
     const Eigen::MatrixXd a = lc.linear.a - lc.linear.b * k;
@@ -346,7 +366,8 @@ void WriteModes(const Settings& s, const std::map<std::string, DesignUnderTest>&
 void WriteCurvesAndRisk(const Settings& s) {
   const fs::path curves = fs::path(s.out) / "curves";
   fs::create_directories(curves);
-  for (const std::string name : {"SG", "SG-Risk", "VSC", "VSC-Risk"}) {
+  for (const std::string name :
+       {"SG", "SG-Risk", "VSC", "VSC-Risk", "SG-Risk-offline", "VSC-Risk-offline"}) {
     CopyFile(fs::path(s.gains_dir) / (GainFiles().at(name) + ".curve.csv"),
              curves / (name + ".curve.csv"));
   }
@@ -362,7 +383,9 @@ void WriteCurvesAndRisk(const Settings& s) {
   WriteFileAtomically((curves / "no-wadc.json").string(), json{{"R0", r0}}.dump(2) + "\n");
   std::string rc = "design,R0,Rc,Rc_standard_error,c,lambda\n";
   for (const std::string name :
-       {"SG", "SG-Risk", "VSC", "VSC-Risk", "VSC-Risk-c0.4", "VSC-Risk-c0.8", "VSC-Risk-PL"}) {
+       {"SG", "SG-Risk", "VSC", "VSC-Risk", "SG-Risk-offline", "VSC-Risk-offline", "VSC-Risk-c0.2",
+        "VSC-Risk-c0.4", "VSC-Risk-c0.8", "VSC-Risk-PL", "VSC-Risk-offline-c0.2",
+        "VSC-Risk-offline-c0.4", "VSC-Risk-offline-c0.8", "VSC-Risk-offline-PL"}) {
     const fs::path file = fs::path(s.gains_dir) / (GainFiles().at(name) + ".evaluation.json");
     if (!fs::exists(file)) {
       spdlog::warn(

@@ -78,6 +78,8 @@ const std::pair<double RunMeasures::*, WireDouble> kDoubles[] = {
     {&RunMeasures::msfd_bus_hz2, &msg::ScenarioRunResult::msfd_bus_hz2},
     {&RunMeasures::peak_coi_hz, &msg::ScenarioRunResult::peak_coi_hz},
     {&RunMeasures::peak_bus_hz, &msg::ScenarioRunResult::peak_bus_hz},
+    {&RunMeasures::swing_peak_bus_hz, &msg::ScenarioRunResult::swing_peak_bus_hz},
+    {&RunMeasures::settling_bus_s, &msg::ScenarioRunResult::settling_bus_s},
     {&RunMeasures::seen_freq_hz, &msg::ScenarioRunResult::seen_freq_hz},
     {&RunMeasures::seen_damping, &msg::ScenarioRunResult::seen_damping},
     {&RunMeasures::wall_s, &msg::ScenarioRunResult::wall_s}};

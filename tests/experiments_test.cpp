@@ -13,6 +13,7 @@
 #include "core/error.hpp"
 #include "core/experiments/scenario_runs.hpp"
 #include "core/experiments/sweep.hpp"
+#include "core/experiments/swing_measures.hpp"
 #include "core/experiments/test_sets.hpp"
 #include "core/models/network.hpp"
 #include "core/simulation/scenario.hpp"
@@ -333,14 +334,16 @@ TEST(Sweep, AKilledRunResumesWithoutRedoingFinishedRuns) {
        std::nullopt}};
   const std::string csv = (dir / "delay.csv").string();
   // What a kill leaves: one finished row (marked by its wall time) and one torn mid-line.
-  std::ofstream(csv + ".partial") << "delay,set,0.1,s0,no-WADC,1,0,0.5,1,0,1,0,0,0,0,,,12345.000\n"
-                                  << "delay,set,0.1,s0,VSC,1,0";
+  std::ofstream(csv + ".partial")
+      << "delay,set,0.1,s0,no-WADC,1,0,0.5,1,0,1,0,0,0,0,0,inf,,,12345.000\n"
+      << "delay,set,0.1,s0,VSC,1,0";
   SweepOptions options;
   options.threads = 2;
   EXPECT_EQ(RunSweep(jobs, designs, options, csv), 5);
   EXPECT_FALSE(std::filesystem::exists(csv + ".partial"));
   const std::string table = test::ReadFile(csv);
-  EXPECT_THAT(table, HasSubstr("delay,set,0.1,s0,no-WADC,1,0,0.5,1,0,1,0,0,0,0,,,12345.000\n"));
+  EXPECT_THAT(table,
+              HasSubstr("delay,set,0.1,s0,no-WADC,1,0,0.5,1,0,1,0,0,0,0,0,inf,,,12345.000\n"));
   EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 7);  // header + 6 runs
   EXPECT_THAT(table, HasSubstr("delay,set,0.1,s0,VSC,1,0,0.5,"))
       << "the torn run redone, to the end";
@@ -406,6 +409,38 @@ TEST(Measures, MsfdOfTheSystemFrequencyOfAKnownSignal) {
   const TrajectoryMetrics m = Measure(traj, grid);
   EXPECT_NEAR(m.msfd_coi_hz2, 0.5e-4, 1e-12);
   EXPECT_NEAR(m.max_coi_deviation_hz, 0.01, 1e-12);
+}
+
+}  // namespace
+}  // namespace wadc
+
+namespace wadc {
+namespace {
+
+// A damped swing e^{-sigma t} sin(omega t) after a first-sample kick of 10 (the impulse's
+// own step): the peak is the swing's, not the kick's, and the swing settles into the band b
+// when its envelope reaches it, ln(1/b)/sigma, within the half period before.
+TEST(SwingMeasures, PeakSkipsTheKickAndSettlingFollowsTheEnvelope) {
+  const double sigma = 0.5, omega = 2.0 * M_PI * 0.6, dt = 0.01;
+  const int n = 3000;
+  Eigen::VectorXd time_s(n), f(n);
+  for (int t = 0; t < n; ++t) {
+    time_s(t) = (t + 1) * dt;
+    f(t) = std::exp(-sigma * time_s(t)) * std::sin(omega * time_s(t));
+  }
+  f(0) = 10.0;
+  const double peak = SwingPeak(time_s, f);
+  const double t_peak = std::atan(omega / sigma) / omega;  // where the swing's derivative is 0
+  EXPECT_NEAR(peak, std::exp(-sigma * t_peak) * std::sin(omega * t_peak), 1e-3);
+  const double band = 0.02 * peak;
+  const double envelope_s = std::log(1.0 / band) / sigma;
+  const double settled = SettlingTime(time_s, f, band);
+  EXPECT_LE(settled, envelope_s + dt);
+  EXPECT_GE(settled, envelope_s - M_PI / omega);
+  Eigen::VectorXd kicked_at_the_end = f;
+  kicked_at_the_end(n - 1) = 1.0;
+  EXPECT_TRUE(std::isinf(SettlingTime(time_s, kicked_at_the_end, band)));
+  EXPECT_TRUE(std::isnan(SwingPeak(time_s, f, 1e3)));  // nothing that late
 }
 
 }  // namespace

@@ -51,9 +51,12 @@ def check_outputs(out):
         assert (out / "figures" / f"{fig}.png").is_file(), f"{fig}.png missing"
     delay = rows(out / "results" / "delay.csv")
     designs = {r["design"] for r in delay}
-    assert designs == {"no-WADC", "SG", "SG-Risk", "VSC", "VSC-Risk", "DC-15", "DC-30"}, designs
+    # Table II's four, the DCs, no WADC and the paper's offline formulation of the risk pair.
+    expected = {"no-WADC", "SG", "SG-Risk", "VSC", "VSC-Risk", "DC-15", "DC-30",
+                "SG-Risk-offline", "VSC-Risk-offline"}
+    assert designs == expected, designs
     assert {float(r["level"]) for r in delay} == set(DELAY_BOUNDS_S), delay
-    assert len(delay) == len(DELAY_BOUNDS_S) * 2 * 7, len(delay)
+    assert len(delay) == len(DELAY_BOUNDS_S) * 2 * len(expected), len(delay)
     assert not list(out.rglob("*.tmp")) and not list(out.rglob("*.partial")), "half-written files left"
 
 

@@ -58,7 +58,9 @@ TEST(RunWire, MeasuresComeBackBitForBit) {
   m.msfd_bus_hz2 = 3.0;
   m.peak_coi_hz = 4.0;
   m.peak_bus_hz = 5.0;
-  m.seen_freq_hz = std::numeric_limits<double>::quiet_NaN();  // no mode seen
+  m.swing_peak_bus_hz = 4.5;
+  m.settling_bus_s = std::numeric_limits<double>::infinity();  // never settled
+  m.seen_freq_hz = std::numeric_limits<double>::quiet_NaN();   // no mode seen
   m.seen_damping = -0.0;
   m.wall_s = 0.25;
   const RunMeasures back = MeasuresOf(ResultOf(msg::ScenarioRunRequest{}, "worker-1", m));
@@ -71,6 +73,8 @@ TEST(RunWire, MeasuresComeBackBitForBit) {
                               {back.msfd_bus_hz2, m.msfd_bus_hz2},
                               {back.peak_coi_hz, m.peak_coi_hz},
                               {back.peak_bus_hz, m.peak_bus_hz},
+                              {back.swing_peak_bus_hz, m.swing_peak_bus_hz},
+                              {back.settling_bus_s, m.settling_bus_s},
                               {back.seen_freq_hz, m.seen_freq_hz},
                               {back.seen_damping, m.seen_damping},
                               {back.wall_s, m.wall_s}}) {

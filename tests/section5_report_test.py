@@ -11,7 +11,6 @@ Usage: section5_report_test.py [REPO_ROOT] [unittest options]
 """
 import csv
 import json
-import math
 import re
 import shutil
 import subprocess
@@ -28,7 +27,8 @@ SCENARIOS = 8
 RESULT_COLUMNS = ["study", "set", "level", "scenario", "design", "completed",
                   "lost_synchronism", "reached_s", "state_cost", "input_cost", "objective",
                   "msfd_coi_hz2", "msfd_bus3_hz2", "peak_coi_hz", "peak_bus3_hz",
-                  "seen_freq_hz", "seen_damping", "wall_s"]
+                  "swing_peak_bus3_hz", "settling_bus3_s", "seen_freq_hz", "seen_damping",
+                  "wall_s"]
 # Per design: mean objective, relative spread over the scenarios, state-cost share. The
 # risk designs: a slightly higher mean, a far smaller spread, more input effort.
 DELAY_DESIGNS = {"no-WADC": (500.0, 0.3, 0.9), "SG": (1.0, 0.05, 0.7),
@@ -61,7 +61,8 @@ def result_row(study, level, scenario, design, objective, state, lost=False, set
     return [study, set_name or f"{study}-{level}", level, scenario, design, int(not lost),
             int(lost),
             "" if lost else 8.0 * objective, state, objective - state, objective, msfd,
-            1.2 * msfd, 10 * msfd ** 0.5, 12 * msfd ** 0.5, 0.6, 0.1, 0.5]
+            1.2 * msfd, 10 * msfd ** 0.5, 12 * msfd ** 0.5,
+            "" if lost else 11 * msfd ** 0.5, "" if lost else 5.0 * objective, 0.6, 0.1, 0.5]
 
 
 def standard(rng):
@@ -315,8 +316,11 @@ def break_for_reasons(run):
     rewrite_rows(run / "results/operating_point.csv", op)
 
 
-def claims(run):
-    return {r["id"]: r for r in read_rows(run / "claims.csv")}
+def claims(run, formulation="gain-following"):
+    """{id: row} of claims.csv for one formulation of the risk designs (the project's
+    findings, judged once, in both)."""
+    return {r["id"]: r for r in read_rows(run / "claims.csv")
+            if r["formulation"] in (formulation, "all")}
 
 
 def break_verdicts(run):
@@ -517,8 +521,8 @@ class Section5Report(unittest.TestCase):
             if row["source"] == "paper":
                 self.assertEqual((row["holds"], row["reason"]), ("yes", ""), cid)
         report = (self.base / "report.md").read_text()
-        self.assertIn("| id | claim | paper's figure | holds? | paired Δ with 95 % CI | reason |",
-                      report)
+        self.assertIn("| id | claim | paper's figure | holds? gain-following / offline | paired Δ "
+                      "with 95 % CI (gain-following) | reason (gain-following) |", report)
         section = report.split("## Why this model differs from the paper")[1].split("\n## ")[0]
         self.assertIn(f"R0 spread over SG, SG-Risk, VSC, VSC-Risk (rc.csv, max/min - 1) "
                       f"{r0_spread(self.base)}", section)
@@ -740,54 +744,6 @@ class RegimeMap(unittest.TestCase):
                       f"(largest at 0.1 s: {-100 * self.BETTER:+.1f} %", text)
         self.assertIn("it costs on nowhere", text)
         self.assertIn("Not in this run: offline statistics", text)
-
-
-class SwingAndSettling(unittest.TestCase):
-    """The peak and settling time of a trace, against what the signal's math fixes."""
-    DT = 0.01
-
-    OMEGA = math.pi                      # a 0.5 Hz swing
-    SIGMA = math.log(50) / 6  # each peak of |y| 50^(-1/6) times the one before
-
-    def decaying_oscillation(self):
-        """(t, e^(-sigma t) sin(omega t), the time of its peak n): |y| peaks at
-        t_n = (atan(omega / sigma) + n pi) / omega, at e^(-sigma t_n) omega / hypot."""
-        t = np.arange(0, 20 + self.DT / 2, self.DT)
-        y = np.exp(-self.SIGMA * t) * np.sin(self.OMEGA * t)
-        return t, y, lambda n: (math.atan(self.OMEGA / self.SIGMA) + n * math.pi) / self.OMEGA
-
-    def peak(self, at_s):
-        return math.exp(-self.SIGMA * at_s) * self.OMEGA / math.hypot(self.OMEGA, self.SIGMA)
-
-    def test_first_sample_does_not_decide_the_peak(self):
-        tool = section5_module("traces")
-        t, y, peak_time = self.decaying_oscillation()
-        y[1] = 10.0  # the impulse's first sample, the largest of the trace
-        self.assertGreater(peak_time(0), tool.SWING_FROM_S)
-        # The first swing's peak, as the samples hit it (the peak is flat to second order).
-        self.assertAlmostEqual(tool.swing_peak(t, y), self.peak(peak_time(0)),
-                               delta=1e-3 * self.peak(peak_time(0)))
-
-    def test_settling_time_of_a_decaying_oscillation(self):
-        tool = section5_module("traces")
-        t, y, peak_time = self.decaying_oscillation()
-        # A band just below peak 6: |y| leaves it last on that peak's descent, where
-        # |y| = P (1 - (omega^2 + sigma^2) (t - t_6)^2 / 2) reaches P (1 - eps).
-        eps = 1e-3
-        band = self.peak(peak_time(6)) * (1 - eps)
-        analytic = peak_time(6) + math.sqrt(2 * eps / (self.OMEGA ** 2 + self.SIGMA ** 2))
-        settled = tool.settling_time(t, y, band)
-        self.assertGreater(settled, analytic - 1e-4)
-        self.assertLessEqual(settled, analytic + self.DT)
-
-    def test_a_trace_that_stops_or_ends_outside_never_settles(self):
-        tool = section5_module("traces")
-        t, y, _ = self.decaying_oscillation()
-        stopped = y.copy()
-        stopped[1500:] = np.nan  # lost synchronism at 15 s
-        self.assertEqual(tool.settling_time(t, stopped, 0.01), math.inf)
-        self.assertEqual(tool.swing_peak(t, stopped), math.inf)
-        self.assertEqual(tool.settling_time(t, np.exp(t / 10), 1.0), math.inf)
 
 
 class TraceFigure(unittest.TestCase):

@@ -27,7 +27,10 @@ and outside RUN_DIR, for the diagnostics of the claims that do not hold:
 Writes, each file atomically (a temporary name in the same folder, then os.replace):
   figures/figN.png, figures/figN.csv   Figs. 3-14 and the data of each as plotted
   claims.csv                      id,source,claim,paper,project,holds,evidence,reason,
-                                  decisive,reason_line: the paper's claims (source "paper")
+                                  decisive,reason_line,formulation: the paper's claims
+                                  (source "paper", once per formulation of the risk designs:
+                                  gain-following, then offline with the offline twins
+                                  standing in)
                                   and the project's own findings ("project") judged on this
                                   run's numbers by the rule each one states; reason, for a
                                   claim that does not hold, the diagnostics that explain it
@@ -56,7 +59,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from section5.claims import CLAIM_HEADER, HOLDS, PAPER, SOURCE, make_claims
+from section5.claims import CLAIM_HEADER, FORMULATION, HOLDS, PAPER, SOURCE, make_claims
 from section5.diagnostics import make_diagnostics
 from section5.figures import make_figures
 from section5.inputs import DESIGN_TABLE, InputError, load_inputs
@@ -89,9 +92,11 @@ def main(argv=None):
     write_atomic(run / "report.md", report(run, inputs, figures, claims, diagnostics))
     drawn = sum(not f.not_run for f in figures)
     # The paper's claims, as the report's header counts them; the project's findings apart.
-    held = [c[HOLDS] for c in claims if c[SOURCE] == PAPER]
-    print(f"{run}: {drawn}/{len(figures)} figures, the paper's claims: {held.count('yes')} hold, "
-          f"{held.count('no')} do not, {held.count('not run')} not run; report.md written")
+    def held(formulation):
+        h = [c[HOLDS] for c in claims if c[SOURCE] == PAPER and c[FORMULATION] == formulation]
+        return f"{h.count('yes')} hold, {h.count('no')} do not, {h.count('not run')} not run"
+    print(f"{run}: {drawn}/{len(figures)} figures, the paper's claims: {held('gain-following')} "
+          f"(offline statistics: {held('offline')}); report.md written")
     return 0
 
 

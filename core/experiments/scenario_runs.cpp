@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/experiments/swing_measures.hpp"
 #include "core/seeding.hpp"
 #include "core/stopwatch.hpp"
 
@@ -46,6 +47,12 @@ RunMeasures RunDesign(Scenario scenario, const DesignUnderTest& design, double r
   out.msfd_bus_hz2 =
       window.size() > 0 ? window.squaredNorm() / static_cast<double>(window.size()) : 0.0;
   out.peak_bus_hz = f.cwiseAbs().maxCoeff();
+  Eigen::VectorXd time_s(f.size());
+  for (Eigen::Index t = 0; t < f.size(); ++t) time_s(t) = traj.steps[t].time_s;
+  out.swing_peak_bus_hz = SwingPeak(time_s, f);
+  out.settling_bus_s = out.completed
+                           ? SettlingTime(time_s, f, kSettlingBandOfPeak * out.swing_peak_bus_hz)
+                           : std::numeric_limits<double>::infinity();
   const std::vector<Mode> seen = InterAreaModesSeen(traj, LastDisturbanceEnd(scenario));
   out.seen_freq_hz = seen.empty() ? std::numeric_limits<double>::quiet_NaN() : seen[0].freq_hz;
   out.seen_damping = seen.empty() ? std::numeric_limits<double>::quiet_NaN() : seen[0].damping;

@@ -31,7 +31,10 @@ struct RunMeasures {
   double msfd_bus_hz2 = 0.0;  // at the bus of `watched_generator`
   double peak_coi_hz = 0.0;
   double peak_bus_hz = 0.0;
-  double seen_freq_hz = 0.0;  // the most energetic inter-area mode the run shows; NaN: none
+  // Of the watched bus, after the impulse's own samples (core/experiments/swing_measures).
+  double swing_peak_bus_hz = 0.0;
+  double settling_bus_s = 0.0;  // within 2 % of the run's swing peak from here on; inf: never
+  double seen_freq_hz = 0.0;    // the most energetic inter-area mode the run shows; NaN: none
   double seen_damping = 0.0;
   double wall_s = 0.0;
 };

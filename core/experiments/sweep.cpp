@@ -17,8 +17,8 @@ namespace wadc {
 
 const char* const kSweepColumns =
     "study,set,level,scenario,design,completed,lost_synchronism,reached_s,state_cost,input_cost,"
-    "objective,msfd_coi_hz2,msfd_bus3_hz2,peak_coi_hz,peak_bus3_hz,seen_freq_hz,seen_damping,wall_"
-    "s";
+    "objective,msfd_coi_hz2,msfd_bus3_hz2,peak_coi_hz,peak_bus3_hz,swing_peak_bus3_hz,settling_"
+    "bus3_s,seen_freq_hz,seen_damping,wall_s";
 
 namespace {
 
@@ -30,12 +30,13 @@ std::string Row(const SweepJob& job, const std::string& design, const RunMeasure
   const auto number = [](double x) {
     return std::isfinite(x) ? fmt::format("{:.10g}", x) : std::string();
   };
-  return fmt::format("{},{},{},{},{},{:d},{:d},{},{},{},{},{},{},{},{},{},{},{:.3f}\n", job.study,
-                     job.set, job.level, job.scenario, design, m.completed, m.lost_synchronism,
-                     number(m.reached_s), number(m.state_cost), number(m.input_cost),
-                     number(m.objective()), number(m.msfd_coi_hz2), number(m.msfd_bus_hz2),
-                     number(m.peak_coi_hz), number(m.peak_bus_hz), number(m.seen_freq_hz),
-                     number(m.seen_damping), m.wall_s);
+  return fmt::format(
+      "{},{},{},{},{},{:d},{:d},{},{},{},{},{},{},{},{},{},{},{},{},{:.3f}\n", job.study, job.set,
+      job.level, job.scenario, design, m.completed, m.lost_synchronism, number(m.reached_s),
+      number(m.state_cost), number(m.input_cost), number(m.objective()), number(m.msfd_coi_hz2),
+      number(m.msfd_bus_hz2), number(m.peak_coi_hz), number(m.peak_bus_hz),
+      number(m.swing_peak_bus_hz), std::isinf(m.settling_bus_s) ? "inf" : number(m.settling_bus_s),
+      number(m.seen_freq_hz), number(m.seen_damping), m.wall_s);
 }
 
 int Fields(const std::string& line) {

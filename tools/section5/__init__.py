@@ -7,7 +7,6 @@ modules, each on one part of the report:
   inputs       reading and validating the run folder's inputs (InputError names file
                and field); the runs of a study grouped by level and design
   paired       paired differences by scenario: paired t and bootstrap intervals
-  traces       swing peak and settling time of a frequency trace
   tables       Table III, Rc and the design table's margins and gains
   figures      Figs. 3-14, each with the CSV of its data as plotted
   claims       the paper's claims and the project's findings, each with its rule

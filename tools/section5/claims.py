@@ -2,14 +2,13 @@
 the rule it states; claims.csv's rows."""
 import math
 
-from .inputs import NotRun, highest_delay, ordered, study
+from .inputs import NotRun, as_formulation, highest_delay, ordered, study
 from .paired import (LOST_RULE, below, below_completed, contrast, decisive, falls, headline,
                      lost_text, paired_delta, rises, step_cases, steps, within)
-from .paper import TRAINED
+from .paper import FORMULATIONS, GAIN_FOLLOWING, TRAINED
 from .reasons import reason, reason_line
 from .tables import least_inter_area_damping, open_loop_stable
-from .traces import SWING_RULE, swing_text, swings
-from .words import SLIGHT, change, fmt, higher, lower, relative, verdict, versus
+from .words import SLIGHT, fmt, higher, lower, relative, verdict, versus
 
 # (id, the claim and its rule, the paper's words, inputs -> (project, ok, evidence))
 CLAIMS = []
@@ -23,56 +22,57 @@ def claim(cid, text, paper, source=PAPER):
     return register
 
 
+# The per-run swing measures of results/<study>.csv (core/experiments/swing_measures.hpp).
+SWING_RULE = ("swing peak: per scenario the largest |Δf| of bus 3 from 0.1 s on, after the "
+              "exciter impulse's own first samples (results' swing_peak_bus3_hz); settling "
+              "time: per scenario the time after which |Δf| of bus 3 stays within 2 % of that "
+              "run's swing peak (settling_bus3_s); each compared by its mean over the set, "
+              "paired by scenario with a 95 % CI")
+
+
 @claim("1", "VSC-Risk has the smallest frequency fluctuation against DC-15 and DC-30 at "
-       "the highest h_max. Rule: VSC-Risk's mean MSFD (COI) over the set at least 1 % below "
-       "both DCs', the paired 95 % CI below 0, and its swing peak at least 1 % below both "
-       "DCs' (" + SWING_RULE + ")." + LOST_RULE,
+       "the highest h_max. Rule: VSC-Risk's mean MSFD (COI) and mean swing peak over the set "
+       "each at least 1 % below both DCs', the paired 95 % CI below 0 (" + SWING_RULE + ")."
+       + LOST_RULE,
        "'VSC-Risk has the smallest frequency fluctuation' (Fig. 4, h_max = 0.10 s)")
 def smallest_fluctuation(inputs):
     delay, h = highest_delay(inputs)
     designs = ("VSC-Risk", "DC-15", "DC-30")
     msfd = delay.at(h, designs, "msfd_coi_hz2")
-    swing, band, where = swings(inputs, "fig4", designs)
+    swing = delay.at(h, designs, "swing_peak_bus3_hz")
     cases, evidence = [], [f"h_max = {fmt(h)} s"]
     for dc in designs[1:]:
-        cases += [(headline(f"MSFD VSC-Risk - {dc}", paired_delta(msfd["VSC-Risk"], msfd[dc],
-                                                                  "mean")),
-                   below(msfd["VSC-Risk"], msfd[dc], "mean")),
-                  (f"swing peak VSC-Risk vs {dc} (1 scenario, no CI): "
-                   f"{change(swing['VSC-Risk'][0], swing[dc][0])}",
-                   lower(swing["VSC-Risk"][0], swing[dc][0]))]
+        for label, metric in (("MSFD", msfd), ("swing peak", swing)):
+            cases.append((headline(f"{label} VSC-Risk - {dc}",
+                                   paired_delta(metric["VSC-Risk"], metric[dc], "mean")),
+                          below(metric["VSC-Risk"], metric[dc], "mean")))
         evidence.append(f"vs {dc}: mean MSFD {contrast(msfd['VSC-Risk'], msfd[dc], 'mean')}; "
-                        + versus("swing peak", swing["VSC-Risk"][0], swing[dc][0]))
-    project = "; ".join(f"{d}: mean MSFD {fmt(msfd[d].mean)} Hz², swing peak "
-                        f"{fmt(swing[d][0])} Hz" for d in designs)
+                        f"mean swing peak {contrast(swing['VSC-Risk'], swing[dc], 'mean')}")
+    project = "; ".join(f"{d}: mean MSFD {fmt(msfd[d].mean)} Hz², mean swing peak "
+                        f"{fmt(swing[d].mean)} Hz" for d in designs)
     return project, all(ok for _, ok in cases), \
-        "; ".join(evidence + [swing_text(swing, band, where), lost_text(msfd)]), decisive(cases)
+        "; ".join(evidence + [lost_text(msfd)]), decisive(cases)
 
 
-@claim("2", "DC-30 is worse than DC-15 at the highest h_max. Rule: DC-30's mean MSFD (COI) "
-       "over the set at least 1 % above DC-15's, the paired 95 % CI above 0, and its swing "
-       "peak and settling time each at least 1 % above DC-15's (" + SWING_RULE + ")."
-       + LOST_RULE,
+@claim("2", "DC-30 is worse than DC-15 at the highest h_max. Rule: DC-30's mean MSFD (COI), "
+       "mean swing peak and mean settling time over the set each at least 1 % above DC-15's, "
+       "the paired 95 % CI above 0 (" + SWING_RULE + ")." + LOST_RULE,
        "'DC-30 ... increased the maximum frequency deviation and the time to reach "
        "steady-state as compared to DC-15'")
 def dc_estimation_error(inputs):
     delay, h = highest_delay(inputs)
     designs = ("DC-15", "DC-30")
-    msfd = delay.at(h, designs, "msfd_coi_hz2")
-    swing, band, where = swings(inputs, "fig4", designs)
-    (peak15, settle15), (peak30, settle30) = swing["DC-15"], swing["DC-30"]
-    cases = [(headline("MSFD DC-30 - DC-15", paired_delta(msfd["DC-30"], msfd["DC-15"], "mean")),
-              below(msfd["DC-15"], msfd["DC-30"], "mean")),
-             (f"swing peak (1 scenario, no CI): {change(peak30, peak15)}", higher(peak30, peak15)),
-             (f"settling time (1 scenario, no CI): {fmt(settle30)} vs {fmt(settle15)} s "
-              f"({change(settle30, settle15)})", higher(settle30, settle15))]
-    evidence = [f"h_max = {fmt(h)} s",
-                "DC-30 vs DC-15 mean MSFD " + contrast(msfd["DC-30"], msfd["DC-15"], "mean"),
-                versus("swing peak", peak30, peak15), versus("settling time", settle30, settle15),
-                swing_text(swing, band, where), lost_text(msfd)]
-    project = "; ".join(f"{d}: mean MSFD {fmt(msfd[d].mean)} Hz², swing peak "
-                        f"{fmt(swing[d][0])} Hz, settles at {fmt(swing[d][1])} s"
-                        for d in designs)
+    metrics = {"MSFD": delay.at(h, designs, "msfd_coi_hz2"),
+               "swing peak": delay.at(h, designs, "swing_peak_bus3_hz"),
+               "settling time": delay.at(h, designs, "settling_bus3_s")}
+    cases = [(headline(f"{label} DC-30 - DC-15", paired_delta(m["DC-30"], m["DC-15"], "mean")),
+              below(m["DC-15"], m["DC-30"], "mean")) for label, m in metrics.items()]
+    evidence = [f"h_max = {fmt(h)} s"] + [
+        f"DC-30 vs DC-15 mean {label} " + contrast(m["DC-30"], m["DC-15"], "mean")
+        for label, m in metrics.items()] + [lost_text(metrics["MSFD"])]
+    project = "; ".join(f"{d}: mean MSFD {fmt(metrics['MSFD'][d].mean)} Hz², mean swing peak "
+                        f"{fmt(metrics['swing peak'][d].mean)} Hz, mean settling "
+                        f"{fmt(metrics['settling time'][d].mean)} s" for d in designs)
     return project, all(ok for _, ok in cases), "; ".join(evidence), decisive(cases)
 
 
@@ -414,22 +414,35 @@ def training_beats_baseline(inputs):
 
 
 CLAIM_HEADER = ["id", "source", "claim", "paper", "project", "holds", "evidence", "reason",
-                "decisive", "reason_line"]
-SOURCE, HOLDS, EVIDENCE, REASON, DECISIVE, REASON_LINE = 1, 5, 6, 7, 8, 9  # columns of a claim row
+                "decisive", "reason_line", "formulation"]
+# Columns of a claim row.
+SOURCE, HOLDS, EVIDENCE, REASON, DECISIVE, REASON_LINE, FORMULATION = 1, 5, 6, 7, 8, 9, 10
+ALL_FORMULATIONS = "all"  # a project finding, judged once over every design
+
+
+def judged(cid, source, text, paper, judge, inputs, diagnostics, formulation):
+    try:
+        project, ok, evidence, summary = judge(inputs)
+        why = "" if ok else reason(cid, evidence, diagnostics)
+        line = "meets its rule" if ok else reason_line(cid, evidence, diagnostics)
+        return [cid, source, text, paper, project, verdict(ok), evidence, why, summary, line,
+                formulation]
+    except NotRun as why:
+        return [cid, source, text, paper, "", "not run", str(why), "", "", f"not run: {why}",
+                formulation]
 
 
 def make_claims(inputs, diagnostics):
-    """Rows of CLAIM_HEADER; decisive: the comparison that fails (else the first), paired
-    with its CI where the claim compares sets; reason_line: the reason in a line."""
+    """Rows of CLAIM_HEADER: each paper's claim once per formulation of the risk designs
+    (gain-following, then offline: the same rule with the offline twins standing in), each
+    project finding once. decisive: the comparison that fails (else the first), paired with
+    its CI where the claim compares sets; reason_line: the reason in a line."""
     rows = []
-    for cid, source, text, paper, judge in CLAIMS:
-        try:
-            project, ok, evidence, summary = judge(inputs)
-            why = "" if ok else reason(cid, evidence, diagnostics)
-            line = "meets its rule" if ok else reason_line(cid, evidence, diagnostics)
-            rows.append([cid, source, text, paper, project, verdict(ok), evidence, why, summary,
-                         line])
-        except NotRun as why:
-            rows.append([cid, source, text, paper, "", "not run", str(why), "", "",
-                         f"not run: {why}"])
+    for formulation, alias in FORMULATIONS:
+        view = as_formulation(inputs, alias)
+        for cid, source, text, paper, judge in CLAIMS:
+            if source == PROJECT and formulation != GAIN_FOLLOWING:
+                continue
+            rows.append(judged(cid, source, text, paper, judge, view, diagnostics,
+                               formulation if source == PAPER else ALL_FORMULATIONS))
     return rows

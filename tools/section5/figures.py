@@ -13,8 +13,11 @@ from .inputs import NotRun, study  # noqa: E402
 from .output import csv_text, write_atomic  # noqa: E402
 from .paper import (LEVEL_AXIS, LOSS_MODEL, METRIC_LABEL, TRACE_DIFFERENCES,  # noqa: E402
                     TRACE_FIGURES)
-from .traces import SWING_FROM_S  # noqa: E402
 from .words import fmt  # noqa: E402
+
+# An exciter impulse moves bus 3's frequency at the first sample (t = 0.01 s) by the same
+# amount whatever the design: the trace figures' y-range is set from here on.
+SWING_FROM_S = 0.1
 
 
 def save_figure(fig, figdir, name, header, rows):

@@ -5,12 +5,12 @@ as None, and what needs it raises NotRun saying which file is missing."""
 import csv
 import json
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
 
-from .paper import DESIGN_ORDER, STUDIES, TRACE_FIGURES, TRAINED
+from .paper import DESIGN_ORDER, OFFLINE, STUDIES, TRACE_FIGURES, TRAINED
 from .words import fmt
 
 ROOT = Path(__file__).resolve().parents[2]  # the repository: tools/section5/ is in it
@@ -22,8 +22,8 @@ RESULT_SCHEMA = {"study": STR, "set": STR, "level": NUM, "scenario": STR, "desig
                  "completed": BOOL, "lost_synchronism": BOOL, "reached_s": VALUE,
                  "state_cost": VALUE, "input_cost": VALUE, "objective": VALUE,
                  "msfd_coi_hz2": VALUE, "msfd_bus3_hz2": VALUE, "peak_coi_hz": VALUE,
-                 "peak_bus3_hz": VALUE, "seen_freq_hz": VALUE, "seen_damping": VALUE,
-                 "wall_s": VALUE}
+                 "peak_bus3_hz": VALUE, "swing_peak_bus3_hz": VALUE, "settling_bus3_s": VALUE,
+                 "seen_freq_hz": VALUE, "seen_damping": VALUE, "wall_s": VALUE}
 # A completed run has all of these; a run that lost synchronism may not.
 COMPLETED_NEEDS = ("state_cost", "input_cost", "objective", "msfd_coi_hz2",
                    "msfd_bus3_hz2", "peak_coi_hz", "peak_bus3_hz")
@@ -278,7 +278,7 @@ def read_design_table(path, run):
                 if h is not None and (isinstance(h, bool) or not isinstance(h, (int, float))):
                     raise InputError(f"{path}: designs[{i}] ({name}): delay_margin.{kind}."
                                      f"h_max_s: {h!r} is not a number or null", external=True)
-        if name in TRAINED and isinstance(entry.get("gain"), str):
+        if name in TRAINED + tuple(OFFLINE.values()) and isinstance(entry.get("gain"), str):
             gpath = gain_path(entry["gain"], run)
             gains[name] = read_gain(gpath) if gpath else f"{entry['gain']} absent"
     return table, gains
@@ -320,7 +320,7 @@ def load_inputs(run, design_table=DESIGN_TABLE):
             studies[name] = Study(name, table.rows)
     traces = {fig: read_trace(run, fig) for fig in TRACE_FIGURES}
     curves = {d: read_csv(run, curve_file(run, d), CURVE_SCHEMA)
-              for d in TRAINED if curve_file(run, d)}
+              for d in TRAINED + tuple(OFFLINE.values()) if curve_file(run, d)}
     manifest = read_json(run, "manifest.json")
     table, table_gains = read_design_table(design_table, run)
     return Inputs(manifest=manifest, studies=studies,
@@ -331,6 +331,48 @@ def load_inputs(run, design_table=DESIGN_TABLE):
                   gains=read_gains(run, manifest),
                   table=table, table_path=design_table, table_gains=table_gains,
                   sets=read_sets(run))
+
+
+def as_formulation(inputs, alias):
+    """The inputs with each design alias[d] standing in for d (d's own rows, curves, trace
+    columns and table entries dropped, alias[d]'s renamed d), so that every claim judges the
+    other formulation of a risk design by the same code; the offline designs alias does not
+    name are dropped (an empty alias: the gain-following designs alone)."""
+    inverse = {v: k for k, v in alias.items()}
+    alias = dict(alias) | {d: None for d in OFFLINE.values() if d not in inverse}
+
+    def rows(table_rows):
+        return [dict(r, design=inverse.get(r["design"], r["design"])) for r in table_rows
+                if r["design"] not in alias]
+
+    def table(t):
+        return None if t is None else Table(t.columns, rows(t.rows))
+
+    def by_design(d):
+        return None if d is None else {inverse.get(k, k): v for k, v in d.items()
+                                       if k not in alias}
+
+    def trace(t):
+        tab, meta = t
+        rename = {c: inverse[c] for c in tab.columns if c in inverse}
+        keep = [c for c in tab.columns if c not in alias]
+        new_rows = [{rename.get(c, c): r[c] for c in keep} | {"_line": r["_line"]}
+                    for r in tab.rows]
+        curves = {rename.get(c, c): text for c, text in meta.get("curves", {}).items()
+                  if c not in alias}
+        return Table([rename.get(c, c) for c in keep], new_rows), dict(meta, curves=curves)
+
+    design_table = inputs.table
+    if design_table is not None:
+        entries = [dict(e, design=inverse.get(e["design"], e["design"]))
+                   for e in design_table["designs"] if e["design"] not in alias]
+        design_table = dict(design_table, designs=entries)
+    return replace(inputs, studies={n: Study(n, rows(st.rows)) for n, st in inputs.studies.items()},
+                   traces={f: trace(t) for f, t in inputs.traces.items()},
+                   modes=table(inputs.modes), curves=by_design(inputs.curves),
+                   rc=table(inputs.rc), dds=table(inputs.dds), gains=by_design(inputs.gains),
+                   table=design_table,
+                   table_gains=by_design(inputs.table_gains))
 
 
 @dataclass

@@ -2,9 +2,17 @@
 
 STUDIES = ("delay", "tolerance", "operating_point", "packet_loss", "packet_loss_slot")
 TRAINED = ("SG", "SG-Risk", "VSC", "VSC-Risk")
+# The paper's formulation of each risk design (statistics of xi' frozen at the start gain):
+# every claim is judged twice, the second time with these standing in for their twins.
+OFFLINE = {"SG-Risk": "SG-Risk-offline", "VSC-Risk": "VSC-Risk-offline",
+           "VSC-Risk-c0.2": "VSC-Risk-offline-c0.2", "VSC-Risk-c0.4": "VSC-Risk-offline-c0.4",
+           "VSC-Risk-c0.8": "VSC-Risk-offline-c0.8", "VSC-Risk-OP": "VSC-Risk-offline-OP",
+           "VSC-Risk-PL": "VSC-Risk-offline-PL"}
+GAIN_FOLLOWING = "gain-following"  # the project's: each gain its own statistics
+FORMULATIONS = ((GAIN_FOLLOWING, {}), ("offline", OFFLINE))
 DESIGN_ORDER = ("no-WADC", "SG", "SG-Risk", "VSC", "VSC-Risk", "DC-15", "DC-30",
-                "VSC-Risk-c0.4", "VSC-Risk-c0.8", "VSC-OP", "VSC-Risk-OP", "VSC-PL",
-                "VSC-Risk-PL")
+                "VSC-Risk-c0.2", "VSC-Risk-c0.4", "VSC-Risk-c0.8", "VSC-OP", "VSC-Risk-OP",
+                "VSC-PL", "VSC-Risk-PL") + tuple(OFFLINE.values())
 DDS_RUNS = ("in-process", "lockstep", "realtime")
 LEVEL_AXIS = {"delay": "maximum delay h_max (s)", "tolerance": "c / Rc(VSC)",
               "operating_point": "VSC injection perturbation (%)",

@@ -5,7 +5,9 @@ import math
 import os
 from pathlib import Path
 
-from .claims import DECISIVE, EVIDENCE, HOLDS, PAPER, PROJECT, REASON, REASON_LINE
+from .claims import (DECISIVE, EVIDENCE, FORMULATION, HOLDS, PAPER, PROJECT, REASON,
+                     REASON_LINE)
+from .paper import GAIN_FOLLOWING
 from .inputs import DDS_SCHEMA, ROOT
 from .output import MAX_CELL, md_table
 from .paired import PAIRING_RULE
@@ -140,7 +142,7 @@ def diagnostics_section(diagnostics, claims):
              "design table named) and judged by its one-line rule. The `reason` of a claim "
              "that does not hold quotes the diagnostics it consults whose rule is met (all "
              "it consults when none is)."]
-    failing = [row for row in claims if row[HOLDS] == "no"]
+    failing = [row for row in claims if row[HOLDS] == "no" and row[FORMULATION] != "offline"]
     explained = [row[0] for row in failing if any(
         f"({key}) {d.title}" in row[REASON] and d.met for key, d in diagnostics.items())]
     if failing:
@@ -148,7 +150,8 @@ def diagnostics_section(diagnostics, claims):
                   "diagnostic whose rule is met" + (f" ({', '.join(explained)})" if explained
                                                      else "") + "."]
     for key, d in diagnostics.items():
-        cited = [row[0] for row in claims if f"({key}) {d.title}" in row[REASON]]
+        cited = list(dict.fromkeys(row[0] for row in claims
+                                   if f"({key}) {d.title}" in row[REASON]))
         state = "not computed" if d.met is None else "met" if d.met else "not met"
         explains = can.get(key, [])
         lines += ["", f"- **({key}) {d.title}** — may explain claim"
@@ -169,13 +172,18 @@ def figure_section(figure):
     return "\n".join(body)
 
 
-SUMMARY_HEADER = ["id", "claim", "paper's figure", "holds?", "paired Δ with 95 % CI",
-                  "reason"]
+SUMMARY_HEADER = ["id", "claim", "paper's figure", "holds? gain-following / offline",
+                  "paired Δ with 95 % CI (gain-following)", "reason (gain-following)"]
 
 
 def summary_rows(claims, source):
+    """A row per claim: its verdict for each formulation of the risk designs (a project
+    finding has one), the gain-following one's evidence."""
+    offline = {c[0]: c[HOLDS] for c in claims if c[FORMULATION] == "offline"}
     return [[c[0], SUMMARY.get(c[0], (c[2], "-"))[0], SUMMARY.get(c[0], ("", "-"))[1],
-             c[HOLDS], c[DECISIVE] or "-", c[REASON_LINE]] for c in claims if c[1] == source]
+             c[HOLDS] + (f" / {offline[c[0]]}" if c[0] in offline else ""),
+             c[DECISIVE] or "-", c[REASON_LINE]]
+            for c in claims if c[1] == source and c[FORMULATION] != "offline"]
 
 
 def summary_section(claims):
@@ -196,19 +204,23 @@ def claims_appendix(claims):
              "explain it."]
     for c in claims:
         whose = "the paper's" if c[1] == PAPER else "the project's own finding, not the paper's"
-        parts.append(f"### Claim {c[0]} ({whose}): holds: {c[HOLDS]}\n\n{c[2]}\n\n"
+        formulation = (f", {c[FORMULATION]} risk designs" if c[1] == PAPER else "")
+        parts.append(f"### Claim {c[0]} ({whose}{formulation}): holds: {c[HOLDS]}\n\n{c[2]}\n\n"
                      f"Paper: {c[3]}\n\nThis run: {c[4] or '-'}\n\nEvidence: {c[EVIDENCE]}"
                      + (f"\n\nReason: {c[REASON]}" if c[REASON] else ""))
     return "\n\n".join(parts)
 
 
 def report(run, inputs, figures, claims, diagnostics):
-    paper = [c[HOLDS] for c in claims if c[1] == PAPER]
-    counts = ", ".join(f"{paper.count(v)} {v}" for v in ("yes", "no", "not run"))
+    def counts(formulation):
+        held = [c[HOLDS] for c in claims if c[1] == PAPER and c[FORMULATION] == formulation]
+        return ", ".join(f"{held.count(v)} {v}" for v in ("yes", "no", "not run"))
     by_name = {f.name: f for f in figures}
     parts = [f"# Section V reproduced: {run.resolve().name}",
              "Written by tools/section5_report.py from this folder's CSVs; every number "
-             f"below is computed from them. The paper's claims: {counts}.\n"
+             "below is computed from them. The paper's claims, with the risk designs whose "
+             f"statistics follow the gain: {counts(GAIN_FOLLOWING)}; with the paper's offline "
+             f"statistics: {counts('offline')}.\n"
              "Rules, evidence and diagnostics: the appendix and the sections after the "
              "summary; every comparison of sets is paired by scenario.",
              summary_section(claims), deviations_section(run),
