@@ -1,6 +1,7 @@
 # The user's entry point `wadc <command>`; `wadc train` is the trainer's command (trainer/).
 add_library(wadc_commands STATIC
   grid_commands.cpp
+  import_command.cpp
   launch_command.cpp
   launch_training.cpp
   margin_command.cpp

@@ -18,5 +18,6 @@ void AddLaunchCommand(CLI::App& app);
 void AddShmCleanCommand(CLI::App& app);
 void AddReproduceCommand(CLI::App& app);
 void AddSecurityCommand(CLI::App& app);
+void AddImportCommand(CLI::App& app);
 
 }  // namespace wadc::cli

@@ -18,5 +18,6 @@ int main(int argc, char** argv) {
   wadc::cli::AddShmCleanCommand(app);
   wadc::cli::AddReproduceCommand(app);
   wadc::cli::AddSecurityCommand(app);
+  wadc::cli::AddImportCommand(app);
   return wadc::process::RunApp(app, argc, argv);
 }

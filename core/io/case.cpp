@@ -131,6 +131,13 @@ DataExciter ParseDataExciter(const YamlNode& n) {
   return e;
 }
 
+// The keys of a machine's dynamic data: a generator with none of them is a power-flow
+// generator only; with any of them, the required ones must all be there.
+constexpr const char* kDynamicKeys[] = {"xl",        "ra",          "xd",           "xd_prime",
+                                        "xd_second", "td0_prime_s", "td0_second_s", "xq",
+                                        "xq_prime",  "xq_second",   "tq0_prime_s",  "tq0_second_s",
+                                        "h_s",       "d_pu",        "exciter",      "data_exciter"};
+
 Generator ParseGenerator(const YamlNode& n) {
   n.ExpectOnly({"id", "bus", "mva_base_data", "xl", "ra", "xd", "xd_prime", "xd_second",
                 "td0_prime_s", "td0_second_s", "xq", "xq_prime", "xq_second", "tq0_prime_s",
@@ -138,6 +145,12 @@ Generator ParseGenerator(const YamlNode& n) {
   Generator g;
   g.id = n.String("id");
   g.bus = n.Integer("bus");
+  g.mva_base_data = n.Number("mva_base_data", 0.0);
+  if (g.mva_base_data < 0.0) n.Fail("mva_base_data", "expected a positive machine base");
+  // A machine given by its bus alone has no dynamic data (power flow only).
+  g.has_dynamics = false;
+  for (const char* key : kDynamicKeys) g.has_dynamics = g.has_dynamics || n.Has(key);
+  if (!g.has_dynamics) return g;
   g.xl = n.NonNegativeNumber("xl", 0.0);
   g.ra = n.NonNegativeNumber("ra", 0.0);
   g.xd = n.PositiveNumber("xd");
@@ -254,8 +267,9 @@ void CheckReferences(const Case& c, const YamlNode& root) {
 
 }  // namespace
 
-Case LoadCase(const std::string& path) {
-  const YamlNode root = YamlNode::LoadFile(path);
+namespace {
+
+Case CaseFrom(const YamlNode& root, const std::string& path) {
   root.ExpectOnly({"name", "base_mva", "frequency_hz", "areas", "communication", "buses",
                    "branches", "generators", "vscs"});
   Case c;
@@ -283,6 +297,27 @@ Case LoadCase(const std::string& path) {
   if (c.generators.empty()) root.Fail("generators", "expected at least one generator");
   CheckReferences(c, root);
   return c;
+}
+
+}  // namespace
+
+Case LoadCase(const std::string& path) { return CaseFrom(YamlNode::LoadFile(path), path); }
+
+Case ParseCase(const std::string& yaml_text, const std::string& name) {
+  return CaseFrom(YamlNode::LoadText(yaml_text, name), name);
+}
+
+void RequireMachineDynamics(const Case& c) {
+  std::string missing;
+  for (const Generator& g : c.generators) {
+    if (g.has_dynamics) continue;
+    missing += (missing.empty() ? "" : ", ") + g.id + " (bus " + std::to_string(g.bus) + ")";
+  }
+  if (missing.empty()) return;
+  throw InputError(c.source_file + ": generators " + missing +
+                   " have no dynamic data (xd, xd_prime, xd_second, xq, ..., the time "
+                   "constants and h_s): a dynamic model needs them; give them in the case or "
+                   "import it with `wadc import matpower SOURCE.m --dynamics PST_FILE.m`");
 }
 
 }  // namespace wadc

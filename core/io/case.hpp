@@ -44,6 +44,10 @@ struct DataExciter {
 struct Generator {
   std::string id;
   int bus = 0;
+  // False for a machine given only by its bus (a MATPOWER import): the power flow runs, the
+  // dynamic models refuse it (MachineModel names what is missing).
+  bool has_dynamics = true;
+  double mva_base_data = 0.0;  // the source data's machine base (0: not given)
   double xl = 0.0, ra = 0.0;
   double xd = 0.0, xd_prime = 0.0, xd_second = 0.0, td0_prime_s = 0.0, td0_second_s = 0.0;
   double xq = 0.0, xq_prime = 0.0, xq_second = 0.0, tq0_prime_s = 0.0, tq0_second_s = 0.0;
@@ -93,5 +97,11 @@ struct Case {
 
 // Loads and validates a case file; every problem is an InputError naming file and field.
 Case LoadCase(const std::string& path);
+// The same from a case file's text, which the errors call `name`.
+Case ParseCase(const std::string& yaml_text, const std::string& name);
+
+// Throws an InputError naming the case file and every generator without dynamic data (and
+// where to get them) unless all have them: what a dynamic model of the grid needs first.
+void RequireMachineDynamics(const Case& c);
 
 }  // namespace wadc

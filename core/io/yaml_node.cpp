@@ -26,6 +26,14 @@ YamlNode YamlNode::LoadFile(const std::string& path) {
   }
 }
 
+YamlNode YamlNode::LoadText(const std::string& text, const std::string& name) {
+  try {
+    return YamlNode(YAML::Load(text), name, "");
+  } catch (const YAML::Exception& e) {
+    throw InputError(name + ": not valid YAML: " + e.what());
+  }
+}
+
 YamlNode::YamlNode(YAML::Node node, std::string file, std::string where)
     : node_(std::move(node)), file_(std::move(file)), where_(std::move(where)) {}
 

@@ -17,6 +17,8 @@ class YamlNode {
  public:
   // Parses `path`; a missing file or a syntax error is an InputError naming the file.
   static YamlNode LoadFile(const std::string& path);
+  // Parses `text`, which errors call `name`.
+  static YamlNode LoadText(const std::string& text, const std::string& name);
 
   YamlNode(YAML::Node node, std::string file, std::string where);
 

@@ -18,6 +18,7 @@ Complex FromDq(Complex dq_phasor, double delta) {
 
 MachineModel::MachineModel(const Case& c, std::vector<Generator> generators)
     : generators_(std::move(generators)), omega0_(c.omega0()) {
+  RequireMachineDynamics(c);
   const int n = num_generators();
   source_impedance_.resize(n);
   p_mech_.resize(n);

@@ -1,7 +1,10 @@
 # IEEE 68-bus, 16-machine NETS-NYPS test system in the numbering of the paper
 # (generator Gi at bus i), per unit on the 100 MVA system base, 60 Hz.
-# Converted by tools/convert_pst68.py from the PST v3 file data16m.m
-# (md5 69a7bb13044932bd1eb8e43b83bcfc4e) and bus_numbering.csv of shared/data/ieee68.
+# Network and machines: `wadc import pst` of the PST v3 file data16m.m (md5
+# 69a7bb13044932bd1eb8e43b83bcfc4e) renumbered by bus_numbering.csv, both in tests/data/pst/
+# (sources and licences in its README.md); the test
+# PstImport.Data16mIsIeee68InThePapersNumbering checks it field for field. Areas, the WAMS
+# graph and the VSCs are the paper's.
 name: ieee68
 base_mva: 100
 frequency_hz: 60
