@@ -1,10 +1,10 @@
 # Fuzz targets for what the project reads from files and the network (docs/fuzzing.md):
 # the case and scenario YAML, the QoS XML, the link emulation's RTPS datagram
-# classification and the decoding of every wire type. Each target is one
-# LLVMFuzzerTestOneInput. In the default build each links the seeded mutation driver
+# classification, the decoding of every wire type and the PST and MATPOWER importers.
+# Each target is one LLVMFuzzerTestOneInput. In the default build each links the seeded mutation driver
 # (mutation_driver.cpp) and ctest runs a bounded campaign of each; with -DWADC_FUZZ=ON
 # (clang) they link libFuzzer, everything built with AddressSanitizer and UBSan.
-set(WADC_FUZZ_TARGETS rtps_datagram idl_samples case_yaml scenario_yaml qos_xml)
+set(WADC_FUZZ_TARGETS rtps_datagram idl_samples case_yaml scenario_yaml qos_xml matlab_case)
 set(SEEDS ${CMAKE_CURRENT_BINARY_DIR}/seeds)
 set(SCENARIOS ${PROJECT_SOURCE_DIR}/scenarios)
 
@@ -40,11 +40,14 @@ file(GLOB scenario_seeds ${SCENARIOS}/launch/*.yaml ${SCENARIOS}/simulate/*.yaml
 wadc_fuzz_seeds(scenario_yaml ${scenario_seeds})
 file(GLOB qos_seeds ${SCENARIOS}/qos/*.xml)
 wadc_fuzz_seeds(qos_xml ${qos_seeds})
+wadc_fuzz_seeds(matlab_case ${PROJECT_SOURCE_DIR}/tests/data/pst/data16m.m
+  ${PROJECT_SOURCE_DIR}/tests/data/matpower/case9.m ${PROJECT_SOURCE_DIR}/tests/data/matpower/case39.m)
 set(DICT_rtps_datagram ${CMAKE_CURRENT_SOURCE_DIR}/dict/rtps.dict)
 set(DICT_idl_samples ${CMAKE_CURRENT_SOURCE_DIR}/dict/cdr.dict)
 set(DICT_case_yaml ${CMAKE_CURRENT_SOURCE_DIR}/dict/yaml.dict)
 set(DICT_scenario_yaml ${CMAKE_CURRENT_SOURCE_DIR}/dict/yaml.dict)
 set(DICT_qos_xml ${CMAKE_CURRENT_SOURCE_DIR}/dict/xml.dict)
+set(DICT_matlab_case ${CMAKE_CURRENT_SOURCE_DIR}/dict/matlab.dict)
 # Mutants per target in ctest's campaign: a few thousand, a few seconds each (the YAML
 # loaders solve a power flow per input, so fewer).
 set(RUNS_rtps_datagram 20000)
@@ -52,6 +55,7 @@ set(RUNS_idl_samples 20000)
 set(RUNS_case_yaml 2000)
 set(RUNS_scenario_yaml 2000)
 set(RUNS_qos_xml 3000)
+set(RUNS_matlab_case 2000)
 
 add_test(NAME fuzz.seeds COMMAND fuzz_make_seeds ${SEEDS})
 set_tests_properties(fuzz.seeds PROPERTIES FIXTURES_SETUP fuzz_seeds)
