@@ -1,5 +1,6 @@
 # The user's entry point `wadc <command>`; `wadc train` is the trainer's command (trainer/).
 add_library(wadc_commands STATIC
+  areas_command.cpp
   grid_commands.cpp
   import_command.cpp
   launch_command.cpp

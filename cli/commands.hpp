@@ -19,5 +19,6 @@ void AddShmCleanCommand(CLI::App& app);
 void AddReproduceCommand(CLI::App& app);
 void AddSecurityCommand(CLI::App& app);
 void AddImportCommand(CLI::App& app);
+void AddAreasCommand(CLI::App& app);
 
 }  // namespace wadc::cli

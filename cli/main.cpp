@@ -19,5 +19,6 @@ int main(int argc, char** argv) {
   wadc::cli::AddReproduceCommand(app);
   wadc::cli::AddSecurityCommand(app);
   wadc::cli::AddImportCommand(app);
+  wadc::cli::AddAreasCommand(app);
   return wadc::process::RunApp(app, argc, argv);
 }

@@ -4,6 +4,7 @@ include(GoogleTest)
 add_executable(wadc_core_tests
   case_test.cpp
   case_import_test.cpp
+  coherency_test.cpp
   power_flow_test.cpp
   linear_model_test.cpp
   small_signal_test.cpp
