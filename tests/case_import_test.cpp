@@ -234,14 +234,16 @@ TEST(MatlabData, AppliesColumnScalingAndRefusesWhatItCannotEvaluate) {
 
 void ExpectParseError(const std::string& text, const std::vector<std::string>& parts) {
   try {
-    Parsed(text);
+    Parsed(text).Matrix("m");
     ADD_FAILURE() << "accepted: " << text;
   } catch (const InputError& e) {
     for (const auto& p : parts) EXPECT_THAT(e.what(), HasSubstr(p)) << text;
   }
 }
 
+// A matrix that is no plain data is an error for the reader that needs it, not for the file.
 TEST(MatlabData, SyntaxErrorsNameFileAndLine) {
+  EXPECT_NO_THROW(Parsed("r = [1:10]';\nm = [1 2];\n").Matrix("m"));
   ExpectParseError("\nm = [1 2;\n 3];\n", {"data.m:3", "row 2 has 1 columns, row 1 has 2"});
   ExpectParseError("m = [1 2\n", {"data.m:1", "not closed by ']'"});
   ExpectParseError("\n\nm = [1 pi];\n", {"data.m:3", "expected a number, got 'pi'"});

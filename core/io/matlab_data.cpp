@@ -275,7 +275,9 @@ class MatlabParser {
     const Token& value = Peek();
     if (IsSymbol(value, "[")) {
       Take();
-      MatlabMatrix m = MatrixBody(name);
+      std::string why_not_data;
+      MatlabMatrix m = MatrixBody(name, &why_not_data);
+      if (!why_not_data.empty()) return Unreadable(name.text, why_not_data);
       if (EndsStatement(Peek())) return Define(std::move(m));
     } else if (value.kind == Token::Kind::kNumber && EndsStatement(Peek(1))) {
       Take();
@@ -290,37 +292,66 @@ class MatlabParser {
     Computed(name.text, name.line);
   }
 
-  MatlabMatrix MatrixBody(const Token& name) {
+  // The rows up to the closing ']'. Where they are not a matrix of numbers, `why_not_data`
+  // says why and the rest up to the ']' is skipped.
+  MatlabMatrix MatrixBody(const Token& name, std::string* why_not_data) {
     MatlabMatrix m{name.text, name.line, {}, {}};
     std::vector<double> row;
     int row_line = 0;
+    bool closed = false;  // the ']' taken
+    const auto not_data = [&](int line, const std::string& why) {
+      *why_not_data = fmt::format("{}:{}: {}", data_->file_, line, why);
+      if (!closed) SkipToClosingBracket(name);
+      return m;
+    };
     const auto end_row = [&] {
-      if (row.empty()) return;
-      if (!m.rows.empty() && row.size() != m.rows.front().size()) {
-        Fail(row_line, fmt::format("{} row {} has {} columns, row 1 has {}", m.name,
-                                   m.rows.size() + 1, row.size(), m.rows.front().size()));
-      }
+      if (row.empty()) return true;
+      if (!m.rows.empty() && row.size() != m.rows.front().size()) return false;
       m.rows.push_back(std::move(row));
       m.row_lines.push_back(row_line);
       row.clear();
+      return true;
+    };
+    const auto ragged = [&] {
+      return not_data(row_line, fmt::format("{} row {} has {} columns, row 1 has {}", m.name,
+                                            m.rows.size() + 1, row.size(), m.rows.front().size()));
     };
     while (true) {
-      const Token& t = Take();
+      const Token& t = Peek();
+      if (t.kind == Token::Kind::kEnd) {
+        Fail(name.line, fmt::format("'{} = [' is not closed by ']'", m.name));
+      }
+      if (t.kind != Token::Kind::kNumber && t.kind != Token::Kind::kLineEnd && !IsSymbol(t, ";") &&
+          !IsSymbol(t, "]") && !IsSymbol(t, ",")) {
+        return not_data(t.line, fmt::format("{} row {}: expected a number, got {}", m.name,
+                                            m.rows.size() + 1, Describe(t)));
+      }
+      Take();
       if (t.kind == Token::Kind::kNumber) {
         if (row.empty()) row_line = t.line;
         row.push_back(t.value);
-      } else if (t.kind == Token::Kind::kLineEnd || IsSymbol(t, ";")) {
-        end_row();
+      } else if ((t.kind == Token::Kind::kLineEnd || IsSymbol(t, ";")) && !end_row()) {
+        return ragged();
       } else if (IsSymbol(t, "]")) {
-        end_row();
+        closed = true;
+        if (!end_row()) return ragged();
         return m;
-      } else if (t.kind == Token::Kind::kEnd) {
-        Fail(name.line, fmt::format("'{} = [' is not closed by ']'", m.name));
-      } else if (!IsSymbol(t, ",")) {
-        Fail(t.line, fmt::format("{} row {}: expected a number, got {}", m.name, m.rows.size() + 1,
-                                 Describe(t)));
       }
     }
+  }
+
+  // Past the ']' that closes `name`'s '[' (brackets nest) and the rest of the statement.
+  void SkipToClosingBracket(const Token& name) {
+    int depth = 1;
+    while (depth > 0) {
+      const Token& t = Take();
+      if (t.kind == Token::Kind::kEnd) {
+        Fail(name.line, fmt::format("'{} = [' is not closed by ']'", name.text));
+      }
+      if (IsSymbol(t, "[")) ++depth;
+      if (IsSymbol(t, "]")) --depth;
+    }
+    SkipStatement();
   }
 
   // `m(:, a:b) = m(:, a:b) / k` or `* k`: the column scaling the data files use. Any other
@@ -385,14 +416,21 @@ class MatlabParser {
   }
 
   void Computed(const std::string& name, int line) {
+    Unreadable(name, fmt::format("{}:{}: '{}' is computed or changed by a statement the "
+                                 "importer does not evaluate (it reads data; expected "
+                                 "'{} = [ numbers ];')",
+                                 data_->file_, line, name, name));
+  }
+
+  void Unreadable(const std::string& name, const std::string& why) {
     Forget(name);
-    data_->computed_[name] = line;
+    data_->unreadable_[name] = why;
   }
 
   void Forget(const std::string& name) {
     data_->matrices_.erase(name);
     data_->strings_.erase(name);
-    data_->computed_.erase(name);
+    data_->unreadable_.erase(name);
   }
 
   void Remember(const std::string& name) {
@@ -423,13 +461,8 @@ MatlabData MatlabData::Parse(const std::string& text, const std::string& file) {
 const MatlabMatrix& MatlabData::Matrix(const std::string& name) const {
   const auto it = matrices_.find(name);
   if (it != matrices_.end()) return it->second;
-  const auto computed = computed_.find(name);
-  if (computed != computed_.end()) {
-    throw InputError(fmt::format(
-        "{}:{}: '{}' is computed or changed by a statement the importer does not evaluate "
-        "(it reads data; expected '{} = [ numbers ];')",
-        file_, computed->second, name, name));
-  }
+  const auto unreadable = unreadable_.find(name);
+  if (unreadable != unreadable_.end()) throw InputError(unreadable->second);
   throw InputError(fmt::format("{}: no matrix '{}' (expected an assignment '{} = [ ... ];')", file_,
                                name, name));
 }

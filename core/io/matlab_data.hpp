@@ -1,9 +1,9 @@
 // A MATLAB data script (PST's data files, MATPOWER's case files) read as data, never run:
 // the numeric matrices, numbers and strings it assigns to names. Matrix syntax: elements
 // separated by blanks or commas, rows by `;` or line ends, `%` comments (and `%{ ... %}`
-// blocks), `...` continuations. A statement that computes a name (`x = zeros(3,1)`) leaves
-// that name unevaluated; the one form of in-place change the data files use,
-// `m(:, a:b) = m(:, a:b) / k` (or `* k`), is applied.
+// blocks), `...` continuations. A statement that computes a name (`x = zeros(3,1)`,
+// `r = [1:10]`) leaves that name unevaluated, an error only for a reader that needs it; the one
+// form of in-place change the data files use, `m(:, a:b) = m(:, a:b) / k` (or `* k`), is applied.
 #pragma once
 
 #include <map>
@@ -51,7 +51,9 @@ class MatlabData {
   std::string file_;
   std::map<std::string, MatlabMatrix> matrices_;
   std::map<std::string, std::string> strings_;
-  std::map<std::string, int> computed_;  // name -> line of a statement not evaluated
+  // name -> why it is no plain data (a statement not evaluated, a matrix not of numbers),
+  // the error an importer that needs it raises
+  std::map<std::string, std::string> unreadable_;
   std::vector<std::string> names_;
 };
 

@@ -136,6 +136,11 @@ void SetMachineDynamics(const MatlabData& data, const MatlabMatrix& m, int r, do
 DataExciter PstExciter(const MatlabData& data, const MatlabMatrix& m, int r) {
   DataExciter e;
   const int type = data.IntegerEntry(m, r, 0, "exciter type");
+  if (type != 0 && type != 1) {
+    data.Fail(
+        m, r, 0, "exciter type",
+        fmt::format("expected 0 (simple) or 1 (DC1); type {} is not in the case format", type));
+  }
   const double tb = data.Entry(m, r, 5, "T_B"), tc = data.Entry(m, r, 6, "T_C");
   if (tb != 0.0 && tb != tc) {
     data.Fail(m, r, 5, "T_B", "expected 0 or T_B = T_C (the case format has no lead-lag)");
@@ -150,11 +155,6 @@ DataExciter PstExciter(const MatlabData& data, const MatlabMatrix& m, int r) {
     }
     e.type = DataExciter::Type::kStatic;
     return e;
-  }
-  if (type != 1) {
-    data.Fail(
-        m, r, 0, "exciter type",
-        fmt::format("expected 0 (simple) or 1 (DC1); type {} is not in the case format", type));
   }
   e.type = DataExciter::Type::kDc1;
   e.ta_s = Positive(data, m, r, 4, "T_A");
@@ -216,6 +216,19 @@ std::vector<std::pair<int, Generator>> PstMachines(const MatlabData& data, doubl
   return machines;
 }
 
+// PST lets a generator bus hold its voltage without a machine; the case needs one there.
+void RequireMachineAtGeneratorBuses(const MatlabData& data, const Case& c) {
+  std::set<int> machine_buses;
+  for (const Generator& g : c.generators) machine_buses.insert(g.bus);
+  for (int r = 0; r < static_cast<int>(c.buses.size()); ++r) {
+    if (c.buses[r].type != BusType::kPQ && !machine_buses.count(c.buses[r].id)) {
+      data.Fail(data.Matrix("bus"), r, 9, "bus type",
+                "a swing or generator bus without a mac_con machine (the case format needs one "
+                "there)");
+    }
+  }
+}
+
 std::vector<std::string> UnimportedNotes(const MatlabData& data) {
   std::string names;
   for (const auto& n : data.names()) {
@@ -245,6 +258,7 @@ ImportedCase ImportPstCase(const std::string& path) {
   c.buses = PstBuses(data, &bus_rows);
   c.branches = PstBranches(data, bus_rows);
   for (auto& [number, g] : PstMachines(data, c.base_mva, bus_rows)) c.generators.push_back(g);
+  RequireMachineAtGeneratorBuses(data, c);
   out.header = {fmt::format("Imported by `wadc import pst` from the PST data file {}", file),
                 fmt::format("in its bus numbers; per unit on the {} MVA system base, {} Hz.",
                             c.base_mva, c.frequency_hz)};
