@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <fstream>
 #include <string>
+#include <vector>
 
 #include "cli/commands.hpp"
 #include "core/analysis/coherency.hpp"
@@ -37,6 +39,18 @@ void PrintGroups(const Case& c, const CoherentGroups& groups) {
   fmt::print("\n");
 }
 
+// The comment lines at the top of a file, without their '#': where its data came from.
+std::vector<std::string> LeadingComments(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::string> lines;
+  std::string line;
+  while (std::getline(in, line) && !line.empty() && line[0] == '#') {
+    const std::size_t text = line.find_first_not_of(' ', 1);
+    lines.push_back(text == std::string::npos ? "" : line.substr(text));
+  }
+  return lines;
+}
+
 void RunAreas(const std::string& case_path, int num_groups, const std::string& out_path) {
   const Case c = LoadCase(case_path);
   const CoherentGroups groups = SlowCoherency(c, SolvePowerFlow(c), num_groups);
@@ -46,13 +60,14 @@ void RunAreas(const std::string& case_path, int num_groups, const std::string& o
                GeneratorsInMatchingArea(c, groups), c.generators.size());
   }
   if (out_path.empty()) return;
-  const Case with_areas = WithCoherentAreas(c, groups);
   const std::string source = std::filesystem::path(case_path).filename().string();
-  const std::string text = CaseYaml(
-      with_areas, {fmt::format("{} with its areas by slow coherency: `wadc areas {} --groups {}`",
-                               c.name, source, num_groups),
-                   "(areas: the coherent groups; communication: the groups that share a tie line).",
-                   "Sources of the data: the header of " + source + "."});
+  std::vector<std::string> header = LeadingComments(case_path);
+  header.insert(header.end(),
+                {"",
+                 fmt::format("Areas by slow coherency: `wadc areas {} --groups {}` (areas: the",
+                             source, num_groups),
+                 "coherent groups; communication: the groups that share a tie line)."});
+  const std::string text = CaseYaml(WithCoherentAreas(c, groups), header);
   ParseCase(text, out_path);
   WriteFileAtomically(out_path, text);
   fmt::print("wrote {}\n", out_path);

@@ -8,6 +8,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "core/analysis/coherency.hpp"
 #include "core/analysis/linear_model.hpp"
 #include "core/analysis/power_flow.hpp"
 #include "core/control_step.hpp"
@@ -187,6 +188,34 @@ TEST(CaseWriter, RoundTripsTheShippedCase) {
   ASSERT_EQ(again.vscs.size(), c.vscs.size());
   EXPECT_EQ(again.communication, c.communication);
   EXPECT_EQ(again.areas.size(), c.areas.size());
+}
+
+// The shipped two-area case is d2a_det1.m's import with its two slow-coherent groups as
+// areas (Kundur's areas: G1, G2 against G3, G4).
+TEST(PstImport, D2aDet1IsTheShippedTwoAreaCase) {
+  const Case imported = WrittenAndRead(ImportPstCase(SourcePath("tests/data/pst/d2a_det1.m")));
+  const CoherentGroups groups = SlowCoherency(imported, SolvePowerFlow(imported), 2);
+  const Case with_areas = WithCoherentAreas(imported, groups);
+  const Case shipped = LoadCase(SourcePath("scenarios/cases/two-area.yaml"));
+  ExpectSameGrid(with_areas, shipped);
+  EXPECT_EQ(with_areas.communication, shipped.communication);
+  ASSERT_EQ(with_areas.areas.size(), 2u);
+  EXPECT_EQ(shipped.AreaOfGenerator(0), shipped.AreaOfGenerator(1));
+  EXPECT_EQ(shipped.AreaOfGenerator(2), shipped.AreaOfGenerator(3));
+  EXPECT_NE(shipped.AreaOfGenerator(0), shipped.AreaOfGenerator(2));
+}
+
+// d2a_det1.m's bus V and angle are its solved power flow to the 4 decimals it gives.
+TEST(PstImport, TwoAreaPowerFlowMatchesTheFilesSolution) {
+  const Case c = LoadCase(SourcePath("scenarios/cases/two-area.yaml"));
+  const PowerFlowResult pf = SolvePowerFlow(c);
+  const MatlabData data = MatlabData::LoadFile(SourcePath("tests/data/pst/d2a_det1.m"));
+  const MatlabMatrix& bus = data.Matrix("bus");
+  for (std::size_t r = 0; r < bus.rows.size(); ++r) {
+    const int i = c.BusIndex(static_cast<int>(bus.rows[r][0]));
+    EXPECT_NEAR(pf.vm(i), bus.rows[r][1], 5e-5) << bus.rows[r][0];
+    EXPECT_NEAR(pf.va_rad(i) * 180.0 / std::numbers::pi, bus.rows[r][2], 5e-5) << bus.rows[r][0];
+  }
 }
 
 // ------------------------------------------------------------------ MATLAB syntax

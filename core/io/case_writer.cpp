@@ -98,7 +98,7 @@ std::string Comments(const std::vector<std::string>& lines) {
 
 std::string CaseYaml(const Case& c, const std::vector<std::string>& header,
                      const std::vector<std::string>& notes) {
-  std::string s = Comments(header);
+  std::string s = Comments(header) + (notes.empty() ? "" : "#\n" + Comments(notes));
   s += fmt::format("name: {}\nbase_mva: {}\nfrequency_hz: {}\n\nareas:\n", c.name, Num(c.base_mva),
                    Num(c.frequency_hz));
   for (const Area& a : c.areas) s += fmt::format("  - {{id: {}, name: \"{}\"}}\n", a.id, a.name);
@@ -110,7 +110,7 @@ std::string CaseYaml(const Case& c, const std::vector<std::string>& header,
   for (const Bus& b : c.buses) s += BusLine(b);
   s += "\nbranches:\n";
   for (const Branch& br : c.branches) s += BranchLine(br);
-  s += "\n" + Comments(notes) + "generators:\n";
+  s += "\ngenerators:\n";
   for (const Generator& g : c.generators) s += GeneratorLines(g);
   if (!c.vscs.empty()) {
     s += "\nvscs:\n";

@@ -10,8 +10,9 @@
 
 namespace wadc {
 
-// `header` lines become `# ` comments at the top (where the data came from, its licence);
-// `notes` are comments above the generators (what the source holds that the case does not).
+// `header` lines become `# ` comments at the top (where the data came from, its licence),
+// then `notes` (what the source holds that the case does not): one block, which `wadc areas`
+// carries over to the case it writes.
 std::string CaseYaml(const Case& c, const std::vector<std::string>& header,
                      const std::vector<std::string>& notes = {});
 

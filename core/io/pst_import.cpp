@@ -56,6 +56,13 @@ std::vector<Bus> PstBuses(const MatlabData& data, std::map<int, int>* bus_rows) 
     b.q_load = data.Entry(m, r, 6, "q_load");
     b.g_shunt = data.Entry(m, r, 7, "G shunt");
     b.b_shunt = data.Entry(m, r, 8, "B shunt");
+    if (b.type == BusType::kPQ) {
+      // PST's loadflow injects the generation a load bus gives (Kundur's two-area
+      // capacitors are q_gen there): the case has it as negative load.
+      b.p_load -= b.p_gen;
+      b.q_load -= data.Entry(m, r, 4, "q_gen");
+      b.p_gen = 0.0;
+    }
     buses.push_back(b);
   }
   return buses;
@@ -237,8 +244,21 @@ std::vector<std::string> UnimportedNotes(const MatlabData& data) {
   std::vector<std::string> notes = {
       "mac_con: subtransient machines converted from the machine base (mva_base_data) to",
       "the system base; exciter: the paper's first-order exciter (eq. 1d, not in the data);",
-      "data_exciter: exc_con (none where the data give none)."};
+      "data_exciter: exc_con (none where the data give none); a load bus's p_gen, q_gen are",
+      "in its p_load, q_load with the opposite sign."};
   if (!names.empty()) notes.push_back("Not imported (outside the case format): " + names + ".");
+  const MatlabMatrix& mac = data.Matrix("mac_con");
+  std::string saturated;
+  for (int r = 0; r < static_cast<int>(mac.rows.size()); ++r) {
+    const bool given = mac.columns() > 20 && (mac.rows[r][19] != 0.0 || mac.rows[r][20] != 0.0);
+    if (given) saturated += fmt::format(" G{}", data.IntegerEntry(mac, r, 0, "machine number"));
+  }
+  if (!saturated.empty()) {
+    notes.push_back(
+        "mac_con saturation S(1.0), S(1.2) not modelled (the case's machines have "
+        "none):" +
+        saturated + ".");
+  }
   return notes;
 }
 
