@@ -79,6 +79,9 @@ TEST(Linearization, AnalyticJacobianMatchesFiniteDifferences68Bus) {
 TEST(Linearization, AnalyticJacobianMatchesFiniteDifferencesSmallCase) {
   ExpectAnalyticJacobianMatchesFiniteDifferences(test::Wscc9());
 }
+TEST(Linearization, AnalyticJacobianMatchesFiniteDifferencesTwoArea) {
+  ExpectAnalyticJacobianMatchesFiniteDifferences(test::SourcePath("scenarios/cases/two-area.yaml"));
+}
 
 TEST(Linearization, EquilibriumIsAFixedPoint) {
   const Operating op = Solve(test::Ieee68());

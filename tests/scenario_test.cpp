@@ -29,6 +29,16 @@ std::string OnIeee68(const std::string& body) { return "case: " + test::Ieee68()
 
 // ------------------------------------------------------------------ shipped files
 
+// Kundur's two-area case: its fault, cleared, leaves the plant in synchronism under the
+// structured LQR gain (a gain on the case's WAMS pattern that damps the inter-area mode).
+TEST(Scenario, TwoAreaFaultRidesThroughUnderItsGain) {
+  const Scenario s = LoadScenario(test::SourcePath("scenarios/two-area/fault.yaml"));
+  EXPECT_EQ(s.grid.generators.size(), 4u);
+  const Trajectory t = Simulate(s);
+  EXPECT_EQ(t.failure, "");
+  EXPECT_EQ(static_cast<int>(t.steps.size()), NumSteps(s) + 1);
+}
+
 TEST(Scenario, EveryShippedScenarioLoads) {
   int count = 0;
   for (const auto& entry :
