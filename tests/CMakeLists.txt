@@ -117,6 +117,23 @@ add_test(NAME cli.bad_scenario_names_file_and_field
 set_tests_properties(cli.bad_scenario_names_file_and_field PROPERTIES
   PASS_REGULAR_EXPRESSION "bad_scenario.yaml: disturbances\\[0\\]\\.generator: unknown generator 'G17'")
 
+# `wadc import`: a bad PST file named by file, line, matrix, row, column and field; a
+# MATPOWER case's generators (no dynamic data) refused by the dynamic commands by name.
+add_test(NAME cli.import_bad_pst_names_line_and_field
+  COMMAND wadc import pst ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_pst_bus_type.m --out bad.yaml)
+set_tests_properties(cli.import_bad_pst_names_line_and_field PROPERTIES PASS_REGULAR_EXPRESSION
+  "bad_pst_bus_type.m:4: bus row 2 column 10 \\(bus type\\): expected 1 \\(swing\\)")
+add_test(NAME cli.import_matpower
+  COMMAND wadc import matpower ${CMAKE_CURRENT_SOURCE_DIR}/data/matpower/case39.m
+          --out ${CMAKE_CURRENT_BINARY_DIR}/case39.yaml)
+set_tests_properties(cli.import_matpower PROPERTIES FIXTURES_SETUP imported_case39
+  PASS_REGULAR_EXPRESSION "39 buses, 46 branches, 10 generators \\(10 without dynamic data\\)")
+add_test(NAME cli.linearize_refuses_machines_without_data
+  COMMAND wadc linearize ${CMAKE_CURRENT_BINARY_DIR}/case39.yaml --out case39_linear)
+set_tests_properties(cli.linearize_refuses_machines_without_data PROPERTIES
+  FIXTURES_REQUIRED imported_case39
+  PASS_REGULAR_EXPRESSION "G1 \\(bus 30\\).*G10 \\(bus 39\\) have no dynamic data.*--dynamics")
+
 # `wadc shm-clean` (and every launch's end) removes dead participants' ports and segments
 # from /dev/shm and keeps those a live process holds.
 add_test(NAME cli.shm_clean
