@@ -20,6 +20,13 @@ void WriteImported(ImportedCase imported, const std::string& source, const std::
                    const std::vector<std::string>& notes, const std::string& out_path) {
   if (!name.empty()) imported.grid.name = name;
   imported.header.insert(imported.header.end(), notes.begin(), notes.end());
+  const auto& generators = imported.grid.generators;
+  if (std::any_of(generators.begin(), generators.end(),
+                  [](const Generator& g) { return !g.has_dynamics; })) {
+    imported.notes.push_back(
+        "Generators given by their bus alone have no dynamic data: "
+        "`wadc import matpower --dynamics PST_FILE.m` completes them.");
+  }
   const std::string text = CaseYaml(imported.grid, imported.header, imported.notes);
   const Case c = ParseCase(text, out_path + " (imported from " + source + ")");
   WriteFileAtomically(out_path, text);

@@ -171,9 +171,6 @@ ImportedCase ImportMatpowerCase(const std::string& path) {
                 fmt::format("in its bus numbers; per unit on its {} MVA base; 60 Hz assumed "
                             "(MATPOWER gives none).",
                             c.base_mva)};
-  out.notes.insert(out.notes.begin(),
-                   "Generators without dynamic data (MATPOWER has none): `wadc import matpower "
-                   "--dynamics PST_FILE.m` completes them.");
   return out;
 }
 

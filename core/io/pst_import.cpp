@@ -306,7 +306,8 @@ void AddPstDynamics(const std::string& pst_path, ImportedCase* imported) {
   }
   imported->header.push_back(
       fmt::format("Machines and exciters from the PST data file {}.", import::FileName(pst_path)));
-  imported->notes = UnimportedNotes(data);
+  const std::vector<std::string> notes = UnimportedNotes(data);
+  imported->notes.insert(imported->notes.end(), notes.begin(), notes.end());
 }
 
 }  // namespace wadc
