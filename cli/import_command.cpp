@@ -23,9 +23,8 @@ void WriteImported(ImportedCase imported, const std::string& source, const std::
   const auto& generators = imported.grid.generators;
   if (std::any_of(generators.begin(), generators.end(),
                   [](const Generator& g) { return !g.has_dynamics; })) {
-    imported.notes.push_back(
-        "Generators given by their bus alone have no dynamic data: "
-        "`wadc import matpower --dynamics PST_FILE.m` completes them.");
+    imported.notes.push_back("Generators given by their bus alone have no dynamic data:");
+    imported.notes.push_back("`wadc import matpower --dynamics PST_FILE.m` completes them.");
   }
   const std::string text = CaseYaml(imported.grid, imported.header, imported.notes);
   const Case c = ParseCase(text, out_path + " (imported from " + source + ")");
