@@ -7,6 +7,7 @@
 #include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "agent/actuator.hpp"
 #include "agent/agent_report.hpp"
@@ -20,6 +21,7 @@
 #include "core/error.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/stopwatch.hpp"
+#include "process/payload_checks.hpp"
 #include "process/run_report.hpp"
 #include "process/step_profile.hpp"
 
@@ -127,9 +129,11 @@ class Agent::Impl {
   // The PMU frames of one area, as its actuators receive them.
   struct WamsReader {
     int area_id = 0;
+    std::string topic;
     std::unique_ptr<comm::PmuReader> reader;
-    int streams = 0;     // the PMU streams (writers) of the area it expects
-    std::string source;  // its name in the step profile
+    std::optional<process::PmuChecks> checks;  // what it admits: area <id>'s SGs
+    int streams = 0;                           // the PMU streams (writers) of the area it expects
+    std::string source;                        // its name in the step profile
   };
 
   // A reader per area whose frames its actuators may use (the case's WAMS graph), each
@@ -138,8 +142,9 @@ class Agent::Impl {
     for (int area_id : process::WamsAreas(s_, spec_)) {
       WamsReader& r = wams_.emplace_back();
       r.area_id = area_id;
-      r.reader = std::make_unique<comm::PmuReader>(participant_, topic::PmuOfArea(area_id),
-                                                   comm::kWamsProfile);
+      r.topic = topic::PmuOfArea(area_id);
+      r.reader = std::make_unique<comm::PmuReader>(participant_, r.topic, comm::kWamsProfile);
+      r.checks.emplace(s_, area_id, checks_on_);
       r.source = "area-" + std::to_string(area_id) + " PMU";
       for (int g = 0; g < static_cast<int>(s_.grid.generators.size()); ++g) {
         r.streams += s_.grid.AreaOfGenerator(g) == area_id;
@@ -223,8 +228,13 @@ class Agent::Impl {
     for (Actuator& a : actuators_) a.ReceiveOwn(t, x);
   }
 
-  void OnPmuFrame(const WamsReader& r, const msg::PmuFrame& f) {
-    JoinIfFirst(static_cast<long>(f.step()));
+  void OnPmuFrame(WamsReader& r, const msg::PmuFrame& f) {
+    const auto step = static_cast<long>(f.step());
+    if (const auto refusal = r.checks->CheckFrame(f.area(), step, clock_step_)) {
+      Refused(r, *refusal, fmt::format("area {} step {} at step {}", f.area(), step, clock_step_));
+      return;
+    }
+    JoinIfFirst(step);
     profile_.Arrived(r.source, static_cast<long>(f.step()));
     const double latency_ms = 1e3 * (process::UnixSeconds() - f.wall_time_s());
     // In realtime the wait time holds on this host's clock (a PDC's: the PMUs' stamps are GPS
@@ -233,11 +243,17 @@ class Agent::Impl {
                        s_.sample_checks.LateOnArrival(1e-3 * latency_ms, s_.step_s);
     for (std::size_t k = 0; k < f.generators().size(); ++k) {
       const int g = f.generators()[k];
-      if (g < 0 || g >= static_cast<int>(s_.grid.generators.size()) ||
-          4 * (k + 1) > f.state().size())
-        continue;
-      const Eigen::Map<const Eigen::Vector4d> x(f.state().data() + 4 * k);
+      if (4 * (k + 1) > f.state().size()) {
+        Refused(r, process::Refusal::kMalformed, fmt::format("{} states", f.state().size()));
+        break;
+      }
       const bool valid = k < f.valid().size() && f.valid()[k];
+      const double* states = f.state().data() + 4 * k;
+      if (const auto refusal = r.checks->CheckSample(g, step, states, valid, clock_step_)) {
+        Refused(r, *refusal, fmt::format("SG {} step {} at step {}", g, step, clock_step_));
+        continue;
+      }
+      const Eigen::Map<const Eigen::Vector4d> x(states);
       for (Actuator& a : actuators_) {
         if (stale) {
           a.ReceiveLate(g, static_cast<long>(f.step()), x, valid);
@@ -248,6 +264,14 @@ class Agent::Impl {
       links_.MarkAlive(g, f.step());
       latency_.Add(g, latency_ms);
     }
+  }
+
+  void Refused(const WamsReader& r, process::Refusal why, const std::string& what) {
+    if (!refused_.Add(r.topic, why)) return;
+    spdlog::warn(
+        "{}: {}: refused a PMU frame ({}: {}); the next ones of this kind only counted "
+        "({}.json, \"refused\")",
+        spec_.name, r.topic, process::RefusalName(why), what, spec_.name);
   }
 
   // Whether this agent is one of the run's, whose reports grid_sim gathers.
@@ -405,6 +429,8 @@ class Agent::Impl {
         {"pmu_to_actuator_latency_ms", latency_.Overall()},
         {"links_received", latency_.PerLink(s_.grid, emulated_links_.get())},
         {"pmu_deadline_misses", PmuDeadlineMisses()},
+        {"payload_checks", checks_on_},
+        {"refused", refused_.Json()},
         {"links_emulated_in_transport", emulated_links_ != nullptr},
         {"wams_areas", process::WamsAreas(s_, spec_)},
         {"step_profile", profile_.Json()},
@@ -428,6 +454,8 @@ class Agent::Impl {
   comm::StatusWriter status_;
   comm::MeasurementReader measurement_;
   std::unique_ptr<PmuPublishers> pmu_publishers_;
+  bool checks_on_ = process::PayloadChecksOn();
+  process::RefusalCounts refused_;
   std::vector<WamsReader> wams_;
   std::unique_ptr<comm::CommandWriter> command_;
   std::vector<Actuator> actuators_;

@@ -30,6 +30,7 @@
 #include "core/error.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/simulation/simulation.hpp"
+#include "process/payload_checks.hpp"
 #include "process/roles.hpp"
 #include "process/run_app.hpp"
 #include "process/run_report.hpp"
@@ -284,6 +285,18 @@ RunReports ReadReports(const LaunchPlan& p) {
   return reports;
 }
 
+// What the payload checks refused (process/payload_checks.hpp), per topic and reason, summed
+// over grid_sim and the agents.
+nlohmann::json Refusals(const RunReports& reports) {
+  std::vector<nlohmann::json> refused;
+  for (const nlohmann::json& r : reports.agents) {
+    if (r.is_object()) refused.push_back(r.value("refused", nlohmann::json::object()));
+  }
+  if (reports.grid.is_object())
+    refused.push_back(reports.grid.value("refused", nlohmann::json::object()));
+  return process::SumRefusals(refused);
+}
+
 // summary.json: the run's figures over every process, its exit codes and grid_sim's report.
 nlohmann::json Summary(const LaunchRequest& r, const LaunchPlan& p, const RunReports& reports,
                        const ExitCodes& codes, const LaunchTimes& times) {
@@ -312,6 +325,7 @@ nlohmann::json Summary(const LaunchRequest& r, const LaunchPlan& p, const RunRep
           {"host", r.host},
           {"reports_missing", reports.unreported},
           {"wams", process::TamperingJson(WamsTotals(agents))},
+          {"refused", Refusals(reports)},
           {"launch_wall_s", times.wall_s},
           {"outside_steps_s", times.wall_s - wall_s},
           {"timeline_s", Timeline(grid, times.launched_unix_s, times.ended_unix_s)},
@@ -343,6 +357,9 @@ void PrintGridSimLines(const LaunchPlan& p, const RunReports& reports,
   fmt::print("        links (delay s, loss %): {}\n", LinkLine(summary["links"], p.scenario.grid));
   if (const std::string wams = process::TamperingLine(WamsTotals(reports.agents)); !wams.empty()) {
     fmt::print("        {}\n", wams);
+  }
+  if (const std::string refused = process::RefusalLine(summary["refused"]); !refused.empty()) {
+    fmt::print("        {}\n", refused);
   }
   fmt::print(
       "        {:.2f} s outside the steps (start, discovery, ready, stop); {:.1f} "

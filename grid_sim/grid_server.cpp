@@ -9,6 +9,7 @@
 #include <iterator>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 
 #include "comm/comm_error.hpp"
@@ -20,6 +21,7 @@
 #include "core/percentile.hpp"
 #include "core/simulation/simulation.hpp"
 #include "core/stopwatch.hpp"
+#include "process/payload_checks.hpp"
 #include "process/roles.hpp"
 #include "process/run_report.hpp"
 #include "process/step_profile.hpp"
@@ -55,8 +57,12 @@ struct AgentSource {
   std::string agent;
   std::unique_ptr<Reader> reader;
 };
-using CommandSource = AgentSource<CommandReader>;
 using ReportSource = AgentSource<comm::ReportReader>;
+// An agent's command topic and what grid_sim admits from it (the agent's control nodes).
+struct CommandSource : AgentSource<CommandReader> {
+  std::string topic;
+  std::optional<process::CommandChecks> checks;
+};
 
 }  // namespace
 
@@ -79,6 +85,7 @@ class GridServer::Impl {
         profile_({"other", "writing the measurement", "waiting for commands", "taking commands",
                   "plant"}) {
     RequireWamsPattern(k_, s.grid, s.gain_file.empty() ? s.file : s.gain_file);
+    if (!checks_on_) spdlog::warn("grid_sim: payload checks off (a test-only switch)");
     waiter_.Attach(status_);
     for (const process::AgentSpec& a : process::AllAgents(s)) {
       expected_agents_.insert(a.name);
@@ -90,8 +97,9 @@ class GridServer::Impl {
       if (a.control_nodes.empty()) continue;
       CommandSource& c = commands_.emplace_back();
       c.agent = a.name;
-      c.reader =
-          std::make_unique<CommandReader>(participant_, topic::CommandOf(a.name), topic::kCommand);
+      c.topic = topic::CommandOf(a.name);
+      c.reader = std::make_unique<CommandReader>(participant_, c.topic, topic::kCommand);
+      c.checks.emplace(s, a, checks_on_);
       waiter_.Attach(*c.reader);
     }
   }
@@ -117,6 +125,7 @@ class GridServer::Impl {
         break;
       }
       profile_.BeginStep(t);
+      step_ = t;
       profile_.Switch(kWritingMeasurement);
       PublishMeasurement(t, plant->outputs());
       if (realtime) {
@@ -304,39 +313,43 @@ class GridServer::Impl {
     }
   }
 
-  // Every command that arrived, as (control node, step, value): those of a control node of
-  // the case with a finite value; any other is logged and dropped.
+  // Every command that arrived, as (control node, step, value): those its topic's checks
+  // admit (process/payload_checks.hpp); any other is counted, logged once per topic and
+  // reason, and dropped.
   template <class Use>
   void ForEachCommand(const Use& use) {
     profile_.Switch(kTakingCommands);
-    for (const CommandSource& source : commands_) {
+    for (CommandSource& source : commands_) {
       for (const msg::CommandFrame& f : source.reader->Take()) {
         const std::size_t n = f.control_node().size();
         if (f.step().size() != n || f.value().size() != n) {
-          spdlog::error(
-              "grid_sim: a command frame of {} has {} nodes, {} steps and {} values: dropped",
-              source.agent, n, f.step().size(), f.value().size());
+          Refused(source, process::Refusal::kMalformed,
+                  fmt::format("a frame of {} nodes, {} steps and {} values", n, f.step().size(),
+                              f.value().size()));
           continue;
         }
         if (n > 0) profile_.Arrived(source.agent, static_cast<long>(f.step().back()));
         for (std::size_t k = 0; k < n; ++k) {
-          if (Valid(source.agent, f.control_node()[k], f.step()[k], f.value()[k])) {
-            use(f.control_node()[k], static_cast<long>(f.step()[k]), f.value()[k]);
+          const int l = f.control_node()[k];
+          const auto step = static_cast<long>(f.step()[k]);
+          const double value = f.value()[k];
+          if (const auto refusal = source.checks->Check(l, step, value, step_)) {
+            Refused(source, *refusal,
+                    fmt::format("node {} step {} value {} at step {}", l, step, value, step_));
+            continue;
           }
+          use(l, step, value);
         }
       }
     }
   }
 
-  bool Valid(const std::string& agent, int l, long long step, double value) const {
-    if (l < 0 || l >= num_nodes_) {
-      spdlog::error("grid_sim: {} commanded control node {}, which the case does not have: dropped",
-                    agent, l);
-      return false;
-    }
-    if (std::isfinite(value)) return true;
-    spdlog::error("grid_sim: command of {} for step {} is not finite: dropped", node_id(l), step);
-    return false;
+  void Refused(const CommandSource& source, process::Refusal why, const std::string& what) {
+    if (!refused_.Add(source.topic, why)) return;
+    spdlog::warn(
+        "grid_sim: {}: refused a command ({}: {}); the next ones of this kind only "
+        "counted (grid_sim.json, \"refused\")",
+        source.topic, process::RefusalName(why), what);
   }
 
   void Drain(long t) {
@@ -450,6 +463,8 @@ class GridServer::Impl {
                                           InterAreaModesSeen(traj_, LastDisturbanceEnd(s_)))},
         {"deadline_misses", misses},
         {"command_liveliness_changes", liveliness_},
+        {"payload_checks", checks_on_},
+        {"refused", refused_.Json()},
         {"realtime",
          {{"tick_lateness_ms_p50", Percentile(lateness_ms_, 0.5)},
           {"tick_lateness_ms_p99", Percentile(lateness_ms_, 0.99)},
@@ -476,6 +491,9 @@ class GridServer::Impl {
   MeasurementWriter measurement_;
   ClockWriter clock_;
   PolicyWriter policy_;
+  bool checks_on_ = process::PayloadChecksOn();
+  process::RefusalCounts refused_;
+  long step_ = -1;  // the step whose measurement is out: the newest a command can be for
   std::vector<CommandSource> commands_;
   std::vector<ReportSource> reports_;
   std::vector<std::string> kept_over_dds_;

@@ -93,6 +93,15 @@ add_executable(wadc_worker_pool_tests worker_pool_test.cpp)
 target_link_libraries(wadc_worker_pool_tests PRIVATE wadc_process GTest::gtest_main)
 gtest_discover_tests(wadc_worker_pool_tests DISCOVERY_TIMEOUT 60)
 
+# What a process admits from a topic against who owns it (process/payload_checks.hpp): no
+# DDS runs. The rogue participant of launch.payload_checks, built for the tests only.
+add_executable(wadc_payload_checks_tests payload_checks_test.cpp)
+target_link_libraries(wadc_payload_checks_tests PRIVATE wadc_process GTest::gtest_main)
+target_compile_definitions(wadc_payload_checks_tests PRIVATE WADC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(wadc_payload_checks_tests DISCOVERY_TIMEOUT 60)
+add_executable(rogue_publisher rogue_publisher.cpp)
+target_link_libraries(rogue_publisher PRIVATE wadc_process)
+
 # What a process does with bytes from the network that are no sample: no DDS runs, only
 # the wire types (comm/wire_types.hpp) and the link emulation's datagram classification.
 add_executable(wadc_wire_tests wire_types_test.cpp link_emulation_test.cpp)
@@ -182,6 +191,14 @@ add_test(NAME launch.attack_equivalence
           ${PROJECT_SOURCE_DIR}/scenarios/attacks/attack-replay.yaml ${CMAKE_CURRENT_BINARY_DIR}/launch_attack 73)
 set_tests_properties(launch.attack_equivalence PROPERTIES PASS_REGULAR_EXPRESSION "attack launch checks passed"
   RESOURCE_LOCK dds TIMEOUT 600)
+# A rogue participant's bogus samples (tests/rogue_publisher.cpp) move a plain run with the
+# payload checks off, are refused and counted with them on; impersonation passes them.
+add_test(NAME launch.payload_checks
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/payload_launch_checks.py $<TARGET_FILE:wadc>
+          $<TARGET_FILE:rogue_publisher> ${PROJECT_SOURCE_DIR}/scenarios/launch/equivalence.yaml
+          ${CMAKE_CURRENT_BINARY_DIR}/launch_payload_checks 81)
+set_tests_properties(launch.payload_checks PROPERTIES PASS_REGULAR_EXPRESSION "payload launch checks passed"
+  RESOURCE_LOCK dds TIMEOUT 300)
 
 # A soak: agents killed at random steps and started again, lockstep and realtime as a
 # seeded draw says; every run ends whole (tests/soak_checks.py; longer: more ROUNDS).
@@ -321,6 +338,14 @@ add_test(NAME launch.secure_equivalence
           ${CMAKE_CURRENT_BINARY_DIR}/launch_secure 67 68)
 set_tests_properties(launch.secure_equivalence PROPERTIES FIXTURES_REQUIRED security_folders
   PASS_REGULAR_EXPRESSION "secure launch checks passed" RESOURCE_LOCK dds TIMEOUT 900)
+# Rogues of no identity and of the other CA never match a secure run: it equals simulate.
+add_test(NAME launch.payload_checks_secure
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/payload_launch_checks.py $<TARGET_FILE:wadc>
+          $<TARGET_FILE:rogue_publisher> ${PROJECT_SOURCE_DIR}/scenarios/launch/equivalence.yaml
+          ${CMAKE_CURRENT_BINARY_DIR}/launch_payload_checks_secure 82 ${SECURITY_DIR}/project
+          ${SECURITY_DIR}/rogue)
+set_tests_properties(launch.payload_checks_secure PROPERTIES FIXTURES_REQUIRED security_folders
+  PASS_REGULAR_EXPRESSION "payload launch checks passed" RESOURCE_LOCK dds TIMEOUT 300)
 add_test(NAME launch.secure_rejects_a_folder_without_its_files
   COMMAND wadc launch ${PROJECT_SOURCE_DIR}/scenarios/launch/equivalence.yaml
           --out ${CMAKE_CURRENT_BINARY_DIR}/launch_secure_missing --secure ${CMAKE_CURRENT_SOURCE_DIR}/data)
