@@ -12,14 +12,16 @@ tests/rogue_publisher.cpp on its domain, against `wadc simulate` of the same sce
   - plain, checks on, impersonation (well-formed commands for the nodes of the topic's own
     agent): passes every payload check and moves the trajectory: only --secure stops it;
   - with SECURITY_DIR ROGUE_DIR: --secure, with one rogue of no identity and one of the other
-    CA, every kind and impersonation: neither matches, nothing is refused, the run equals
-    `wadc simulate`.
+    CA (every kind and impersonation: neither matches), and one with area-3's own identity
+    (every bogus kind on the topics area-3 may write): only area-3's topics have refusals,
+    among them its commands for area 1's node, and the run equals `wadc simulate`.
 Usage: payload_launch_checks.py WADC ROGUE SCENARIO WORK_DIR DOMAIN [SECURITY_DIR ROGUE_DIR]
 """
 import json
 import os
 import pathlib
 import shutil
+import signal
 import subprocess
 import sys
 import time
@@ -75,15 +77,21 @@ class Rogue:
             [rogue, scenario, "--domain", domain, "--kinds", ",".join(kinds), "--timeout", "60", *extra],
             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
 
-    def written(self):
+    def written(self, stop=False):
+        """What it wrote of each kind, and "matched": the most readers it reached."""
+        if stop:
+            self.process.send_signal(signal.SIGTERM)
         try:
             out, _ = self.process.communicate(timeout=15)
         except subprocess.TimeoutExpired:
             self.process.kill()
             out, _ = self.process.communicate()
             fail(f"the rogue did not end with the run: {out[-2000:]}")
-        return {line.split()[1]: int(line.split()[2]) for line in out.splitlines()
-                if line.startswith("rogue: ") and line.endswith(" samples")}
+        counts = {line.split()[1]: int(line.split()[2]) for line in out.splitlines()
+                  if line.startswith("rogue: ") and (line.endswith(" samples") or "matched" in line)}
+        if "matched" not in counts:
+            fail(f"the rogue did not say what it matched: {out[-2000:]}")
+        return counts
 
 
 def launch(wadc, scenario, out, domain, rogues, checks_on=True, extra=()):
@@ -97,7 +105,7 @@ def launch(wadc, scenario, out, domain, rogues, checks_on=True, extra=()):
     time.sleep(0.3)  # the rogues' endpoints before the run's: they match at discovery
     run = subprocess.run([wadc, "launch", scenario, "--out", str(out), "--domain", domain, "--no-plot",
                           *extra], capture_output=True, text=True, timeout=300, env=env)
-    written = [r.written() for r in started]
+    written = [r.written(stop="--secure" in extra) for r in started]
     expect_nothing_left(out, shm_before)
     grid = json.loads((out / "grid_sim.json").read_text())
     if grid["payload_checks"] != checks_on:
@@ -140,16 +148,23 @@ def main():
     if secure:
         project, other_ca = secure
         rogues = [(rogue, scenario, domain, BOGUS + ["impersonation"]),
-                  (rogue, scenario, domain, BOGUS + ["impersonation"], ("--secure", other_ca, "--identity", "area-3"))]
-        run, _ = launch(wadc, scenario, work / "secure", domain, rogues, extra=("--secure", project))
+                  (rogue, scenario, domain, BOGUS + ["impersonation"], ("--secure", other_ca, "--identity", "area-3")),
+                  (rogue, scenario, domain, BOGUS, ("--secure", project, "--identity", "area-3"))]
+        run, written = launch(wadc, scenario, work / "secure", domain, rogues, extra=("--secure", project))
+        if any(w["matched"] != 0 for w in written[:2]):
+            fail(f"a rogue without the project's identity matched the secure run's readers: {written}")
         if run.returncode != 0:
             fail(f"the secure run exited with {run.returncode}: {run.stdout[-2000:]}")
         refused = json.loads((work / "secure/summary.json").read_text())["refused"]
-        if refused:
-            fail(f"a rogue's samples reached the secure run's processes: {refused}")
+        own = {"wadc/control/command/area-3", "wadc/wams/pmu/area-3"}
+        if set(refused) - own:
+            fail(f"refusals on topics area-3 may not write: {refused}")
+        if refused.get("wadc/control/command/area-3", {}).get("not_owned", 0) == 0:
+            fail(f"area-3's identity commanded area 1's node and nothing was refused: {refused}")
         if trajectory("secure") != reference:
             fail("the secure run with rogues differs from wadc simulate")
-        print("secure: the rogues (no identity, another CA) never matched; the run equals wadc simulate")
+        print("secure: the rogues of no identity and of another CA never matched; area-3's own "
+              f"identity's bogus samples refused {json.dumps(refused)}; the run equals wadc simulate")
         print("payload launch checks passed")
         return
 

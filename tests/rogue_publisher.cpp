@@ -20,6 +20,7 @@
 #include <set>
 
 #include "comm/endpoints.hpp"
+#include "comm/stop_signal.hpp"
 #include "comm/wams_profiles.hpp"
 #include "core/stopwatch.hpp"
 #include "process/roles.hpp"
@@ -46,21 +47,19 @@ class Rogue {
     for (const process::AgentSpec& a : process::AllAgents(s)) {
       if (a.control_nodes.empty()) continue;
       agents_.push_back(a);
-      commands_.emplace(a.name,
-                        std::make_unique<comm::CommandWriter>(
-                            participant_, comm::topic::CommandOf(a.name), comm::topic::kCommand));
+      Open(&commands_, a.name, comm::topic::CommandOf(a.name), comm::topic::kCommand);
     }
-    for (const Area& a : s.grid.areas) {
-      pmus_.emplace(a.id, std::make_unique<comm::PmuWriter>(
-                              participant_, comm::topic::PmuOfArea(a.id), comm::kWamsProfile));
-    }
+    for (const Area& a : s.grid.areas)
+      Open(&pmus_, a.id, comm::topic::PmuOfArea(a.id), comm::kWamsProfile);
   }
 
-  // Until grid_sim's clock says the run ended, or `timeout_s` without one.
+  // Until grid_sim's clock says the run ended, a stop (SIGINT, SIGTERM: a secure run's
+  // clock never reaches it), or `timeout_s`.
   void Run(double timeout_s) {
     const auto started = SteadyClock::now();
-    while (SecondsSince(started) < timeout_s) {
+    while (SecondsSince(started) < timeout_s && !comm::StopRequested()) {
       waiter_.Wait(std::chrono::milliseconds(100));
+      most_matched_ = std::max(most_matched_, Matched());
       for (const msg::SimClock& c : clock_.Take()) {
         if (c.phase() == msg::kRunFinished || c.phase() == msg::kRunAborted) return;
       }
@@ -69,10 +68,30 @@ class Rogue {
   }
 
   void Print() const {
+    fmt::print("rogue: matched {} readers at most\n", most_matched_);
     for (const auto& [kind, n] : written_) fmt::print("rogue: {} {} samples\n", kind, n);
   }
 
  private:
+  // A writer of `topic` where its permissions grant one (secure: its identity's topics).
+  template <class Key, class Writer>
+  void Open(std::map<Key, std::unique_ptr<Writer>>* writers, const Key& key,
+            const std::string& topic, const std::string& profile) {
+    try {
+      writers->emplace(key, std::make_unique<Writer>(participant_, topic, profile));
+    } catch (const std::runtime_error&) {
+      fmt::print("rogue: may not write {}\n", topic);
+    }
+  }
+
+  // The run's readers its writers reach.
+  int Matched() const {
+    int n = 0;
+    for (const auto& [agent, writer] : commands_) n += writer->matched();
+    for (const auto& [area, writer] : pmus_) n += writer->matched();
+    return n;
+  }
+
   bool Wants(const std::string& kind) const { return kinds_.count(kind) > 0; }
 
   void Attack(const msg::PlantMeasurement& m) {
@@ -121,7 +140,9 @@ class Rogue {
     f.step().push_back(step);
     f.value().push_back(value);
     f.oldest_sample_age_s().push_back(0.0);
-    commands_.at(agent)->Write(f);
+    const auto writer = commands_.find(agent);
+    if (writer == commands_.end()) return;
+    writer->second->Write(f);
     ++written_[kind];
   }
 
@@ -142,7 +163,9 @@ class Rogue {
       f.valid().push_back(true);
     }
     f.wall_time_s(process::UnixSeconds());
-    pmus_.at(topic_area)->Write(f);
+    const auto writer = pmus_.find(topic_area);
+    if (writer == pmus_.end()) return;
+    writer->second->Write(f);
     ++written_[kind];
   }
 
@@ -156,6 +179,7 @@ class Rogue {
   std::map<std::string, std::unique_ptr<comm::CommandWriter>> commands_;
   std::map<int, std::unique_ptr<comm::PmuWriter>> pmus_;
   std::map<std::string, long> written_;
+  int most_matched_ = 0;
 };
 
 }  // namespace
@@ -174,6 +198,7 @@ int main(int argc, char** argv) {
   app.add_option("--identity", identity, "its identity there (default: rogue)");
   app.add_option("--timeout", timeout_s);
   CLI11_PARSE(app, argc, argv);
+  wadc::comm::InstallStopHandlers();
   const wadc::Scenario s = wadc::comm::LoadRunScenario(scenario);
   wadc::Rogue rogue(s, domain, {secure, identity}, {kinds.begin(), kinds.end()});
   fmt::print("rogue: on domain {}\n", domain);
