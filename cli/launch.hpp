@@ -26,6 +26,11 @@ int RunLaunch(const LaunchRequest& r);
 // SGDmax with trainer workers over DDS, then the run with the trained gain into r.out.
 int RunTrainingLaunch(const LaunchRequest& r, const Scenario& s);
 
+// What `wadc launch --host` without --secure says of a host on an address other than
+// loopback (127.0.0.0/8): anyone on its network can join the domain, read every topic and
+// write any sample (docs/security.md, "Threat model"). Empty when secure or on loopback.
+std::string PlainAcrossHostsWarning(const LaunchHost& host, bool secure);
+
 // A program beside wadc (CMake puts every program in build/bin).
 std::string ProgramPath(const std::string& program);
 

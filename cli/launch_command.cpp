@@ -1,5 +1,6 @@
 // wadc launch SCENARIO --out RUN: the scenario as a distributed run, one process per role
 // (grid_sim, an area_agent per area, a vsc_agent per VSC), each started the documented way.
+#include <arpa/inet.h>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 #include <spdlog/spdlog.h>
@@ -167,6 +168,11 @@ LaunchPlan CheckLaunch(const LaunchRequest& r, Scenario s) {
   p.secure = SecureArguments(r.secure, identities);
   process::RequireHostsCoverRun(s);
   if (!r.host.empty()) p.host = process::HostNamed(s, r.host);
+  if (p.host) {
+    if (const std::string warning = PlainAcrossHostsWarning(*p.host, !r.secure.empty());
+        !warning.empty())
+      spdlog::warn("launch: {}", warning);
+  }
   p.domain = r.domain >= 0 ? r.domain : s.launch.domain_id;
   p.out = r.out;
   p.scenario = std::move(s);
@@ -410,6 +416,19 @@ void Summarise(const LaunchRequest& r, const LaunchPlan& p, const ExitCodes& cod
 }
 
 }  // namespace
+
+std::string PlainAcrossHostsWarning(const LaunchHost& host, bool secure) {
+  in_addr parsed{};
+  const bool loopback =
+      inet_pton(AF_INET, host.address.c_str(), &parsed) == 1 && (ntohl(parsed.s_addr) >> 24) == 127;
+  if (secure || loopback) return "";
+  return fmt::format(
+      "host {} is at {} without --secure: anyone on that network can join the run's DDS "
+      "domain, read every topic and write commands and PMU frames (the payload checks refuse "
+      "what no agent may send, not a well-formed sample in an agent's name); see "
+      "docs/security.md",
+      host.name, host.address);
+}
 
 int RunLaunch(const LaunchRequest& r) {
   Scenario s = comm::LoadRunScenario(r.scenario);

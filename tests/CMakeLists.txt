@@ -108,8 +108,9 @@ add_executable(wadc_wire_tests wire_types_test.cpp link_emulation_test.cpp)
 target_link_libraries(wadc_wire_tests PRIVATE wadc_comm GTest::gtest_main)
 gtest_discover_tests(wadc_wire_tests DISCOVERY_TIMEOUT 60)
 
-# What the launch's summary reads of the agents' reports, and a report it cannot read.
-add_executable(wadc_cli_tests run_summary_test.cpp)
+# What the launch's summary reads of the agents' reports, and a report it cannot read;
+# the warning of a plain run across hosts.
+add_executable(wadc_cli_tests run_summary_test.cpp launch_warning_test.cpp)
 target_link_libraries(wadc_cli_tests PRIVATE wadc_commands GTest::gtest_main)
 gtest_discover_tests(wadc_cli_tests DISCOVERY_TIMEOUT 60)
 
