@@ -64,6 +64,7 @@ class Agent::Impl {
           std::make_unique<PmuPublishers>(participant_, s, spec.pmu_generators, frames);
     }
     if (!spec.control_nodes.empty()) {
+      if (!checks_on_) spdlog::warn("{}: payload checks off (a test-only switch)", spec.name);
       OpenWamsReaders(frames);
       command_ = std::make_unique<comm::CommandWriter>(participant_, topic::CommandOf(spec.name),
                                                        topic::kCommand);
@@ -235,7 +236,7 @@ class Agent::Impl {
       return;
     }
     JoinIfFirst(step);
-    profile_.Arrived(r.source, static_cast<long>(f.step()));
+    profile_.Arrived(r.source, step);
     const double latency_ms = 1e3 * (process::UnixSeconds() - f.wall_time_s());
     // In realtime the wait time holds on this host's clock (a PDC's: the PMUs' stamps are GPS
     // time) for the delay on the wire; the channel counts the model's in steps.
@@ -256,9 +257,9 @@ class Agent::Impl {
       const Eigen::Map<const Eigen::Vector4d> x(states);
       for (Actuator& a : actuators_) {
         if (stale) {
-          a.ReceiveLate(g, static_cast<long>(f.step()), x, valid);
+          a.ReceiveLate(g, step, x, valid);
         } else {
-          a.Receive(g, static_cast<long>(f.step()), x, valid);
+          a.Receive(g, step, x, valid);
         }
       }
       links_.MarkAlive(g, f.step());
