@@ -22,9 +22,15 @@ long LagSteps(const Scenario& s) {
 // grid_sim's step t is the newest measurement out: no agent can have commanded a later one.
 StepWindow CommandWindow(const Scenario& s) { return {0, LagSteps(s), NumSteps(s)}; }
 
-// A frame of step t + 1 can overtake measurement t + 1 on the way to an agent (another
-// writer); a second one would need grid_sim to have stepped on without this agent.
-StepWindow PmuWindow(const Scenario& s) { return {1, LagSteps(s), NumSteps(s)}; }
+// A frame can be ahead of the agent's newest measurement: of step t + 1 where it overtook
+// measurement t + 1 on the way (another writer), more where grid_sim stepped on without
+// this agent (realtime's clock, or lockstep after a missed deadline: a restarted agent's
+// readers catch up one by one). By how much is bounded by a command deadline: an agent
+// further behind has its commands refused as late anyway.
+StepWindow PmuWindow(const Scenario& s) {
+  const long lead = std::max(1L, std::lround(s.launch.command_deadline_s / s.step_s));
+  return {lead, LagSteps(s), NumSteps(s)};
+}
 
 std::optional<Refusal> ValueRefusal(double value) {
   if (!std::isfinite(value)) return Refusal::kNotFinite;

@@ -102,7 +102,8 @@ class CommandChecks {
 class PmuChecks {
  public:
   PmuChecks(const Scenario& s, int area_id, bool on);
-  // The frame's header: its area id and step, the agent at `newest_step` (-1: none yet).
+  // The frame's header: its area id and step, the agent at `newest_step` (-1: none yet). A
+  // frame may be ahead of the agent's newest measurement by a command deadline's steps.
   std::optional<Refusal> CheckFrame(int area_id, long step, long newest_step) const;
   // One SG's sample of an admitted frame: `states` its 4 values, `valid` its quality flag
   // (a sample flagged invalid is the PMU's own verdict and may hold anything).

@@ -95,12 +95,16 @@ TEST(PmuChecks, AdmitOnlyTheTopicsAreaAndItsSgs) {
             R::kMalformed);
 }
 
-TEST(PmuChecks, AFrameMayOvertakeItsMeasurementByOneStep) {
-  const Scenario& s = Launch();
-  PmuChecks c(s, 5, true);
-  EXPECT_EQ(c.CheckFrame(5, 11, 10), std::nullopt);
-  EXPECT_EQ(c.CheckFrame(5, 12, 10), R::kOutOfWindow);
-  EXPECT_EQ(c.CheckFrame(5, 10 - LagSteps(s) - 1, 10), R::kOutOfWindow);
+TEST(PmuChecks, AFrameMayBeAheadOfTheAgentByACommandDeadline) {
+  Scenario s = Launch();
+  for (const double deadline_s : {2.0, 0.05, 0.001}) {
+    s.launch.command_deadline_s = deadline_s;
+    const long lead = std::max(1L, std::lround(deadline_s / s.step_s));  // at least a step
+    PmuChecks c(s, 5, true);
+    EXPECT_EQ(c.CheckFrame(5, 10 + lead, 10), std::nullopt) << deadline_s;
+    EXPECT_EQ(c.CheckFrame(5, 11 + lead, 10), R::kOutOfWindow) << deadline_s;
+    EXPECT_EQ(c.CheckFrame(5, 10 - LagSteps(s) - 1, 10), R::kOutOfWindow) << deadline_s;
+  }
 }
 
 TEST(PmuChecks, ValuesFlaggedValidMustBeFiniteAndBoundedAndOncePerStep) {
