@@ -1,5 +1,6 @@
 // wadc launch SCENARIO --out RUN: the scenario as a distributed run, one process per role
 // (grid_sim, an area_agent per area, a vsc_agent per VSC), each started the documented way.
+#include <arpa/inet.h>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 #include <spdlog/spdlog.h>
@@ -30,6 +31,7 @@
 #include "core/error.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/simulation/simulation.hpp"
+#include "process/payload_checks.hpp"
 #include "process/roles.hpp"
 #include "process/run_app.hpp"
 #include "process/run_report.hpp"
@@ -166,6 +168,11 @@ LaunchPlan CheckLaunch(const LaunchRequest& r, Scenario s) {
   p.secure = SecureArguments(r.secure, identities);
   process::RequireHostsCoverRun(s);
   if (!r.host.empty()) p.host = process::HostNamed(s, r.host);
+  if (p.host) {
+    if (const std::string warning = PlainAcrossHostsWarning(*p.host, !r.secure.empty());
+        !warning.empty())
+      spdlog::warn("launch: {}", warning);
+  }
   p.domain = r.domain >= 0 ? r.domain : s.launch.domain_id;
   p.out = r.out;
   p.scenario = std::move(s);
@@ -284,6 +291,18 @@ RunReports ReadReports(const LaunchPlan& p) {
   return reports;
 }
 
+// What the payload checks refused (process/payload_checks.hpp), per topic and reason, summed
+// over grid_sim and the agents.
+nlohmann::json Refusals(const RunReports& reports) {
+  std::vector<nlohmann::json> refused;
+  for (const nlohmann::json& r : reports.agents) {
+    if (r.is_object()) refused.push_back(r.value("refused", nlohmann::json::object()));
+  }
+  if (reports.grid.is_object())
+    refused.push_back(reports.grid.value("refused", nlohmann::json::object()));
+  return process::SumRefusals(refused);
+}
+
 // summary.json: the run's figures over every process, its exit codes and grid_sim's report.
 nlohmann::json Summary(const LaunchRequest& r, const LaunchPlan& p, const RunReports& reports,
                        const ExitCodes& codes, const LaunchTimes& times) {
@@ -312,6 +331,7 @@ nlohmann::json Summary(const LaunchRequest& r, const LaunchPlan& p, const RunRep
           {"host", r.host},
           {"reports_missing", reports.unreported},
           {"wams", process::TamperingJson(WamsTotals(agents))},
+          {"refused", Refusals(reports)},
           {"launch_wall_s", times.wall_s},
           {"outside_steps_s", times.wall_s - wall_s},
           {"timeline_s", Timeline(grid, times.launched_unix_s, times.ended_unix_s)},
@@ -343,6 +363,9 @@ void PrintGridSimLines(const LaunchPlan& p, const RunReports& reports,
   fmt::print("        links (delay s, loss %): {}\n", LinkLine(summary["links"], p.scenario.grid));
   if (const std::string wams = process::TamperingLine(WamsTotals(reports.agents)); !wams.empty()) {
     fmt::print("        {}\n", wams);
+  }
+  if (const std::string refused = process::RefusalLine(summary["refused"]); !refused.empty()) {
+    fmt::print("        {}\n", refused);
   }
   fmt::print(
       "        {:.2f} s outside the steps (start, discovery, ready, stop); {:.1f} "
@@ -393,6 +416,19 @@ void Summarise(const LaunchRequest& r, const LaunchPlan& p, const ExitCodes& cod
 }
 
 }  // namespace
+
+std::string PlainAcrossHostsWarning(const LaunchHost& host, bool secure) {
+  in_addr parsed{};
+  const bool loopback =
+      inet_pton(AF_INET, host.address.c_str(), &parsed) == 1 && (ntohl(parsed.s_addr) >> 24) == 127;
+  if (secure || loopback) return "";
+  return fmt::format(
+      "host {} is at {} without --secure: anyone on that network can join the run's DDS "
+      "domain, read every topic and write commands and PMU frames (the payload checks refuse "
+      "what no agent may send, not a well-formed sample in an agent's name); see "
+      "docs/security.md",
+      host.name, host.address);
+}
 
 int RunLaunch(const LaunchRequest& r) {
   Scenario s = comm::LoadRunScenario(r.scenario);
