@@ -99,6 +99,11 @@ add_executable(wadc_wire_tests wire_types_test.cpp link_emulation_test.cpp)
 target_link_libraries(wadc_wire_tests PRIVATE wadc_comm GTest::gtest_main)
 gtest_discover_tests(wadc_wire_tests DISCOVERY_TIMEOUT 60)
 
+# The C37.118.2 codec (c37118/): no sockets, no DDS.
+add_executable(wadc_c37118_tests c37118_test.cpp)
+target_link_libraries(wadc_c37118_tests PRIVATE wadc_c37118 GTest::gtest_main)
+gtest_discover_tests(wadc_c37118_tests DISCOVERY_TIMEOUT 60)
+
 # What the launch's summary reads of the agents' reports, and a report it cannot read.
 add_executable(wadc_cli_tests run_summary_test.cpp)
 target_link_libraries(wadc_cli_tests PRIVATE wadc_commands GTest::gtest_main)
