@@ -208,6 +208,10 @@ void StartProcesses(const LaunchRequest& r, const LaunchPlan& p,
     return argv;
   };
   const fs::path logs = p.out / "logs";
+  // The C37.118 gateway first, on grid_sim's host: its servers listen before the run starts.
+  if (p.scenario.has_c37118 && p.Here("grid_sim")) {
+    group.Start("pmu_gateway", command({"pmu_gateway"}), (logs / "pmu_gateway.log").string());
+  }
   for (const process::AgentSpec& a : p.agents) {
     if (p.Here(a.name)) {
       group.Start(a.name, command(a.command), (logs / (a.name + ".log")).string());

@@ -1,16 +1,16 @@
 # Fuzz targets for what the project reads from files and the network (docs/fuzzing.md):
 # the case and scenario YAML, the QoS XML, the link emulation's RTPS datagram
-# classification and the decoding of every wire type. Each target is one
+# classification, the decoding of every wire type and the C37.118.2 frame parser. Each target is one
 # LLVMFuzzerTestOneInput. In the default build each links the seeded mutation driver
 # (mutation_driver.cpp) and ctest runs a bounded campaign of each; with -DWADC_FUZZ=ON
 # (clang) they link libFuzzer, everything built with AddressSanitizer and UBSan.
-set(WADC_FUZZ_TARGETS rtps_datagram idl_samples case_yaml scenario_yaml qos_xml)
+set(WADC_FUZZ_TARGETS rtps_datagram idl_samples case_yaml scenario_yaml qos_xml c37118_frames)
 set(SEEDS ${CMAKE_CURRENT_BINARY_DIR}/seeds)
 set(SCENARIOS ${PROJECT_SOURCE_DIR}/scenarios)
 
 # The binary seeds are made from the wire types themselves.
 add_executable(fuzz_make_seeds make_seeds.cpp)
-target_link_libraries(fuzz_make_seeds PRIVATE wadc_comm)
+target_link_libraries(fuzz_make_seeds PRIVATE wadc_comm wadc_c37118)
 
 foreach(target IN LISTS WADC_FUZZ_TARGETS)
   if(WADC_FUZZ)
@@ -19,7 +19,7 @@ foreach(target IN LISTS WADC_FUZZ_TARGETS)
   else()
     add_executable(fuzz_${target} ${target}_target.cpp mutation_driver.cpp)
   endif()
-  target_link_libraries(fuzz_${target} PRIVATE wadc_comm)
+  target_link_libraries(fuzz_${target} PRIVATE wadc_comm wadc_c37118)
   target_compile_definitions(fuzz_${target} PRIVATE
     WADC_SCENARIOS_DIR="${SCENARIOS}" WADC_IDL_FILE="${PROJECT_SOURCE_DIR}/idl/wadc.idl")
 endforeach()
@@ -45,6 +45,7 @@ set(DICT_idl_samples ${CMAKE_CURRENT_SOURCE_DIR}/dict/cdr.dict)
 set(DICT_case_yaml ${CMAKE_CURRENT_SOURCE_DIR}/dict/yaml.dict)
 set(DICT_scenario_yaml ${CMAKE_CURRENT_SOURCE_DIR}/dict/yaml.dict)
 set(DICT_qos_xml ${CMAKE_CURRENT_SOURCE_DIR}/dict/xml.dict)
+set(DICT_c37118_frames ${CMAKE_CURRENT_SOURCE_DIR}/dict/c37118.dict)
 # Mutants per target in ctest's campaign: a few thousand, a few seconds each (the YAML
 # loaders solve a power flow per input, so fewer).
 set(RUNS_rtps_datagram 20000)
@@ -52,6 +53,7 @@ set(RUNS_idl_samples 20000)
 set(RUNS_case_yaml 2000)
 set(RUNS_scenario_yaml 2000)
 set(RUNS_qos_xml 3000)
+set(RUNS_c37118_frames 20000)
 
 add_test(NAME fuzz.seeds COMMAND fuzz_make_seeds ${SEEDS})
 set_tests_properties(fuzz.seeds PROPERTIES FIXTURES_SETUP fuzz_seeds)

@@ -3,6 +3,8 @@
 //   OUT/idl_samples/<index>-<type>.bin   the type's index, then one encoded sample
 //   OUT/rtps_datagram/<what>.bin         RTPS messages as Fast DDS 2.9 sends a PMU
 //                                         writer's DATA, HEARTBEAT and GAP (rtps_wire.hpp)
+//   OUT/c37118_frames/<what>.bin         C37.118.2 streams as pmu_gateway's peers see them:
+//                                         a configuration frame, then data; commands
 // Usage: fuzz_make_seeds OUT
 #include <fastrtps/rtps/common/SerializedPayload.h>
 
@@ -13,6 +15,7 @@
 #include <utility>
 #include <vector>
 
+#include "c37118/frames.hpp"
 #include "comm/wire_types.hpp"
 #include "fuzz/rtps_wire.hpp"
 
@@ -155,6 +158,74 @@ void WriteRtpsSeeds(const fs::path& dir) {
         w::Message(w::kForeignWriter, {w::Data(w::kForeignWriter, g5, false)}));
 }
 
+// Two stations in `integer` or float format, one phasor, two analogs, a digital word.
+wadc::c37118::Config C37118Config(bool integer) {
+  namespace c = wadc::c37118;
+  c::Config config;
+  config.idcode = 1;
+  config.data_rate = 100;
+  for (std::uint16_t id : {1000, 1001}) {
+    c::PmuConfig p;
+    p.station = "G" + std::to_string(id);
+    p.idcode = id;
+    p.format = {!integer, true, !integer, !integer};
+    p.phasors.push_back(
+        {"V1", c::PhasorKind::kVoltage, c::PhasorComponent::kPositiveSequence, 4.0});
+    p.analogs.push_back({"SPEED_DEV", c::AnalogKind::kPointOnWave, 1e-3});
+    p.analogs.push_back({"EFD_DEV", c::AnalogKind::kPointOnWave, 1e-3});
+    p.digital_names.assign(16, "D");
+    config.pmus.push_back(p);
+  }
+  return config;
+}
+
+wadc::c37118::Bytes C37118Data(const wadc::c37118::Config& config, double time_s) {
+  namespace c = wadc::c37118;
+  c::DataFrame d;
+  d.idcode = config.idcode;
+  d.time = c::TimestampOf(time_s, config.time_base);
+  for (std::size_t i = 0; i < config.pmus.size(); ++i) {
+    c::PmuData p;
+    p.phasors = {std::polar(2e5, 0.3)};
+    p.freq_hz = 60.01;
+    p.dfreq_hz_per_s = 0.1;
+    p.analogs = {0.01, -0.2};
+    p.digitals = {0x0001};
+    d.pmus.push_back(p);
+  }
+  return c::EncodeData(config, d);
+}
+
+void WriteC37118Seeds(const fs::path& dir) {
+  namespace c = wadc::c37118;
+  const auto stream = [](std::initializer_list<Bytes> frames) {
+    Bytes all;
+    for (const Bytes& f : frames) all.insert(all.end(), f.begin(), f.end());
+    return all;
+  };
+  for (bool integer : {false, true}) {
+    const c::Config config = C37118Config(integer);
+    const std::string format = integer ? "int16" : "float";
+    Write(dir / ("cfg2-data-" + format + ".bin"),
+          stream({c::EncodeConfig(config, c::FrameType::kConfig2), C37118Data(config, 1.0),
+                  C37118Data(config, 1.01)}));
+    Write(dir / ("cfg3-data-" + format + ".bin"),
+          stream({c::EncodeConfig(config, c::FrameType::kConfig3), C37118Data(config, 2.0)}));
+  }
+  c::HeaderFrame header;
+  header.text = "wadc-dds";
+  Bytes commands = c::EncodeHeader(header);
+  for (c::Command cmd : {c::Command::kSendConfig2, c::Command::kDataOn, c::Command::kDataOff}) {
+    c::CommandFrame command;
+    command.idcode = 1;
+    command.command = cmd;
+    const Bytes f = c::EncodeCommand(command);
+    commands.insert(commands.end(), f.begin(), f.end());
+  }
+  Write(dir / "header-commands.bin", commands);
+  Write(dir / "cfg1.bin", c::EncodeConfig(C37118Config(false), c::FrameType::kConfig1));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -166,6 +237,7 @@ int main(int argc, char** argv) {
     WriteIdlSeeds(fs::path(argv[1]) / "idl_samples",
                   std::make_index_sequence<std::tuple_size_v<wadc::comm::WireTypes>>());
     WriteRtpsSeeds(fs::path(argv[1]) / "rtps_datagram");
+    WriteC37118Seeds(fs::path(argv[1]) / "c37118_frames");
   } catch (const std::exception& e) {
     std::cerr << argv[0] << ": " << e.what() << "\n";
     return 1;

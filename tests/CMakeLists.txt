@@ -201,6 +201,14 @@ add_test(NAME launch.realtime
           ${CMAKE_CURRENT_BINARY_DIR}/launch_realtime 43)
 set_tests_properties(launch.realtime PROPERTIES PASS_REGULAR_EXPRESSION "realtime checks passed"
   RESOURCE_LOCK dds TIMEOUT 600)
+# The gateway's C37.118.2 streams of a 2 s lockstep launch, float and int16, decoded by
+# tshark's synchrophasor dissector against the run's trajectory (skipped without tshark).
+add_test(NAME launch.c37118
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/c37118_checks.py $<TARGET_FILE:wadc>
+          ${PROJECT_SOURCE_DIR}/scenarios/launch/c37118.yaml
+          ${CMAKE_CURRENT_BINARY_DIR}/launch_c37118 88)
+set_tests_properties(launch.c37118 PROPERTIES PASS_REGULAR_EXPRESSION "c37118 checks passed"
+  SKIP_RETURN_CODE 77 RESOURCE_LOCK dds TIMEOUT 300)
 # A wait time (sample_checks.max_age_s) in realtime with the links' delays in the
 # transport: the agents refuse, by their own clocks, the samples of the links slower than it.
 add_test(NAME launch.wait_time

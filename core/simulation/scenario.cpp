@@ -421,13 +421,35 @@ void ParseTrain(const YamlNode& n, Scenario* s) {
   }
 }
 
+// c37118: {address, voltage_base_kv, streams: [{port, format: float | int16, idcode}]}
+void ParseC37118(const YamlNode& n, Scenario* s) {
+  n.ExpectOnly({"address", "voltage_base_kv", "streams"});
+  C37118Options& o = s->c37118;
+  s->has_c37118 = true;
+  o.address = n.String("address", o.address);
+  if (n.Has("voltage_base_kv")) o.voltage_base_kv = n.PositiveNumber("voltage_base_kv");
+  for (const YamlNode& m : n.Sequence("streams")) {
+    m.ExpectOnly({"port", "format", "idcode"});
+    C37118Stream& stream = o.streams.emplace_back();
+    stream.port = m.Integer("port");
+    if (stream.port < 1 || stream.port > 65535) m.Fail("port", "expected a TCP port in [1, 65535]");
+    const std::string format = m.String("format", "float");
+    if (format != "float" && format != "int16") m.Fail("format", "expected float or int16");
+    stream.integer = format == "int16";
+    stream.idcode = m.Integer("idcode", stream.idcode);
+    if (stream.idcode < 1 || stream.idcode > 999)
+      m.Fail("idcode", "expected an integer in [1, 999]");
+  }
+  if (o.streams.empty()) n.Fail("streams", "expected at least one stream");
+}
+
 }  // namespace
 
 Scenario LoadScenario(const std::string& path) {
   const YamlNode root = YamlNode::LoadFile(path);
   root.ExpectOnly({"case", "plant", "horizon_s", "step_s", "seed", "gain", "channel",
                    "operating_point", "disturbances", "delay_compensator", "launch", "train",
-                   "attacks", "sample_checks"});
+                   "attacks", "sample_checks", "c37118"});
   Scenario s;
   s.file = path;
   s.case_file = PathBeside(path, root.String("case"));
@@ -486,6 +508,7 @@ Scenario LoadScenario(const std::string& path) {
   s.launch.vsc_agents = static_cast<int>(s.grid.vscs.size());
   if (root.Has("launch")) ParseLaunch(root["launch"], &s);
   if (root.Has("train")) ParseTrain(root["train"], &s);
+  if (root.Has("c37118")) ParseC37118(root["c37118"], &s);
   s.power_flow = SolvePowerFlow(s.grid);
   std::mt19937_64 rng(s.seed);
   if (root.Has("disturbances")) {

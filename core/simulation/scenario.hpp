@@ -62,6 +62,19 @@ struct LaunchTraining {
   int workers = 2;            // `trainer worker` processes
 };
 
+// c37118: the PMU gateway's IEEE C37.118.2 streams (pmu_gateway/, docs/c37118.md), one
+// TCP server per stream, all carrying one PMU station per SG.
+struct C37118Stream {
+  int port = 4712;
+  bool integer = false;  // 16-bit integer phasors, FREQ/DFREQ and analogs; else float
+  int idcode = 1;        // the stream's IDCODE (the stations' are 1000 + SG index)
+};
+struct C37118Options {
+  std::string address = "127.0.0.1";  // where the servers listen
+  double voltage_base_kv = 345.0;     // line-to-line: the phasors' 1 pu
+  std::vector<C37118Stream> streams;
+};
+
 struct Scenario {
   std::string file;
   std::string case_file;
@@ -86,6 +99,8 @@ struct Scenario {
   LaunchOptions launch;
   bool has_train = false;
   LaunchTraining train;
+  bool has_c37118 = false;
+  C37118Options c37118;
   std::vector<double> vsc_power_percent;  // operating-point change of each VSC's p0
   std::vector<Branch> branches_out;       // operating-point outages, gone from `grid`
   Case grid;                              // the case with the operating point applied
