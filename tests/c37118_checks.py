@@ -241,6 +241,7 @@ def main():
         fail(f"wadc launch exited with {launch.returncode}")
     if errors:
         fail("; ".join(errors))
+    expect_nothing_left(run_dir, shm_before)
     capture = work / "c37118.pcap"
     write_pcap(capture, recorders)
     print(f"captured {capture} ({capture.stat().st_size} bytes)")
@@ -249,7 +250,6 @@ def main():
     refused = gateway["streams"][0]["frames_refused"]
     if refused["bad_crc"] != 1:
         fail(f"the gateway counted {refused} for one frame with a bad CHK")
-    expect_nothing_left(run_dir, shm_before)
     print("c37118 checks passed")
 
 
