@@ -3,12 +3,14 @@
 #include <spdlog/spdlog.h>
 
 #include <nlohmann/json.hpp>
+#include <thread>
 
 #include "c37118/frames.hpp"
 #include "comm/endpoints.hpp"
 #include "comm/stop_signal.hpp"
 #include "comm/wams_profiles.hpp"
 #include "core/io/atomic_file.hpp"
+#include "pmu_gateway/c37118_client.hpp"
 #include "pmu_gateway/c37118_server.hpp"
 #include "pmu_gateway/pmu_stations.hpp"
 #include "process/step_profile.hpp"
@@ -176,6 +178,84 @@ class Gateway::Impl {
   std::optional<double> wall_origin_s_;
   long steps_sent_ = 0;
 };
+
+namespace {
+
+// One writer per area, as an area's PMUs send (PmuPublishers' kPerArea frames).
+struct AreaWriters {
+  AreaWriters(comm::Participant& participant, const Scenario& s) {
+    for (const Area& a : s.grid.areas) {
+      area_ids.push_back(a.id);
+      writers.push_back(std::make_unique<comm::PmuWriter>(participant, topic::PmuOfArea(a.id),
+                                                          comm::kWamsProfile));
+    }
+  }
+  // Until every writer has a reader, at most `limit`: frames before that would be lost.
+  void AwaitReaders(std::chrono::milliseconds limit) const {
+    const auto until = std::chrono::steady_clock::now() + limit;
+    while (std::chrono::steady_clock::now() < until && !comm::StopRequested()) {
+      if (std::all_of(writers.begin(), writers.end(), [](const auto& w) { return w->matched(); }))
+        return;
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+  }
+  void Publish(const Scenario& s, const std::vector<GeneratorSample>& samples) {
+    for (std::size_t k = 0; k < writers.size(); ++k) {
+      msg::PmuFrame f;
+      f.stream(static_cast<int16_t>(-area_ids[k]));
+      f.area(static_cast<int16_t>(area_ids[k]));
+      for (const GeneratorSample& x : samples) {
+        if (s.grid.AreaOfGenerator(x.generator) != area_ids[k]) continue;
+        f.step(x.step);
+        f.source_time_s(static_cast<double>(x.step) * s.step_s);
+        f.generators().push_back(static_cast<int16_t>(x.generator));
+        f.state().insert(f.state().end(), x.state.begin(), x.state.end());
+        f.bus_frequency_hz().push_back(x.bus_frequency_hz);
+        f.valid().push_back(x.valid);
+      }
+      if (f.generators().empty()) continue;
+      f.wall_time_s(process::UnixSeconds());
+      writers[k]->Write(f);
+    }
+  }
+  std::vector<int> area_ids;
+  std::vector<std::unique_ptr<comm::PmuWriter>> writers;
+};
+
+}  // namespace
+
+void PublishStream(const Scenario& s, const Upstream& upstream, const std::string& run_dir) {
+  comm::Participant participant("pmu_gateway", s.launch.domain_id, comm::RunProfileFiles(s),
+                                nullptr, {s.launch.security_dir});
+  AreaWriters out(participant, s);
+  out.AwaitReaders(std::chrono::seconds(5));
+  C37118Client in(upstream.host, upstream.port, upstream.idcode, std::chrono::seconds(30));
+  PmuStations stations(s);
+  const std::vector<int> generators = stations.GeneratorsOf(in.config());
+  spdlog::info("pmu_gateway: reading {}:{} ({} stations), publishing its PMU frames", upstream.host,
+               upstream.port, generators.size());
+  const bool lockstep = s.launch.mode == LaunchOptions::TimeMode::kLockstep;
+  std::optional<double> origin_s;  // realtime: the first frame's time is step 0
+  long frames = 0;
+  while (!in.ended() && !comm::StopRequested()) {
+    const std::optional<c37118::DataFrame> d = in.Next(std::chrono::milliseconds(200));
+    if (!d) continue;
+    const double t = c37118::SecondsOf(d->time, in.config().time_base);
+    if (!origin_s) origin_s = lockstep ? 0.0 : t;
+    const long long step = std::llround((t - *origin_s) / s.step_s);
+    out.Publish(s, stations.SamplesOf(*d, generators, step, t));
+    ++frames;
+  }
+  nlohmann::json refused;
+  for (std::size_t k = 0; k < in.refused().by_kind.size(); ++k) {
+    refused[c37118::KindName(static_cast<c37118::FrameErrorKind>(k))] = in.refused().by_kind[k];
+  }
+  const nlohmann::json report = {{"upstream", upstream.host + ":" + std::to_string(upstream.port)},
+                                 {"data_frames_published", frames},
+                                 {"frames_refused", refused}};
+  WriteFileAtomically(run_dir + "/pmu_gateway.json", report.dump(2) + "\n");
+  for (const auto& w : out.writers) w->AwaitDelivery(std::chrono::seconds(2));
+}
 
 Gateway::Gateway(const Scenario& s) : impl_(std::make_unique<Impl>(s)) {}
 Gateway::~Gateway() = default;

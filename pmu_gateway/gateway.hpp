@@ -27,4 +27,17 @@ class Gateway {
   std::unique_ptr<Impl> impl_;
 };
 
+// pmu_gateway --connect HOST:PORT: the other way. Reads the C37.118.2 stream there
+// (configuration first, then data) and publishes each data frame as the PMU frames of the
+// case's areas (one frame per area and step, the step from the time stamp), until the
+// stream ends or a stop; then writes <run_dir>/pmu_gateway.json. Throws std::runtime_error
+// when it cannot connect, and c37118::FrameError when the stream's stations are no SGs of
+// the case.
+struct Upstream {
+  std::string host;
+  int port = 0;
+  std::uint16_t idcode = 1;
+};
+void PublishStream(const Scenario& s, const Upstream& upstream, const std::string& run_dir);
+
 }  // namespace wadc::gateway

@@ -1,5 +1,6 @@
 // pmu_gateway SCENARIO [--port P --format float|int16]: a run's PMU frames as IEEE
-// C37.118.2 over TCP (docs/c37118.md). The streams are the scenario's c37118 section, or
+// C37.118.2 over TCP (docs/c37118.md); with --connect HOST:PORT the other way, a stream
+// read and published as PMU frames. The streams are the scenario's c37118 section, or
 // the one --port names; `wadc launch` starts it where the scenario has that section.
 #include "core/error.hpp"
 #include "pmu_gateway/gateway.hpp"
@@ -18,8 +19,27 @@ int main(int argc, char** argv) {
                    ->check(CLI::Range(1, 65535));
   app.add_option("--format", format, "its number format")->check(CLI::IsMember({"float", "int16"}));
   app.add_option("--idcode", by_hand.idcode, "its IDCODE")->check(CLI::Range(1, 999));
+  std::string connect;
+  app.add_option("--connect", connect,
+                 "HOST:PORT: read the C37.118.2 stream there and publish it as PMU frames");
   app.callback([&] {
     wadc::Scenario s = wadc::process::LoadProcessScenario(options);
+    if (!connect.empty()) {
+      const auto colon = connect.rfind(':');
+      wadc::gateway::Upstream upstream;
+      upstream.host = connect.substr(0, colon);
+      const std::string port_text = colon == std::string::npos ? "" : connect.substr(colon + 1);
+      if (port_text.empty() || port_text.size() > 5 ||
+          port_text.find_first_not_of("0123456789") != std::string::npos ||
+          std::stoi(port_text) < 1 || std::stoi(port_text) > 65535) {
+        throw wadc::InputError("--connect " + connect + ": expected HOST:PORT, port 1-65535");
+      }
+      upstream.port = std::stoi(port_text);
+      upstream.idcode = static_cast<std::uint16_t>(by_hand.idcode);
+      wadc::gateway::PublishStream(s, upstream, options.run_dir);
+      wadc::process::BoundTeardown("pmu_gateway", std::chrono::seconds(10));
+      return;
+    }
     if (*port) {
       by_hand.integer = format == "int16";
       s.c37118.streams = {by_hand};

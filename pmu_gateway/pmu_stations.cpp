@@ -1,7 +1,9 @@
 #include "pmu_gateway/pmu_stations.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace wadc::gateway {
 namespace {
@@ -103,6 +105,44 @@ std::vector<c37118::PmuData> PmuStations::Measure(const StepSamples& step) {
     blocks.push_back(d);
   }
   return blocks;
+}
+
+std::vector<int> PmuStations::GeneratorsOf(const c37118::Config& config) const {
+  std::vector<int> generators;
+  for (const c37118::PmuConfig& p : config.pmus) {
+    const std::string id = p.station.substr(0, p.station.find(' '));
+    const auto g = std::find(ids_.begin(), ids_.end(), id);
+    if (g == ids_.end() || p.phasors.empty() || p.analogs.size() < 2) {
+      throw c37118::FrameError(c37118::FrameErrorKind::kMismatch,
+                               "C37.118 station '" + p.station +
+                                   "': expected an SG id of the case as its name's first word, "
+                                   "a phasor and two analogs (docs/c37118.md)");
+    }
+    generators.push_back(static_cast<int>(g - ids_.begin()));
+  }
+  return generators;
+}
+
+std::vector<GeneratorSample> PmuStations::SamplesOf(const c37118::DataFrame& d,
+                                                    const std::vector<int>& generators,
+                                                    long long step, double time_s) const {
+  std::vector<GeneratorSample> samples;
+  for (std::size_t i = 0; i < d.pmus.size() && i < generators.size(); ++i) {
+    const c37118::PmuData& p = d.pmus[i];
+    const int g = generators[i];
+    if ((p.stat & c37118::stat::kDataErrorMask) == c37118::stat::kAbsentData) continue;
+    GeneratorSample x;
+    x.generator = g;
+    x.step = step;
+    x.time_s = time_s;
+    const double delta =
+        std::remainder(std::arg(p.phasors[0]) - std::arg(bus_voltage_[g]), 2.0 * std::numbers::pi);
+    x.state = {delta, p.analogs[0], 0.0, p.analogs[1]};
+    x.bus_frequency_hz = p.freq_hz;
+    x.valid = (p.stat & c37118::stat::kDataErrorMask) == 0;
+    samples.push_back(x);
+  }
+  return samples;
 }
 
 StepAssembler::StepAssembler(int generators, int max_lag_steps)

@@ -41,6 +41,16 @@ class PmuStations {
   // A step's PMU blocks in engineering units; DFREQ from the SG's previous sample.
   std::vector<c37118::PmuData> Measure(const StepSamples& step);
 
+  // The other way (pmu_gateway --connect): the SG of each station of `config`, by the
+  // station name's first word (an SG id of the case). Throws c37118::FrameError (kMismatch)
+  // naming a station that is no SG of the case or carries no phasor and two analogs.
+  std::vector<int> GeneratorsOf(const c37118::Config& config) const;
+  // The samples a data frame carries, read back as Measure wrote them (E is not carried:
+  // 0); `generators` from GeneratorsOf.
+  std::vector<GeneratorSample> SamplesOf(const c37118::DataFrame& d,
+                                         const std::vector<int>& generators, long long step,
+                                         double time_s) const;
+
  private:
   std::string case_name_;
   double nominal_hz_ = 60.0;

@@ -207,11 +207,14 @@ add_test(NAME launch.realtime
 set_tests_properties(launch.realtime PROPERTIES PASS_REGULAR_EXPRESSION "realtime checks passed"
   RESOURCE_LOCK dds TIMEOUT 600)
 # The gateway's C37.118.2 streams of a 2 s lockstep launch, float and int16, decoded by
-# tshark's synchrophasor dissector against the run's trajectory (skipped without tshark).
+# tshark's synchrophasor dissector against the run's trajectory (skipped without tshark),
+# and the float stream read back by `pmu_gateway --connect` onto DDS domain 89.
+add_executable(pmu_frame_recorder pmu_frame_recorder.cpp)
+target_link_libraries(pmu_frame_recorder PRIVATE wadc_comm)
 add_test(NAME launch.c37118
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/c37118_checks.py $<TARGET_FILE:wadc>
           ${PROJECT_SOURCE_DIR}/scenarios/launch/c37118.yaml
-          ${CMAKE_CURRENT_BINARY_DIR}/launch_c37118 88)
+          ${CMAKE_CURRENT_BINARY_DIR}/launch_c37118 88 89 $<TARGET_FILE:pmu_frame_recorder>)
 set_tests_properties(launch.c37118 PROPERTIES PASS_REGULAR_EXPRESSION "c37118 checks passed"
   SKIP_RETURN_CODE 77 RESOURCE_LOCK dds TIMEOUT 300)
 # A wait time (sample_checks.max_age_s) in realtime with the links' delays in the

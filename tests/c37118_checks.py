@@ -11,13 +11,19 @@ with TCP segments, no capture privilege needed), and decodes the file with
   - every data frame's FREQ, phasor angle and time stamp equal the run's trajectory.csv at
     that time within the format's resolution (float32; 1 mHz, 1e-4 rad and the magnitude's
     scale for int16);
-  - a bad frame sent on another connection is counted by the gateway (pmu_gateway.json).
+  - a bad frame sent on another connection is counted by the gateway (pmu_gateway.json);
+  - with CLIENT_DOMAIN and RECORDER: `pmu_gateway --connect` reads the float stream and
+    publishes it as PMU frames on CLIENT_DOMAIN, where RECORDER (tests/pmu_frame_recorder.cpp)
+    records them: every sample's delta, omega, Efd and bus frequency equal the trajectory's
+    within float32's resolution (the round trip).
 Exits 77 (ctest: skipped) when tshark is not installed.
-Usage: c37118_checks.py WADC SCENARIO WORK_DIR DOMAIN
+Usage: c37118_checks.py WADC SCENARIO WORK_DIR DOMAIN [CLIENT_DOMAIN RECORDER]
 """
 import cmath
 import csv
 import datetime
+import fcntl
+import os
 import json
 import math
 import pathlib
@@ -62,6 +68,26 @@ class Recorder:
 
     def add(self, from_client, data):
         self.segments.append((time.time(), from_client, data))
+
+
+def live_shm():
+    """Fast DDS files whose "_el" lock a live process holds, with their segment and mutex:
+    another run's on this machine once this run's processes are gone (cli/shared_memory.cpp
+    tells a stale file the same way)."""
+    live = set()
+    for lock in (f for f in shm_files() if f.endswith("_el")):
+        try:
+            fd = os.open(os.path.join("/dev/shm", lock), os.O_RDONLY)
+        except OSError:
+            continue
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError:
+            owner = lock[:-3]
+            live |= {lock, owner, "sem." + owner + "_mutex"}
+        finally:
+            os.close(fd)
+    return live
 
 
 def connect(port, deadline_s):
@@ -227,6 +253,9 @@ def main():
     work.mkdir(parents=True)
     run_dir = work / "run"
     shm_before = shm_files()
+    round_trip = None
+    if len(sys.argv) > 6:
+        round_trip = start_round_trip(wadc, scenario, work, *sys.argv[5:7])
     launch = subprocess.Popen([wadc, "launch", scenario, "--out", str(run_dir), "--domain", domain,
                                "--no-plot"])
     recorders = [Recorder(port) for port in PORTS]
@@ -241,7 +270,11 @@ def main():
         fail(f"wadc launch exited with {launch.returncode}")
     if errors:
         fail("; ".join(errors))
-    expect_nothing_left(run_dir, shm_before)
+    if round_trip:
+        await_round_trip(round_trip)
+    # Other runs on the machine (other domains) may have made files meanwhile: the ones a live
+    # process holds are theirs, this run's processes being gone (expect_nothing_left checks).
+    expect_nothing_left(run_dir, shm_before | live_shm())
     capture = work / "c37118.pcap"
     write_pcap(capture, recorders)
     print(f"captured {capture} ({capture.stat().st_size} bytes)")
@@ -250,7 +283,59 @@ def main():
     refused = gateway["streams"][0]["frames_refused"]
     if refused["bad_crc"] != 1:
         fail(f"the gateway counted {refused} for one frame with a bad CHK")
+    if round_trip:
+        check_round_trip(round_trip, work, run_dir)
     print("c37118 checks passed")
+
+
+def start_round_trip(wadc, scenario, work, client_domain, recorder):
+    """The recorder on CLIENT_DOMAIN, then `pmu_gateway --connect` to the float stream."""
+    gateway = str(pathlib.Path(wadc).parent / "pmu_gateway")
+    (work / "client").mkdir()
+    rec = subprocess.Popen([recorder, scenario, client_domain, str(work / "client" / "frames.csv")])
+    client = subprocess.Popen([gateway, scenario, "--domain", client_domain, "--run-dir",
+                               str(work / "client"), "--connect", "127.0.0.1:47120",
+                               "--idcode", "1"],
+                              stdout=subprocess.DEVNULL)
+    return rec, client
+
+
+def await_round_trip(processes):
+    """The client ends with the stream, the recorder 3 s after its last frame."""
+    rec, client = processes
+    if client.wait(timeout=60) != 0:
+        fail(f"pmu_gateway --connect exited with {client.returncode}")
+    if rec.wait(timeout=60) != 0:
+        fail(f"pmu_frame_recorder exited with {rec.returncode} (no frame)")
+
+
+def check_round_trip(processes, work, run_dir):
+    """What `pmu_gateway --connect` published equals the run's states within float32."""
+    header, rows = trajectory(run_dir)
+    col = {h: i for i, h in enumerate(header)}
+    ids = [h[:-len(".x.delta")] for h in header if h.endswith(".x.delta")]
+    buses = [h[len("f_bus"):-len("_hz")] for h in header if h.startswith("f_bus")]
+    with open(work / "client" / "frames.csv") as f:
+        samples = list(csv.DictReader(f))
+    if len(samples) < len(ids) * len(rows) // 2:
+        fail(f"round trip: {len(samples)} samples of a run of {len(rows)} steps x {len(ids)} SGs")
+    worst = {"delta": 0.0, "omega": 0.0, "Efd": 0.0, "freq_hz": 0.0}
+    for x in samples:
+        row, g = rows[int(x["step"])], int(x["generator"])
+        if x["valid"] != "1" or float(x["E"]) != 0.0:
+            fail(f"round trip: sample {x} not valid or with an E (not carried)")
+        for name in ("delta", "omega", "Efd"):
+            worst[name] = max(worst[name], abs(float(x[name]) - row[col[f"{ids[g]}.x.{name}"]]))
+        f_hz = row[col[f"f_bus{buses[g]}_hz"]]
+        worst["freq_hz"] = max(worst["freq_hz"], abs(float(x["bus_frequency_hz"]) - f_hz))
+    print(f"round trip: {len(samples)} samples; worst " +
+          ", ".join(f"{k} {v:.3g}" for k, v in worst.items()))
+    # float32: angles (|angle| < 4 rad) to 2.4e-7, the operating point's angle subtracted;
+    # the analogs' deviations (|x| < 10) to 6e-7; 60 Hz to 3.8e-6.
+    limits = {"delta": 1e-6, "omega": 1e-6, "Efd": 1e-6, "freq_hz": 4e-6}
+    for k, limit in limits.items():
+        if worst[k] > limit:
+            fail(f"round trip: {k} off by {worst[k]} (float32 resolves {limit})")
 
 
 def check_capture(capture, run_dir):
@@ -322,7 +407,7 @@ def check_data(fmt, data, header, rows):
         row = rows[step]
         worst["time_s"] = max(worst["time_s"], abs(t - row[0]))
         if len(frame["stations"]) != len(ids):
-            fail(f"{fmt}: {len(frame['stations'])} stations in a data frame; the case has {len(ids)}")
+            fail(f"{fmt}: {len(frame['stations'])} stations in a data frame, {len(ids)} SGs")
         angles = []
         for g, st in enumerate(frame["stations"]):
             f_hz = row[col[f"f_bus{buses[g]}_hz"]]
