@@ -46,7 +46,8 @@ class Gateway::Impl {
 
   void Serve() {
     while (!finished_ && !comm::StopRequested()) {
-      waiter_.Wait(std::chrono::milliseconds(2));
+      // Frames wake it at once; the timeout bounds how long a command waits for an answer.
+      waiter_.Wait(std::chrono::milliseconds(10));
       for (const msg::SimClock& c : clock_.Take()) OnClock(c);
       for (auto& reader : pmu_) {
         for (const msg::PmuFrame& f : reader->Take()) OnPmuFrame(f);
