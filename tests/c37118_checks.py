@@ -11,7 +11,8 @@ with TCP segments, no capture privilege needed), and decodes the file with
   - every data frame's FREQ, phasor angle and time stamp equal the run's trajectory.csv at
     that time within the format's resolution (float32; 1 mHz, 1e-4 rad and the magnitude's
     scale for int16);
-  - a bad frame sent on another connection is counted by the gateway (pmu_gateway.json);
+  - on another connection, a frame with a bad CHK, a flood of commands and a truncated frame
+    are refused and counted by the gateway (pmu_gateway.json);
   - with CLIENT_DOMAIN and RECORDER: `pmu_gateway --connect` reads the float stream and
     publishes it as PMU frames on CLIENT_DOMAIN, where RECORDER (tests/pmu_frame_recorder.cpp)
     records them: every sample's delta, omega, Efd and bus frequency equal the trajectory's
@@ -122,14 +123,32 @@ def client(port, recorder, errors):
         errors.append(f"client of port {port}: {e!r}")
 
 
-def send_bad_frame(port):
-    """A command with a wrong CHK, on a connection of its own (not in the capture)."""
+FLOOD = 60  # commands at once: beyond the gateway's 20 a second (bursts of 20)
+
+
+def send_bad_input(port):
+    """On a connection of its own (not in the capture): a command with a wrong CHK, a flood
+    of CFG-2 requests, and half a command cut off by the end of the connection."""
     s = connect(port, 30)
-    bad = bytearray(command(PORTS[port][1], 5))
+    good = command(PORTS[port][1], 5)
+    bad = bytearray(good)
     bad[-1] ^= 0xFF
-    s.sendall(bytes(bad))
+    s.sendall(bytes(bad) + good * FLOOD + good[:9])
     time.sleep(0.2)
     s.close()
+
+
+def check_refusals(gateway):
+    """What send_bad_input sent, as the gateway counted it (pmu_gateway.json)."""
+    stream = gateway["streams"][0]
+    refused = stream["frames_refused"]
+    print(f"port {stream['port']}: refused {refused}, {stream['commands_ignored']} of "
+          f"{stream['commands']} commands ignored")
+    if refused["bad_crc"] != 1 or refused["truncated"] != 1 or sum(refused.values()) != 2:
+        fail(f"the gateway counted {refused} for one frame with a bad CHK and one cut off")
+    # 20 answered at once, a few more as the bucket refills while it reads.
+    if not FLOOD - 25 <= stream["commands_ignored"] <= FLOOD - 20:
+        fail(f"{stream['commands_ignored']} of a flood of {FLOOD} commands ignored")
 
 
 def ip_tcp(src_port, dst_port, seq, ack, flags, payload):
@@ -263,7 +282,7 @@ def main():
     threads = [threading.Thread(target=client, args=(r.server_port, r, errors)) for r in recorders]
     for t in threads:
         t.start()
-    send_bad_frame(47120)
+    send_bad_input(47120)
     for t in threads:
         t.join(timeout=120)
     if launch.wait(timeout=300) != 0:
@@ -279,10 +298,7 @@ def main():
     write_pcap(capture, recorders)
     print(f"captured {capture} ({capture.stat().st_size} bytes)")
     check_capture(capture, run_dir)
-    gateway = json.loads((run_dir / "pmu_gateway.json").read_text())
-    refused = gateway["streams"][0]["frames_refused"]
-    if refused["bad_crc"] != 1:
-        fail(f"the gateway counted {refused} for one frame with a bad CHK")
+    check_refusals(json.loads((run_dir / "pmu_gateway.json").read_text()))
     if round_trip:
         check_round_trip(round_trip, work, run_dir)
     print("c37118 checks passed")
