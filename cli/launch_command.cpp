@@ -164,6 +164,10 @@ LaunchPlan CheckLaunch(const LaunchRequest& r, Scenario s) {
   std::vector<std::string> identities = {"grid_sim"};
   for (const process::AgentSpec& a : p.agents) identities.push_back(a.name);
   p.secure = SecureArguments(r.secure, identities);
+  if (s.has_c37118 && !r.secure.empty()) {
+    throw InputError(r.scenario + ": c37118: pmu_gateway has no identity in a secure run " +
+                     "(docs/c37118.md); remove the section or --secure");
+  }
   process::RequireHostsCoverRun(s);
   if (!r.host.empty()) p.host = process::HostNamed(s, r.host);
   p.domain = r.domain >= 0 ? r.domain : s.launch.domain_id;
