@@ -77,6 +77,10 @@ C37118Server::C37118Server(const std::string& address, int port, std::uint16_t i
     throw error;
   }
   SetNonBlocking(listener_);
+  socklen_t size = sizeof at;
+  if (::getsockname(listener_, reinterpret_cast<sockaddr*>(&at), &size) == 0) {
+    port_ = ntohs(at.sin_port);  // the one the system chose for port 0
+  }
 }
 
 C37118Server::~C37118Server() {

@@ -36,7 +36,8 @@ class C37118Server {
     c37118::RefusedFrames refused;
   };
 
-  // Listens on address:port; throws std::runtime_error naming them when it cannot.
+  // Listens on address:port (0: a port the system chooses, port() says which); throws
+  // std::runtime_error naming them when it cannot.
   C37118Server(const std::string& address, int port, std::uint16_t idcode, Replies replies);
   ~C37118Server();
   C37118Server(const C37118Server&) = delete;

@@ -103,7 +103,8 @@ gtest_discover_tests(wadc_wire_tests DISCOVERY_TIMEOUT 60)
 add_executable(wadc_c37118_tests c37118_test.cpp)
 target_link_libraries(wadc_c37118_tests PRIVATE wadc_c37118 GTest::gtest_main)
 gtest_discover_tests(wadc_c37118_tests DISCOVERY_TIMEOUT 60)
-# The gateway's stations and their steps (pmu_gateway/pmu_stations.hpp): no DDS, no sockets.
+# The gateway's stations and their steps (pmu_gateway/pmu_stations.hpp), one stream's TCP
+# server on the loopback answering commands: no DDS.
 add_executable(wadc_pmu_stations_tests pmu_stations_test.cpp)
 target_link_libraries(wadc_pmu_stations_tests PRIVATE wadc_pmu_stations GTest::gtest_main)
 target_compile_definitions(wadc_pmu_stations_tests PRIVATE WADC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,14 +1,20 @@
-// What the gateway puts in its stations' blocks (pmu_gateway/pmu_stations.hpp), no DDS and
-// no sockets: a station per SG with its IDCODE, the phasor the operating point and the
-// rotor angle give, DFREQ as the backward difference, the STAT bits of an invalid and of an
-// absent sample, steps in order and each once; the scenario's c37118 section and its
-// refusals.
+// What the gateway puts in its stations' blocks (pmu_gateway/pmu_stations.hpp), no DDS: a
+// station per SG with its IDCODE, the phasor the operating point and the rotor angle give,
+// DFREQ as the backward difference, the STAT bits of an invalid and of an absent sample,
+// steps in order and each once; the scenario's c37118 section and its refusals; and one
+// stream's TCP server answering the standard's commands on the loopback.
 #include <gtest/gtest.h>
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
 
 #include <cmath>
 
 #include "c37118/frames.hpp"
 #include "core/error.hpp"
+#include "pmu_gateway/c37118_server.hpp"
 #include "pmu_gateway/pmu_stations.hpp"
 #include "test_paths.hpp"
 
@@ -116,6 +122,99 @@ TEST(PmuStations, DfreqIsTheBackwardDifference) {
   ASSERT_EQ(ready.size(), 2U);
   EXPECT_EQ(stations.Measure(ready[0])[0].dfreq_hz_per_s, 0.0);  // no earlier sample
   EXPECT_NEAR(stations.Measure(ready[1])[0].dfreq_hz_per_s, 0.01 / 0.02, 1e-9);
+}
+
+// A peer of a C37118Server on the loopback: sends command frames, reads whole frames.
+class Peer {
+ public:
+  explicit Peer(int port) : fd_(::socket(AF_INET, SOCK_STREAM, 0)) {
+    sockaddr_in at{};
+    at.sin_family = AF_INET;
+    at.sin_port = htons(static_cast<std::uint16_t>(port));
+    at.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    EXPECT_EQ(::connect(fd_, reinterpret_cast<sockaddr*>(&at), sizeof at), 0);
+  }
+  ~Peer() { ::close(fd_); }
+  void Send(std::uint16_t idcode, c37118::Command command) {
+    c37118::CommandFrame c;
+    c.idcode = idcode;
+    c.command = command;
+    const c37118::Bytes f = c37118::EncodeCommand(c);
+    ASSERT_EQ(::send(fd_, f.data(), f.size(), 0), static_cast<ssize_t>(f.size()));
+  }
+  // The frames that arrived while `server` polled `polls` times.
+  std::vector<c37118::Bytes> Frames(C37118Server& server, int polls) {
+    std::vector<c37118::Bytes> frames;
+    for (int i = 0; i < polls; ++i) {
+      server.Poll(std::chrono::milliseconds(5));
+      std::uint8_t buffer[65536];
+      const ssize_t n = ::recv(fd_, buffer, sizeof buffer, MSG_DONTWAIT);
+      if (n > 0) stream_.Append(c37118::ByteView(buffer, static_cast<std::size_t>(n)));
+      while (auto f = stream_.Next()) frames.push_back(*f);
+    }
+    return frames;
+  }
+
+ private:
+  int fd_;
+  c37118::FrameStream stream_;
+};
+
+c37118::FrameType TypeOf(const c37118::Bytes& frame) {
+  return c37118::ParseCommonHeader(frame).type;
+}
+
+// The standard's commands on one connection: each configuration and the header on request,
+// data only between data on and data off, commands for another stream ignored.
+TEST(C37118Server, AnswersTheStandardsCommands) {
+  const Scenario& s = C37118Scenario();
+  PmuStations stations(s);
+  const C37118Stream stream = s.c37118.streams[0];
+  C37118Server::Replies replies;
+  replies.config = [&](c37118::FrameType t) {
+    return c37118::EncodeConfig(stations.ConfigOf(stream, {}), t);
+  };
+  replies.header = [] {
+    c37118::HeaderFrame h;
+    h.idcode = 1;
+    h.text = "test";
+    return c37118::EncodeHeader(h);
+  };
+  C37118Server server("127.0.0.1", 0, 1, replies);
+  ASSERT_GT(server.port(), 0);
+  Peer peer(server.port());
+  const c37118::Bytes data = c37118::EncodeData(stations.ConfigOf(stream, {}), [&] {
+    c37118::DataFrame d;
+    d.idcode = 1;
+    StepSamples empty;
+    empty.by_generator.assign(static_cast<std::size_t>(stations.generators()), nullptr);
+    d.pmus = stations.Measure(empty);
+    return d;
+  }());
+  peer.Frames(server, 2);  // accepted
+  server.SendData(data);   // data is off: not sent
+  peer.Send(1, c37118::Command::kSendConfig3);
+  peer.Send(1, c37118::Command::kSendConfig1);
+  peer.Send(1, c37118::Command::kSendHeader);
+  peer.Send(7, c37118::Command::kSendConfig2);  // another stream's
+  std::vector<c37118::Bytes> got = peer.Frames(server, 4);
+  ASSERT_EQ(got.size(), 3U);
+  EXPECT_EQ(TypeOf(got[0]), c37118::FrameType::kConfig3);
+  EXPECT_EQ(TypeOf(got[1]), c37118::FrameType::kConfig1);
+  EXPECT_EQ(TypeOf(got[2]), c37118::FrameType::kHeader);
+  peer.Send(1, c37118::Command::kDataOn);
+  peer.Frames(server, 2);
+  server.SendData(data);
+  got = peer.Frames(server, 2);
+  ASSERT_EQ(got.size(), 1U);
+  EXPECT_EQ(got[0], data);
+  peer.Send(1, c37118::Command::kDataOff);
+  peer.Frames(server, 2);
+  server.SendData(data);
+  EXPECT_TRUE(peer.Frames(server, 2).empty());
+  EXPECT_EQ(server.counts().commands, 6);
+  EXPECT_EQ(server.counts().commands_ignored, 1);
+  EXPECT_EQ(server.counts().data_frames_sent, 1);
 }
 
 }  // namespace
