@@ -166,6 +166,10 @@ LaunchPlan CheckLaunch(const LaunchRequest& r, Scenario s) {
   std::vector<std::string> identities = {"grid_sim"};
   for (const process::AgentSpec& a : p.agents) identities.push_back(a.name);
   p.secure = SecureArguments(r.secure, identities);
+  if (s.has_c37118 && !r.secure.empty()) {
+    throw InputError(r.scenario + ": c37118: pmu_gateway has no identity in a secure run " +
+                     "(docs/c37118.md); remove the section or --secure");
+  }
   process::RequireHostsCoverRun(s);
   if (!r.host.empty()) p.host = process::HostNamed(s, r.host);
   if (p.host) {
@@ -215,6 +219,10 @@ void StartProcesses(const LaunchRequest& r, const LaunchPlan& p,
     return argv;
   };
   const fs::path logs = p.out / "logs";
+  // The C37.118 gateway first, on grid_sim's host: its servers listen before the run starts.
+  if (p.scenario.has_c37118 && p.Here("grid_sim")) {
+    group.Start("pmu_gateway", command({"pmu_gateway"}), (logs / "pmu_gateway.log").string());
+  }
   for (const process::AgentSpec& a : p.agents) {
     if (p.Here(a.name)) {
       group.Start(a.name, command(a.command), (logs / (a.name + ".log")).string());

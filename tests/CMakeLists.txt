@@ -110,6 +110,17 @@ add_executable(wadc_wire_tests wire_types_test.cpp link_emulation_test.cpp)
 target_link_libraries(wadc_wire_tests PRIVATE wadc_comm GTest::gtest_main)
 gtest_discover_tests(wadc_wire_tests DISCOVERY_TIMEOUT 60)
 
+# The C37.118.2 codec (c37118/): no sockets, no DDS.
+add_executable(wadc_c37118_tests c37118_test.cpp)
+target_link_libraries(wadc_c37118_tests PRIVATE wadc_c37118 GTest::gtest_main)
+gtest_discover_tests(wadc_c37118_tests DISCOVERY_TIMEOUT 60)
+# The gateway's stations and their steps (pmu_gateway/pmu_stations.hpp), one stream's TCP
+# server on the loopback answering commands: no DDS.
+add_executable(wadc_pmu_stations_tests pmu_stations_test.cpp)
+target_link_libraries(wadc_pmu_stations_tests PRIVATE wadc_pmu_stations GTest::gtest_main)
+target_compile_definitions(wadc_pmu_stations_tests PRIVATE WADC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(wadc_pmu_stations_tests DISCOVERY_TIMEOUT 60)
+
 # What the launch's summary reads of the agents' reports, and a report it cannot read;
 # the warning of a plain run across hosts.
 add_executable(wadc_cli_tests run_summary_test.cpp launch_warning_test.cpp)
@@ -233,6 +244,17 @@ add_test(NAME launch.realtime
           ${CMAKE_CURRENT_BINARY_DIR}/launch_realtime 43)
 set_tests_properties(launch.realtime PROPERTIES PASS_REGULAR_EXPRESSION "realtime checks passed"
   RESOURCE_LOCK dds TIMEOUT 600)
+# The gateway's C37.118.2 streams of a 2 s lockstep launch, float and int16, decoded by
+# tshark's synchrophasor dissector against the run's trajectory (skipped without tshark),
+# and the float stream read back by `pmu_gateway --connect` onto DDS domain 89.
+add_executable(pmu_frame_recorder pmu_frame_recorder.cpp)
+target_link_libraries(pmu_frame_recorder PRIVATE wadc_comm)
+add_test(NAME launch.c37118
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/c37118_checks.py $<TARGET_FILE:wadc>
+          ${PROJECT_SOURCE_DIR}/scenarios/launch/c37118.yaml
+          ${CMAKE_CURRENT_BINARY_DIR}/launch_c37118 88 89 $<TARGET_FILE:pmu_frame_recorder>)
+set_tests_properties(launch.c37118 PROPERTIES PASS_REGULAR_EXPRESSION "c37118 checks passed"
+  SKIP_RETURN_CODE 77 RESOURCE_LOCK dds TIMEOUT 300)
 # A wait time (sample_checks.max_age_s) in realtime with the links' delays in the
 # transport: the agents refuse, by their own clocks, the samples of the links slower than it.
 add_test(NAME launch.wait_time
