@@ -10,6 +10,7 @@ add_library(wadc_commands STATIC
   process_group.cpp
   reproduce_command.cpp
   reproduce_outputs.cpp
+  study_file.cpp
   run_summary.cpp
   security_command.cpp
   shared_memory.cpp

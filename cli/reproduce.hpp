@@ -7,22 +7,15 @@
 #include <string>
 #include <vector>
 
+#include "cli/study_file.hpp"
 #include "core/experiments/scenario_runs.hpp"
 #include "core/experiments/test_sets.hpp"
 
 namespace wadc::cli::reproduce {
 
-struct Profile {
-  std::string name;  // quick | paper
-  int scenarios_per_set = 10;
-  bool retrain = false;                  // train every design first instead of the shipped gains
-  int dds_worst_per_design = 1;          // worst scenarios at 0.10 s run over DDS ...
-  std::vector<std::string> dds_designs;  // ... for these designs
-};
-Profile ProfileNamed(const std::string& name);
-
 struct Settings {
-  Profile profile;
+  StudyFile study;  // what runs (--study; the shipped section5.yaml)
+  Profile profile;  // one of the study's
   std::string out, case_file, gains_dir;
   std::uint64_t seed = 1;
   int threads = 0;
@@ -38,12 +31,12 @@ struct Settings {
 using Rows = std::vector<std::map<std::string, std::string>>;
 Rows ReadRows(const std::string& csv);
 
-// The designs by the names the results use (SG, ..., DC-15, VSC-OP, VSC-Risk-PL).
+// The study's designs by the names the results use (SG, ..., DC-15, VSC-OP, VSC-Risk-PL).
 std::map<std::string, DesignUnderTest> LoadDesigns(const Settings& s);
 
-// Trains every design from its training scenario into s.out/gains/ (gain, curve,
-// evaluation), as scripts/ship-designs.sh and ship-extra-designs.sh ship them; a design
-// already trained there is kept. Returns the folder.
+// Trains every design of the study that names a training scenario into s.out/gains/ (gain,
+// curve, evaluation), as scripts/ship-designs.sh ships them; a design already trained there
+// is kept. Returns the folder.
 std::string RetrainDesigns(const Settings& s);
 
 // Stages after the sweeps, each writing its files under s.out (cli/reproduce_outputs.cpp).

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -29,12 +30,6 @@
 namespace wadc::cli::reproduce {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
-
-Profile ProfileNamed(const std::string& name) {
-  if (name == "quick") return {"quick", 10, false, 1, {"VSC-Risk"}};
-  if (name == "paper") return {"paper", 100, true, 5, {"SG", "SG-Risk", "VSC", "VSC-Risk"}};
-  throw InputError("--profile: expected quick or paper, got '" + name + "'");
-}
 
 std::string SetDir(const Settings& s, const std::string& set) {
   return (fs::path(s.out) / "sets" / set).string();
@@ -63,92 +58,14 @@ Rows ReadRows(const std::string& csv) {
 
 namespace {
 
-// The delay study's bounds h_max (s): the paper's 0.02, 0.06 and 0.10, then on past the
-// designs' delay margins (0.19-0.22 s, design-table.md) to find where the risk constraint pays.
-constexpr std::array kDelayBoundsS{0.02, 0.06, 0.10, 0.15, 0.20, 0.25, 0.30};
-
-std::string DelaySetName(double h_max_s) { return fmt::format("delay-{:.2f}", h_max_s); }
-
-// The sets of Section V: delays at each bound; operating points and losses at 0.10 s.
-// Every set has the run's seed: common random numbers (core/experiments/test_sets.hpp), so
-// scenario n is the same draw at every level of every study and levels compare paired.
-std::vector<TestSetSpec> SetSpecs(const Settings& s) {
-  std::vector<TestSetSpec> specs;
-  const auto add = [&](TestSetSpec spec) {
-    spec.count = s.profile.scenarios_per_set;
-    spec.seed = s.seed;
-    specs.push_back(spec);
-  };
-  for (double h : kDelayBoundsS) add({DelaySetName(h), TestSetSpec::Kind::kDelay, h});
-  for (double pct : {1.0, 5.0, 10.0}) {
-    TestSetSpec spec{fmt::format("op-{:g}", pct), TestSetSpec::Kind::kOperatingPoint, 0.10};
-    spec.vsc_perturbation_percent = pct;
-    add(spec);
-  }
-  for (const bool slot : {false, true}) {
-    for (double p : {0.025, 0.05, 0.075, 0.10}) {
-      TestSetSpec spec{fmt::format("pl-{}{:g}", slot ? "slot-" : "", 100 * p),
-                       TestSetSpec::Kind::kPacketLoss, 0.10};
-      spec.loss_probability = p;
-      spec.slot_losses = slot;
-      add(spec);
-    }
-  }
-  return specs;
-}
-
-struct Study {
-  std::string name;
-  std::vector<std::pair<std::string, double>> sets;     // set and its level
-  std::vector<std::pair<std::string, double>> designs;  // design and, for tolerance, its level
-};
-
-std::vector<std::pair<std::string, double>> DelaySets() {
-  std::vector<std::pair<std::string, double>> sets;
-  for (double h : kDelayBoundsS) sets.emplace_back(DelaySetName(h), h);
-  return sets;
-}
-
-std::vector<Study> Studies() {
-  const double nan = std::nan("");
-  return {
-      {"delay",
-       DelaySets(),
-       {{"no-WADC", nan},
-        {"SG", nan},
-        {"SG-Risk", nan},
-        {"VSC", nan},
-        {"VSC-Risk", nan},
-        {"DC-15", nan},
-        {"DC-30", nan},
-        {"SG-Risk-offline", nan},
-        {"VSC-Risk-offline", nan}}},
-      {"tolerance",
-       {{"delay-0.10", nan}},
-       {{"VSC-Risk-c0.2", 0.2},
-        {"VSC-Risk-c0.4", 0.4},
-        {"VSC-Risk", 0.6},
-        {"VSC-Risk-c0.8", 0.8},
-        {"VSC-Risk-offline-c0.2", 0.2},
-        {"VSC-Risk-offline-c0.4", 0.4},
-        {"VSC-Risk-offline", 0.6},
-        {"VSC-Risk-offline-c0.8", 0.8}}},
-      {"operating_point",
-       {{"op-1", 1.0}, {"op-5", 5.0}, {"op-10", 10.0}},
-       {{"VSC-OP", nan}, {"VSC-Risk-OP", nan}, {"VSC-Risk-offline-OP", nan}}},
-      {"packet_loss",
-       {{"pl-2.5", 0.025}, {"pl-5", 0.05}, {"pl-7.5", 0.075}, {"pl-10", 0.10}},
-       {{"VSC-PL", nan}, {"VSC-Risk-PL", nan}, {"VSC-Risk-offline-PL", nan}}},
-      {"packet_loss_slot",
-       {{"pl-slot-2.5", 0.025}, {"pl-slot-5", 0.05}, {"pl-slot-7.5", 0.075}, {"pl-slot-10", 0.10}},
-       {{"VSC-PL", nan}, {"VSC-Risk-PL", nan}, {"VSC-Risk-offline-PL", nan}}},
-  };
-}
-
 nlohmann::json WriteSets(const Settings& s) {
   const Case grid = LoadCase(s.case_file);
   nlohmann::json sets = nlohmann::json::object();
-  for (const TestSetSpec& spec : SetSpecs(s)) {
+  for (TestSetSpec spec : s.study.sets) {
+    // Every set has the run's seed: common random numbers (core/experiments/test_sets.hpp),
+    // so scenario n is the same draw at every level of every study and levels compare paired.
+    spec.count = s.profile.scenarios_per_set;
+    spec.seed = s.seed;
     const std::string dir = SetDir(s, spec.name);
     const fs::path summary = fs::path(dir) / "set.json";
     if (!fs::exists(summary)) WriteTestSet(GenerateTestSet(grid, spec), s.case_file, dir);
@@ -157,7 +74,7 @@ nlohmann::json WriteSets(const Settings& s) {
   return sets;
 }
 
-std::vector<SweepJob> JobsOf(const Settings& s, const Study& study,
+std::vector<SweepJob> JobsOf(const Settings& s, const StudySpec& study,
                              const std::vector<std::string>& design_order) {
   std::vector<SweepJob> jobs;
   for (const auto& [set, set_level] : study.sets) {
@@ -266,7 +183,7 @@ nlohmann::json RunStudies(const Settings& s,
   }
   fs::create_directories(fs::path(s.out) / "results");
   nlohmann::json timing = nlohmann::json::object();
-  for (const Study& study : Studies()) {
+  for (const StudySpec& study : s.study.studies) {
     std::string missing;
     for (const auto& [design, level] : study.designs) {
       if (!designs.count(design)) missing += (missing.empty() ? "" : ", ") + design;
@@ -347,7 +264,12 @@ void Run(Settings s) {
   ClaimFolder(s);
   double retrain_s = 0.0;
   if (s.profile.retrain) retrain_s = Timed("designs", [&] { s.gains_dir = RetrainDesigns(s); });
+  // The report reads the study the run was made with.
+  std::ifstream study_text(s.study.file);
+  WriteFileAtomically((fs::path(s.out) / "study.yaml").string(),
+                      std::string(std::istreambuf_iterator<char>(study_text), {}));
   nlohmann::json manifest = {
+      {"study", fs::absolute(s.study.file).string()},
       {"profile", s.profile.name},
       {"scenarios_per_set", s.profile.scenarios_per_set},
       {"seed", s.seed},
@@ -402,19 +324,23 @@ void AddReproduceCommand(CLI::App& app) {
   auto* cmd =
       app.add_subcommand("reproduce", "the paper's Section V: test sets, sweeps, figures, report");
   static std::string profile = "quick";
-  // The shipped case and gains wherever the command runs from.
-  static reproduce::Settings s{{},
-                               "",
-                               std::string(WADC_SOURCE_DIR) + "/scenarios/cases/ieee68.yaml",
-                               std::string(WADC_SOURCE_DIR) + "/scenarios/gains"};
+  // The shipped study file wherever the command runs from.
+  static std::string study = reproduce::DefaultStudyFile();
+  static reproduce::Settings s;
   static bool no_dds = false, no_report = false, retrain = false, no_retrain = false;
   static int scenarios = 0;
-  cmd->add_option("--profile", profile, "quick (10 scenarios per set) or paper (100)")
+  cmd->add_option("--study", study,
+                  "study file: designs, sets, studies, figures, profiles (docs/reproduce.md)")
+      ->capture_default_str()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--profile", profile,
+                  "a profile of the study: quick (10 scenarios per set) "
+                  "or paper (100) in the shipped one")
       ->capture_default_str();
   cmd->add_option("--out", s.out, "run folder (a second run resumes it)")->required();
-  cmd->add_option("--case", s.case_file, "case file")->capture_default_str();
-  cmd->add_option("--gains", s.gains_dir, "folder of the designs' gains and evaluations")
-      ->capture_default_str();
+  cmd->add_option("--case", s.case_file, "case file (default: the study's)");
+  cmd->add_option("--gains", s.gains_dir,
+                  "folder of the designs' gains and evaluations (default: the study's)");
   cmd->add_option("--scenarios", scenarios, "scenarios per set instead of the profile's")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--seed", s.seed, "seed of the test sets")->capture_default_str();
@@ -434,7 +360,10 @@ void AddReproduceCommand(CLI::App& app) {
   cmd->add_flag("--no-dds", no_dds, "skip the runs over DDS");
   cmd->add_flag("--no-report", no_report, "skip tools/section5_report.py");
   cmd->callback([] {
-    s.profile = reproduce::ProfileNamed(profile);
+    s.study = reproduce::LoadStudyFile(study);
+    if (s.case_file.empty()) s.case_file = s.study.case_file;
+    if (s.gains_dir.empty()) s.gains_dir = s.study.gains_dir;
+    s.profile = s.study.ProfileNamed(profile);
     if (scenarios > 0) s.profile.scenarios_per_set = scenarios;
     if (retrain && no_retrain) throw InputError("--retrain and --no-retrain: expected one of them");
     if (retrain || no_retrain) s.profile.retrain = retrain;

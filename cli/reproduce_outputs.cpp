@@ -141,30 +141,11 @@ bool InterArea(const Mode& mode, const Case& grid) {
   return areas.size() >= 2;
 }
 
-// Gain files of the designs, and each design's evaluation beside it.
-const std::map<std::string, std::string>& GainFiles() {
-  static const std::map<std::string, std::string> files = {
-      {"SG", "sg"},
-      {"SG-Risk", "sg-risk"},
-      {"VSC", "vsc"},
-      {"VSC-Risk", "vsc-risk"},
-      {"SG-Risk-offline", "sg-risk-offline"},
-      {"VSC-Risk-offline", "vsc-risk-offline"},
-      {"DC-15", "vsc"},
-      {"DC-30", "vsc"},
-      {"VSC-Risk-c0.2", "vsc-risk-c0.2"},
-      {"VSC-Risk-c0.4", "vsc-risk-c0.4"},
-      {"VSC-Risk-c0.8", "vsc-risk-c0.8"},
-      {"VSC-Risk-offline-c0.2", "vsc-risk-offline-c0.2"},
-      {"VSC-Risk-offline-c0.4", "vsc-risk-offline-c0.4"},
-      {"VSC-Risk-offline-c0.8", "vsc-risk-offline-c0.8"},
-      {"VSC-OP", "vsc"},
-      {"VSC-Risk-OP", "vsc-risk"},
-      {"VSC-Risk-offline-OP", "vsc-risk-offline"},
-      {"VSC-PL", "vsc"},
-      {"VSC-Risk-PL", "vsc-risk-pl"},
-      {"VSC-Risk-offline-PL", "vsc-risk-offline-pl"}};
-  return files;
+// A design's file beside its gain: "<gain><suffix>" in the gains folder.
+fs::path GainFile(const Settings& s, const std::string& design, const std::string& suffix) {
+  const StudyDesign* d = s.study.Design(design);
+  if (d == nullptr) throw InputError(s.study.file + ": no design '" + design + "' in designs");
+  return fs::path(s.gains_dir) / (d->gain + suffix);
 }
 
 }  // namespace
@@ -173,58 +154,31 @@ std::map<std::string, DesignUnderTest> LoadDesigns(const Settings& s) {
   const Case grid = LoadCase(s.case_file);
   const int ng = static_cast<int>(grid.generators.size()), nv = static_cast<int>(grid.vscs.size());
   std::map<std::string, DesignUnderTest> designs;
-  designs["no-WADC"] = {"no-WADC", "", Eigen::MatrixXd(), std::nullopt};
-  for (const auto& [name, stem] : GainFiles()) {
-    const std::string file = (fs::path(s.gains_dir) / (stem + ".csv")).string();
-    if (!fs::exists(file)) {  // the studies that need it are not run (the report says so)
-      spdlog::warn("{}: the gain of design {} is missing (scripts/ship-designs.sh trains it)", file,
-                   name);
+  for (const StudyDesign& d : s.study.designs) {
+    if (d.gain.empty()) {
+      designs[d.name] = {d.name, "", Eigen::MatrixXd(), std::nullopt};
       continue;
     }
-    designs[name] = {name, file, LoadGain(file, ng, nv), std::nullopt};
+    const std::string file = GainFile(s, d.name, ".csv").string();
+    if (!fs::exists(file)) {  // the studies that need it are not run (the report says so)
+      spdlog::warn("{}: the gain of design {} is missing (scripts/ship-designs.sh trains it)", file,
+                   d.name);
+      continue;
+    }
+    // A compensator (DC-15, DC-30) wraps the risk-neutral VSC gain: it restores the undelayed
+    // loop that gain was designed for; the estimation errors are drawn per link and scenario.
+    designs[d.name] = {d.name, file, LoadGain(file, ng, nv), d.compensator};
   }
-  // Table II's four designs are what every figure compares: without them nothing runs.
-  for (const char* name : {"SG", "SG-Risk", "VSC", "VSC-Risk"}) {
+  for (const std::string& name : s.study.required) {
     if (!designs.count(name)) {
       throw InputError("--gains " + s.gains_dir + ": no gain of design " + name + " (expected " +
-                       (fs::path(s.gains_dir) / (GainFiles().at(name) + ".csv")).string() + ")");
+                       GainFile(s, name, ".csv").string() + ")");
     }
   }
-  // DC-15 and DC-30 wrap the risk-neutral VSC gain: the compensator restores the undelayed
-  // loop that gain was designed for; the estimation errors are drawn per link and scenario.
-  if (designs.count("DC-15")) designs["DC-15"].compensator = DelayCompensatorSpec{0.15, 15};
-  if (designs.count("DC-30")) designs["DC-30"].compensator = DelayCompensatorSpec{0.30, 30};
   return designs;
 }
 
 namespace {
-
-// Each design's training scenario (under scenarios/train/) and the one whose c and losses
-// judge it: a neutral design at its risk twin's c, so that L and lambda are the pair's.
-struct Training {
-  std::string stem, scenario, judged_by;
-};
-const std::vector<Training>& Trainings() {
-  static const std::vector<Training> t = {
-      {"sg", "sg.yaml", "sg-risk.yaml"},
-      {"sg-risk", "sg-risk.yaml", "sg-risk.yaml"},
-      {"vsc", "vsc.yaml", "vsc-risk.yaml"},
-      {"vsc-risk", "vsc-risk.yaml", "vsc-risk.yaml"},
-      {"sg-risk-offline", "sg-risk-offline.yaml", "sg-risk-offline.yaml"},
-      {"vsc-risk-offline", "vsc-risk-offline.yaml", "vsc-risk-offline.yaml"},
-      {"vsc-risk-c0.2", "extra/vsc-risk-c0.2.yaml", "extra/vsc-risk-c0.2.yaml"},
-      {"vsc-risk-c0.4", "extra/vsc-risk-c0.4.yaml", "extra/vsc-risk-c0.4.yaml"},
-      {"vsc-risk-c0.8", "extra/vsc-risk-c0.8.yaml", "extra/vsc-risk-c0.8.yaml"},
-      {"vsc-risk-pl", "extra/vsc-risk-pl.yaml", "extra/vsc-risk-pl.yaml"},
-      {"vsc-risk-offline-c0.2", "extra/vsc-risk-offline-c0.2.yaml",
-       "extra/vsc-risk-offline-c0.2.yaml"},
-      {"vsc-risk-offline-c0.4", "extra/vsc-risk-offline-c0.4.yaml",
-       "extra/vsc-risk-offline-c0.4.yaml"},
-      {"vsc-risk-offline-c0.8", "extra/vsc-risk-offline-c0.8.yaml",
-       "extra/vsc-risk-offline-c0.8.yaml"},
-      {"vsc-risk-offline-pl", "extra/vsc-risk-offline-pl.yaml", "extra/vsc-risk-offline-pl.yaml"}};
-  return t;
-}
 
 // Runs `command` with its output to `out` and its log to `log`.
 void RunOrThrow(const std::string& command, const fs::path& out, const fs::path& log) {
@@ -277,33 +231,38 @@ std::string RetrainDesigns(const Settings& s) {
   const fs::path gains = fs::path(s.out) / "gains", runs = fs::path(s.out) / "designs";
   fs::create_directories(gains);
   fs::create_directories(runs);
-  const std::string train = std::string(WADC_SOURCE_DIR) + "/scenarios/train/";
   const std::string wadc = ProgramPath("wadc");
+  // Each gain once, from the first design that names its training (VSC-OP reuses VSC's).
+  std::vector<const StudyDesign*> trained;
+  std::set<std::string> stems;
+  for (const StudyDesign& d : s.study.designs) {
+    if (!d.train.empty() && stems.insert(d.gain).second) trained.push_back(&d);
+  }
   const auto start = std::chrono::steady_clock::now();
-  int trained = 0;
-  for (std::size_t n = 0; n < Trainings().size(); ++n) {
-    const Training& t = Trainings()[n];
-    const fs::path run = runs / t.stem;
+  int done = 0;
+  for (std::size_t n = 0; n < trained.size(); ++n) {
+    const StudyDesign& d = *trained[n];
+    const fs::path run = runs / d.gain;
     if (!fs::exists(run / "K.csv")) {
       const double elapsed = SecondsSince(start);
-      spdlog::info("designs: training {} ({}/{}){}", t.stem, n + 1, Trainings().size(),
-                   trained > 0 ? fmt::format(", about {:.0f} s left",
-                                             elapsed / trained * (Trainings().size() - n))
-                               : "");
+      spdlog::info("designs: training {} ({}/{}){}", d.gain, n + 1, trained.size(),
+                   done > 0
+                       ? fmt::format(", about {:.0f} s left", elapsed / done * (trained.size() - n))
+                       : "");
       fs::remove_all(run);  // a training killed before its K starts again
-      TrainDesign(s, train + t.scenario, run, runs / (t.stem + ".log"));
-      ++trained;
+      TrainDesign(s, d.train, run, runs / (d.gain + ".log"));
+      ++done;
     }
-    CopyFile(run / "K.csv", gains / (t.stem + ".csv"));
-    CopyFile(run / "curve.csv", gains / (t.stem + ".curve.csv"));
-    const fs::path evaluation = gains / (t.stem + ".evaluation.json");
+    CopyFile(run / "K.csv", gains / (d.gain + ".csv"));
+    CopyFile(run / "curve.csv", gains / (d.gain + ".curve.csv"));
+    const fs::path evaluation = gains / (d.gain + ".evaluation.json");
     if (!fs::exists(evaluation)) {
-      const TrainingScenario judge = LoadTrainingScenario(train + t.judged_by);
+      const TrainingScenario judge = LoadTrainingScenario(d.judged_by);
       const fs::path partial = evaluation.string() + ".tmp";
       // By evaluate's defaults, as every shipped design is judged; the pair's c only sets L.
       RunOrThrow(fmt::format("'{}' evaluate '{}' --gain '{}' --c {} --json", wadc, judge.case_file,
-                             (gains / (t.stem + ".csv")).string(), judge.tolerance_c),
-                 partial, runs / (t.stem + ".evaluation.log"));
+                             (gains / (d.gain + ".csv")).string(), judge.tolerance_c),
+                 partial, runs / (d.gain + ".evaluation.log"));
       fs::rename(partial, evaluation);
     }
   }
@@ -311,36 +270,27 @@ std::string RetrainDesigns(const Settings& s) {
 }
 
 void WriteTraces(const Settings& s, const std::map<std::string, DesignUnderTest>& designs) {
-  const Rows delay = StudyRows(s, "delay");
-  WriteTrace(s, designs, "fig4",
-             "VSC-Risk vs the delay-compensated DC-15 and DC-30, the worst 0.10 s scenario",
-             Compared(delay, "delay-0.10", {"VSC-Risk", "DC-15", "DC-30", "VSC-Risk-offline"}));
-  std::vector<Curve> by_delay;
-  for (const char* set : {"delay-0.02", "delay-0.06", "delay-0.10"}) {
-    const std::string h = std::string(set).substr(6);
-    by_delay.push_back({"h_max=" + h, set, WorstScenario(delay, set, {"VSC-Risk"}), "VSC-Risk"});
-  }
-  WriteTrace(s, designs, "fig5", "VSC-Risk at three delay bounds, each its worst scenario",
-             by_delay);
-  WriteTrace(s, designs, "fig6",
-             "VSC vs VSC-Risk (and its offline twin), the worst 0.10 s scenario",
-             Compared(delay, "delay-0.10", {"VSC", "VSC-Risk", "VSC-Risk-offline"}));
-  WriteTrace(s, designs, "fig7", "SG-Risk vs VSC-Risk (and their offline twins), the worst 0.10 s",
-             Compared(delay, "delay-0.10",
-                      {"SG-Risk", "VSC-Risk", "SG-Risk-offline", "VSC-Risk-offline"}));
-  const auto ran = [&s](const std::string& study) {
-    return fs::exists(fs::path(s.out) / "results" / (study + ".csv"));
-  };
-  if (ran("operating_point")) {
-    WriteTrace(s, designs, "fig11",
-               "VSC-OP vs VSC-Risk-OP at a 5 % operating-point perturbation with line outages",
-               Compared(StudyRows(s, "operating_point"), "op-5",
-                        {"VSC-OP", "VSC-Risk-OP", "VSC-Risk-offline-OP"}));
-  }
-  if (ran("packet_loss")) {
-    WriteTrace(s, designs, "fig13", "VSC-PL vs VSC-Risk-PL at p = 5 % (losses per link and step)",
-               Compared(StudyRows(s, "packet_loss"), "pl-5",
-                        {"VSC-PL", "VSC-Risk-PL", "VSC-Risk-offline-PL"}));
+  for (const TraceSpec& t : s.study.traces) {
+    if (!fs::exists(fs::path(s.out) / "results" / (t.study + ".csv"))) {
+      spdlog::info("traces: {} left out, study {} did not run", t.figure, t.study);
+      continue;
+    }
+    const Rows rows = StudyRows(s, t.study);
+    std::vector<std::string> present;
+    for (const std::string& d : t.designs) {
+      if (designs.count(d)) present.push_back(d);
+    }
+    if (present.empty()) continue;
+    std::vector<Curve> curves;
+    if (!t.set.empty()) {
+      curves = Compared(rows, t.set, present);
+    } else {  // one design, each bound its worst scenario
+      for (const std::string& set : t.worst_of) {
+        const std::string column = fmt::format("h_max={:.2f}", s.study.Set(set).max_delay_s);
+        curves.push_back({column, set, WorstScenario(rows, set, present), present.front()});
+      }
+    }
+    WriteTrace(s, designs, t.figure, t.caption, curves);
   }
 }
 
@@ -348,8 +298,10 @@ void WriteModes(const Settings& s, const std::map<std::string, DesignUnderTest>&
   const LinearizedCase lc = LinearizeCase(LoadCase(s.case_file), ModelOrder::kFourth,
                                           ExciterChoice::kPaper, kControlStepS);
   std::string csv = "design,real,imag,freq_hz,damping,inter_area\n";
-  for (const std::string name :
-       {"open-loop", "SG", "SG-Risk", "VSC", "VSC-Risk", "SG-Risk-offline", "VSC-Risk-offline"}) {
+  std::vector<std::string> names = {"open-loop"};
+  names.insert(names.end(), s.study.modes.begin(), s.study.modes.end());
+  for (const std::string& name : names) {
+    if (name != "open-loop" && !designs.count(name)) continue;  // its gain is missing
     Eigen::MatrixXd k = Eigen::MatrixXd::Zero(lc.linear.b.cols(), lc.linear.a.rows());
     if (name != "open-loop") k.topRows(designs.at(name).gain.rows()) = designs.at(name).gain;
     const Eigen::MatrixXd a = lc.linear.a - lc.linear.b * k;
@@ -366,10 +318,9 @@ void WriteModes(const Settings& s, const std::map<std::string, DesignUnderTest>&
 void WriteCurvesAndRisk(const Settings& s) {
   const fs::path curves = fs::path(s.out) / "curves";
   fs::create_directories(curves);
-  for (const std::string name :
-       {"SG", "SG-Risk", "VSC", "VSC-Risk", "SG-Risk-offline", "VSC-Risk-offline"}) {
-    CopyFile(fs::path(s.gains_dir) / (GainFiles().at(name) + ".curve.csv"),
-             curves / (name + ".curve.csv"));
+  for (const std::string& name : s.study.curves) {
+    const fs::path curve = GainFile(s, name, ".curve.csv");
+    if (fs::exists(curve)) CopyFile(curve, curves / (name + ".curve.csv"));
   }
   // The no-WADC cost on the training's terms: the design model, the training disturbance.
   TrainingScenario t;
@@ -382,11 +333,8 @@ void WriteCurvesAndRisk(const Settings& s) {
       objective.EvaluateExpected(Eigen::MatrixXd::Zero(lc.linear.b.cols(), 4 * ng)).cost.r0();
   WriteFileAtomically((curves / "no-wadc.json").string(), json{{"R0", r0}}.dump(2) + "\n");
   std::string rc = "design,R0,Rc,Rc_standard_error,c,lambda\n";
-  for (const std::string name :
-       {"SG", "SG-Risk", "VSC", "VSC-Risk", "SG-Risk-offline", "VSC-Risk-offline", "VSC-Risk-c0.2",
-        "VSC-Risk-c0.4", "VSC-Risk-c0.8", "VSC-Risk-PL", "VSC-Risk-offline-c0.2",
-        "VSC-Risk-offline-c0.4", "VSC-Risk-offline-c0.8", "VSC-Risk-offline-PL"}) {
-    const fs::path file = fs::path(s.gains_dir) / (GainFiles().at(name) + ".evaluation.json");
+  for (const std::string& name : s.study.risk) {
+    const fs::path file = GainFile(s, name, ".evaluation.json");
     if (!fs::exists(file)) {
       spdlog::warn(
           "{}: no evaluation of {} (wadc evaluate ... --json writes it); left out of rc.csv",
@@ -447,21 +395,30 @@ double PeakBus3(const fs::path& csv, double nominal_hz) {
 }  // namespace
 
 void RunOverDds(const Settings& s, const std::map<std::string, DesignUnderTest>& designs) {
-  const Rows delay = StudyRows(s, "delay");
+  const std::string& set = s.study.dds_set;
+  Rows runs;  // every study's runs on the set
+  for (const StudySpec& study : s.study.studies) {
+    const fs::path csv = fs::path(s.out) / "results" / (study.name + ".csv");
+    if (!fs::exists(csv)) continue;
+    for (auto& row : ReadRows(csv.string())) {
+      if (row.at("set") == set) runs.push_back(std::move(row));
+    }
+  }
   const double nominal_hz = LoadCase(s.case_file).frequency_hz;
   // What the network path adds in realtime: grid_sim's tick lateness and the age of the
   // commands it applied (99th percentiles; lockstep has no clock to be late against).
   std::string csv =
       "design,scenario,run,msfd_coi_hz2,peak_bus3_hz,seen_freq_hz,seen_damping,completed,"
-      "tick_lateness_ms_p99,command_age_steps_p99\n";
+      "tick_lateness_ms_p99,command_age_steps_p99,command_age_s_p99\n";
   const int total =
       2 * s.profile.dds_worst_per_design * static_cast<int>(s.profile.dds_designs.size());
   int done = 0, ran = 0;  // ran: this time, not found done before (the pace of the estimate)
   const auto start = std::chrono::steady_clock::now();
   for (const std::string& name : s.profile.dds_designs) {
     std::vector<std::pair<double, const std::map<std::string, std::string>*>> ranked;
-    for (const auto& row : delay) {
-      if (row.at("set") == "delay-0.10" && row.at("design") == name)
+    std::set<std::string> seen;  // a design on the set in two studies ran the same
+    for (const auto& row : runs) {
+      if (row.at("design") == name && seen.insert(row.at("scenario")).second)
         ranked.push_back({Severity(row), &row});
     }
     std::sort(ranked.begin(), ranked.end(),
@@ -469,7 +426,9 @@ void RunOverDds(const Settings& s, const std::map<std::string, DesignUnderTest>&
     ranked.resize(std::min<std::size_t>(ranked.size(), s.profile.dds_worst_per_design));
     for (const auto& [severity, row] : ranked) {
       const std::string& scenario = row->at("scenario");
-      csv += fmt::format("{},{},in-process,{},{},{},{},{},,\n", name, scenario,
+      // The age in seconds, to hold against the design's delay margin.
+      const double step_s = LoadScenario(ScenarioFile(s, set, scenario)).step_s;
+      csv += fmt::format("{},{},in-process,{},{},{},{},{},,,\n", name, scenario,
                          row->at("msfd_coi_hz2"), row->at("peak_bus3_hz"), row->at("seen_freq_hz"),
                          row->at("seen_damping"), row->at("completed"));
       for (const bool realtime : {false, true}) {
@@ -480,14 +439,14 @@ void RunOverDds(const Settings& s, const std::map<std::string, DesignUnderTest>&
         if (!fs::exists(dir / "run" / "summary.json")) {
           const double elapsed = SecondsSince(start);
           spdlog::info(
-              "dds: {} on delay-0.10/{} in {} (run {} of {}{})", name, scenario,
+              "dds: {} on {}/{} in {} (run {} of {}{})", name, set, scenario,
               realtime ? "realtime" : "lockstep", done + 1, total,
               ran > 0 ? fmt::format(", about {:.0f} s left", elapsed / ran * (total - done)) : "");
           // A process of its own per run: Fast DDS keeps the XML profiles a process loaded.
-          const std::string command = fmt::format(
-              "'{}' launch '{}' --out '{}' --no-plot > '{}' 2>&1", ProgramPath("wadc"),
-              LaunchScenario(s, "delay-0.10", scenario, designs.at(name), realtime, dir),
-              (dir / "run").string(), (dir / "launch.log").string());
+          const std::string command =
+              fmt::format("'{}' launch '{}' --out '{}' --no-plot > '{}' 2>&1", ProgramPath("wadc"),
+                          LaunchScenario(s, set, scenario, designs.at(name), realtime, dir),
+                          (dir / "run").string(), (dir / "launch.log").string());
           const int code = std::system(command.c_str());
           ++ran;
           if (code != 0)
@@ -508,14 +467,15 @@ void RunOverDds(const Settings& s, const std::map<std::string, DesignUnderTest>&
           return realtime && pace.at(key).is_number() ? Number(pace.at(key).get<double>())
                                                       : std::string();
         };
-        csv += fmt::format("{},{},{},{},{},{},{},{:d},{},{}\n", name, scenario,
-                           realtime ? "realtime" : "lockstep",
-                           Number(m.at("msfd_coi_hz2").get<double>()),
-                           Number(PeakBus3(dir / "run" / "trajectory.csv", nominal_hz)),
-                           seen.empty() ? "" : Number(seen[0].at("freq_hz").get<double>()),
-                           seen.empty() ? "" : Number(seen[0].at("damping").get<double>()),
-                           grid.at("failure").get<std::string>().empty(),
-                           percentile("tick_lateness_ms_p99"), percentile("command_age_steps_p99"));
+        const std::string age = percentile("command_age_steps_p99");
+        csv += fmt::format(
+            "{},{},{},{},{},{},{},{:d},{},{},{}\n", name, scenario,
+            realtime ? "realtime" : "lockstep", Number(m.at("msfd_coi_hz2").get<double>()),
+            Number(PeakBus3(dir / "run" / "trajectory.csv", nominal_hz)),
+            seen.empty() ? "" : Number(seen[0].at("freq_hz").get<double>()),
+            seen.empty() ? "" : Number(seen[0].at("damping").get<double>()),
+            grid.at("failure").get<std::string>().empty(), percentile("tick_lateness_ms_p99"), age,
+            age.empty() ? "" : Number(std::stod(age) * step_s));
       }
     }
   }

@@ -11,5 +11,5 @@ $SUDO apt-get install -y --no-install-recommends \
   libeigen3-dev liblbfgspp-dev libtinyxml2-dev libsundials-dev libyaml-cpp-dev \
   googletest libgtest-dev libbenchmark-dev \
   libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev libssl-dev openssl \
-  python3 python3-matplotlib python3-numpy python3-scipy \
+  python3 python3-matplotlib python3-numpy python3-scipy python3-yaml \
   tshark

@@ -8,7 +8,8 @@
 #                                        offline-statistics risk designs beside them, and
 #                                        Section V's extra designs (scenarios/train/extra/:
 #                                        VSC-Risk at c = 0.2, 0.4 and 0.8 Rc(VSC), VSC-Risk-PL,
-#                                        and the same in the offline formulation)
+#                                        VSC-Risk with statistics at 0.2 s delays, and the same
+#                                        in the offline formulation)
 #   scripts/ship-designs.sh vsc-risk-pl  the designs named
 # The risk designs' c is 0.6 Rc of their neutral twin by `wadc evaluate` (see their files).
 set -euo pipefail
@@ -20,7 +21,7 @@ mkdir -p "$runs"
 designs=("$@")
 [ ${#designs[@]} -gt 0 ] || designs=(sg vsc sg-risk vsc-risk sg-risk-offline vsc-risk-offline
   vsc-risk-c0.2 vsc-risk-c0.4 vsc-risk-c0.8 vsc-risk-pl vsc-risk-offline-c0.2 vsc-risk-offline-c0.4
-  vsc-risk-offline-c0.8 vsc-risk-offline-pl)
+  vsc-risk-offline-c0.8 vsc-risk-offline-pl vsc-risk-h0.2 vsc-risk-offline-h0.2)
 scenario_of() { [ -f "scenarios/train/$1.yaml" ] && echo "scenarios/train/$1.yaml" || echo "scenarios/train/extra/$1.yaml"; }
 # The training scenario whose c the evaluation uses, so that L and lambda are the pair's.
 judge_of() { case $1 in sg|vsc) echo "scenarios/train/$1-risk.yaml" ;; *) scenario_of "$1" ;; esac; }

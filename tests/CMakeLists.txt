@@ -123,7 +123,7 @@ gtest_discover_tests(wadc_pmu_stations_tests DISCOVERY_TIMEOUT 60)
 
 # What the launch's summary reads of the agents' reports, and a report it cannot read;
 # the warning of a plain run across hosts.
-add_executable(wadc_cli_tests run_summary_test.cpp launch_warning_test.cpp)
+add_executable(wadc_cli_tests run_summary_test.cpp launch_warning_test.cpp study_file_test.cpp)
 target_link_libraries(wadc_cli_tests PRIVATE wadc_commands GTest::gtest_main)
 gtest_discover_tests(wadc_cli_tests DISCOVERY_TIMEOUT 60)
 

@@ -348,6 +348,17 @@ TEST(Sweep, AKilledRunResumesWithoutRedoingFinishedRuns) {
   EXPECT_THAT(table, HasSubstr("delay,set,0.1,s0,VSC,1,0,0.5,"))
       << "the torn run redone, to the end";
   EXPECT_EQ(RunSweep(jobs, designs, options, csv), 0) << "a finished table is not redone";
+  // A design added to the study: only its runs are done, the finished ones stand.
+  std::vector<DesignUnderTest> more = designs;
+  more.push_back({"VSC-again", "vsc.csv", designs[1].gain, std::nullopt});
+  for (int n = 0; n < 3; ++n) {
+    jobs.push_back({"delay", "set", 0.1, "s" + std::to_string(n), jobs[2 * n].scenario_file, 2});
+  }
+  EXPECT_EQ(RunSweep(jobs, more, options, csv), 3);
+  const std::string grown = test::ReadFile(csv);
+  EXPECT_EQ(std::count(grown.begin(), grown.end(), '\n'), 10);  // header + 9 runs
+  EXPECT_THAT(grown,
+              HasSubstr("delay,set,0.1,s0,no-WADC,1,0,0.5,1,0,1,0,0,0,0,0,inf,,,12345.000\n"));
   std::filesystem::remove_all(dir);
 }
 

@@ -15,6 +15,8 @@ import shutil
 import subprocess
 import sys
 
+import yaml
+
 import dds_test_support
 
 
@@ -51,9 +53,9 @@ def check_outputs(out):
         assert (out / "figures" / f"{fig}.png").is_file(), f"{fig}.png missing"
     delay = rows(out / "results" / "delay.csv")
     designs = {r["design"] for r in delay}
-    # Table II's four, the DCs, no WADC and the paper's offline formulation of the risk pair.
-    expected = {"no-WADC", "SG", "SG-Risk", "VSC", "VSC-Risk", "DC-15", "DC-30",
-                "SG-Risk-offline", "VSC-Risk-offline"}
+    # Every design the study file's delay study names (all their gains are shipped).
+    study = yaml.safe_load((out / "study.yaml").read_text())
+    expected = set(next(s for s in study["studies"] if s["name"] == "delay")["designs"])
     assert designs == expected, designs
     assert {float(r["level"]) for r in delay} == set(DELAY_BOUNDS_S), delay
     assert len(delay) == len(DELAY_BOUNDS_S) * 2 * len(expected), len(delay)

@@ -742,7 +742,7 @@ class RegimeMap(unittest.TestCase):
         text = regime.paragraph(rows, delay.levels())
         self.assertIn("VSC-Risk against VSC pays on mean objective at h_max 0.1, 0.3 s "
                       f"(largest at 0.1 s: {-100 * self.BETTER:+.1f} %", text)
-        self.assertIn("it costs on nowhere", text)
+        self.assertIn("it costs nowhere", text)
         self.assertIn("Not in this run: offline statistics", text)
 
 

@@ -4,6 +4,9 @@
 Usage: tools/section5_report.py RUN_DIR [--design-table FILE]
 
 Reads in RUN_DIR (every input may be absent; what depends on it then says "not run"):
+  study.yaml                      the study file the run was made with (else the shipped
+                                  scenarios/reproduce/section5.yaml): its studies, trace
+                                  captions and offline formulation
   manifest.json                   the run's settings, printed at the top of the report
   results/<study>.csv             one row per (scenario, design) of the studies delay,
                                   tolerance, operating_point, packet_loss, packet_loss_slot
@@ -64,6 +67,7 @@ from section5.diagnostics import make_diagnostics
 from section5.figures import make_figures
 from section5.inputs import DESIGN_TABLE, InputError, load_inputs
 from section5.output import csv_text, write_atomic
+from section5.paper import use_study
 from section5.report import report
 from section5.tables import FULL_SPECTRUM, full_spectrum_text
 
@@ -77,6 +81,12 @@ def main(argv=None):
     run = args.run_dir
     if not run.is_dir():
         print(f"section5_report.py: {run}: not a folder", file=sys.stderr)
+        return 2
+    try:
+        if (run / "study.yaml").is_file():  # the study the run was made with
+            use_study(run / "study.yaml")
+    except ValueError as e:
+        print(f"section5_report.py: {e}", file=sys.stderr)
         return 2
     try:
         inputs = load_inputs(run, args.design_table)

@@ -43,14 +43,16 @@ int Fields(const std::string& line) {
   return static_cast<int>(std::count(line.begin(), line.end(), ',')) + 1;
 }
 
-// The rows a killed run already wrote, by key; a line cut short by the kill is dropped.
-std::map<std::string, std::string> Resumed(const std::string& partial) {
+// The rows a killed run already wrote, or a finished table holds, by key; a line cut short
+// by a kill is dropped, and so is a table's header.
+std::map<std::string, std::string> Resumed(const std::string& file) {
   std::map<std::string, std::string> rows;
-  std::ifstream in(partial);
+  std::ifstream in(file);
   std::string line;
   const int columns = Fields(kSweepColumns);
   while (std::getline(in, line)) {
     if (in.eof() || Fields(line) != columns) continue;  // no newline: torn by a kill
+    if (line == kSweepColumns) continue;
     std::istringstream fields(line);
     std::string study, set, level, scenario, design;
     std::getline(fields, study, ',');
@@ -80,9 +82,10 @@ RunsFn InProcessRuns(int threads) {
 
 int RunSweep(const std::vector<SweepJob>& jobs, const std::vector<DesignUnderTest>& designs,
              const SweepOptions& options, const std::string& csv) {
-  if (std::filesystem::exists(csv)) return 0;  // finished before
   const std::string partial = csv + ".partial";
-  std::map<std::string, std::string> rows = Resumed(partial);
+  // A finished table's runs stand: a study given more designs or scenarios runs only those.
+  std::map<std::string, std::string> rows = Resumed(csv);
+  rows.merge(Resumed(partial));
   const int resumed = static_cast<int>(rows.size());
   {  // rewrite the partial file without a torn line, then append to it
     std::string kept;
@@ -97,6 +100,10 @@ int RunSweep(const std::vector<SweepJob>& jobs, const std::vector<DesignUnderTes
     if (rows.count(Key(job.set, job.scenario, design.name))) continue;
     todo.push_back(j);
     runs.push_back({job.set + "/" + job.scenario + " " + design.name, job.scenario_file, &design});
+  }
+  if (runs.empty() && std::filesystem::exists(csv)) {
+    std::filesystem::remove(partial);
+    return 0;  // finished before
   }
   std::ofstream append(partial, std::ios::app);
   if (!append) throw InputError(partial + ": cannot append");

@@ -410,7 +410,7 @@ class Stats:
 def ordered(designs):
     """Designs in the paper's order, unknown ones after in their order of appearance."""
     unique = list(dict.fromkeys(designs))
-    known = [d for d in DESIGN_ORDER if d in unique]
+    known = [d for d in DESIGN_ORDER + tuple(OFFLINE.values()) if d in unique]
     return known + [d for d in unique if d not in known]
 
 

@@ -1,18 +1,25 @@
-"""What Section V of the paper has: its studies, designs and figures' axes and captions."""
+"""What Section V of the paper has: its studies, designs and figures' axes and captions.
 
-STUDIES = ("delay", "tolerance", "operating_point", "packet_loss", "packet_loss_slot")
-TRAINED = ("SG", "SG-Risk", "VSC", "VSC-Risk")
+The studies' names, the trace figures' captions and the offline formulation's designs come
+from the study file `wadc reproduce` ran (its copy RUN/study.yaml, else the shipped
+scenarios/reproduce/section5.yaml): `use_study` fills them in place, so every module that
+imported them sees the run's."""
+from pathlib import Path
+
+import yaml
+
+STUDY_FILE = Path(__file__).resolve().parents[2] / "scenarios/reproduce/section5.yaml"
+STUDIES = []        # results/<study>.csv, in the study file's order
+TRACE_FIGURES = {}  # figure -> caption
 # The paper's formulation of each risk design (statistics of xi' frozen at the start gain):
 # every claim is judged twice, the second time with these standing in for their twins.
-OFFLINE = {"SG-Risk": "SG-Risk-offline", "VSC-Risk": "VSC-Risk-offline",
-           "VSC-Risk-c0.2": "VSC-Risk-offline-c0.2", "VSC-Risk-c0.4": "VSC-Risk-offline-c0.4",
-           "VSC-Risk-c0.8": "VSC-Risk-offline-c0.8", "VSC-Risk-OP": "VSC-Risk-offline-OP",
-           "VSC-Risk-PL": "VSC-Risk-offline-PL"}
+OFFLINE = {}
+TRAINED = ("SG", "SG-Risk", "VSC", "VSC-Risk")
 GAIN_FOLLOWING = "gain-following"  # the project's: each gain its own statistics
 FORMULATIONS = ((GAIN_FOLLOWING, {}), ("offline", OFFLINE))
 DESIGN_ORDER = ("no-WADC", "SG", "SG-Risk", "VSC", "VSC-Risk", "DC-15", "DC-30",
                 "VSC-Risk-c0.2", "VSC-Risk-c0.4", "VSC-Risk-c0.8", "VSC-OP", "VSC-Risk-OP",
-                "VSC-PL", "VSC-Risk-PL") + tuple(OFFLINE.values())
+                "VSC-PL", "VSC-Risk-PL")  # then the offline designs
 DDS_RUNS = ("in-process", "lockstep", "realtime")
 LEVEL_AXIS = {"delay": "maximum delay h_max (s)", "tolerance": "c / Rc(VSC)",
               "operating_point": "VSC injection perturbation (%)",
@@ -63,12 +70,32 @@ DEPARTURES = (
     ("optimizer", "L-BFGS with the exact gradient, run to convergence, instead of 15,000 "
      "SGDmax (ZOPG) iterations", "docs/training-format.md",
      "converged-designs-optimizer-lbfgs"),
-    ("risk statistics", "the statistics of ξ′ follow the gain (each gain its own W, m4) "
-     "instead of an offline analysis kept fixed", "docs/training-format.md",
-     "the-risks-statistics-follow-the-gain"),
+    ("risk statistics", "the shipped risk designs' statistics of ξ′ follow the gain (each "
+     "gain its own W, m4); the paper's offline statistics, kept fixed at the start gain, run "
+     "beside them as the -offline designs, and every claim is judged for both",
+     "docs/training-format.md", "the-risks-statistics-follow-the-gain"),
     ("exciter model", "the paper's exciter (eq. 1d) on the 6th-order test plant, regulating "
      "V_q; with it the open loop is unstable", "docs/scenario-format.md", "plant"),
     ("disturbance size", "a one-step impulse of N(0, 1 pu²) on every SG's exciter reference, "
      "the training's x0 (`impulse_amplitude_pu` 1)", "docs/reproduce.md",
      "the-test-sets-setsset"),
 )
+
+
+def use_study(path):
+    """The studies, trace captions and offline designs of the study file at path."""
+    try:
+        study = yaml.safe_load(Path(path).read_text())
+        studies = [s["name"] for s in study["studies"]]
+        captions = {t["figure"]: " ".join(t["caption"].split()) for t in study["traces"]}
+        offline = dict((study.get("formulations") or {}).get("offline") or {})
+    except (OSError, yaml.YAMLError, KeyError, TypeError) as e:
+        raise ValueError(f"{path}: not a study file ({e})") from None
+    STUDIES[:] = studies
+    TRACE_FIGURES.clear()
+    TRACE_FIGURES.update(captions)
+    OFFLINE.clear()
+    OFFLINE.update(offline)
+
+
+use_study(STUDY_FILE)

@@ -14,10 +14,13 @@ from .tables import table_margins
 from .words import NOISE, fmt
 
 # Formulation -> its (risk, neutral) pairs: statistics of ξ' that follow the gain while
-# training (the shipped designs) and statistics fixed offline at the start gain (the paper's).
+# training (the shipped designs) and statistics fixed offline at the start gain (the paper's);
+# the -h0.2 designs took their statistics at delays U[0, 0.2 s] instead of 0.1 s.
 FORMULATIONS = {
-    "gain-following statistics": (("VSC-Risk", "VSC"), ("SG-Risk", "SG")),
-    "offline statistics": (("VSC-Risk-offline", "VSC"), ("SG-Risk-offline", "SG")),
+    "gain-following statistics": (("VSC-Risk", "VSC"), ("SG-Risk", "SG"),
+                                  ("VSC-Risk-h0.2", "VSC")),
+    "offline statistics": (("VSC-Risk-offline", "VSC"), ("SG-Risk-offline", "SG"),
+                           ("VSC-Risk-offline-h0.2", "VSC")),
 }
 # (metric, statistic, label): the panels, left to right. "lost" is the rate of runs that
 # lost synchronism, over every scenario; the others are over the scenarios both completed.
@@ -109,9 +112,9 @@ def pair_sentence(rows, risk, neutral):
             hits = [r for r in mine if verdict(r) == kind]
             if hits:
                 parts[kind].append(hits_text(label, hits, kind))
-    pays = "; ".join(parts["pays"]) or "nowhere"
-    costs = "; ".join(parts["costs"]) or "nowhere"
-    return f"{risk} against {neutral} pays on {pays}; it costs on {costs}"
+    pays = f"pays on {'; '.join(parts['pays'])}" if parts["pays"] else "pays nowhere"
+    costs = f"costs on {'; '.join(parts['costs'])}" if parts["costs"] else "costs nowhere"
+    return f"{risk} against {neutral} {pays}; it {costs}"
 
 
 def paragraph(rows_by_formulation, levels, margins=None):

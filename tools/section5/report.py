@@ -7,13 +7,12 @@ from pathlib import Path
 
 from .claims import (DECISIVE, EVIDENCE, FORMULATION, HOLDS, PAPER, PROJECT, REASON,
                      REASON_LINE)
-from .paper import GAIN_FOLLOWING
-from .inputs import DDS_SCHEMA, ROOT
+from .inputs import DDS_SCHEMA, ROOT, NotRun
 from .output import MAX_CELL, md_table
 from .paired import PAIRING_RULE
-from .paper import DDS_RUNS, DEPARTURES, LEVEL_AXIS, STUDIES
+from .paper import DDS_RUNS, DEPARTURES, GAIN_FOLLOWING, LEVEL_AXIS, STUDIES
 from .reasons import CITES
-from .tables import modes_section, rc_section
+from .tables import modes_section, rc_section, table_margins
 from .words import fmt, relative
 
 # Claim id -> (the claim in a few words, where the paper shows it), for the summary table.
@@ -128,7 +127,34 @@ def dds_section(inputs):
             rows.append([design, scenario, q] + ["–" if v is None else fmt(v) for v in values]
                         + [f"{100 * worst:.2f} %" if math.isfinite(worst) else fmt(worst)])
     return head + md_table(["design", "scenario", "quantity"] + runs +
-                           ["largest difference from in-process"], rows)
+                           ["largest difference from in-process"], rows) + "\n\n" + \
+        command_ages_text(inputs)
+
+
+def command_ages_text(inputs):
+    """Whether the realtime runs' commands came older than the design's delay margin: past
+    it, the run measures the network path, not the design."""
+    aged = [r for r in inputs.dds.rows if r["run"] == "realtime"
+            and isinstance(r.get("command_age_s_p99"), float)
+            and math.isfinite(r["command_age_s_p99"])]
+    if not aged:
+        return "Command ages: not in dds.csv (no realtime run, or an older run folder)."
+    try:
+        margins = table_margins(inputs, sorted({r["design"] for r in aged}))
+    except NotRun as why:
+        return f"Command ages against the delay margins: not compared ({why})."
+    past = [f"{r['design']} {r['scenario']} ({fmt(r['command_age_s_p99'])} s against "
+            f"{fmt(margins[r['design']][0])} s)" for r in aged
+            if r["command_age_s_p99"] > margins[r["design"]][0]]
+    oldest = max(aged, key=lambda r: r["command_age_s_p99"])
+    if past:
+        return ("Realtime runs whose p99 command age exceeds their design's smallest delay "
+                "margin (design-table.json): " + "; ".join(past) + ". These runs measure the "
+                "network path past the margin and say nothing about the designs.")
+    return (f"Every realtime run's p99 command age is within its design's smallest delay "
+            f"margin (the oldest: {oldest['design']} {oldest['scenario']}, "
+            f"{fmt(oldest['command_age_s_p99'])} s against "
+            f"{fmt(margins[oldest['design']][0])} s): the runs compare the designs.")
 
 
 def diagnostics_section(diagnostics, claims):
