@@ -184,9 +184,8 @@ def regime_map(inputs, figdir):
         draw_panels(line, rows[name], pairs, margins)
         line[0].annotate(name, xy=(0, 1.15), xycoords="axes fraction", fontsize=10,
                          weight="bold")
-    handles, labels = axes[0, 0].get_legend_handles_labels()
-    fig.legend(handles, labels, loc="lower center", ncol=len(labels), fontsize=8)
-    fig.tight_layout(rect=(0, 0.06, 1, 1))
+        line[-1].legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.02, 1.0))  # its pairs
+    fig.tight_layout()
     save_figure(fig, figdir, "regime-map", HEADER,
                 [[name] + r for name, table in rows.items() for r in table])
     return Figure("regime-map", caption, note=paragraph(rows, delay.levels(), margins))
