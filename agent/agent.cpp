@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -51,7 +52,7 @@ class Agent::Impl {
         policy_(participant_, topic::kPolicy, topic::kPolicy),
         status_(participant_, topic::kStatus, topic::kStatus),
         measurement_(participant_, topic::kMeasurement, topic::kMeasurement),
-        links_(spec.name, static_cast<int>(s.grid.generators.size()), s.launch.command_deadline_s),
+        links_(spec.name, static_cast<int>(s.grid.generators.size()), LinkPatience(s)),
         latency_(static_cast<int>(s.grid.generators.size())),
         profile_({"waiting", "taking", "publishing PMU frames", "computing", "writing commands"}) {
     waiter_.Attach(clock_);
@@ -73,7 +74,10 @@ class Agent::Impl {
   }
 
   void Serve() {
-    const double silence_s = std::max(10.0, 10.0 * s_.launch.command_deadline_s);
+    // Strict lockstep: grid_sim holds the clock, silent, while a dead agent restarts.
+    const double silence_s =
+        std::max({10.0, 10.0 * s_.launch.command_deadline_s,
+                  s_.launch.strict() ? s_.launch.restart_timeout_s + 10.0 : 0.0});
     auto last_heard = Clock::now();
     const auto started = Clock::now();
     while (!finished_) {
@@ -185,6 +189,8 @@ class Agent::Impl {
     }
     if (!wams_.empty()) links_.Check(Clock::now());
     if (!announced_ && Ready()) {
+      // Ready once the run is under way: a restart, whose missed steps grid_sim sends again.
+      rejoining_ = rejoining_ || (running_ && s_.launch.strict());
       Announce(msg::kAgentReady, "");
       announced_ = true;
     }
@@ -218,15 +224,41 @@ class Agent::Impl {
       clock_seen_ = Clock::now();
       profile_.BeginStep(t);
     }
-    if (pmu_publishers_) {
+    // A step again (grid_sim's replay for a restarted agent): its frames are out already.
+    if (pmu_publishers_ && t > pmu_published_step_) {
       profile_.Switch(kPublishingPmu);
       pmu_publishers_->Publish(m);
+      pmu_published_step_ = t;
       profile_.Switch(kTaking);
+    }
+    if (rejoining_) {
+      ReceiveMissedFrames(m);
+      // Step by step: a burst of the steps sent again must not run past the channels' rings.
+      if (announced_) CommandSteps();
     }
     if (!emulated_links_) return;
     const Eigen::Map<const Eigen::VectorXd> x(m.wadc_state().data(),
                                               static_cast<Eigen::Index>(m.wadc_state().size()));
     for (Actuator& a : actuators_) a.ReceiveOwn(t, x);
+  }
+
+  // Strict lockstep, a restarted agent: the PMU frames of the steps grid_sim sends again went
+  // with the dead process. Over those steps (RestartReplaySteps after the first it heard),
+  // every SG's samples are also the measurement's states, the numbers its PMU sent
+  // (PmuPublishers; delays and losses are the receiving channel's), so that its actuators'
+  // channels hold what they held before the kill, and no step waits for a frame while the
+  // ring of the links' delays moves on.
+  void ReceiveMissedFrames(const msg::PlantMeasurement& m) {
+    const auto t = static_cast<long>(m.step());
+    if (t >= first_step_heard_ + replay_steps_) {
+      rejoining_ = false;
+      return;
+    }
+    const int ng = static_cast<int>(s_.grid.generators.size());
+    for (int g = 0; g < ng && kStates * (g + 1) <= static_cast<int>(m.wadc_state().size()); ++g) {
+      const Eigen::Map<const Eigen::Vector4d> x(m.wadc_state().data() + kStates * g);
+      for (Actuator& a : actuators_) a.Receive(g, t, x, x.allFinite());
+    }
   }
 
   void OnPmuFrame(WamsReader& r, const msg::PmuFrame& f) {
@@ -337,7 +369,9 @@ class Agent::Impl {
   void JoinIfFirst(long step) {
     if (heard_a_step_) return;
     heard_a_step_ = true;
+    first_step_heard_ = std::max(0L, step);
     if (step <= 0) return;
+    rejoining_ = s_.launch.strict();
     for (Actuator& a : actuators_) a.StartAt(step);
     spdlog::warn("{}: joined the run at step {}", spec_.name, step);
   }
@@ -443,6 +477,13 @@ class Agent::Impl {
     return report;
   }
 
+  // How long a PMU may stay behind the others before its link is down (LinkHealth): strict
+  // lockstep never goes on without a sample.
+  static double LinkPatience(const Scenario& s) {
+    return s.launch.strict() ? std::numeric_limits<double>::infinity()
+                             : s.launch.command_deadline_s;
+  }
+
   // More commands than a frame holds (a lockstep catch-up) go in several frames.
   static constexpr std::size_t kMaxCommandsPerFrame = 256;
 
@@ -465,6 +506,12 @@ class Agent::Impl {
   LatencyLog latency_;
   process::StepProfile profile_;
   bool heard_a_step_ = false;
+  long pmu_published_step_ = -1;  // the newest step whose PMU frames this agent sent
+  // Strict lockstep, restarted: its actuators take the SGs' samples from the measurement
+  // over the steps sent again (ReceiveMissedFrames).
+  bool rejoining_ = false;
+  long first_step_heard_ = 0;
+  long replay_steps_ = process::RestartReplaySteps(s_);
   Clock::time_point clock_seen_;  // when the newest step's measurement arrived
   bool announced_ = false;
   long wakeups_ = 0;        // the loop's: what a step costs in context switches

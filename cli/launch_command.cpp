@@ -311,6 +311,21 @@ nlohmann::json Refusals(const RunReports& reports) {
   return process::SumRefusals(refused);
 }
 
+// Whether the run is the in-process one: grid_sim applied every step's command (its
+// "equivalent"), and every actuator had every sample its steps wait for (no link taken down).
+bool Equivalent(const nlohmann::json& grid, const RunReports& reports) {
+  if (!grid.is_object() || !grid.value("equivalent", false) || !reports.unreported.empty())
+    return false;
+  for (const nlohmann::json& report : reports.agents) {
+    for (const nlohmann::json& actuator : report.value("actuators", nlohmann::json::array())) {
+      for (const nlohmann::json& link : actuator["links"]) {
+        if (link.value("steps_link_down", 0L) > 0) return false;
+      }
+    }
+  }
+  return true;
+}
+
 // summary.json: the run's figures over every process, its exit codes and grid_sim's report.
 nlohmann::json Summary(const LaunchRequest& r, const LaunchPlan& p, const RunReports& reports,
                        const ExitCodes& codes, const LaunchTimes& times) {
@@ -334,6 +349,7 @@ nlohmann::json Summary(const LaunchRequest& r, const LaunchPlan& p, const RunRep
   const long steps = grid.is_object() ? grid.value("steps", 0L) : 0L;
   const std::vector<nlohmann::json>& agents = reports.agents;
   return {{"scenario", r.scenario},
+          {"equivalent", Equivalent(grid, reports)},
           {"domain", p.domain},
           {"secure", !r.secure.empty()},
           {"host", r.host},
@@ -401,10 +417,17 @@ void PrintGridSimLines(const LaunchPlan& p, const RunReports& reports,
   if (!grid["failure"].get<std::string>().empty()) {
     fmt::print("        ended early: {}\n", grid["failure"].get<std::string>());
   }
+  if (p.scenario.launch.strict()) {
+    fmt::print("        strict lockstep: {} ({} clock holds)\n",
+               summary["equivalent"].get<bool>() ? "equivalent to the in-process run"
+                                                 : "NOT equivalent to the in-process run",
+               grid.value("clock_holds", nlohmann::json::array()).size());
+  }
 }
 
-// On grid_sim's host: summary.json, the plot, and the console lines.
-void Summarise(const LaunchRequest& r, const LaunchPlan& p, const ExitCodes& codes,
+// On grid_sim's host: summary.json, the plot, and the console lines. Returns whether the run
+// is the in-process one (summary.json's "equivalent").
+bool Summarise(const LaunchRequest& r, const LaunchPlan& p, const ExitCodes& codes,
                const LaunchTimes& times) {
   const RunReports reports = ReadReports(p);
   const nlohmann::json summary = Summary(r, p, reports, codes, times);
@@ -421,6 +444,7 @@ void Summarise(const LaunchRequest& r, const LaunchPlan& p, const ExitCodes& cod
         fmt::join(reports.unreported, ", "));
   }
   fmt::print("        wrote {}\n", (p.out / "summary.json").string());
+  return summary["equivalent"].get<bool>();
 }
 
 }  // namespace
@@ -437,6 +461,10 @@ std::string PlainAcrossHostsWarning(const LaunchHost& host, bool secure) {
       "docs/security.md",
       host.name, host.address);
 }
+
+// `wadc launch`'s exit code for a strict lockstep run that ended whole but not equivalent to
+// the in-process one (a command dropped: grid_sim.json's deadline_misses).
+constexpr int kNotEquivalent = 5;
 
 int RunLaunch(const LaunchRequest& r) {
   Scenario s = comm::LoadRunScenario(r.scenario);
@@ -464,9 +492,10 @@ int RunLaunch(const LaunchRequest& r) {
   RemoveStaleSharedMemory(plan.domain);
   if (!plan.Here("grid_sim")) return HostEnded(*plan.host, codes);
 
-  Summarise(r, plan, codes, times);
+  const bool equivalent = Summarise(r, plan, codes, times);
   if (comm::StopRequested()) return 130;
-  return grid_code < 0 ? 4 : grid_code;
+  if (grid_code != 0) return grid_code < 0 ? 4 : grid_code;
+  return plan.scenario.launch.strict() && !equivalent ? kNotEquivalent : 0;
 }
 
 void AddShmCleanCommand(CLI::App& app) {

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
+#include <thread>
 
 #include "comm/comm_error.hpp"
 #include "comm/endpoints.hpp"
@@ -47,6 +48,19 @@ struct DeadlineMiss {
   int node;
 };
 
+// Strict lockstep: a step whose commands kept the clock past command_deadline_s (a dead
+// agent's restart, a starved process), and how long.
+struct ClockHold {
+  long step;
+  double wall_s;
+  std::string waited_for;  // the nodes still missing when the hold began
+};
+
+// The measurements a restarted agent is sent again run at most this many steps ahead of
+// its commands: its reader keeps 8 (topics.xml, KEEP_LAST 8), and one it has not taken
+// would be replaced.
+constexpr long kReplayAheadSteps = 4;
+
 // The stepping loop's phases, for the step profile (process/step_profile.hpp).
 enum Phase { kOther, kWritingMeasurement, kWaitingForCommands, kTakingCommands, kPlant };
 
@@ -62,6 +76,7 @@ using ReportSource = AgentSource<comm::ReportReader>;
 struct CommandSource : AgentSource<CommandReader> {
   std::string topic;
   std::optional<process::CommandChecks> checks;
+  long newest_step_heard = -1;  // of any frame that came, admitted or not
 };
 
 }  // namespace
@@ -131,6 +146,8 @@ class GridServer::Impl {
       if (realtime) {
         CollectFreshest(t, started + std::chrono::duration_cast<WallClock::duration>(
                                          std::chrono::duration<double>((t + 1) * s_.step_s)));
+      } else if (s_.launch.strict()) {
+        if (!CollectAllCommands(t)) break;
       } else {
         CollectCommands(t);
       }
@@ -259,6 +276,121 @@ class GridServer::Impl {
     }
   }
 
+  // Strict lockstep: u for step t is every node's command. The clock holds while one is
+  // missing: an agent that died (its command writer's liveliness lease ran out) is waited
+  // for until its restart has caught up, up to restart_timeout_s; then the run fails.
+  // False when the run ends at this step (that failure, or a stop).
+  bool CollectAllCommands(long t) {
+    const auto started = WallClock::now();
+    bool holding = false;
+    while (true) {
+      Drain(t);
+      const std::string missing = MissingNodes(t);
+      if (missing.empty()) break;
+      const double waited_s = SecondsSince(started);
+      if (comm::StopRequested()) {
+        traj_.failure = "stopped by a signal at step " + std::to_string(t);
+        return false;
+      }
+      if (waited_s > s_.launch.restart_timeout_s) {
+        traj_.failure = fmt::format(
+            "strict lockstep: no command of {} for step {} within restart_timeout_s = {} s "
+            "(command writers not alive: {})",
+            missing, t, s_.launch.restart_timeout_s, NotAliveAgents());
+        return false;
+      }
+      if (!holding && waited_s > s_.launch.command_deadline_s) {
+        holding = true;
+        holds_.push_back({t, 0.0, missing});
+        spdlog::warn(
+            "grid_sim: step {}: holding the clock for {} (command writers not alive: {}); "
+            "waiting up to restart_timeout_s = {} s",
+            t, missing, NotAliveAgents(), s_.launch.restart_timeout_s);
+      }
+      profile_.Switch(kWaitingForCommands);
+      waiter_.Wait(std::chrono::milliseconds(100));
+      profile_.Switch(kOther);
+      WatchLiveliness(t);
+    }
+    if (holding) {
+      holds_.back().wall_s = SecondsSince(started);
+      spdlog::info("grid_sim: step {}: every command in after {:.2f} s; the clock goes on", t,
+                   holds_.back().wall_s);
+    }
+    for (int l = 0; l < num_nodes_; ++l) {
+      const auto found = pending_[l].find(t);
+      u_(l) = found->second;
+      pending_[l].erase(pending_[l].begin(), std::next(found));
+    }
+    return true;
+  }
+
+  // The nodes whose command of step t is not in, for the log; empty when all are.
+  std::string MissingNodes(long t) const {
+    std::string missing;
+    for (int l = 0; l < num_nodes_; ++l) {
+      if (pending_[l].count(t) == 0) missing += (missing.empty() ? "" : ", ") + node_id(l);
+    }
+    return missing;
+  }
+
+  // The agents whose command writer grid_sim sees no live writer of (the liveliness lease).
+  std::string NotAliveAgents() const {
+    std::string agents;
+    for (const CommandSource& c : commands_) {
+      eprosima::fastdds::dds::LivelinessChangedStatus status;
+      c.reader->get()->get_liveliness_changed_status(status);
+      if (status.alive_count == 0) agents += (agents.empty() ? "" : ", ") + c.agent;
+    }
+    return agents.empty() ? "none" : agents;
+  }
+
+  // Strict lockstep, an agent ready while the run is under way (a restart): the measurements
+  // of the steps its actuators' channels hold, again, oldest first, up to the step the clock
+  // holds at, each once it has commanded the one kReplayAheadSteps before. Its PMU frames of
+  // those steps went with the dead process; an agent of PMUs only is sent the newest step.
+  void ReplayTo(const std::string& agent) {
+    const auto source = std::find_if(commands_.begin(), commands_.end(),
+                                     [&agent](const CommandSource& c) { return c.agent == agent; });
+    const long newest = step_;
+    const long first =
+        source == commands_.end() ? newest : std::max(0L, newest - replay_steps_ + 1);
+    spdlog::info("grid_sim: {} is ready at step {}: sending it steps {}..{} again", agent, newest,
+                 first, newest);
+    AwaitMeasurementReaders();
+    if (source != commands_.end()) source->newest_step_heard = -1;  // the dead one's are past
+    for (long t = first; t <= newest; ++t) {
+      PublishMeasurement(t, traj_.steps[static_cast<std::size_t>(t)]);
+      if (source != commands_.end()) AwaitCommandOf(*source, t - kReplayAheadSteps);
+    }
+    replays_.push_back({{"agent", agent}, {"step", newest}, {"from_step", first}});
+  }
+
+  // Until the measurement writer knows every agent's reader (a reader that knows the writer
+  // first says ready; what the writer writes before it knows the reader is not sent), or
+  // kReplayTimeout.
+  void AwaitMeasurementReaders() {
+    const auto started = WallClock::now();
+    while (measurement_.matched() < static_cast<int>(expected_agents_.size()) &&
+           SecondsSince(started) < std::chrono::duration<double>(kReplayTimeout).count()) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+  }
+
+  // Until `source` sent a command of step t or later, or kReplayTimeout.
+  void AwaitCommandOf(const CommandSource& source, long t) {
+    const auto started = WallClock::now();
+    while (source.newest_step_heard < t && !comm::StopRequested()) {
+      if (SecondsSince(started) > std::chrono::duration<double>(kReplayTimeout).count()) {
+        spdlog::warn("grid_sim: {} sent no command of step {} after it was sent again",
+                     source.agent, t);
+        return;
+      }
+      waiter_.Wait(std::chrono::milliseconds(10));
+      DrainCommands(step_);
+    }
+  }
+
   // The command writers' liveliness (the topic's QoS): an agent that died, or came back, is
   // logged and reported with the step it was seen at.
   void WatchLiveliness(long t) {
@@ -328,7 +460,11 @@ class GridServer::Impl {
                               f.value().size()));
           continue;
         }
-        if (n > 0) profile_.Arrived(source.agent, static_cast<long>(f.step().back()));
+        if (n > 0) {
+          profile_.Arrived(source.agent, static_cast<long>(f.step().back()));
+          source.newest_step_heard =
+              std::max(source.newest_step_heard, static_cast<long>(f.step().back()));
+        }
         for (std::size_t k = 0; k < n; ++k) {
           const int l = f.control_node()[k];
           const auto step = static_cast<long>(f.step()[k]);
@@ -353,6 +489,17 @@ class GridServer::Impl {
   }
 
   void Drain(long t) {
+    DrainCommands(t);
+    for (const msg::AgentStatus& st : status_.Take()) {
+      if (st.state() == msg::kAgentFailed)
+        spdlog::error("grid_sim: {} failed: {}", st.agent(), st.message());
+      const bool run_agent = st.role() == msg::kRoleRunAgent && expected_agents_.count(st.agent());
+      if (st.state() == msg::kAgentReady && run_agent && s_.launch.strict()) ReplayTo(st.agent());
+    }
+  }
+
+  // The commands that came, kept by node and step; a node not waited for is again.
+  void DrainCommands(long t) {
     ForEachCommand([this, t](int l, long step, double value) {
       if (!present_[l]) {  // any command, even a late one: wait for this node again
         spdlog::info("grid_sim: {} is back (command for step {} at step {})", node_id(l), step, t);
@@ -361,10 +508,6 @@ class GridServer::Impl {
       if (step < t) return;  // late: that step is past
       pending_[l][step] = value;
     });
-    for (const msg::AgentStatus& st : status_.Take()) {
-      if (st.state() == msg::kAgentFailed)
-        spdlog::error("grid_sim: {} failed: {}", st.agent(), st.message());
-    }
   }
 
   // Every agent done or failed, and the report of each one done in the run folder.
@@ -461,7 +604,12 @@ class GridServer::Impl {
         {"fail_safe", s_.launch.fail_safe == LaunchOptions::FailSafe::kZero ? "zero" : "hold_last"},
         {"measures", process::MetricsJson(Measure(traj_, s_.grid),
                                           InterAreaModesSeen(traj_, LastDisturbanceEnd(s_)))},
+        {"lockstep",
+         s_.launch.lockstep == LaunchOptions::Lockstep::kStrict ? "strict" : "deadline"},
+        {"equivalent", Equivalent()},
         {"deadline_misses", misses},
+        {"clock_holds", HoldsJson()},
+        {"replays", replays_},
         {"command_liveliness_changes", liveliness_},
         {"payload_checks", checks_on_},
         {"refused", refused_.Json()},
@@ -477,6 +625,22 @@ class GridServer::Impl {
         {"peak_rss_kib", comm::Participant::PeakRssKib()}};
     WriteFileAtomically(run_dir_ + "/grid_sim.json", report.dump(2) + "\n");
   }
+
+  // Whether grid_sim's side of the run is the in-process one: lockstep to the horizon, every
+  // step with every command (no fail-safe input). The summary adds the actuators' side.
+  bool Equivalent() const {
+    return s_.launch.mode == LaunchOptions::TimeMode::kLockstep && traj_.failure.empty() &&
+           misses_.empty() && static_cast<long>(traj_.inputs.size()) == NumSteps(s_);
+  }
+
+  nlohmann::json HoldsJson() const {
+    nlohmann::json holds = nlohmann::json::array();
+    for (const ClockHold& h : holds_)
+      holds.push_back({{"step", h.step}, {"wall_s", h.wall_s}, {"waited_for", h.waited_for}});
+    return holds;
+  }
+
+  static constexpr std::chrono::milliseconds kReplayTimeout{2000};
 
   std::string node_id(int l) const {
     const int ng = static_cast<int>(s_.grid.generators.size());
@@ -505,6 +669,9 @@ class GridServer::Impl {
   Eigen::VectorXd u_;
   Trajectory traj_;
   std::vector<DeadlineMiss> misses_;
+  std::vector<ClockHold> holds_;
+  nlohmann::json replays_ = nlohmann::json::array();
+  long replay_steps_ = process::RestartReplaySteps(s_);
   nlohmann::json liveliness_ = nlohmann::json::array();
   std::vector<double> freshest_ = std::vector<double>(num_nodes_, 0.0);  // realtime
   std::vector<long> freshest_step_ = std::vector<long>(num_nodes_, -1);

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/control/structured_gain.hpp"
+#include "core/control/wams_attack.hpp"
 #include "core/error.hpp"
 
 namespace wadc::process {
@@ -122,6 +123,13 @@ const LaunchHost& HostNamed(const Scenario& s, const std::string& name) {
                      "' (the scenario has no hosts section)");
   throw InputError(fmt::format("{}: launch.hosts: no host '{}' (hosts: {})", s.file, name,
                                fmt::join(names, ", ")));
+}
+
+long RestartReplaySteps(const Scenario& s) {
+  const ChannelModel channel = ReceivingChannel(s, ScenarioLinks(s));
+  long lag = 0;
+  for (const WamsAttack& a : channel.attacks) lag = std::max(lag, a.LagSteps());
+  return channel.max_delay_steps() + 1 + lag + kRestartLossRunSteps;
 }
 
 }  // namespace wadc::process

@@ -35,6 +35,13 @@ int WamsReaders(const Scenario& s, int area_id);
 // The processes of a full launch by name: grid_sim, then AllAgents' names.
 std::vector<std::string> RunProcessNames(const Scenario& s);
 
+// Strict lockstep: the steps grid_sim sends a restarted agent again, up to the one the clock
+// holds at (grid_server.cpp, ReplayTo): its actuators' channels hold the links' delays and
+// the attacks' lags, and a sample lost on a link is held in its place (room for a run of
+// kRestartLossRunSteps losses).
+inline constexpr long kRestartLossRunSteps = 100;
+long RestartReplaySteps(const Scenario& s);
+
 // With `launch.hosts`: throws InputError naming the scenario and the field unless every
 // process of the run is on exactly one host and every name listed is one of the run's.
 void RequireHostsCoverRun(const Scenario& s);

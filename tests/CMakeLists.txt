@@ -215,6 +215,21 @@ add_test(NAME launch.agent_fault
           ${CMAKE_CURRENT_BINARY_DIR}/launch_agent_fault 42)
 set_tests_properties(launch.agent_fault PROPERTIES PASS_REGULAR_EXPRESSION "fault checks passed"
   RESOURCE_LOCK dds TIMEOUT 900)
+# The same kill under `launch.lockstep: deadline`: the dead agent's node gets the fail-safe.
+add_test(NAME launch.agent_fault_deadline
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fault_checks.py $<TARGET_FILE:wadc>
+          $<TARGET_FILE:area_agent> ${PROJECT_SOURCE_DIR}/scenarios/launch/agent_fault.yaml
+          ${CMAKE_CURRENT_BINARY_DIR}/launch_agent_fault_deadline 98 deadline)
+set_tests_properties(launch.agent_fault_deadline PROPERTIES
+  PASS_REGULAR_EXPRESSION "fault checks passed" RESOURCE_LOCK dds TIMEOUT 900)
+# Strict lockstep beside a busy loop, a 1 ms command deadline: equal to simulate, nothing
+# dropped; the deadline mode's summary says whether it stayed equivalent.
+add_test(NAME launch.strict_under_load
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/strict_lockstep_checks.py $<TARGET_FILE:wadc>
+          ${PROJECT_SOURCE_DIR}/scenarios/launch/equivalence.yaml
+          ${CMAKE_CURRENT_BINARY_DIR}/launch_strict_under_load 96)
+set_tests_properties(launch.strict_under_load PROPERTIES
+  PASS_REGULAR_EXPRESSION "strict lockstep checks passed" RESOURCE_LOCK dds TIMEOUT 300)
 # An attack on the WAMS (scenario section `attacks`) is applied where the network is, at
 # each receiver's link model: over DDS the same trajectory as in one process.
 add_test(NAME launch.attack_equivalence

@@ -26,6 +26,18 @@ def served(log):
     return int(lines[-1].split("served ")[1].split()[0]) if lines else 0
 
 
+def expect_same_trajectory(expected_dir, run_dir):
+    """The two runs' trajectory.csv are the same text: equal to the last digit."""
+    expected = (expected_dir / "trajectory.csv").read_text().splitlines()
+    got = (run_dir / "trajectory.csv").read_text().splitlines()
+    for row, (a, b) in enumerate(zip(expected, got)):
+        if a != b:
+            fail(f"{run_dir}/trajectory.csv differs from {expected_dir}'s at line {row + 1}")
+    if len(expected) != len(got):
+        fail(f"{run_dir}/trajectory.csv: {len(got)} lines, {expected_dir}'s {len(expected)}")
+    print(f"{run_dir}/trajectory.csv equals {expected_dir}'s ({len(got)} lines)")
+
+
 def shm_files():
     return {f for f in os.listdir("/dev/shm") if f.startswith(("fastrtps_", "fast_datasharing_", "sem.fastrtps_"))}
 

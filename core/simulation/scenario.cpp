@@ -352,16 +352,23 @@ std::vector<LaunchHost> ParseHosts(const YamlNode& n) {
   return hosts;
 }
 
-// launch: {mode, fail_safe, command_deadline_s, startup_timeout_s, domain, participant, topics,
-//          scheduling: {policy, priority}, processes: {area_agents, vsc_agents}, hosts}
+// launch: {mode, lockstep, fail_safe, command_deadline_s, restart_timeout_s, startup_timeout_s,
+//          domain, participant, topics, scheduling: {policy, priority}, processes: {area_agents,
+//          vsc_agents}, hosts}
 void ParseLaunch(const YamlNode& n, Scenario* s) {
   LaunchOptions& o = s->launch;
-  n.ExpectOnly({"mode", "fail_safe", "command_deadline_s", "startup_timeout_s", "domain",
-                "participant", "topics", "processes", "scheduling", "hosts"});
+  n.ExpectOnly({"mode", "lockstep", "fail_safe", "command_deadline_s", "restart_timeout_s",
+                "startup_timeout_s", "domain", "participant", "topics", "processes", "scheduling",
+                "hosts"});
   const std::string mode = n.String("mode", "lockstep");
   if (mode != "lockstep" && mode != "realtime") n.Fail("mode", "expected lockstep or realtime");
   o.mode =
       mode == "lockstep" ? LaunchOptions::TimeMode::kLockstep : LaunchOptions::TimeMode::kRealtime;
+  const std::string lockstep = n.String("lockstep", "strict");
+  if (lockstep != "strict" && lockstep != "deadline")
+    n.Fail("lockstep", "expected strict or deadline");
+  o.lockstep =
+      lockstep == "strict" ? LaunchOptions::Lockstep::kStrict : LaunchOptions::Lockstep::kDeadline;
   const std::string fail_safe = n.String("fail_safe", "hold_last");
   if (fail_safe != "hold_last" && fail_safe != "zero") {
     n.Fail("fail_safe", "expected hold_last or zero");
@@ -369,6 +376,7 @@ void ParseLaunch(const YamlNode& n, Scenario* s) {
   o.fail_safe =
       fail_safe == "zero" ? LaunchOptions::FailSafe::kZero : LaunchOptions::FailSafe::kHoldLast;
   if (n.Has("command_deadline_s")) o.command_deadline_s = n.PositiveNumber("command_deadline_s");
+  if (n.Has("restart_timeout_s")) o.restart_timeout_s = n.PositiveNumber("restart_timeout_s");
   if (n.Has("startup_timeout_s")) o.startup_timeout_s = n.PositiveNumber("startup_timeout_s");
   o.domain_id = n.Integer("domain", 0);
   if (o.domain_id < 0 || o.domain_id > 232)

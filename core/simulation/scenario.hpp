@@ -31,10 +31,16 @@ struct LaunchHost {
 struct LaunchOptions {
   enum class TimeMode { kLockstep, kRealtime };
   enum class FailSafe { kHoldLast, kZero };  // a control input whose command did not come
+  // Lockstep: strict never advances without every command (a dead agent holds the clock until
+  // its restart, or the run fails after restart_timeout_s); deadline gives a step's missing
+  // commands the fail-safe after command_deadline_s (soak and realtime-like studies).
+  enum class Lockstep { kStrict, kDeadline };
   TimeMode mode = TimeMode::kLockstep;
+  Lockstep lockstep = Lockstep::kStrict;
   FailSafe fail_safe = FailSafe::kHoldLast;
   double command_deadline_s = 1.0;  // wall clock, lockstep: how long grid_sim waits a step
   double startup_timeout_s = 30.0;  // wall clock: every process matched and ready
+  double restart_timeout_s = 60.0;  // wall clock, strict lockstep: how long a step waits
   int domain_id = 0;
   std::string participant_file;  // the participant profile (transports, discovery)
   std::string topics_file;       // the topics' profiles
@@ -49,6 +55,9 @@ struct LaunchOptions {
   // one host. Which processes a case has is checked where the roles are known
   // (process/roles.hpp, RequireHostsCoverRun).
   std::vector<LaunchHost> hosts;
+
+  // A lockstep run that never advances without every command.
+  bool strict() const { return mode == TimeMode::kLockstep && lockstep == Lockstep::kStrict; }
 };
 
 // What `wadc launch` trains before the run (docs/architecture.md: the trainer collects rollouts

@@ -1,8 +1,12 @@
-# A process dies mid-run: kill area_agent --area 3 (G14's PMU and exciter) while this runs,
-# and grid_sim holds G14's last input (fail-safe hold_last) after command_deadline_s, the
-# other actuators stop waiting for G14's PMU after half of it, and the run goes on. Start the
-# agent again by hand (README, "Processes by hand") and it joins at the current step with
-# the current policy. tests/fault_checks.py does exactly this. Over UDP only
+# A process dies mid-run: kill area_agent --area 3 (G14's PMU and exciter) while this runs.
+# In strict lockstep (launch.lockstep, the default) grid_sim holds the clock at that step:
+# its command writer's liveliness lease says the agent is down, and the run waits for the
+# restart (up to restart_timeout_s). Start the agent again by hand (README, "Processes by
+# hand"): it gets the current policy, grid_sim sends it the steps its channels hold again,
+# and the run goes on to the trajectory of the undisturbed one. With `lockstep: deadline`
+# grid_sim instead holds G14's last input (fail-safe hold_last) after command_deadline_s, the
+# other actuators stop waiting for G14's PMU after half of it, the run goes on, and the
+# restarted agent joins at the current step. tests/fault_checks.py does both. Over UDP only
 # (../qos/participant-udp.xml): a SIGKILLed process can leave its shared-memory port locked.
 case: ../cases/ieee68.yaml
 plant: {model: 6th, exciters: paper}
