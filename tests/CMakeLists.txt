@@ -181,7 +181,7 @@ add_test(NAME launch.equivalence
 set_tests_properties(launch.equivalence PROPERTIES PASS_REGULAR_EXPRESSION "launch checks passed"
   RESOURCE_LOCK dds TIMEOUT 900)
 foreach(bad IN ITEMS not_xml negative_delay unknown_link process_count emulated_lockstep topics_missing
-                outside_pattern hosts_unknown_process hosts_process_missing)
+                outside_pattern hosts_unknown_process hosts_process_missing lockstep_unknown)
   add_test(NAME launch.rejects_${bad}
     COMMAND wadc launch ${CMAKE_CURRENT_SOURCE_DIR}/data/launch_${bad}.yaml
             --out ${CMAKE_CURRENT_BINARY_DIR}/launch_${bad})
@@ -207,6 +207,8 @@ add_test(NAME launch.rejects_unknown_host
           --out ${CMAKE_CURRENT_BINARY_DIR}/launch_unknown_host --host nowhere)
 set_tests_properties(launch.rejects_unknown_host PROPERTIES
   PASS_REGULAR_EXPRESSION "launch_hosts.yaml: launch.hosts: no host 'nowhere' \\(hosts: grid, areas\\)")
+set_tests_properties(launch.rejects_lockstep_unknown PROPERTIES
+  PASS_REGULAR_EXPRESSION "launch_lockstep_unknown.yaml: launch.lockstep: expected strict or deadline")
 set_tests_properties(launch.rejects_process_count PROPERTIES
   PASS_REGULAR_EXPRESSION "launch.processes.area_agents: expected 5 \\(one per area of the case\\), got 4")
 add_test(NAME launch.agent_fault
