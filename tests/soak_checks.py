@@ -11,12 +11,12 @@ must end with a result and a fault log:
     were down (exit 3, grid_sim's failure says it lost synchronism, or that the integrator
     failed as the states diverged before the speed check saw it), a physical outcome the
     soak counts:
-    lockstep does not wait for a dead agent after its first missed deadline, so its nodes
-    stay without feedback for the thousands of steps its restart takes, and the design
-    without, say, area 2's exciters is no longer stable; the results up to that step must
-    then be whole;
-  - the launch's summary names each killed agent's exit by SIGKILL, and, in lockstep, the
-    only deadline misses grid_sim logged are those of the killed agents' control nodes;
+    in realtime a dead agent's nodes stay without feedback for the steps its restart takes;
+    the results up to that step must then be whole;
+  - the launch's summary names each killed agent's exit by SIGKILL;
+  - lockstep is strict (the scenario's): a dead agent holds the clock until its restart,
+    nothing is dropped, the summary says the run is equivalent, and its trajectory is the
+    one of `wadc simulate` of the scenario, byte for byte: the same seed, the same result;
   - each restarted agent joined the running system and ended with the horizon, or, when
     the plant went unstable while it was down, found the run over and ended with it; one
     whose run was over by the time it would have been started again (unstable, or a late
@@ -40,7 +40,7 @@ import subprocess
 import sys
 import time
 
-from dds_test_support import expect_nothing_left, fail, shm_files
+from dds_test_support import expect_nothing_left, expect_same_trajectory, fail, shm_files
 from fault_checks import progress, wait_for
 from train_workers_checks import curve_without_time, short_scenario
 
@@ -52,10 +52,6 @@ AGENTS = {**{f"area-{k}": ("area_agent", "--area", str(k)) for k in range(1, 6)}
 TRAINING = ROOT / "scenarios/train/paper/vsc-risk.yaml"
 TRAINING_ITERATIONS = 40
 LEASE_S = 3.5  # the dead participant's discovery lease (3 s) and a margin: see fault_checks.py
-# The control nodes of each agent in the 68-bus case: area k's exciters, the VSC's power.
-AREAS = {1: range(1, 10), 2: range(10, 14), 3: (14,), 4: (15,), 5: (16,)}
-NODES = {**{f"area-{k}": {f"G{g}.dV" for g in gens} for k, gens in AREAS.items()},
-         **{f"vsc-{v}": {f"{v}.dP"} for v in ("V1", "V2", "V3")}}
 
 
 def pid_of(program, scenario, run, selector):
@@ -123,14 +119,22 @@ def one_round(bin_dir, work, domain, mode, rng):
         print(f"  {mode}: the plant went unstable at step {grid['steps']} with {', '.join(victims)} "
               f"down or back: {grid['failure']}")
     if mode == "lockstep":
-        missed = {m["node"] for m in grid["deadline_misses"]}
-        allowed = set().union(*(NODES[v] for v in victims))
-        if not missed or not missed <= allowed:
-            fail(f"lockstep: deadline misses of {sorted(missed)}; only the killed agents' {sorted(allowed)} may miss")
+        if grid["deadline_misses"] or not summary["equivalent"]:
+            fail(f"lockstep: {len(grid['deadline_misses'])} commands dropped, equivalent {summary['equivalent']}")
+        expect_same_trajectory(undisturbed(bin_dir, work, scenario), run)
     subprocess.run([str(bin_dir / "wadc"), "shm-clean", "--domain", domain], check=True, capture_output=True)
     expect_nothing_left(run, shm_before)
     shutil.rmtree(run)
     return len(victims), results_lost, unstable
+
+
+def undisturbed(bin_dir, work, scenario):
+    """The run folder of `wadc simulate` of the scenario, made once per soak."""
+    reference = work / f"simulate-{scenario.stem}"
+    if not (reference / "trajectory.csv").exists():
+        subprocess.run([str(bin_dir / "wadc"), "simulate", str(scenario), "--out", str(reference), "--no-plot"],
+                       check=True, capture_output=True)
+    return reference
 
 
 def training_round(bin_dir, work, domain, rng):
