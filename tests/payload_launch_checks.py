@@ -44,15 +44,16 @@ REFUSED_AS = {
 
 
 def short_scenario(source, work, name, deadline_s=None):
-    """The scenario 1 s long; with `deadline_s`, grid_sim waits that long for a command: an
-    attack that holds the agents back (checks off) then costs 30 ms a step, not 2 s."""
+    """The scenario 1 s long; with `deadline_s`, deadline lockstep, grid_sim waiting that long
+    for a command: an attack that holds the agents back (checks off) then costs 30 ms a step,
+    not 2 s, and strict lockstep's wait for every command."""
     text = absolute_paths(source)
     for line in ["horizon_s: 20\n", "command_deadline_s: 2.0,"]:
         if line not in text:
             fail(f"{source} has no '{line.strip()}' to change")
     text = text.replace("horizon_s: 20\n", "horizon_s: 1\n")
     if deadline_s is not None:
-        text = text.replace("command_deadline_s: 2.0,", f"command_deadline_s: {deadline_s},")
+        text = text.replace("command_deadline_s: 2.0,", f"lockstep: deadline, command_deadline_s: {deadline_s},")
     path = work / name
     path.write_text(text)
     return str(path)
