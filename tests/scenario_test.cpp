@@ -212,6 +212,23 @@ TEST(Scenario, LaunchScheduling) {
                  {"launch.scheduling.nice", "unknown field"});
 }
 
+// Lockstep waits for every command unless a deadline study asks otherwise; realtime is never
+// strict (its commands are the freshest at the tick).
+TEST(Scenario, LaunchLockstep) {
+  const LaunchOptions plain = LoadScenario(Temp("plain.yaml", OnIeee68("horizon_s: 1\n"))).launch;
+  EXPECT_TRUE(plain.strict());
+  const std::string deadline = "horizon_s: 1\nlaunch: {lockstep: deadline, restart_timeout_s: 5}\n";
+  const LaunchOptions d = LoadScenario(Temp("deadline.yaml", OnIeee68(deadline))).launch;
+  EXPECT_FALSE(d.strict());
+  EXPECT_EQ(d.restart_timeout_s, 5.0);
+  const std::string realtime = "horizon_s: 1\nlaunch: {mode: realtime}\n";
+  EXPECT_FALSE(LoadScenario(Temp("realtime.yaml", OnIeee68(realtime))).launch.strict());
+  ExpectRejected(OnIeee68("horizon_s: 1\nlaunch: {lockstep: loose}\n"),
+                 {"launch.lockstep", "expected strict or deadline"});
+  ExpectRejected(OnIeee68("horizon_s: 1\nlaunch: {restart_timeout_s: 0}\n"),
+                 {"launch.restart_timeout_s"});
+}
+
 TEST(Scenario, LaunchHosts) {
   const std::string two =
       "horizon_s: 1\nlaunch:\n  hosts:\n"
