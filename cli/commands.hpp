@@ -20,5 +20,8 @@ void AddReproduceCommand(CLI::App& app);
 void AddSecurityCommand(CLI::App& app);
 void AddImportCommand(CLI::App& app);
 void AddAreasCommand(CLI::App& app);
+void AddRecordCommand(CLI::App& app);
+void AddReplayCommand(CLI::App& app);
+void AddExportCommand(CLI::App& app);
 
 }  // namespace wadc::cli

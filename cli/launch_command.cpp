@@ -170,6 +170,10 @@ LaunchPlan CheckLaunch(const LaunchRequest& r, Scenario s) {
     throw InputError(r.scenario + ": c37118: pmu_gateway has no identity in a secure run " +
                      "(docs/c37118.md); remove the section or --secure");
   }
+  if (s.launch.record && !r.secure.empty()) {
+    throw InputError(r.scenario + ": launch.record: the recorder has no identity in a secure " +
+                     "run (docs/record-replay.md); remove it or --secure");
+  }
   process::RequireHostsCoverRun(s);
   if (!r.host.empty()) p.host = process::HostNamed(s, r.host);
   if (p.host) {
@@ -222,6 +226,13 @@ void StartProcesses(const LaunchRequest& r, const LaunchPlan& p,
   // The C37.118 gateway first, on grid_sim's host: its servers listen before the run starts.
   if (p.scenario.has_c37118 && p.Here("grid_sim")) {
     group.Start("pmu_gateway", command({"pmu_gateway"}), (logs / "pmu_gateway.log").string());
+  }
+  // The recorder too, before the agents: it reads what they write from the start.
+  if (p.scenario.launch.record && p.Here("grid_sim")) {
+    group.Start("recorder",
+                {ProgramPath("wadc"), "record", "--domain", std::to_string(p.domain), "--out",
+                 (p.out / "record.db3").string(), "--scenario", r.scenario, "--until-run-ends"},
+                (logs / "recorder.log").string());
   }
   for (const process::AgentSpec& a : p.agents) {
     if (p.Here(a.name)) {

@@ -20,5 +20,8 @@ int main(int argc, char** argv) {
   wadc::cli::AddSecurityCommand(app);
   wadc::cli::AddImportCommand(app);
   wadc::cli::AddAreasCommand(app);
+  wadc::cli::AddRecordCommand(app);
+  wadc::cli::AddReplayCommand(app);
+  wadc::cli::AddExportCommand(app);
   return wadc::process::RunApp(app, argc, argv);
 }

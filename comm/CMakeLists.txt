@@ -4,6 +4,7 @@
 find_package(OpenSSL REQUIRED)
 add_library(wadc_comm STATIC
   participant.cpp
+  raw_samples.cpp
   host_profile.cpp
   link_emulation.cpp
   security.cpp

@@ -144,7 +144,8 @@ void AddSecurity(const std::string& name, const SecureIdentity& security,
 
 Participant::Participant(const std::string& name, int domain_id,
                          const std::vector<std::string>& profile_files,
-                         std::shared_ptr<LinkEmulation> links, const SecureIdentity& security)
+                         std::shared_ptr<LinkEmulation> links, const SecureIdentity& security,
+                         dds::DomainParticipantListener* listener)
     : name_(name), links_(links) {
   auto* factory = dds::DomainParticipantFactory::get_instance();
   dds::DomainParticipantQos qos = ParticipantQos(profile_files, security.enabled());
@@ -157,7 +158,7 @@ Participant::Participant(const std::string& name, int domain_id,
     }
   }
   if (security.enabled()) AddSecurity(name, security, qos);
-  participant_ = factory->create_participant(domain_id, qos);
+  participant_ = factory->create_participant(domain_id, qos, listener, dds::StatusMask::none());
   if (participant_ == nullptr && security.enabled()) {
     throw InputError(
         name + ": Fast DDS refused the security files of " + security.dir +

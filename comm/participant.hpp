@@ -79,13 +79,15 @@ bool ProfileEmulatesLinks(const std::vector<std::string>& profile_files);
 // The participant of one process, from the participant profile "wadc/participant"
 // (loopback and shared memory), with one publisher and one subscriber; `profile_files` are
 // loaded first. With `links`, its UDP transports hold and drop PMU datagrams as the links do.
+// With `listener`, Fast DDS tells it what discovery finds from the participant's start.
 // With `security`, it authenticates as that identity and protects its traffic as the
 // folder's governance says (security.hpp): it matches only participants of the same CA, and
 // endpoints its permissions do not grant are refused.
 class Participant {
  public:
   Participant(const std::string& name, int domain_id, const std::vector<std::string>& profile_files,
-              std::shared_ptr<LinkEmulation> links = nullptr, const SecureIdentity& security = {});
+              std::shared_ptr<LinkEmulation> links = nullptr, const SecureIdentity& security = {},
+              eprosima::fastdds::dds::DomainParticipantListener* listener = nullptr);
   ~Participant();
   Participant(const Participant&) = delete;
   Participant& operator=(const Participant&) = delete;
@@ -93,6 +95,11 @@ class Participant {
   // The topic `name` of type T (its PubSubType registered on first use).
   template <class PubSubType>
   eprosima::fastdds::dds::Topic* TopicOf(const std::string& name);
+  // The topic `name` of a type support made elsewhere (raw_samples.hpp).
+  eprosima::fastdds::dds::Topic* TopicOf(const std::string& name,
+                                         eprosima::fastdds::dds::TypeSupport type) {
+    return FindOrCreateTopic(name, std::move(type));
+  }
   // Endpoints with the QoS of the named profile; throws std::runtime_error naming both.
   eprosima::fastdds::dds::DataWriter* CreateWriter(eprosima::fastdds::dds::Topic* topic,
                                                    const std::string& profile);
@@ -195,8 +202,9 @@ class DataWaiter {
   DataWaiter(const DataWaiter&) = delete;
   DataWaiter& operator=(const DataWaiter&) = delete;
 
-  template <class M, class P>
-  void Attach(const Reader<M, P>& reader) {
+  // A typed reader (Reader) or a raw one (raw_samples.hpp).
+  template <class AnyReader>
+  void Attach(const AnyReader& reader) {
     Attach(reader.get());
   }
   // False on timeout; true once a stop is requested, at every call.

@@ -203,8 +203,10 @@ class GridServer::Impl {
       const bool commands =
           std::all_of(commands_.begin(), commands_.end(),
                       [](const CommandSource& c) { return c.reader->matched() >= 1; });
-      if (agents && measurement_.matched() >= static_cast<int>(expected_agents_.size()) &&
-          commands) {
+      // A recorded run (launch.record) waits for the recorder's reader too: its first
+      // measurement is the recording's.
+      const int readers = static_cast<int>(expected_agents_.size()) + (s_.launch.record ? 1 : 0);
+      if (agents && measurement_.matched() >= readers && commands) {
         spdlog::info("grid_sim: {} agents ready after {:.2f} s", ready.size(),
                      SecondsSince(started));
         return;

@@ -12,4 +12,4 @@ $SUDO apt-get install -y --no-install-recommends \
   googletest libgtest-dev libbenchmark-dev \
   libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev libssl-dev openssl \
   python3 python3-matplotlib python3-numpy python3-scipy \
-  tshark
+  tshark libsqlite3-dev libsqlitecpp-dev

@@ -255,6 +255,15 @@ add_test(NAME launch.c37118
           ${CMAKE_CURRENT_BINARY_DIR}/launch_c37118 88 89 $<TARGET_FILE:pmu_frame_recorder>)
 set_tests_properties(launch.c37118 PROPERTIES PASS_REGULAR_EXPRESSION "c37118 checks passed"
   SKIP_RETURN_CODE 77 RESOURCE_LOCK dds TIMEOUT 300)
+# Record and replay (docs/record-replay.md): a 1 s lockstep launch recorded on domain 90,
+# replayed to fresh agents on domain 91 with their commands equal to the recorded ones bit
+# for bit; the export's CSVs; bad recordings refused.
+add_test(NAME launch.record_replay
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/record_checks.py $<TARGET_FILE:wadc>
+          ${CMAKE_CURRENT_SOURCE_DIR}/data/record_lockstep.yaml
+          ${CMAKE_CURRENT_BINARY_DIR}/launch_record_replay 90 91)
+set_tests_properties(launch.record_replay PROPERTIES PASS_REGULAR_EXPRESSION "record checks passed"
+  RESOURCE_LOCK dds TIMEOUT 300)
 # A wait time (sample_checks.max_age_s) in realtime with the links' delays in the
 # transport: the agents refuse, by their own clocks, the samples of the links slower than it.
 add_test(NAME launch.wait_time

@@ -49,6 +49,9 @@ struct LaunchOptions {
   // one host. Which processes a case has is checked where the roles are known
   // (process/roles.hpp, RequireHostsCoverRun).
   std::vector<LaunchHost> hosts;
+  // `wadc launch` records the run's topics into <run folder>/record.db3 (`wadc record`,
+  // docs/record-replay.md).
+  bool record = false;
 };
 
 // What `wadc launch` trains before the run (docs/architecture.md: the trainer collects rollouts
