@@ -38,6 +38,7 @@ struct ReplayRequest {
   double rate = 1.0;  // recorded time per wall time
   bool lockstep = false;
   bool pmu = false;
+  bool no_agents = false;           // waits for any reader of what it replays, not for the agents
   double deadline_s = 2.0;          // lockstep: how long a step waits for its commands
   double startup_timeout_s = 30.0;  // for the agents to be ready
   std::string report;               // JSON of the comparison; empty: none
@@ -211,12 +212,14 @@ class Replay {
       for (const msg::AgentStatus& st : status_.Take()) {
         if (st.state() == msg::kAgentReady) ready.insert(st.agent());
       }
-      bool matched =
-          std::includes(ready.begin(), ready.end(), in_.agents.begin(), in_.agents.end());
-      for (const auto& [id, w] : writers_) matched = matched && w->matched() >= 1;
-      for (const auto& [name, r] : commands_) matched = matched && r->matched() >= 1;
-      if (matched) return;
-      if (comm::StopRequested() || SecondsSince(started) > request_.startup_timeout_s) {
+      if (request_.no_agents ? EveryWriterMatched() : AgentsMatched(ready)) return;
+      const bool late = SecondsSince(started) > request_.startup_timeout_s;
+      if (request_.no_agents && late) {
+        spdlog::warn("replay: not every replayed topic has a reader after {} s: replaying anyway",
+                     request_.startup_timeout_s);
+        return;
+      }
+      if (comm::StopRequested() || late) {
         Announce(msg::kRunAborted, -1, "the replay's agents were not ready");
         throw InputError(fmt::format(
             "replay: {} of the recorded agents ({}) ready within {} s on domain {}", ready.size(),
@@ -224,6 +227,18 @@ class Replay {
       }
       waiter_.Wait(std::chrono::milliseconds(100));
     }
+  }
+
+  bool AgentsMatched(const std::set<std::string>& ready) const {
+    bool matched = std::includes(ready.begin(), ready.end(), in_.agents.begin(), in_.agents.end());
+    for (const auto& [id, w] : writers_) matched = matched && w->matched() >= 1;
+    for (const auto& [name, r] : commands_) matched = matched && r->matched() >= 1;
+    return matched;
+  }
+
+  bool EveryWriterMatched() const {
+    return std::all_of(writers_.begin(), writers_.end(),
+                       [](const auto& w) { return w.second->matched() >= 1; });
   }
 
   // Lockstep: every command the recording has for `step`, or the deadline.
@@ -283,7 +298,7 @@ class Replay {
   void AwaitAgentsDone() {
     const auto started = SteadyClock::now();
     std::set<std::string> done;
-    while (done.size() < in_.agents.size() && SecondsSince(started) < 5.0 &&
+    while (!request_.no_agents && done.size() < in_.agents.size() && SecondsSince(started) < 5.0 &&
            !comm::StopRequested()) {
       for (const msg::AgentStatus& st : status_.Take()) {
         if (st.state() != msg::kAgentReady) done.insert(st.agent());
@@ -324,6 +339,9 @@ void AddReplayCommand(CLI::App& app) {
   cmd->add_flag("--pmu", request.pmu,
                 "also publish the recorded PMU frames (for readers with no area agent to "
                 "make them)");
+  cmd->add_flag("--no-agents", request.no_agents,
+                "start once every replayed topic has a reader (or after --startup-timeout), "
+                "without waiting for the recorded agents (e.g. a pmu_gateway fed with --pmu)");
   cmd->add_option("--deadline", request.deadline_s,
                   "lockstep: seconds a step waits for its commands (default 2)")
       ->check(CLI::PositiveNumber);

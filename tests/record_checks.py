@@ -1,25 +1,28 @@
 """Record and replay (docs/record-replay.md): a short lockstep launch with launch.record, its
 recording replayed in lockstep to fresh agents on another domain, whose commands must equal
 the recorded ones bit for bit; its export (one CSV per topic, fields decoded); and bad
-recordings refused with an error naming the file and what is expected.
+recordings refused with an error naming the file and what is expected; a paced replay of the
+measurements and PMU frames recorded again, byte for byte the same.
 
 usage: record_checks.py WADC SCENARIO OUT RECORD_DOMAIN REPLAY_DOMAIN"""
 import csv
 import json
+import os
 import pathlib
+import re
 import shutil
 import sqlite3
 import subprocess
 import sys
+import time
 
-from dds_test_support import expect_nothing_left, fail, shm_files
+from dds_test_support import fail
 
 wadc, scenario, out, record_domain, replay_domain = sys.argv[1:6]
 out = pathlib.Path(out).resolve()
 bin_dir = pathlib.Path(wadc).resolve().parent
 shutil.rmtree(out, ignore_errors=True)
 out.mkdir(parents=True)
-shm_before = shm_files()
 
 run = out / "run"
 launch = subprocess.run([wadc, "launch", scenario, "--out", str(run), "--domain", record_domain],
@@ -54,13 +57,34 @@ replay = subprocess.run([wadc, "replay", str(recording), "--domain", replay_doma
 for p in agent_processes:
     p.wait(timeout=30)
 if replay.returncode != 0:
-    fail(f"replay: {replay.returncode}: {replay.stderr[-2000:]}")
+    fail(f"replay: {replay.returncode}: {(replay.stdout + replay.stderr)[-2000:]}")
 compared = json.loads(report.read_text())
 if compared["differ"] or compared["missing"] or compared["equal"] != compared["recorded_commands"]:
     fail(f"replayed commands differ from the recorded: {compared}")
 if compared["equal"] < 8 * (steps - 1):
     fail(f"only {compared['equal']} commands compared over {steps} steps")
 print(f"replay: {compared['equal']} commands equal the recorded bit for bit")
+
+# Replayed at the recorded pace with the PMU frames and no agent, and recorded again:
+# the measurements and frames go out byte for byte as they were recorded.
+again = out / "again.db3"
+recorder = subprocess.Popen([wadc, "record", "--domain", replay_domain, "--out", str(again),
+                             "--duration", "5"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+time.sleep(0.5)
+subprocess.run([wadc, "replay", str(recording), "--domain", replay_domain, "--pmu", "--no-agents",
+                "--rate", "1", "--startup-timeout", "10"], capture_output=True, timeout=60, check=True)
+recorder.wait(timeout=30)
+
+
+def payloads(path, topic):
+    with sqlite3.connect(path) as c:
+        return [r[0] for r in c.execute("SELECT data FROM messages m JOIN topics t ON t.id = m.topic_id "
+                                        "WHERE t.name = ? ORDER BY m.id", (topic,))]
+
+
+for name in [n for n in counts if n == "wadc/plant/measurement" or n.startswith("wadc/wams/pmu/")]:
+    if payloads(again, name) != payloads(recording, name):
+        fail(f"{name}: the replayed payloads are not the recorded ones")
 
 # Export: one CSV per recorded topic with a sample per row; the measurements' steps are the
 # run's, each at step * step_s.
@@ -101,5 +125,12 @@ for bad, expected in expectations.items():
         if r.returncode == 0 or str(bad) not in message or expected not in message:
             fail(f"{' '.join(command[:2])}: {r.returncode}, expected '{expected}': {message[-500:]}")
 
-expect_nothing_left(replay_dir, shm_before)
+# Nothing left of this test's domains: other tests' DDS processes may run meanwhile (their
+# own domains), so only the shared-memory ports of these two are checked (Fast DDS's ports
+# of domain d lie in [7400 + 250 d, 7650 + 250 d)).
+domains = (int(record_domain), int(replay_domain))
+left = [f for f in os.listdir("/dev/shm") if (m := re.fullmatch(r"fastrtps_port(\d+)", f))
+        and any(7400 + 250 * d <= int(m.group(1)) < 7650 + 250 * d for d in domains)]
+if left:
+    fail(f"shared memory of domains {domains} left behind: {left}")
 print("record checks passed")
