@@ -166,6 +166,8 @@ class Replay {
       TakeCommands();
     }
     if (request_.lockstep && step >= 0) AwaitCommands(step);
+    // The last samples reach their readers before the replay's participant goes.
+    for (const auto& [id, w] : writers_) w->AwaitDelivery(comm::kLastStatusTimeout);
     Announce(msg::kRunFinished, step + 1, "the replay's measurements ended");
     AwaitAgentsDone();
     for (const auto& [key, value] : in_.commands) compared_.missing += received_.count(key) == 0;

@@ -174,6 +174,10 @@ int RawWriter::matched() const {
   return status.current_count;
 }
 
+void RawWriter::AwaitDelivery(std::chrono::milliseconds timeout) const {
+  AwaitDeliveryOf(*writer_, timeout);
+}
+
 void TopicWatch::on_publisher_discovery(dds::DomainParticipant*,
                                         eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) {
   if (info.status != eprosima::fastrtps::rtps::WriterDiscoveryInfo::DISCOVERED_WRITER) return;

@@ -9,6 +9,7 @@
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <mutex>
@@ -97,6 +98,8 @@ class RawWriter {
   RawWriter(Participant& participant, const std::string& name, const std::string& type_name);
   void Write(const std::vector<unsigned char>& cdr);
   int matched() const;
+  // Waits up to `timeout` for every matched reader to acknowledge what was written.
+  void AwaitDelivery(std::chrono::milliseconds timeout) const;
 
  private:
   eprosima::fastdds::dds::DataWriter* writer_;
