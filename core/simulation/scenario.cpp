@@ -354,12 +354,12 @@ std::vector<LaunchHost> ParseHosts(const YamlNode& n) {
 
 // launch: {mode, lockstep, fail_safe, command_deadline_s, restart_timeout_s, startup_timeout_s,
 //          domain, participant, topics, scheduling: {policy, priority}, processes: {area_agents,
-//          vsc_agents}, hosts}
+//          vsc_agents}, hosts, record}
 void ParseLaunch(const YamlNode& n, Scenario* s) {
   LaunchOptions& o = s->launch;
   n.ExpectOnly({"mode", "lockstep", "fail_safe", "command_deadline_s", "restart_timeout_s",
                 "startup_timeout_s", "domain", "participant", "topics", "processes", "scheduling",
-                "hosts"});
+                "hosts", "record"});
   const std::string mode = n.String("mode", "lockstep");
   if (mode != "lockstep" && mode != "realtime") n.Fail("mode", "expected lockstep or realtime");
   o.mode =
@@ -393,6 +393,7 @@ void ParseLaunch(const YamlNode& n, Scenario* s) {
     o.fifo_priority = policy == "fifo" ? priority : 0;
   }
   if (n.Has("hosts")) o.hosts = ParseHosts(n);
+  o.record = n.Bool("record", false);
   if (n.Has("processes")) {
     const YamlNode p = n["processes"];
     p.ExpectOnly({"area_agents", "vsc_agents"});

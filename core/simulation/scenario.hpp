@@ -55,6 +55,9 @@ struct LaunchOptions {
   // one host. Which processes a case has is checked where the roles are known
   // (process/roles.hpp, RequireHostsCoverRun).
   std::vector<LaunchHost> hosts;
+  // `wadc launch` records the run's topics into <run folder>/record.db3 (`wadc record`,
+  // docs/record-replay.md).
+  bool record = false;
 
   // A lockstep run that never advances without every command.
   bool strict() const { return mode == TimeMode::kLockstep && lockstep == Lockstep::kStrict; }
