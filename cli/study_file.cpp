@@ -169,15 +169,15 @@ StudyFile LoadStudyFile(const std::string& path) {
   f.file = path;
   f.case_file = PathBeside(path, root.String("case"));
   f.gains_dir = PathBeside(path, root.String("gains"));
-  std::set<std::string> seen;
+  std::set<std::string> designs, sets;
   for (const YamlNode& d : root.Sequence("designs")) {
     f.designs.push_back(ParseDesign(d));
-    if (!seen.insert(f.designs.back().name).second) d.Fail("name", "a design of that name again");
+    if (!designs.insert(f.designs.back().name).second)
+      d.Fail("name", "a design of that name again");
   }
   for (const YamlNode& s : root.Sequence("sets")) {
     f.sets.push_back(ParseSet(s));
-    if (!seen.insert("set " + f.sets.back().name).second)
-      s.Fail("name", "a set of that name again");
+    if (!sets.insert(f.sets.back().name).second) s.Fail("name", "a set of that name again");
   }
   CheckNamesKnown(root, f);
   f.required = Names(root, "required");

@@ -88,8 +88,9 @@ TrainingOutcome TrainExact(const TrainingScenario& s, const LinearizedCase& lc,
   curve_file.Commit();
   refreshes_file.Commit();
   WriteMatrixCsv((dir / "K.csv").string(), k);
-  SaveStatistics((dir / "statistics").string(),
-                 frozen != nullptr ? *frozen : StatisticsAt(s, lc, *gaps, k));
+  // Frozen statistics are in statistics/ already (Train wrote them); else the design's own.
+  if (frozen == nullptr)
+    SaveStatistics((dir / "statistics").string(), StatisticsAt(s, lc, *gaps, k));
   nlohmann::json meta = DesignMetadata(s, pattern, out.wall_s, 0);
   meta["optimizer"] = "lbfgs";
   meta["relative_gradient"] = s.lbfgs.relative_gradient;

@@ -19,8 +19,8 @@ namespace wadc {
 // the design it found until its own Rc meets c and agrees with the one it was trained on
 // (5 %). With `frozen` statistics instead (the paper's offline ones) it searches the
 // multiplier once, on them. Writes curve.csv (a row per evaluation) and refreshes.csv whole
-// at the end, then K.csv, statistics/ (what the design was trained on last) and K.json into
-// `dir`. `t0`: when the training began.
+// at the end, then K.csv, statistics/ (the design's own; frozen ones are the caller's to
+// write) and K.json into `dir`. `t0`: when the training began.
 TrainingOutcome TrainExact(const TrainingScenario& s, const LinearizedCase& lc,
                            const Eigen::MatrixXd& pattern, const std::filesystem::path& dir,
                            Eigen::MatrixXd k, std::unique_ptr<GapPool> gaps,
